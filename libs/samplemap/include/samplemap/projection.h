@@ -1,0 +1,25 @@
+// Aligned scans -> samples (thesis Eq. 2.1).
+#pragma once
+
+#include "samplemap/types.h"
+
+namespace samplemap {
+
+struct ProjectionOptions {
+    /// Only ranges min_range < d <= max_range become samples; the thesis uses 0 < d <= 10 m.
+    double min_range = 0.0;
+    double max_range = 10.0;
+};
+
+/// Eq. 2.1 with the sensor's mounting pose: x = robot ⊕ sensor ⊕ (d cos φ, d sin φ).
+/// The thesis writes the bearing as r_θ − φ (beams numbered clockwise); the scans here store
+/// counter-clockwise bearings, so the sign is folded into Scan::angles. No-return beams,
+/// non-finite and out-of-range readings never become samples.
+SampleSet project(const ScanLog& log, const ProjectionOptions& options = {});
+
+/// True when a reading becomes a sample under the options (the range filter of Eq. 2.1).
+inline bool is_sample_range(double range, const ProjectionOptions& options) {
+    return std::isfinite(range) && range > options.min_range && range <= options.max_range;
+}
+
+}  // namespace samplemap

@@ -1,0 +1,44 @@
+#include "samplemap/dataset_stats.h"
+
+#include <algorithm>
+#include <map>
+
+#include "samplemap/grid_key.h"
+
+namespace samplemap {
+
+DatasetStats dataset_stats(const ScanLog& log, const SampleSet& samples,
+                           const DatasetStatsOptions& options) {
+    DatasetStats stats;
+    stats.scans = log.scans.size();
+    stats.samples = samples.size();
+    stats.cell_size = options.cell_size;
+
+    std::map<std::size_t, std::size_t> beam_counts;
+    for (const Scan& scan : log.scans)
+        ++beam_counts[scan.ranges.size()];
+    if (!beam_counts.empty()) {
+        stats.min_beams = beam_counts.begin()->first;
+        stats.max_beams = beam_counts.rbegin()->first;
+        stats.beams_per_scan =
+            std::max_element(beam_counts.begin(), beam_counts.end(),
+                             [](const auto& a, const auto& b) { return a.second < b.second; })
+                ->first;
+    }
+    if (samples.empty()) return stats;
+
+    stats.min_corner = stats.max_corner = samples.points.front();
+    std::vector<std::uint64_t> cells;
+    cells.reserve(samples.size());
+    for (const Eigen::Vector2d& p : samples.points) {
+        stats.min_corner = stats.min_corner.cwiseMin(p);
+        stats.max_corner = stats.max_corner.cwiseMax(p);
+        cells.push_back(grid_key(p, options.cell_size));
+    }
+    std::sort(cells.begin(), cells.end());
+    stats.occupied_cells =
+        static_cast<std::size_t>(std::unique(cells.begin(), cells.end()) - cells.begin());
+    return stats;
+}
+
+}  // namespace samplemap

@@ -1,0 +1,166 @@
+#include "samplemap/mrpt/log_reader.h"
+
+#include <mrpt/io/CMemoryStream.h>
+#include <mrpt/maps/CSimpleMap.h>
+#include <mrpt/obs/CActionCollection.h>
+#include <mrpt/obs/CObservationOdometry.h>
+#include <mrpt/obs/CRawlog.h>
+#include <mrpt/obs/CSensoryFrame.h>
+#include <mrpt/poses/CPose3DPDF.h>
+#include <mrpt/serialization/CArchive.h>
+
+#include <new>
+
+#include "samplemap/file_reader.h"
+#include "samplemap/input_error.h"
+#include "samplemap/log_format.h"
+#include "samplemap/mrpt/scan_conversion.h"
+
+namespace samplemap::mrpt_adapter {
+namespace {
+
+using mrpt::obs::CObservation2DRangeScan;
+
+void add_scans_of(const mrpt::obs::CSensoryFrame& frame, const Pose2& robot, ScanLog& log) {
+    for (const auto& observation : frame)
+        if (const auto scan = std::dynamic_pointer_cast<CObservation2DRangeScan>(observation))
+            log.scans.push_back(to_scan(*scan, robot));
+}
+
+// Rawlogs place scans by dead reckoning: actions add odometry increments (action/frame
+// layouts), CObservationOdometry gives the odometry pose (observation-only layout).
+class OdometryTrack {
+  public:
+    explicit OdometryTrack(ScanLog& log) : log_(log) {}
+
+    void on_action(const mrpt::obs::CActionCollection& actions) {
+        if (const auto motion = actions.getBestMovementEstimation()) {
+            const mrpt::poses::CPose2D step = motion->poseChange->getMeanVal();
+            pose_ = compose(pose_, {step.x(), step.y(), step.phi()});
+        }
+    }
+    void on_frame(const mrpt::obs::CSensoryFrame& frame) { add_scans_of(frame, pose_, log_); }
+    void on_observation(const mrpt::obs::CObservation::Ptr& observation) {
+        if (const auto odometry =
+                std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(observation))
+            pose_ = {odometry->odometry.x(), odometry->odometry.y(), odometry->odometry.phi()};
+        else if (const auto scan = std::dynamic_pointer_cast<CObservation2DRangeScan>(observation))
+            log_.scans.push_back(to_scan(*scan, pose_));
+    }
+
+  private:
+    ScanLog& log_;
+    Pose2 pose_;
+};
+
+void read_simplemap(mrpt::serialization::CArchive& archive, ScanLog& log) {
+    mrpt::maps::CSimpleMap simplemap;
+    archive >> simplemap;
+    for (std::size_t i = 0; i < simplemap.size(); ++i) {
+        const auto [pose, frame] = simplemap.get(i);
+        if (!pose || !frame) continue;
+        add_scans_of(*frame, to_pose2(pose->getMeanVal()), log);
+    }
+}
+
+void read_rawlog_object(mrpt::serialization::CArchive& archive, ScanLog& log) {
+    mrpt::obs::CRawlog rawlog;
+    archive >> rawlog;
+    OdometryTrack track(log);
+    for (std::size_t i = 0; i < rawlog.size(); ++i) {
+        switch (rawlog.getType(i)) {
+            case mrpt::obs::CRawlog::etActionCollection:
+                track.on_action(*rawlog.getAsAction(i));
+                break;
+            case mrpt::obs::CRawlog::etSensoryFrame:
+                track.on_frame(*rawlog.getAsObservations(i));
+                break;
+            case mrpt::obs::CRawlog::etObservation:
+                track.on_observation(rawlog.getAsObservation(i));
+                break;
+            default:
+                break;
+        }
+    }
+}
+
+void read_rawlog_stream(mrpt::serialization::CArchive& archive, ScanLog& log) {
+    OdometryTrack track(log);
+    mrpt::obs::CActionCollection::Ptr actions;
+    mrpt::obs::CSensoryFrame::Ptr frame;
+    mrpt::obs::CObservation::Ptr observation;
+    std::size_t entry = 0;
+    while (mrpt::obs::CRawlog::getActionObservationPairOrObservation(archive, actions, frame,
+                                                                     observation, entry)) {
+        if (observation) {
+            track.on_observation(observation);
+        } else {
+            if (actions) track.on_action(*actions);
+            if (frame) track.on_frame(*frame);
+        }
+    }
+}
+
+// MRPT exceptions carry a multi-line trace; the user gets its first meaningful line.
+std::string first_line(const std::string& text) {
+    std::size_t start = 0;
+    while (start < text.size()) {
+        std::size_t end = text.find('\n', start);
+        if (end == std::string::npos) end = text.size();
+        const std::string line = text.substr(start, end - start);
+        if (line.find_first_not_of(" \t=-") != std::string::npos) return line;
+        start = end + 1;
+    }
+    return text;
+}
+
+ScanLog read_mrpt(const std::string& bytes, const std::string& first_class, const std::string& path,
+                  const ReadOptions& options) {
+    ScanLog log;
+    log.source = path;
+    // CSensFrameProbSequence is CSimpleMap's name in files from older MRPT versions.
+    const bool simplemap = first_class == "CSimpleMap" || first_class == "CSensFrameProbSequence";
+    log.format = simplemap ? "mrpt-simplemap" : "mrpt-rawlog";
+    mrpt::io::CMemoryStream memory;
+    memory.assignMemoryNotOwn(bytes.data(), bytes.size());
+    auto archive = mrpt::serialization::archiveFrom(memory);
+    try {
+        if (simplemap)
+            read_simplemap(archive, log);
+        else if (first_class == "CRawlog")
+            read_rawlog_object(archive, log);
+        else
+            read_rawlog_stream(archive, log);
+    } catch (const std::bad_alloc&) {
+        throw InputError::at(path, "corrupt MRPT archive (implausible sizes)");
+    } catch (const std::exception& e) {
+        throw InputError::at(path, "corrupt or truncated MRPT archive: " + first_line(e.what()));
+    }
+    if (log.scans.empty())
+        throw InputError::at(path,
+                             "no 2-D laser scans (CObservation2DRangeScan) in this " + log.format);
+    if (!simplemap && !options.accept_odometry)
+        throw InputError::at(path,
+                             "rawlog poses come from odometry only, so its scans are not "
+                             "aligned; build an aligned .simplemap with MRPT's icp-slam first, "
+                             "or accept odometry explicitly (--accept-odometry)");
+    return log;
+}
+
+}  // namespace
+
+ScanLog read_log(const std::string& path, const ReadOptions& options) {
+    const std::string bytes = read_input_file(path);
+    const DetectedFormat detected = detect_format(bytes);
+    switch (detected.format) {
+        case LogFormat::Carmen:
+            return parse_carmen(bytes, path, options.carmen);
+        case LogFormat::MrptArchive:
+            return read_mrpt(bytes, detected.first_class, path, options);
+        case LogFormat::Unknown:
+            break;
+    }
+    throw InputError::at(path, "not a CARMEN log, MRPT rawlog or MRPT simplemap");
+}
+
+}  // namespace samplemap::mrpt_adapter
