@@ -1,0 +1,49 @@
+#include "command_line.h"
+
+#include <cmath>
+#include <cstdlib>
+
+namespace rawlog_reducer {
+
+CommandLine::CommandLine(const std::vector<std::string>& args, const OptionSpec& spec) {
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& arg = args[i];
+        if (arg.size() < 2 || arg.compare(0, 2, "--") != 0 || arg == "--") {
+            positional_.push_back(arg);
+            continue;
+        }
+        const std::size_t equals = arg.find('=');
+        const std::string name = arg.substr(0, equals);
+        if (spec.flags.count(name)) {
+            if (equals != std::string::npos) throw UsageError(name + " takes no value");
+            flags_.insert(name);
+        } else if (spec.values.count(name)) {
+            if (equals != std::string::npos) {
+                values_[name] = arg.substr(equals + 1);
+            } else {
+                if (i + 1 >= args.size()) throw UsageError(name + " needs a value");
+                values_[name] = args[++i];
+            }
+        } else {
+            throw UsageError("unknown option " + name);
+        }
+    }
+}
+
+std::optional<std::string> CommandLine::value(const std::string& name) const {
+    const auto it = values_.find(name);
+    if (it == values_.end()) return std::nullopt;
+    return it->second;
+}
+
+double CommandLine::number(const std::string& name, double fallback) const {
+    const auto text = value(name);
+    if (!text) return fallback;
+    char* end = nullptr;
+    const double v = std::strtod(text->c_str(), &end);
+    if (text->empty() || *end != '\0' || !std::isfinite(v))
+        throw UsageError(name + " expects a number, got '" + *text + "'");
+    return v;
+}
+
+}  // namespace rawlog_reducer

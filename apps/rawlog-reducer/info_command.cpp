@@ -1,0 +1,98 @@
+// rawlog-reducer info: the thesis's Appendix A description of any input log.
+#include <cstdio>
+#include <iostream>
+
+#include "command_line.h"
+#include "commands.h"
+#include "json.h"
+#include "samplemap/dataset_stats.h"
+#include "samplemap/mrpt/log_reader.h"
+#include "samplemap/projection.h"
+
+namespace rawlog_reducer {
+namespace {
+
+const char* const kInfoHelp = R"(usage: rawlog-reducer info INPUT [options]
+
+Describes a log the way the thesis's Appendix A does: scans, beams per scan, samples
+(end-points with 0 < d <= max range), environment size, sample density and the area
+occupied on a grid of 5 cm cells anchored at the world origin.
+
+INPUT is a CARMEN log (.log, .clf), an MRPT .rawlog or an MRPT .simplemap, gzipped or not;
+the format is recognised from the content.
+
+options:
+  --max-range M       longest range that becomes a sample, metres (default 10)
+  --cell-size R       cell size of the occupied-area grid, metres (default 0.05)
+  --accept-odometry   accept an MRPT rawlog whose poses are raw odometry (not aligned)
+  --json              print one JSON object instead of text
+  -h, --help          this help
+)";
+
+void print_text(const samplemap::ScanLog& log, const samplemap::DatasetStats& s, double max_range) {
+    std::printf("%s (%s)\n", log.source.c_str(), log.format.c_str());
+    std::printf("  scans            %zu\n", s.scans);
+    if (s.min_beams == s.max_beams)
+        std::printf("  beams per scan   %zu\n", s.beams_per_scan);
+    else
+        std::printf("  beams per scan   %zu (from %zu to %zu)\n", s.beams_per_scan, s.min_beams,
+                    s.max_beams);
+    std::printf("  samples          %zu (0 < d <= %g m)\n", s.samples, max_range);
+    std::printf("  environment      %.1f m x %.1f m\n", s.width(), s.height());
+    std::printf("  sample density   %.2f samples/m^2\n", s.sample_density());
+    std::printf("  occupied area    %.2f m^2 (%zu cells of %g cm)\n", s.occupied_area(),
+                s.occupied_cells, s.cell_size * 100);
+}
+
+void print_json(const samplemap::ScanLog& log, const samplemap::DatasetStats& s, double max_range) {
+    std::cout << "{\"input\": " << json_string(log.source)
+              << ", \"format\": " << json_string(log.format) << ", \"scans\": " << s.scans
+              << ", \"beams_per_scan\": " << s.beams_per_scan
+              << ", \"beams_per_scan_min\": " << s.min_beams
+              << ", \"beams_per_scan_max\": " << s.max_beams << ", \"samples\": " << s.samples
+              << ", \"max_range_m\": " << json_number(max_range) << ", \"environment_size_m\": ["
+              << json_number(s.width()) << ", " << json_number(s.height()) << "]"
+              << ", \"bounding_box_m\": [" << json_number(s.min_corner.x()) << ", "
+              << json_number(s.min_corner.y()) << ", " << json_number(s.max_corner.x()) << ", "
+              << json_number(s.max_corner.y()) << "]"
+              << ", \"sample_density_per_m2\": " << json_number(s.sample_density())
+              << ", \"occupied_cells\": " << s.occupied_cells
+              << ", \"cell_size_m\": " << json_number(s.cell_size)
+              << ", \"occupied_area_m2\": " << json_number(s.occupied_area()) << "}\n";
+}
+
+int run_info(const std::vector<std::string>& args) {
+    const CommandLine cli(
+        args, {{"--json", "--accept-odometry", "--help", "-h"}, {"--max-range", "--cell-size"}});
+    if (cli.flag("--help") || cli.flag("-h")) {
+        std::fputs(kInfoHelp, stdout);
+        return 0;
+    }
+    if (cli.positional().size() != 1) throw UsageError("info needs exactly one INPUT");
+
+    samplemap::ProjectionOptions projection;
+    projection.max_range = cli.number("--max-range", projection.max_range);
+    if (!(projection.max_range > 0)) throw UsageError("--max-range must be positive");
+    samplemap::DatasetStatsOptions stats_options;
+    stats_options.cell_size = cli.number("--cell-size", stats_options.cell_size);
+    if (!(stats_options.cell_size > 0)) throw UsageError("--cell-size must be positive");
+    samplemap::mrpt_adapter::ReadOptions read_options;
+    read_options.accept_odometry = cli.flag("--accept-odometry");
+
+    const samplemap::ScanLog log =
+        samplemap::mrpt_adapter::read_log(cli.positional()[0], read_options);
+    const samplemap::SampleSet samples = samplemap::project(log, projection);
+    const samplemap::DatasetStats stats = samplemap::dataset_stats(log, samples, stats_options);
+    if (cli.flag("--json"))
+        print_json(log, stats, projection.max_range);
+    else
+        print_text(log, stats, projection.max_range);
+    return 0;
+}
+
+}  // namespace
+
+const Command kInfoCommand{"info", "describe a log (Appendix A: scans, samples, size, area)",
+                           run_info};
+
+}  // namespace rawlog_reducer

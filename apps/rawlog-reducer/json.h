@@ -1,0 +1,55 @@
+// Just enough JSON writing for the sub-commands' --json output.
+#pragma once
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace rawlog_reducer {
+
+/// A JSON string literal, quoted and escaped.
+inline std::string json_string(const std::string& text) {
+    std::string out = "\"";
+    for (unsigned char c : text) {
+        switch (c) {
+            case '"':
+                out += "\\\"";
+                break;
+            case '\\':
+                out += "\\\\";
+                break;
+            case '\n':
+                out += "\\n";
+                break;
+            case '\t':
+                out += "\\t";
+                break;
+            case '\r':
+                out += "\\r";
+                break;
+            default:
+                if (c < 0x20) {
+                    char buffer[8];
+                    std::snprintf(buffer, sizeof(buffer), "\\u%04x", c);
+                    out += buffer;
+                } else {
+                    out += static_cast<char>(c);
+                }
+        }
+    }
+    return out + "\"";
+}
+
+/// A JSON number, the shortest of 15 or 17 significant digits that reads back exactly;
+/// JSON has no NaN or infinity, so those become null.
+inline std::string json_number(double value) {
+    if (!std::isfinite(value)) return "null";
+    char buffer[32];
+    std::snprintf(buffer, sizeof(buffer), "%.15g", value);
+    if (std::strtod(buffer, nullptr) != value)
+        std::snprintf(buffer, sizeof(buffer), "%.17g", value);
+    return buffer;
+}
+
+}  // namespace rawlog_reducer
