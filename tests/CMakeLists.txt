@@ -8,7 +8,7 @@ set(SAMPLEMAP_TEST_DATA_DIR "${default_data_dir}" CACHE PATH "Folder holding car
 
 file(GLOB test_sources CONFIGURE_DEPENDS *_test.cpp)
 add_executable(samplemap_tests ${test_sources})
-target_link_libraries(samplemap_tests PRIVATE samplemap::samplemap GTest::gtest_main)
+target_link_libraries(samplemap_tests PRIVATE samplemap::samplemap ZLIB::ZLIB GTest::gtest_main)
 target_compile_definitions(samplemap_tests PRIVATE
   SAMPLEMAP_TEST_DATA_DIR="${SAMPLEMAP_TEST_DATA_DIR}"
   RAWLOG_REDUCER_EXE="$<TARGET_FILE:rawlog-reducer>"
@@ -16,3 +16,12 @@ target_compile_definitions(samplemap_tests PRIVATE
 add_dependencies(samplemap_tests rawlog-reducer)
 samplemap_warnings(samplemap_tests)
 gtest_discover_tests(samplemap_tests DISCOVERY_TIMEOUT 60)
+
+# find_package(samplemap) from an installed tree, as another project would use it.
+add_test(NAME InstalledPackage.ConsumerBuildsAndRuns
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                 -DINPUT=/usr/share/mrpt/datasets/malaga-cs-fac-building.simplemap.gz
+                 -DEXPECTED=18506 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+set_tests_properties(InstalledPackage.ConsumerBuildsAndRuns PROPERTIES TIMEOUT 600)

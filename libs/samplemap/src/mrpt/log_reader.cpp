@@ -101,24 +101,26 @@ void read_rawlog_stream(mrpt::serialization::CArchive& archive, ScanLog& log) {
     }
 }
 
-// MRPT exceptions carry a multi-line trace; the user gets its first meaningful line.
-std::string first_line(const std::string& text) {
-    std::size_t start = 0;
-    while (start < text.size()) {
-        std::size_t end = text.find('\n', start);
-        if (end == std::string::npos) end = text.size();
-        const std::string line = text.substr(start, end - start);
-        if (line.find_first_not_of(" \t=-") != std::string::npos) return line;
-        start = end + 1;
-    }
-    return text;
+// MRPT exceptions nest every enclosing object's message and a stack trace; the user gets the
+// innermost message, on one line, with bytes of a corrupt file made printable.
+std::string innermost_message(const std::string& text) {
+    const std::size_t at = text.rfind("Message:");
+    if (at == std::string::npos) return text.substr(0, text.find('\n'));
+    const std::size_t start = text.find_first_not_of(' ', at + 8);
+    if (start == std::string::npos) return {};
+    std::string line = text.substr(start, text.find('\n', start) - start);
+    for (char& c : line)
+        if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) c = '?';
+    return line;
 }
 
-ScanLog read_mrpt(const std::string& bytes, const std::string& first_class, const std::string& path,
-                  const ReadOptions& options) {
+ScanLog read_mrpt(const std::string& bytes, const std::string& qualified_class,
+                  const std::string& path, const ReadOptions& options) {
     ScanLog log;
     log.source = path;
-    // CSensFrameProbSequence is CSimpleMap's name in files from older MRPT versions.
+    // MRPT 2 writes "mrpt::maps::CSimpleMap", older versions "CSimpleMap", and older still
+    // "CSensFrameProbSequence".
+    const std::string first_class = qualified_class.substr(qualified_class.rfind(':') + 1);
     const bool simplemap = first_class == "CSimpleMap" || first_class == "CSensFrameProbSequence";
     log.format = simplemap ? "mrpt-simplemap" : "mrpt-rawlog";
     mrpt::io::CMemoryStream memory;
@@ -134,7 +136,8 @@ ScanLog read_mrpt(const std::string& bytes, const std::string& first_class, cons
     } catch (const std::bad_alloc&) {
         throw InputError::at(path, "corrupt MRPT archive (implausible sizes)");
     } catch (const std::exception& e) {
-        throw InputError::at(path, "corrupt or truncated MRPT archive: " + first_line(e.what()));
+        throw InputError::at(path,
+                             "corrupt or truncated MRPT archive: " + innermost_message(e.what()));
     }
     if (log.scans.empty())
         throw InputError::at(path,

@@ -1,0 +1,61 @@
+// Running the real rawlog-reducer binary from tests, and scratch files for its input.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace samplemap::test {
+
+namespace fs = std::filesystem;
+
+struct CliResult {
+    int exit_code = -1;
+    std::string out, err;
+};
+
+inline std::string slurp(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+/// A folder of the running test's own: ctest runs tests in parallel processes.
+inline fs::path scratch_dir() {
+    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string(test->test_suite_name()) + "." + test->name();
+    for (char& c : name)
+        if (c == '/') c = '_';
+    const fs::path dir = fs::path(::testing::TempDir()) / "samplemap_cli" / name;
+    fs::create_directories(dir);
+    return dir;
+}
+
+/// Runs rawlog-reducer with `arguments`, which the caller shell-quotes.
+inline CliResult rawlog_reducer(const std::string& arguments) {
+    const fs::path dir = scratch_dir();
+    const std::string command = std::string("'") + RAWLOG_REDUCER_EXE + "' " + arguments + " >'" +
+                                (dir / "stdout").string() + "' 2>'" + (dir / "stderr").string() +
+                                "'";
+    const int status = std::system(command.c_str());
+    CliResult run;
+    // A signal (a crash) leaves exit_code at -1, which every test below rejects.
+    if (WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
+    run.out = slurp(dir / "stdout");
+    run.err = slurp(dir / "stderr");
+    return run;
+}
+
+inline fs::path write_file(const std::string& name, const std::string& bytes) {
+    const fs::path path = scratch_dir() / name;
+    std::ofstream(path, std::ios::binary) << bytes;
+    return path;
+}
+
+}  // namespace samplemap::test
