@@ -1,0 +1,64 @@
+// Reading a log into samples: samplemap's reader against MRPT's own CARMEN tools, same file.
+//
+// MRPT's path is carmen_log_parse_line (which, without PARAM lines, assumes 0.5° beams and so
+// loads a 180-beam log as a 90° scan: its points are wrong, but the work is comparable) and
+// CSimplePointsMap::insertObservation. Both start from the gzipped log on disk.
+#include <benchmark/benchmark.h>
+
+#include <mrpt/io/CFileGZInputStream.h>
+#include <mrpt/maps/CSimplePointsMap.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/obs/carmen_log_tools.h>
+
+#include <cstdlib>
+#include <sstream>
+
+#include "samplemap/dataset_stats.h"
+#include "samplemap/file_reader.h"
+#include "samplemap/mrpt/log_reader.h"
+#include "samplemap/projection.h"
+
+namespace {
+
+std::string intel_path() {
+    const char* dir = std::getenv("SAMPLEMAP_DATA_DIR");
+    return std::string(dir ? dir : "../shared/datasets") + "/carmen/intel-corrected.log.gz";
+}
+
+void BM_samplemap_read_project_stats(benchmark::State& state) {
+    const std::string path = intel_path();
+    std::size_t samples = 0;
+    for (auto _ : state) {
+        const auto log = samplemap::mrpt_adapter::read_log(path);
+        const auto set = samplemap::project(log);
+        const auto stats = samplemap::dataset_stats(log, set);
+        samples = stats.samples;
+        benchmark::DoNotOptimize(stats);
+    }
+    state.counters["samples"] = static_cast<double>(samples);
+}
+
+void BM_mrpt_carmen_to_points_map(benchmark::State& state) {
+    const std::string path = intel_path();
+    std::size_t points = 0;
+    for (auto _ : state) {
+        std::istringstream text(samplemap::read_input_file(path));
+        mrpt::maps::CSimplePointsMap map;
+        map.insertionOptions.minDistBetweenLaserPoints = 0;
+        std::vector<mrpt::obs::CObservation::Ptr> observations;
+        while (mrpt::obs::carmen_log_parse_line(text, observations, mrpt::system::now())) {
+            for (const auto& o : observations)
+                if (auto scan = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(o))
+                    map.insertObservation(*scan);
+        }
+        points = map.size();
+        benchmark::DoNotOptimize(points);
+    }
+    state.counters["samples"] = static_cast<double>(points);
+}
+
+}  // namespace
+
+BENCHMARK(BM_samplemap_read_project_stats)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_mrpt_carmen_to_points_map)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();
