@@ -15,6 +15,7 @@ struct Expected {
     std::size_t scans;
     std::size_t beams;
     std::size_t samples;
+    friend void PrintTo(const Expected& e, std::ostream* os) { *os << e.name; }
 };
 
 class CarmenCounts : public ::testing::TestWithParam<Expected> {};
