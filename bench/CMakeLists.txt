@@ -9,3 +9,4 @@ function(samplemap_benchmark name)
 endfunction()
 
 samplemap_benchmark(reading_bench)
+samplemap_benchmark(reducers_bench)

@@ -88,13 +88,13 @@ BENCHMARK(BM_LogLikelihoodExact)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 /// The console output, plus each run's real time per iteration (seconds) by name.
 class TimingReporter : public benchmark::ConsoleReporter {
-public:
+  public:
     std::map<std::string, double> seconds;
 
     void ReportRuns(const std::vector<Run>& runs) override {
         ConsoleReporter::ReportRuns(runs);
         for (const Run& run : runs)
-            seconds[run.benchmark_name()] =
+            seconds[run.run_name.function_name] =
                 run.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(run.time_unit);
     }
 };

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <map>
 
-#include "samplemap/grid_key.h"
+#include "samplemap/cell_groups.h"
 
 namespace samplemap {
 
@@ -28,16 +28,13 @@ DatasetStats dataset_stats(const ScanLog& log, const SampleSet& samples,
     if (samples.empty()) return stats;
 
     stats.min_corner = stats.max_corner = samples.points.front();
-    std::vector<std::uint64_t> cells;
-    cells.reserve(samples.size());
     for (const Eigen::Vector2d& p : samples.points) {
         stats.min_corner = stats.min_corner.cwiseMin(p);
         stats.max_corner = stats.max_corner.cwiseMax(p);
-        cells.push_back(grid_key(p, options.cell_size));
     }
-    std::sort(cells.begin(), cells.end());
-    stats.occupied_cells =
-        static_cast<std::size_t>(std::unique(cells.begin(), cells.end()) - cells.begin());
+    GridFrame frame;
+    frame.resolution = options.cell_size;
+    stats.occupied_cells = group_by_cell(samples.points, frame).size();
     return stats;
 }
 

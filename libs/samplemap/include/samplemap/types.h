@@ -47,6 +47,13 @@ inline bool is_no_return(double range) {
     return std::isinf(range);
 }
 
+/// Position of a sample in its SampleSet.
+using SampleIndex = std::uint32_t;
+
+/// A model (a sample-based map) is a set of distinct indices into the sample set, so every map
+/// point is a real measurement by construction.
+using Model = std::vector<SampleIndex>;
+
 /// A sequence of aligned scans read from one log, in the order of the log.
 struct ScanLog {
     std::string source;  ///< file the scans came from
