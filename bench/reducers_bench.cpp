@@ -6,6 +6,7 @@
 
 #include "samplemap/farthest_point_sampling.h"
 #include "samplemap/grid_sampling.h"
+#include "samplemap/incremental_clustering.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "samplemap/projection.h"
 
@@ -38,8 +39,19 @@ void BM_fps_6970(benchmark::State& state) {
     state.counters["k"] = 6970;
 }
 
+void BM_ic_5cm(benchmark::State& state) {
+    samplemap::IncrementalClusteringOptions options;
+    options.max_radius = 0.05;
+    options.first = 0;
+    std::size_t k = 0;
+    for (auto _ : state)
+        k = samplemap::incremental_clustering(intel().points, options).seeds.size();
+    state.counters["k"] = static_cast<double>(k);
+}
+
 }  // namespace
 
 BENCHMARK(BM_gbs_5cm)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_fps_6970)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ic_5cm)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
