@@ -2,22 +2,30 @@
 // peers in bench/peers.
 #include <benchmark/benchmark.h>
 
+#include <octomap/OcTree.h>
+
 #include <cstdlib>
 
 #include "samplemap/farthest_point_sampling.h"
 #include "samplemap/grid_sampling.h"
 #include "samplemap/incremental_clustering.h"
 #include "samplemap/mrpt/log_reader.h"
+#include "samplemap/occupancy_grid_sampling.h"
 #include "samplemap/projection.h"
 
 namespace {
 
-const samplemap::SampleSet& intel() {
-    static const samplemap::SampleSet samples = [] {
+const samplemap::ScanLog& intel_log() {
+    static const samplemap::ScanLog log = [] {
         const char* dir = std::getenv("SAMPLEMAP_DATA_DIR");
-        return samplemap::project(samplemap::mrpt_adapter::read_log(
-            std::string(dir ? dir : "../shared/datasets") + "/carmen/intel-corrected.log.gz"));
+        return samplemap::mrpt_adapter::read_log(std::string(dir ? dir : "../shared/datasets") +
+                                                 "/carmen/intel-corrected.log.gz");
     }();
+    return log;
+}
+
+const samplemap::SampleSet& intel() {
+    static const samplemap::SampleSet samples = samplemap::project(intel_log());
     return samples;
 }
 
@@ -49,9 +57,46 @@ void BM_ic_5cm(benchmark::State& state) {
     state.counters["k"] = static_cast<double>(k);
 }
 
+void BM_ogs_5cm(benchmark::State& state) {
+    samplemap::OccupancyGridSamplingOptions options;
+    options.frame.resolution = 0.05;
+    std::size_t k = 0;
+    for (auto _ : state)
+        k = samplemap::occupancy_grid_sampling(intel_log(), intel(), options).size();
+    state.counters["k"] = static_cast<double>(k);
+}
+
+// The same beams into OctoMap at the same resolution, as a 2-D slice at z = 0: end-points
+// within 10 m are hits, longer and no-return beams clear their first 10 m (maxrange).
+void BM_octomap_insertPointCloud_5cm(benchmark::State& state) {
+    std::vector<std::pair<octomap::point3d, octomap::Pointcloud>> scans;
+    for (const samplemap::Scan& scan : intel_log().scans) {
+        const samplemap::Pose2 s = scan.sensor_in_world();
+        octomap::Pointcloud cloud;
+        for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
+            const double d = samplemap::is_no_return(scan.ranges[b]) ? 1000.0 : scan.ranges[b];
+            if (!(d > 0)) continue;
+            const Eigen::Vector2d e = samplemap::beam_end(s, scan.angles[b], d);
+            cloud.push_back(static_cast<float>(e.x()), static_cast<float>(e.y()), 0.0f);
+        }
+        scans.push_back({octomap::point3d(static_cast<float>(s.x), static_cast<float>(s.y), 0.0f),
+                         std::move(cloud)});
+    }
+    std::size_t bytes = 0;
+    for (auto _ : state) {
+        octomap::OcTree tree(0.05);
+        for (const auto& [origin, cloud] : scans)
+            tree.insertPointCloud(cloud, origin, 10.0);
+        bytes = tree.memoryUsage();
+    }
+    state.counters["memory_MB"] = static_cast<double>(bytes) / 1e6;
+}
+
 }  // namespace
 
 BENCHMARK(BM_gbs_5cm)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_fps_6970)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ic_5cm)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ogs_5cm)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_octomap_insertPointCloud_5cm)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

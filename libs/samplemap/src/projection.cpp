@@ -10,9 +10,7 @@ SampleSet project(const ScanLog& log, const ProjectionOptions& options) {
         for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
             const double d = scan.ranges[b];
             if (!is_sample_range(d, options)) continue;
-            const double bearing = sensor.theta + scan.angles[b];
-            samples.points.emplace_back(sensor.x + d * std::cos(bearing),
-                                        sensor.y + d * std::sin(bearing));
+            samples.points.push_back(beam_end(sensor, scan.angles[b], d));
             samples.origins.push_back(
                 {static_cast<std::uint32_t>(s), static_cast<std::uint32_t>(b)});
         }
