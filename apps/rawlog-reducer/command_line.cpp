@@ -8,12 +8,14 @@ namespace rawlog_reducer {
 CommandLine::CommandLine(const std::vector<std::string>& args, const OptionSpec& spec) {
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& arg = args[i];
-        if (arg.size() < 2 || arg.compare(0, 2, "--") != 0 || arg == "--") {
+        const std::size_t equals = arg.find('=');
+        const std::string name = arg.substr(0, equals);
+        const bool long_option = arg.size() > 2 && arg.compare(0, 2, "--") == 0;
+        const bool known = spec.flags.count(name) || spec.values.count(name);
+        if (!long_option && !known) {  // short options exist only where the spec lists them
             positional_.push_back(arg);
             continue;
         }
-        const std::size_t equals = arg.find('=');
-        const std::string name = arg.substr(0, equals);
         if (spec.flags.count(name)) {
             if (equals != std::string::npos) throw UsageError(name + " takes no value");
             flags_.insert(name);

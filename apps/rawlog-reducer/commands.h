@@ -14,5 +14,6 @@ struct Command {
 };
 
 extern const Command kInfoCommand;
+extern const Command kReduceCommand;
 
 }  // namespace rawlog_reducer

@@ -4,10 +4,9 @@
 
 #include "command_line.h"
 #include "commands.h"
+#include "input_options.h"
 #include "json.h"
 #include "samplemap/dataset_stats.h"
-#include "samplemap/mrpt/log_reader.h"
-#include "samplemap/projection.h"
 
 namespace rawlog_reducer {
 namespace {
@@ -21,10 +20,11 @@ occupied on a grid of 5 cm cells anchored at the world origin.
 INPUT is a CARMEN log (.log, .clf), an MRPT .rawlog or an MRPT .simplemap, gzipped or not;
 the format is recognised from the content.
 
+The density is samples per square metre of the bounding box (the thesis's Appendix A
+figures are this divided by 100).
+
 options:
-  --max-range M       longest range that becomes a sample, metres (default 10)
   --cell-size R       cell size of the occupied-area grid, metres (default 0.05)
-  --accept-odometry   accept an MRPT rawlog whose poses are raw odometry (not aligned)
   --json              print one JSON object instead of text
   -h, --help          this help
 )";
@@ -62,31 +62,24 @@ void print_json(const samplemap::ScanLog& log, const samplemap::DatasetStats& s,
 }
 
 int run_info(const std::vector<std::string>& args) {
-    const CommandLine cli(
-        args, {{"--json", "--accept-odometry", "--help", "-h"}, {"--max-range", "--cell-size"}});
+    const CommandLine cli(args, with_input_options({{"--json", "--help", "-h"}, {"--cell-size"}}));
     if (cli.flag("--help") || cli.flag("-h")) {
         std::fputs(kInfoHelp, stdout);
+        std::fputs(kInputOptionsHelp, stdout);
         return 0;
     }
     if (cli.positional().size() != 1) throw UsageError("info needs exactly one INPUT");
-
-    samplemap::ProjectionOptions projection;
-    projection.max_range = cli.number("--max-range", projection.max_range);
-    if (!(projection.max_range > 0)) throw UsageError("--max-range must be positive");
     samplemap::DatasetStatsOptions stats_options;
     stats_options.cell_size = cli.number("--cell-size", stats_options.cell_size);
     if (!(stats_options.cell_size > 0)) throw UsageError("--cell-size must be positive");
-    samplemap::mrpt_adapter::ReadOptions read_options;
-    read_options.accept_odometry = cli.flag("--accept-odometry");
 
-    const samplemap::ScanLog log =
-        samplemap::mrpt_adapter::read_log(cli.positional()[0], read_options);
-    const samplemap::SampleSet samples = samplemap::project(log, projection);
-    const samplemap::DatasetStats stats = samplemap::dataset_stats(log, samples, stats_options);
+    const LoadedInput input = load_input(cli.positional()[0], cli);
+    const samplemap::DatasetStats stats =
+        samplemap::dataset_stats(input.log, input.samples, stats_options);
     if (cli.flag("--json"))
-        print_json(log, stats, projection.max_range);
+        print_json(input.log, stats, input.ranges.max_range);
     else
-        print_text(log, stats, projection.max_range);
+        print_text(input.log, stats, input.ranges.max_range);
     return 0;
 }
 

@@ -8,12 +8,13 @@
 #include "command_line.h"
 #include "commands.h"
 #include "samplemap/input_error.h"
+#include "samplemap/output_files.h"
 
 namespace {
 
 using rawlog_reducer::Command;
 
-const Command* const kCommands[] = {&rawlog_reducer::kInfoCommand};
+const Command* const kCommands[] = {&rawlog_reducer::kInfoCommand, &rawlog_reducer::kReduceCommand};
 
 void print_usage(std::FILE* out) {
     std::fputs(
@@ -48,6 +49,9 @@ int main(int argc, char** argv) {
                          command->name, e.what(), command->name);
             return 2;
         } catch (const samplemap::InputError& e) {
+            std::fprintf(stderr, "rawlog-reducer: error: %s\n", e.what());
+            return 1;
+        } catch (const samplemap::OutputError& e) {
             std::fprintf(stderr, "rawlog-reducer: error: %s\n", e.what());
             return 1;
         } catch (const std::exception& e) {

@@ -1,0 +1,109 @@
+#include "map_exports.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstring>
+
+#include "samplemap/png_writer.h"
+
+namespace rawlog_reducer {
+namespace {
+
+void append_line(std::string& out, const char* format, ...) __attribute__((format(printf, 2, 3)));
+void append_line(std::string& out, const char* format, ...) {
+    char buffer[256];
+    va_list args;
+    va_start(args, format);
+    const int n = std::vsnprintf(buffer, sizeof(buffer), format, args);
+    va_end(args);
+    out.append(buffer,
+               static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof(buffer)) - 1)));
+}
+
+template <class T>
+void append_binary(std::string& out, T value) {
+    char bytes[sizeof(T)];
+    std::memcpy(bytes, &value, sizeof(T));  // x86-64 and every platform MRPT runs on: little-endian
+    out.append(bytes, sizeof(T));
+}
+
+}  // namespace
+
+std::string samplemap_text(const samplemap::SampleSet& samples, const samplemap::Model& model,
+                           const MapProvenance& p) {
+    std::string out =
+        "# samplemap: a sample-based map, a subset of a log's laser end-points (samples)\n";
+    out += "format samplemap-text 1\n";
+    out += "source " + p.source + "\n";
+    append_line(out, "source_samples %zu\n", samples.size());
+    out += "method " + p.method + "\n";
+    if (!p.parameter_name.empty())
+        append_line(out, "%s %.17g\n", p.parameter_name.c_str(), p.parameter);
+    append_line(out, "seed %llu\n", p.seed);
+    append_line(out, "max_range %.17g\n", p.max_range);
+    append_line(out, "points %zu\n", model.size());
+    out += "# x y scan beam sample\n";
+    for (samplemap::SampleIndex i : model) {
+        const auto& x = samples.points[i];
+        const auto& o = samples.origins[i];
+        append_line(out, "%.17g %.17g %u %u %u\n", x.x(), x.y(), o.scan, o.beam, i);
+    }
+    return out;
+}
+
+std::string ply_bytes(const samplemap::SampleSet& samples, const samplemap::Model& model) {
+    std::string out = "ply\nformat binary_little_endian 1.0\ncomment samplemap map points\n";
+    append_line(out, "element vertex %zu\n", model.size());
+    out +=
+        "property double x\nproperty double y\nproperty double z\n"
+        "property uint scan\nproperty uint beam\nproperty uint sample\nend_header\n";
+    for (samplemap::SampleIndex i : model) {
+        append_binary(out, samples.points[i].x());
+        append_binary(out, samples.points[i].y());
+        append_binary(out, 0.0);
+        append_binary(out, samples.origins[i].scan);
+        append_binary(out, samples.origins[i].beam);
+        append_binary(out, static_cast<std::uint32_t>(i));
+    }
+    return out;
+}
+
+std::string xy_text(const samplemap::SampleSet& samples, const samplemap::Model& model) {
+    std::string out;
+    for (samplemap::SampleIndex i : model)
+        append_line(out, "%.17g %.17g\n", samples.points[i].x(), samples.points[i].y());
+    return out;
+}
+
+std::string map_png(const samplemap::SampleSet& samples, const samplemap::Model& model,
+                    int max_side) {
+    Eigen::Vector2d lo = samples.points.front(), hi = lo;
+    for (const auto& p : samples.points) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    }
+    const double margin = 4;  // pixels around the data
+    const double pixel = std::max((hi - lo).maxCoeff() / (max_side - 2 * margin), 1e-6);
+    const int width = static_cast<int>(std::ceil((hi.x() - lo.x()) / pixel + 2 * margin)) + 1;
+    const int height = static_cast<int>(std::ceil((hi.y() - lo.y()) / pixel + 2 * margin)) + 1;
+    samplemap::RgbImage image(width, height, 255, 255, 255);
+    const auto to_pixel = [&](const Eigen::Vector2d& p) {
+        return Eigen::Vector2i(static_cast<int>((p.x() - lo.x()) / pixel + margin),
+                               height - 1 - static_cast<int>((p.y() - lo.y()) / pixel + margin));
+    };
+    for (const auto& p : samples.points) {
+        const Eigen::Vector2i q = to_pixel(p);
+        image.set(q.x(), q.y(), 200, 200, 200);
+    }
+    for (samplemap::SampleIndex i : model) {  // 3x3 dots, so a sparse map stays visible
+        const Eigen::Vector2i q = to_pixel(samples.points[i]);
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx)
+                image.set(q.x() + dx, q.y() + dy, 20, 20, 160);
+    }
+    return samplemap::encode_png(image);
+}
+
+}  // namespace rawlog_reducer

@@ -1,0 +1,38 @@
+// The files `reduce` writes: the map itself and its exports (PLY, text, PNG picture).
+#pragma once
+
+#include <string>
+
+#include "samplemap/types.h"
+
+namespace rawlog_reducer {
+
+/// What produced a map, recorded in its file.
+struct MapProvenance {
+    std::string source;          ///< input log
+    std::string method;          ///< gbs, ogs, ic, fps
+    std::string parameter_name;  ///< "resolution", "radius" or "" (fps)
+    double parameter = 0.0;
+    unsigned long long seed = 0;
+    double max_range = 10.0;
+};
+
+/// The .samplemap text format (version 1): '#' comment lines, then "key value" header lines
+/// (format, source, source_samples, method, [parameter name and value], seed, max_range,
+/// points), then one line per map point: x y scan beam sample, where sample is the point's
+/// index in the source's sample set.
+std::string samplemap_text(const samplemap::SampleSet& samples, const samplemap::Model& model,
+                           const MapProvenance& provenance);
+
+/// Binary little-endian PLY: double x, y, z (= 0); uint scan, beam, sample.
+std::string ply_bytes(const samplemap::SampleSet& samples, const samplemap::Model& model);
+
+/// "x y" per line.
+std::string xy_text(const samplemap::SampleSet& samples, const samplemap::Model& model);
+
+/// A top-down picture: every sample in light grey, the map's samples as dark dots, north up;
+/// at most `max_side` pixels along the longer side.
+std::string map_png(const samplemap::SampleSet& samples, const samplemap::Model& model,
+                    int max_side = 2048);
+
+}  // namespace rawlog_reducer

@@ -1,0 +1,220 @@
+// rawlog-reducer reduce: a sample-based map from a log by one of Chapter 3's reducers.
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "command_line.h"
+#include "commands.h"
+#include "input_options.h"
+#include "json.h"
+#include "map_exports.h"
+#include "samplemap/output_files.h"
+#include "samplemap/reduce.h"
+
+namespace rawlog_reducer {
+namespace {
+
+const char* const kReduceHelp =
+    R"(usage: rawlog-reducer reduce INPUT --method M -o OUT.samplemap [options]
+
+Reduces a log's samples to a sample-based map: a subset of the laser end-points, so every map
+point is a real measurement (thesis Chapter 3).
+
+methods:
+  gbs   grid sampling (Alg. 3.1): per grid cell, the sample nearest the cell's centroid
+  ogs   occupancy grid sampling (Alg. 3.2): as gbs, only cells whose counting-model
+        occupancy hits / (hits + misses) reaches --threshold (drops moving people, noise)
+  ic    incremental clustering (Alg. 3.3): seeds absorb samples within --radius
+  fps   farthest-point sampling (Alg. 3.4): needs --size
+
+options:
+  -o, --output FILE   the map (.samplemap text format, see README); required
+  --method M          gbs, ogs, ic or fps (required)
+  --resolution R      gbs, ogs: cell size, metres (default 0.05)
+  --origin X,Y        gbs, ogs: a cell corner, metres (default 0,0: cells at multiples of R)
+  --threshold P       ogs: occupancy threshold psi in [0, 1] (default 0.5)
+  --radius R          ic: cluster radius r_max, metres (default 0.05)
+  --size K | P%       wanted map size, as a count or a percentage of the samples: fps takes it
+                      directly; gbs, ogs and ic search their resolution or radius for it and
+                      report the nearest size when the exact one cannot be reached
+  --seed N            ic, fps: seed of the random first sample (default 0)
+  --export LIST       also write OUT.ply, OUT.txt and/or OUT.png, e.g. --export ply,png
+  --json              print a JSON summary instead of text
+  --quiet             no progress on stderr
+)";
+
+std::vector<std::string> split(const std::string& text, char separator) {
+    std::vector<std::string> parts;
+    std::stringstream stream(text);
+    for (std::string part; std::getline(stream, part, separator);)
+        parts.push_back(part);
+    return parts;
+}
+
+double parse_number(const std::string& text, const std::string& what) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(v))
+        throw UsageError(what + " expects a number, got '" + text + "'");
+    return v;
+}
+
+// "K" or "P%" of n samples.
+std::size_t parse_size(const std::string& text, std::size_t n) {
+    const bool percent = !text.empty() && text.back() == '%';
+    const double v = parse_number(percent ? text.substr(0, text.size() - 1) : text, "--size");
+    if (percent ? !(v > 0 && v <= 100) : !(v >= 1 && v == std::floor(v)))
+        throw UsageError("--size must be a positive count or a percentage in (0, 100]");
+    return percent ? std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(v / 100 * n)))
+                   : static_cast<std::size_t>(v);
+}
+
+// OUT.samplemap -> OUT.<extension>
+std::string sibling(const std::string& output, const std::string& extension) {
+    std::filesystem::path p(output);
+    if (p.extension() == ".samplemap") p.replace_extension();
+    return p.string() + "." + extension;
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+    std::error_code ec;
+    if (std::filesystem::equivalent(a, b, ec)) return true;
+    return std::filesystem::weakly_canonical(a, ec) == std::filesystem::weakly_canonical(b, ec);
+}
+
+int run_reduce(const std::vector<std::string>& args) {
+    const CommandLine cli(
+        args, with_input_options({{"--json", "--quiet", "--help", "-h"},
+                                  {"--method", "-o", "--output", "--resolution", "--origin",
+                                   "--threshold", "--radius", "--size", "--seed", "--export"}}));
+    if (cli.flag("--help") || cli.flag("-h")) {
+        std::fputs(kReduceHelp, stdout);
+        std::fputs(kInputOptionsHelp, stdout);
+        return 0;
+    }
+    if (cli.positional().size() != 1) throw UsageError("reduce needs exactly one INPUT");
+    const std::string input_path = cli.positional()[0];
+    const auto output = cli.value("-o") ? cli.value("-o") : cli.value("--output");
+    if (!output) throw UsageError("reduce needs -o OUT.samplemap");
+    const auto method_name = cli.value("--method");
+    if (!method_name) throw UsageError("reduce needs --method gbs|ogs|ic|fps");
+    const auto method = samplemap::parse_reduce_method(*method_name);
+    if (!method) throw UsageError("unknown --method '" + *method_name + "' (gbs, ogs, ic, fps)");
+
+    samplemap::ReduceOptions options;
+    options.method = *method;
+    options.frame.resolution = cli.number("--resolution", options.frame.resolution);
+    options.radius = cli.number("--radius", options.radius);
+    options.threshold = cli.number("--threshold", options.threshold);
+    if (!(options.frame.resolution > 0)) throw UsageError("--resolution must be positive");
+    if (!(options.radius > 0)) throw UsageError("--radius must be positive");
+    if (!(options.threshold >= 0 && options.threshold <= 1))
+        throw UsageError("--threshold must be in [0, 1]");
+    if (const auto origin = cli.value("--origin")) {
+        const auto xy = split(*origin, ',');
+        if (xy.size() != 2) throw UsageError("--origin expects X,Y");
+        options.frame.origin = {parse_number(xy[0], "--origin"), parse_number(xy[1], "--origin")};
+    }
+    if (const auto seed = cli.value("--seed")) {
+        const double s = parse_number(*seed, "--seed");
+        if (s < 0 || s != std::floor(s) || s > 1.8e19)
+            throw UsageError("--seed must be a non-negative integer");
+        options.seed = static_cast<std::uint64_t>(s);
+    }
+    std::vector<std::string> exports;
+    if (const auto list = cli.value("--export"))
+        for (const std::string& e : split(*list, ',')) {
+            if (e != "ply" && e != "txt" && e != "png")
+                throw UsageError("--export takes ply, txt and png, not '" + e + "'");
+            exports.push_back(e);
+        }
+    if (options.method == samplemap::ReduceMethod::FarthestPoint && !cli.value("--size"))
+        throw UsageError("--method fps needs --size");
+
+    std::vector<std::string> outputs = {*output};
+    for (const std::string& e : exports)
+        outputs.push_back(sibling(*output, e));
+    for (const std::string& o : outputs)
+        if (same_file(o, input_path))
+            throw UsageError("output " + o + " would overwrite the input");
+
+    const auto start = std::chrono::steady_clock::now();
+    LoadedInput input = load_input(input_path, cli);
+    options.ranges = input.ranges;
+    if (const auto size = cli.value("--size")) {
+        options.size = parse_size(*size, input.samples.size());
+        if (*options.size > input.samples.size())
+            throw UsageError("--size " + *size + " exceeds the " +
+                             std::to_string(input.samples.size()) + " samples of " + input_path);
+    }
+    const bool show_progress = !cli.flag("--quiet") && isatty(STDERR_FILENO);
+    const char* parameter_name =
+        options.method == samplemap::ReduceMethod::IncrementalClustering ? "radius" : "resolution";
+    if (show_progress)
+        options.progress = [&](int run, double parameter, std::size_t size) {
+            std::fprintf(stderr, "\rsearching %s for %zu samples: run %d, %.6g m -> %zu   ",
+                         parameter_name, *options.size, run, parameter, size);
+        };
+    const samplemap::Reduction reduction = samplemap::reduce(input.log, input.samples, options);
+    if (show_progress && options.size) std::fputc('\n', stderr);
+
+    MapProvenance provenance;
+    provenance.source = input_path;
+    provenance.method = *method_name;
+    if (options.method != samplemap::ReduceMethod::FarthestPoint) {
+        provenance.parameter_name = parameter_name;
+        provenance.parameter = reduction.parameter;
+    }
+    provenance.seed = options.seed;
+    provenance.max_range = input.ranges.max_range;
+    std::vector<std::pair<std::string, std::string>> files = {
+        {*output, samplemap_text(input.samples, reduction.model, provenance)}};
+    for (std::size_t e = 0; e < exports.size(); ++e) {
+        const std::string& path = outputs[e + 1];
+        if (exports[e] == "ply") files.push_back({path, ply_bytes(input.samples, reduction.model)});
+        if (exports[e] == "txt") files.push_back({path, xy_text(input.samples, reduction.model)});
+        if (exports[e] == "png") files.push_back({path, map_png(input.samples, reduction.model)});
+    }
+    samplemap::write_files_atomically(files);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    const std::size_t n = input.samples.size(), k = reduction.model.size();
+    if (cli.flag("--json")) {
+        std::cout << "{\"input\": " << json_string(input_path)
+                  << ", \"method\": " << json_string(*method_name) << ", \"samples\": " << n
+                  << ", \"size\": " << k;
+        if (options.size) std::cout << ", \"target_size\": " << *options.size;
+        if (!provenance.parameter_name.empty())
+            std::cout << ", " << json_string(provenance.parameter_name + "_m") << ": "
+                      << json_number(reduction.parameter);
+        std::cout << ", \"reducer_runs\": " << reduction.evaluations
+                  << ", \"seconds\": " << json_number(seconds) << ", \"outputs\": [";
+        for (std::size_t i = 0; i < outputs.size(); ++i)
+            std::cout << (i ? ", " : "") << json_string(outputs[i]);
+        std::cout << "]}\n";
+    } else {
+        std::printf("%s: %zu of %zu samples (%.2f %%)", method_name->c_str(), k, n,
+                    100.0 * static_cast<double>(k) / static_cast<double>(n));
+        if (!provenance.parameter_name.empty())
+            std::printf(", %s %.6g m", parameter_name, reduction.parameter);
+        if (options.size)
+            std::printf(" (asked for %zu; %d reducer runs)", *options.size, reduction.evaluations);
+        std::printf(", %.2f s\n", seconds);
+        for (const std::string& o : outputs)
+            std::printf("  wrote %s\n", o.c_str());
+    }
+    return 0;
+}
+
+}  // namespace
+
+const Command kReduceCommand{"reduce", "reduce a log to a sample-based map (gbs, ogs, ic, fps)",
+                             run_reduce};
+
+}  // namespace rawlog_reducer

@@ -1,0 +1,160 @@
+// rawlog-reducer reduce end to end: the files it writes, and the mistakes it refuses.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "cli_runner.h"
+#include "samplemap/output_files.h"
+#include "test_data.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using samplemap::test::rawlog_reducer;
+using samplemap::test::scratch_dir;
+using samplemap::test::slurp;
+using samplemap::test::write_file;
+
+// A small CARMEN log: 30 scans of an L-shaped corner from a robot moving along x.
+std::string corner_log() {
+    std::string log = "PARAM robot_front_laser_max 50.0 nohost 0\n";
+    for (int s = 0; s < 30; ++s) {
+        log += "FLASER 181";
+        const double x = 0.1 * s;
+        for (int b = 0; b < 181; ++b) {
+            const double a = -1.5707963267948966 + b * 3.141592653589793 / 180;
+            // wall y = 2 ahead-left, wall x = 5 ahead; robot faces +x
+            const double to_front = a > -1.5 && std::cos(a) > 1e-6 ? (5 - x) / std::cos(a) : 1e9;
+            const double to_left = std::sin(a) > 1e-6 ? 2.0 / std::sin(a) : 1e9;
+            const double r = std::min({to_front, to_left, 50.0});
+            log += " " + std::to_string(r);
+        }
+        log += " " + std::to_string(x) + " 0 0 " + std::to_string(x) + " 0 0 1.0 h 1.0\n";
+    }
+    return log;
+}
+
+TEST(ReduceCli, WritesTheMapAndItsExports) {
+    const auto input = write_file("corner.log", corner_log()).string();
+    const auto out = (scratch_dir() / "corner.samplemap").string();
+    const auto run = rawlog_reducer("reduce '" + input + "' --method gbs --resolution 0.1 -o '" +
+                                    out + "' --export ply,txt,png --json");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const std::string map = slurp(out);
+    EXPECT_EQ(map.rfind("# samplemap", 0), 0u);
+    EXPECT_NE(map.find("\nmethod gbs\n"), std::string::npos);
+    EXPECT_NE(map.find("\nresolution 0.1"), std::string::npos);
+    const std::size_t at = map.find("\npoints ");
+    ASSERT_NE(at, std::string::npos);
+    const std::size_t points = std::stoul(map.substr(at + 8));
+    EXPECT_GT(points, 10u);
+    EXPECT_NE(run.out.find("\"size\": " + std::to_string(points)), std::string::npos) << run.out;
+
+    const std::string ply = slurp(scratch_dir() / "corner.ply");
+    EXPECT_EQ(ply.rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
+    EXPECT_NE(ply.find("element vertex " + std::to_string(points) + "\n"), std::string::npos);
+    const std::size_t header_end = ply.find("end_header\n") + 11;
+    EXPECT_EQ(ply.size() - header_end, points * (3 * 8 + 3 * 4));
+    EXPECT_EQ(slurp(scratch_dir() / "corner.png").substr(0, 8), "\x89PNG\r\n\x1a\n");
+    const std::string txt = slurp(scratch_dir() / "corner.txt");
+    EXPECT_EQ(static_cast<std::size_t>(std::count(txt.begin(), txt.end(), '\n')), points);
+    for (const auto& entry : fs::directory_iterator(scratch_dir()))
+        EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos) << entry.path();
+}
+
+TEST(ReduceCli, SizeTargetingReportsWhatItFound) {
+    const auto input = write_file("corner.log", corner_log()).string();
+    const auto out = (scratch_dir() / "m.samplemap").string();
+    const auto run =
+        rawlog_reducer("reduce '" + input + "' --method ic --size 50 -o '" + out + "' --json");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_NE(run.out.find("\"target_size\": 50"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("\"radius_m\": "), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("\"size\": 50,"), std::string::npos) << run.out;
+}
+
+TEST(ReduceCli, SameSeedSameMap) {
+    const auto input = write_file("corner.log", corner_log()).string();
+    const auto a = (scratch_dir() / "a.samplemap").string(),
+               b = (scratch_dir() / "b.samplemap").string();
+    for (const auto& out : {a, b})
+        ASSERT_EQ(rawlog_reducer("reduce '" + input + "' --method fps --size 40 --seed 9 -o '" +
+                                 out + "'")
+                      .exit_code,
+                  0);
+    EXPECT_EQ(slurp(a), slurp(b));
+}
+
+TEST(ReduceCli, NeverOverwritesTheInput) {
+    const std::string log = corner_log();
+    const auto input = write_file("corner.log", log).string();
+    const auto run = rawlog_reducer("reduce '" + input + "' --method gbs -o '" + input + "'");
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_NE(run.err.find("would overwrite the input"), std::string::npos) << run.err;
+    EXPECT_EQ(slurp(input), log);
+    // …not even through an export's name: corner.samplemap's PLY export would be corner.ply.
+    const auto ply_input = write_file("corner.ply", log).string();
+    const auto out = (scratch_dir() / "corner.samplemap").string();
+    EXPECT_EQ(
+        rawlog_reducer("reduce '" + ply_input + "' --method gbs -o '" + out + "' --export ply")
+            .exit_code,
+        2);
+    EXPECT_EQ(slurp(ply_input), log);
+}
+
+TEST(ReduceCli, LeavesNoPartialOutputWhenAWriteFails) {
+    const auto input = write_file("corner.log", corner_log()).string();
+    const auto out = (scratch_dir() / "x.samplemap").string();
+    fs::create_directories(scratch_dir() / "x.png");  // the PNG export's path is a directory
+    const auto run =
+        rawlog_reducer("reduce '" + input + "' --method gbs -o '" + out + "' --export ply,png");
+    EXPECT_EQ(run.exit_code, 1) << run.err;
+    EXPECT_NE(run.err.find("x.png"), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_FALSE(fs::exists(scratch_dir() / "x.ply"));
+    for (const auto& entry : fs::directory_iterator(scratch_dir()))
+        EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos) << entry.path();
+}
+
+TEST(ReduceCli, RefusesBadOptions) {
+    const auto input = write_file("corner.log", corner_log()).string();
+    const auto out = " -o '" + (scratch_dir() / "m.samplemap").string() + "'";
+    const std::string base = "reduce '" + input + "'";
+    for (const std::string& bad : std::vector<std::string>{
+             " --method fps" + out, " --method xyz" + out, " --method gbs",
+             " --method gbs --size 0" + out, " --method gbs --size 101%" + out,
+             " --method gbs --resolution -1" + out, " --method ogs --threshold 2" + out,
+             " --method gbs --export jpg" + out, " --method gbs --origin 1" + out,
+             " --method ic --size 999999" + out}) {
+        const auto run = rawlog_reducer(base + bad);
+        EXPECT_EQ(run.exit_code, 2) << bad << "\n" << run.err;
+        EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+    }
+    EXPECT_FALSE(fs::exists(scratch_dir() / "m.samplemap"));
+}
+
+TEST(ReduceCli, IntelAtTheThesisResolution) {
+    const std::string intel = samplemap::test::carmen_log("intel");
+    SAMPLEMAP_REQUIRE_FILE(intel);
+    const auto out = (scratch_dir() / "intel.samplemap").string();
+    const auto run = rawlog_reducer("reduce '" + intel + "' --method ogs -o '" + out + "' --json");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_NE(run.out.find("\"samples\": 155648"), std::string::npos) << run.out;
+}
+
+TEST(OutputFiles, AFailedWriteTouchesNoDestination) {
+    const fs::path dir = scratch_dir();
+    const std::string kept = (dir / "kept.txt").string();
+    write_file("kept.txt", "old");
+    fs::create_directories(dir / "blocked");
+    EXPECT_THROW(
+        samplemap::write_files_atomically({{kept, "new"}, {(dir / "blocked").string(), "x"}}),
+        samplemap::OutputError);
+    EXPECT_EQ(slurp(kept), "old");
+    EXPECT_THROW(samplemap::write_files_atomically({{(dir / "no/such/dir/f").string(), "x"}}),
+                 samplemap::OutputError);
+}
+
+}  // namespace
