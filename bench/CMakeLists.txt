@@ -13,3 +13,13 @@ samplemap_benchmark(reducers_bench)
 find_package(octomap REQUIRED)
 target_include_directories(reducers_bench SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(reducers_bench PRIVATE ${OCTOMAP_LIBRARIES})
+
+# The raw points the peers read, and PCL's down-samplers (bench/peers installs libpcl-dev).
+add_executable(dump_samples dump_samples.cpp)
+target_link_libraries(dump_samples PRIVATE samplemap::samplemap)
+find_package(PCL QUIET COMPONENTS common filters)
+if(PCL_FOUND)
+  add_executable(pcl_bench pcl_bench.cpp)
+  target_include_directories(pcl_bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  target_link_libraries(pcl_bench PRIVATE ${PCL_LIBRARIES})
+endif()

@@ -9,9 +9,10 @@
 // The exact evaluation sums all n·k ≈ 1.1e9 terms and runs once; after the runs, the ratio
 // of the two times and the fast evaluation's error are printed.
 //
-// The log is read from $SAMPLEMAP_DATA_DIR/carmen, or from SAMPLEMAP_DATA_DIR given at build.
+// The log is read from $SAMPLEMAP_DATA_DIR/carmen (default ../shared/datasets, as bench/run).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -32,8 +33,8 @@ constexpr std::size_t kModelSize = 6970;
 constexpr double kSigma = 0.05;
 
 std::string intel_path() {
-    const char* env = std::getenv("SAMPLEMAP_DATA_DIR");
-    return std::string(env ? env : SAMPLEMAP_DATA_DIR) + "/carmen/intel-corrected.log.gz";
+    const char* dir = std::getenv("SAMPLEMAP_DATA_DIR");
+    return std::string(dir ? dir : "../shared/datasets") + "/carmen/intel-corrected.log.gz";
 }
 
 struct Problem {
@@ -73,7 +74,11 @@ void BM_LogLikelihoodFast(benchmark::State& state) {
     state.counters["k"] = static_cast<double>(p.model.size());
     state.counters["cutoff"] = ll.cutoff;
 }
-BENCHMARK(BM_LogLikelihoodFast)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LogLikelihoodFast)
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", [](const std::vector<double>& v) {
+        return *std::min_element(v.begin(), v.end());
+    });
 
 void BM_LogLikelihoodExact(benchmark::State& state) {
     const Problem& p = problem();
@@ -84,18 +89,24 @@ void BM_LogLikelihoodExact(benchmark::State& state) {
     }
     exact_value = value;
 }
-BENCHMARK(BM_LogLikelihoodExact)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_LogLikelihoodExact)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(1);
 
-/// The console output, plus each run's real time per iteration (seconds) by name.
+/// The console output, plus the fastest real time per iteration (seconds) of each benchmark,
+/// over its repetitions (or their "min" statistic when only aggregates are reported): on a
+/// shared machine the minimum is the least disturbed.
 class TimingReporter : public benchmark::ConsoleReporter {
   public:
     std::map<std::string, double> seconds;
 
     void ReportRuns(const std::vector<Run>& runs) override {
         ConsoleReporter::ReportRuns(runs);
-        for (const Run& run : runs)
-            seconds[run.run_name.function_name] =
+        for (const Run& run : runs) {
+            if (run.run_type == Run::RT_Aggregate && run.aggregate_name != "min") continue;
+            const double t =
                 run.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(run.time_unit);
+            const auto [it, inserted] = seconds.emplace(run.run_name.function_name, t);
+            if (!inserted) it->second = std::min(it->second, t);
+        }
     }
 };
 
@@ -111,7 +122,8 @@ int main(int argc, char** argv) {
     const auto fast = reporter.seconds.find("BM_LogLikelihoodFast");
     const auto exact = reporter.seconds.find("BM_LogLikelihoodExact");
     if (fast != reporter.seconds.end() && exact != reporter.seconds.end()) {
-        std::printf("exact / fast time: %.0f\n", exact->second / fast->second);
+        std::printf("fast %.1f ms, exact %.0f ms: exact / fast = %.0f\n", 1e3 * fast->second,
+                    1e3 * exact->second, exact->second / fast->second);
         std::printf("LL fast %.12g, exact %.12g, |difference| %.3g (bound %.3g), relative %.3g\n",
                     fast_value, exact_value, std::abs(fast_value - exact_value), fast_bound,
                     std::abs(fast_value - exact_value) / std::abs(exact_value));

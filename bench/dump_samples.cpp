@@ -1,0 +1,25 @@
+// Writes a log's samples as raw little-endian float64 pairs (x, y), so that the Python peers
+// in bench/peers.py run on exactly the points samplemap uses.
+#include <cstdio>
+#include <exception>
+
+#include "samplemap/mrpt/log_reader.h"
+#include "samplemap/projection.h"
+
+int main(int argc, char** argv) {
+    if (argc != 3) {
+        std::fprintf(stderr, "usage: dump_samples LOG OUT.f64\n");
+        return 2;
+    }
+    try {
+        const auto samples = samplemap::project(samplemap::mrpt_adapter::read_log(argv[1]));
+        std::FILE* out = std::fopen(argv[2], "wb");
+        if (!out) throw std::runtime_error(std::string("cannot write ") + argv[2]);
+        for (const auto& p : samples.points) std::fwrite(p.data(), sizeof(double), 2, out);
+        std::fclose(out);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "dump_samples: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
