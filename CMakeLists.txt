@@ -49,4 +49,3 @@ install(EXPORT samplemapTargets NAMESPACE samplemap::
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/samplemapConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/samplemapConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/samplemap)
-install(DIRECTORY share/samplemap DESTINATION ${CMAKE_INSTALL_DATADIR})

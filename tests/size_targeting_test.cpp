@@ -39,6 +39,14 @@ TEST(SizeSearch, StopsAtTheParameterLimits) {
 
 class IntelReferenceSizes : public ::testing::TestWithParam<ReduceMethod> {};
 
+}  // namespace
+
+namespace samplemap {
+void PrintTo(ReduceMethod m, std::ostream* os) { *os << reduce_method_name(m); }
+}  // namespace samplemap
+
+namespace {
+
 TEST_P(IntelReferenceSizes, WithinHalfAPercent) {
     const std::string path = samplemap::test::carmen_log("intel");
     SAMPLEMAP_REQUIRE_FILE(path);
