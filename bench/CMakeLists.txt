@@ -10,6 +10,7 @@ endfunction()
 
 samplemap_benchmark(reading_bench)
 samplemap_benchmark(reducers_bench)
+samplemap_benchmark(likelihood_bench)
 find_package(octomap REQUIRED)
 target_include_directories(reducers_bench SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(reducers_bench PRIVATE ${OCTOMAP_LIBRARIES})

@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
         const auto samples = samplemap::project(samplemap::mrpt_adapter::read_log(argv[1]));
         std::FILE* out = std::fopen(argv[2], "wb");
         if (!out) throw std::runtime_error(std::string("cannot write ") + argv[2]);
-        for (const auto& p : samples.points) std::fwrite(p.data(), sizeof(double), 2, out);
+        for (const auto& p : samples.points)
+            std::fwrite(p.data(), sizeof(double), 2, out);
         std::fclose(out);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "dump_samples: %s\n", e.what());

@@ -20,7 +20,8 @@ std::pair<double, std::size_t> median_seconds(F&& run, int repeats) {
     for (int r = 0; r < repeats; ++r) {
         const auto start = std::chrono::steady_clock::now();
         size = run();
-        times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        times.push_back(
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }
     std::sort(times.begin(), times.end());
     return {times[times.size() / 2], size};
@@ -37,7 +38,8 @@ int main(int argc, char** argv) {
     std::vector<double> values(bytes / sizeof(double));
     in.read(reinterpret_cast<char*>(values.data()), static_cast<std::streamsize>(bytes));
     for (std::size_t i = 0; i + 1 < values.size(); i += 2)
-        cloud->push_back(pcl::PointXYZ(static_cast<float>(values[i]), static_cast<float>(values[i + 1]), 0.f));
+        cloud->push_back(
+            pcl::PointXYZ(static_cast<float>(values[i]), static_cast<float>(values[i + 1]), 0.f));
 
     const auto voxel = median_seconds(
         [&] {

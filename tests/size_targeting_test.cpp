@@ -42,7 +42,9 @@ class IntelReferenceSizes : public ::testing::TestWithParam<ReduceMethod> {};
 }  // namespace
 
 namespace samplemap {
-void PrintTo(ReduceMethod m, std::ostream* os) { *os << reduce_method_name(m); }
+void PrintTo(ReduceMethod m, std::ostream* os) {
+    *os << reduce_method_name(m);
+}
 }  // namespace samplemap
 
 namespace {
