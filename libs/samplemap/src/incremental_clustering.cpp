@@ -76,19 +76,33 @@ class LiveGrid {
         --block_live_[block_of_sample_[i]];
     }
 
-    /// Calls f(i) for each live sample within `radius` (inclusive) of q; f may remove(i).
+    /// Calls f(i), which must remove(i), for each live sample within `radius` (inclusive) of
+    /// q; then returns the live sample nearest q (as nearest() does). The scan that absorbs
+    /// also looks a radius further out, which usually proves the nearest without a search.
     template <class F>
-    void for_each_within(const Eigen::Vector2d& q, double radius, F&& f) {
+    SampleIndex absorb_then_nearest(const Eigen::Vector2d& q, double radius, F&& absorb) {
         const double r2 = radius * radius;
-        const Eigen::Vector2i a = cell_of_point(q.array() - radius);
-        const Eigen::Vector2i b = cell_of_point(q.array() + radius);
+        const Eigen::Vector2i a = cell_of_point(q.array() - 2 * radius);
+        const Eigen::Vector2i b = cell_of_point(q.array() + 2 * radius);
+        double best_d2 = std::numeric_limits<double>::infinity();
+        SampleIndex best = kUnassigned;
         for (int y = a.y(); y <= b.y(); ++y)
             for (int x = a.x(); x <= b.x(); ++x) {
                 const std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
                 // Walk backwards so that a removal (swap with the last live) is safe.
-                for (std::uint32_t k = live_[c]; k-- > 0;)
-                    if ((slot_xy_[start_[c] + k] - q).squaredNorm() <= r2) f(slots_[start_[c] + k]);
+                for (std::uint32_t k = live_[c]; k-- > 0;) {
+                    const double d2 = (slot_xy_[start_[c] + k] - q).squaredNorm();
+                    const SampleIndex i = slots_[start_[c] + k];
+                    if (d2 <= r2) {
+                        absorb(i);
+                    } else if (d2 < best_d2 || (d2 == best_d2 && i < best)) {
+                        best_d2 = d2;
+                        best = i;
+                    }
+                }
             }
+        const double outside = distance_to_outside(q, a, b);
+        return best_d2 <= outside * outside ? best : nearest(q);
     }
 
     /// The live sample nearest q (lowest index among equally near), or kUnassigned if none.
@@ -104,7 +118,7 @@ class LiveGrid {
             for_each_cell_of_ring(qc, ring, nx_, ny_, [&](int x, int y) {
                 scan_cell(static_cast<std::size_t>(y) * nx_ + x, q, best_d2, best);
             });
-            const double outside = distance_to_outside(q, qc, ring);
+            const double outside = distance_to_outside(q, qc.array() - ring, qc.array() + ring);
             if (best_d2 <= outside * outside) return best;
         }
         const Eigen::Vector2i qb(qc.x() / kBlock, qc.y() / kBlock);
@@ -127,14 +141,15 @@ class LiveGrid {
         return {static_cast<int>(std::clamp(c.x(), 0.0, nx_ - 1.0)),
                 static_cast<int>(std::clamp(c.y(), 0.0, ny_ - 1.0))};
     }
-    // Distance from q to the nearest point of the grid outside the cells within Chebyshev
-    // distance `ring` of q's cell c (infinite where that square already reaches the border).
-    double distance_to_outside(const Eigen::Vector2d& q, const Eigen::Vector2i& c, int ring) const {
+    // Distance from q to the nearest point of the grid outside the cells [a, b] (infinite
+    // where the rectangle already reaches the border).
+    double distance_to_outside(const Eigen::Vector2d& q, const Eigen::Vector2i& a,
+                               const Eigen::Vector2i& b) const {
         double d = std::numeric_limits<double>::infinity();
-        if (c.x() - ring > 0) d = std::min(d, q.x() - (lo_.x() + (c.x() - ring) * cell_));
-        if (c.x() + ring < nx_ - 1) d = std::min(d, lo_.x() + (c.x() + ring + 1) * cell_ - q.x());
-        if (c.y() - ring > 0) d = std::min(d, q.y() - (lo_.y() + (c.y() - ring) * cell_));
-        if (c.y() + ring < ny_ - 1) d = std::min(d, lo_.y() + (c.y() + ring + 1) * cell_ - q.y());
+        if (a.x() > 0) d = std::min(d, q.x() - (lo_.x() + a.x() * cell_));
+        if (b.x() < nx_ - 1) d = std::min(d, lo_.x() + (b.x() + 1) * cell_ - q.x());
+        if (a.y() > 0) d = std::min(d, q.y() - (lo_.y() + a.y() * cell_));
+        if (b.y() < ny_ - 1) d = std::min(d, lo_.y() + (b.y() + 1) * cell_ - q.y());
         return std::max(d - 1e-9 * cell_, 0.0);  // margin for rounding in cell_of_point
     }
 
@@ -193,18 +208,19 @@ IncrementalClusteringResult incremental_clustering(const std::vector<Eigen::Vect
     result.cluster_of.assign(n, kUnassigned);
     if (n == 0) return result;
 
-    LiveGrid grid(points, 3.0 * options.max_radius);
+    // Cells of 2·r_max: fewest instructions in callgrind on the Radish logs (1.5–3 are within
+    // a few per cent).
+    LiveGrid grid(points, 2.0 * options.max_radius);
     SampleIndex seed = options.first >= 0
                            ? static_cast<SampleIndex>(options.first)
                            : static_cast<SampleIndex>(std::mt19937_64(options.seed)() % n);
     while (seed != kUnassigned) {
         const auto cluster = static_cast<std::uint32_t>(result.seeds.size());
         result.seeds.push_back(seed);
-        grid.for_each_within(points[seed], options.max_radius, [&](SampleIndex i) {
+        seed = grid.absorb_then_nearest(points[seed], options.max_radius, [&](SampleIndex i) {
             result.cluster_of[i] = cluster;
             grid.remove(i);
         });
-        seed = grid.nearest(points[seed]);
     }
     return result;
 }

@@ -22,7 +22,7 @@ struct IncrementalClusteringResult {
 
 /// Alg. 3.3: a seed absorbs every unassigned sample within r_max (inclusive); the next seed is
 /// the unassigned sample nearest the previous seed (the lowest index among equally near ones),
-/// until every sample is assigned. A bucket grid of side r_max with a coarser level of blocks
+/// until every sample is assigned. A bucket grid of side 2·r_max with a coarser level of blocks
 /// keeps both searches local. Throws std::invalid_argument for a non-positive radius or an
 /// out-of-range first seed.
 IncrementalClusteringResult incremental_clustering(const std::vector<Eigen::Vector2d>& points,
