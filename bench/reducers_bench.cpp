@@ -2,9 +2,12 @@
 // peers in bench/peers.
 #include <benchmark/benchmark.h>
 
+#include <malloc.h>
 #include <octomap/OcTree.h>
 
+#include <atomic>
 #include <cstdlib>
+#include <new>
 
 #include "samplemap/farthest_point_sampling.h"
 #include "samplemap/grid_sampling.h"
@@ -13,7 +16,37 @@
 #include "samplemap/occupancy_grid_sampling.h"
 #include "samplemap/projection.h"
 
+// Heap accounting for the memory comparison: every operator new in the process (OctoMap's
+// nodes included) goes through here, so a benchmark can report the peak it added.
+std::atomic<std::size_t> heap_now{0}, heap_peak{0};
+
+void* operator new(std::size_t size) {
+    void* p = std::malloc(size);
+    if (!p) throw std::bad_alloc();
+    const std::size_t now = heap_now += malloc_usable_size(p);
+    for (std::size_t peak = heap_peak; now > peak && !heap_peak.compare_exchange_weak(peak, now);) {
+    }
+    return p;
+}
+void operator delete(void* p) noexcept {
+    if (!p) return;
+    heap_now -= malloc_usable_size(p);
+    std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+    operator delete(p);
+}
+
 namespace {
+
+// Peak heap, MB, that `run` adds above what was allocated when it started.
+template <class F>
+double peak_heap_mb(F&& run) {
+    const std::size_t base = heap_now;
+    heap_peak = base;
+    run();
+    return static_cast<double>(heap_peak - base) / 1e6;
+}
 
 const samplemap::ScanLog& intel_log() {
     static const samplemap::ScanLog log = [] {
@@ -64,6 +97,8 @@ void BM_ogs_5cm(benchmark::State& state) {
     for (auto _ : state)
         k = samplemap::occupancy_grid_sampling(intel_log(), intel(), options).size();
     state.counters["k"] = static_cast<double>(k);
+    state.counters["peak_heap_MB"] =
+        peak_heap_mb([&] { samplemap::occupancy_grid_sampling(intel_log(), intel(), options); });
 }
 
 // The same beams into OctoMap at the same resolution, as a 2-D slice at z = 0: end-points
@@ -83,13 +118,16 @@ void BM_octomap_insertPointCloud_5cm(benchmark::State& state) {
                          std::move(cloud)});
     }
     std::size_t bytes = 0;
-    for (auto _ : state) {
+    const auto insert_all = [&] {
         octomap::OcTree tree(0.05);
         for (const auto& [origin, cloud] : scans)
             tree.insertPointCloud(cloud, origin, 10.0);
         bytes = tree.memoryUsage();
-    }
-    state.counters["memory_MB"] = static_cast<double>(bytes) / 1e6;
+    };
+    for (auto _ : state)
+        insert_all();
+    state.counters["memoryUsage_MB"] = static_cast<double>(bytes) / 1e6;
+    state.counters["peak_heap_MB"] = peak_heap_mb(insert_all);
 }
 
 }  // namespace
