@@ -41,15 +41,18 @@ inline std::string json_string(const std::string& text) {
     return out + "\"";
 }
 
-/// A JSON number, the shortest of 15 or 17 significant digits that reads back exactly;
-/// JSON has no NaN or infinity, so those become null.
-inline std::string json_number(double value) {
-    if (!std::isfinite(value)) return "null";
+/// The shortest of 15 or 17 significant digits that reads back as exactly `value`.
+inline std::string round_trip_decimal(double value) {
     char buffer[32];
     std::snprintf(buffer, sizeof(buffer), "%.15g", value);
     if (std::strtod(buffer, nullptr) != value)
         std::snprintf(buffer, sizeof(buffer), "%.17g", value);
     return buffer;
+}
+
+/// A JSON number; JSON has no NaN or infinity, so those become null.
+inline std::string json_number(double value) {
+    return std::isfinite(value) ? round_trip_decimal(value) : "null";
 }
 
 }  // namespace rawlog_reducer

@@ -39,10 +39,9 @@ std::string samplemap_text(const samplemap::SampleSet& samples, const samplemap:
     out += "source " + p.source + "\n";
     append_line(out, "source_samples %zu\n", samples.size());
     out += "method " + p.method + "\n";
-    if (!p.parameter_name.empty())
-        append_line(out, "%s %.17g\n", p.parameter_name.c_str(), p.parameter);
-    append_line(out, "seed %llu\n", p.seed);
     append_line(out, "max_range %.17g\n", p.max_range);
+    for (const auto& [key, value] : p.parameters)
+        out += key + " " + value + "\n";
     append_line(out, "points %zu\n", model.size());
     out += "# x y scan beam sample\n";
     for (samplemap::SampleIndex i : model) {

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "samplemap/types.h"
 
@@ -9,18 +11,17 @@ namespace rawlog_reducer {
 
 /// What produced a map, recorded in its file.
 struct MapProvenance {
-    std::string source;          ///< input log
-    std::string method;          ///< gbs, ogs, ic, fps
-    std::string parameter_name;  ///< "resolution", "radius" or "" (fps)
-    double parameter = 0.0;
-    unsigned long long seed = 0;
+    std::string source;  ///< input log
+    std::string method;  ///< gbs, ogs, ic, fps
     double max_range = 10.0;
+    /// The reducer's settings as written: e.g. {"resolution", "0.05"}, {"origin", "0 0"}.
+    std::vector<std::pair<std::string, std::string>> parameters;
 };
 
 /// The .samplemap text format (version 1): '#' comment lines, then "key value" header lines
-/// (format, source, source_samples, method, [parameter name and value], seed, max_range,
-/// points), then one line per map point: x y scan beam sample, where sample is the point's
-/// index in the source's sample set.
+/// (format, source, source_samples, method, max_range, the reducer's parameters, points), then
+/// one line per map point: x y scan beam sample, where sample is the point's index in the
+/// source's sample set.
 std::string samplemap_text(const samplemap::SampleSet& samples, const samplemap::Model& model,
                            const MapProvenance& provenance);
 

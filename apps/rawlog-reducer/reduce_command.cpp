@@ -163,15 +163,24 @@ int run_reduce(const std::vector<std::string>& args) {
     const samplemap::Reduction reduction = samplemap::reduce(input.log, input.samples, options);
     if (show_progress && options.size) std::fputc('\n', stderr);
 
+    const bool gridded = options.method == samplemap::ReduceMethod::GridSampling ||
+                         options.method == samplemap::ReduceMethod::OccupancyGridSampling;
+    const bool seeded = !gridded;
     MapProvenance provenance;
     provenance.source = input_path;
     provenance.method = *method_name;
-    if (options.method != samplemap::ReduceMethod::FarthestPoint) {
-        provenance.parameter_name = parameter_name;
-        provenance.parameter = reduction.parameter;
-    }
-    provenance.seed = options.seed;
     provenance.max_range = input.ranges.max_range;
+    if (options.method != samplemap::ReduceMethod::FarthestPoint)
+        provenance.parameters.push_back({parameter_name, round_trip_decimal(reduction.parameter)});
+    if (gridded)
+        provenance.parameters.push_back(
+            {"origin", round_trip_decimal(options.frame.origin.x()) + " " +
+                           round_trip_decimal(options.frame.origin.y())});
+    if (options.method == samplemap::ReduceMethod::OccupancyGridSampling)
+        provenance.parameters.push_back({"threshold", round_trip_decimal(options.threshold)});
+    if (seeded) provenance.parameters.push_back({"seed", std::to_string(options.seed)});
+    if (options.size)
+        provenance.parameters.push_back({"target_size", std::to_string(*options.size)});
     std::vector<std::pair<std::string, std::string>> files = {
         {*output, samplemap_text(input.samples, reduction.model, provenance)}};
     for (std::size_t e = 0; e < exports.size(); ++e) {
@@ -190,8 +199,8 @@ int run_reduce(const std::vector<std::string>& args) {
                   << ", \"method\": " << json_string(*method_name) << ", \"samples\": " << n
                   << ", \"size\": " << k;
         if (options.size) std::cout << ", \"target_size\": " << *options.size;
-        if (!provenance.parameter_name.empty())
-            std::cout << ", " << json_string(provenance.parameter_name + "_m") << ": "
+        if (options.method != samplemap::ReduceMethod::FarthestPoint)
+            std::cout << ", " << json_string(std::string(parameter_name) + "_m") << ": "
                       << json_number(reduction.parameter);
         std::cout << ", \"reducer_runs\": " << reduction.evaluations
                   << ", \"seconds\": " << json_number(seconds) << ", \"outputs\": [";
@@ -201,7 +210,7 @@ int run_reduce(const std::vector<std::string>& args) {
     } else {
         std::printf("%s: %zu of %zu samples (%.2f %%)", method_name->c_str(), k, n,
                     100.0 * static_cast<double>(k) / static_cast<double>(n));
-        if (!provenance.parameter_name.empty())
+        if (options.method != samplemap::ReduceMethod::FarthestPoint)
             std::printf(", %s %.6g m", parameter_name, reduction.parameter);
         if (options.size)
             std::printf(" (asked for %zu; %d reducer runs)", *options.size, reduction.evaluations);
