@@ -94,6 +94,35 @@ TEST(PointGrid, NearestMatchesBruteForceOnRandomPoints) {
     }
 }
 
+TEST(PointGrid, NearestTwoMatchesBruteForce) {
+    for (const unsigned seed : {4u, 5u}) {
+        std::mt19937 rng(seed);
+        for (const std::size_t n : {1u, 2u, 3u, 500u}) {
+            Points points = uniform_points(rng, n, 0.0, 10.0);
+            if (n > 2) points.push_back(points[1]);  // a duplicate: ties by index
+            for (const double cell : {0.05, 1.0, 30.0}) {
+                const PointGrid grid(points, cell);
+                for (const Eigen::Vector2d& q : queries(rng)) {
+                    // Brute force: sort by (distance, index).
+                    std::vector<std::pair<double, std::size_t>> all;
+                    for (std::size_t i = 0; i < points.size(); ++i)
+                        all.emplace_back(squared_distance(points[i], q), i);
+                    std::sort(all.begin(), all.end());
+                    const auto [first, second] = grid.nearest_two(q);
+                    ASSERT_EQ(first.index, all[0].second) << "q = " << q.transpose();
+                    EXPECT_EQ(first.squared_distance, all[0].first);
+                    if (points.size() < 2) {
+                        EXPECT_EQ(second.index, PointGrid::kNone);
+                    } else {
+                        ASSERT_EQ(second.index, all[1].second) << "q = " << q.transpose();
+                        EXPECT_EQ(second.squared_distance, all[1].first);
+                    }
+                }
+            }
+        }
+    }
+}
+
 TEST(PointGrid, WithinMatchesBruteForceOnRandomPoints) {
     for (const unsigned seed : {4u, 5u}) {
         std::mt19937 rng(seed);

@@ -105,20 +105,65 @@ PointGrid::CellBox PointGrid::cells_within(const Eigen::Vector2d& q, double radi
             y0 < 0.0 ? 0 : static_cast<int>(y0), y1 > ny_ - 1 ? ny_ - 1 : static_cast<int>(y1)};
 }
 
-void PointGrid::scan_row(const Eigen::Vector2d& q, int y, int x0, int x1, Neighbour& best) const {
+namespace {
+
+/// Whether a beats b: nearer, or as near with the lower index.
+bool closer(const PointGrid::Neighbour& a, const PointGrid::Neighbour& b) {
+    return a.squared_distance < b.squared_distance ||
+           (a.squared_distance == b.squared_distance && a.index < b.index);
+}
+
+/// The nearest point seen so far.
+struct BestOne {
+    PointGrid::Neighbour first;
+    void offer(const PointGrid::Neighbour& n) {
+        if (closer(n, first)) first = n;
+    }
+    double worst() const { return first.squared_distance; }
+};
+
+/// The two nearest points seen so far, nearest first.
+struct BestTwo {
+    PointGrid::Neighbour first, second;
+    void offer(const PointGrid::Neighbour& n) {
+        if (closer(n, first)) {
+            second = first;
+            first = n;
+        } else if (closer(n, second)) {
+            second = n;
+        }
+    }
+    double worst() const { return second.squared_distance; }
+};
+
+}  // namespace
+
+template <class Best>
+void PointGrid::scan_row(const Eigen::Vector2d& q, int y, int x0, int x1, Best& best) const {
     const std::size_t row = static_cast<std::size_t>(y) * nx_;
     const std::uint32_t end = cell_start_[row + x1 + 1];
     for (std::uint32_t k = cell_start_[row + x0]; k < end; ++k) {
         const double dx = xs_[k] - q.x(), dy = ys_[k] - q.y();
         const double d2 = dx * dx + dy * dy;
-        if (d2 < best.squared_distance || (d2 == best.squared_distance && index_[k] < best.index))
-            best = {index_[k], d2};
+        if (d2 <= best.worst()) best.offer({index_[k], d2});
     }
 }
 
 PointGrid::Neighbour PointGrid::nearest(const Eigen::Vector2d& q) const {
-    Neighbour best;
-    if (empty() || !q.allFinite()) return best;
+    BestOne best;
+    if (!empty() && q.allFinite()) search_rings(q, best);
+    return best.first;
+}
+
+std::pair<PointGrid::Neighbour, PointGrid::Neighbour> PointGrid::nearest_two(
+    const Eigen::Vector2d& q) const {
+    BestTwo best;
+    if (!empty() && q.allFinite()) search_rings(q, best);
+    return {best.first, best.second};
+}
+
+template <class Best>
+void PointGrid::search_rings(const Eigen::Vector2d& q, Best& best) const {
     // Rings of cells around q's cell, clamped into the grid when q lies outside. After ring r
     // every unvisited point lies in one of four blocks: left or right of the visited square
     // (spanning the grid's height), or below or above it (spanning the square's columns, which
@@ -154,8 +199,8 @@ PointGrid::Neighbour PointGrid::nearest(const Eigen::Vector2d& q) const {
             cy + r + 1 < ny_ ? beyond(origin_.y() + (cy + r + 1) * s - tol - q.y()) : kInf;
         const double bound =
             std::min(std::min(left, right) + gy * gy, std::min(below, above) + gx * gx);
-        // Once everything is visited the bound is +inf and best is finite.
-        if (bound > best.squared_distance) return best;
+        // Once everything is visited the bound is +inf (and best.worst() may be too).
+        if (bound > best.worst() || std::isinf(bound)) return;
     }
 }
 

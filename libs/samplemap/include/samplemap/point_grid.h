@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace samplemap {
@@ -46,6 +47,10 @@ class PointGrid {
     /// {kNone, +inf}.
     Neighbour nearest(const Eigen::Vector2d& q) const;
 
+    /// The two points nearest to q, nearest first, with the same tie rule; the second is
+    /// {kNone, +inf} when the grid holds fewer than two points.
+    std::pair<Neighbour, Neighbour> nearest_two(const Eigen::Vector2d& q) const;
+
     /// Calls f(index, squared_distance) for every point with squared distance <= radius², in
     /// cell order (not index order). A negative or NaN radius matches nothing.
     template <class F>
@@ -83,8 +88,12 @@ class PointGrid {
     /// Tolerance, in metres, for rounding in the cell arithmetic around q and `reach` metres
     /// beyond: cell ranges are widened by it so that no point is missed for the last bit.
     double slack(const Eigen::Vector2d& q, double reach) const;
-    /// Updates best with the points of cells [x0, x1] of row y.
-    void scan_row(const Eigen::Vector2d& q, int y, int x0, int x1, Neighbour& best) const;
+    /// Offers the points of cells [x0, x1] of row y to `best` (see search_rings).
+    template <class Best>
+    void scan_row(const Eigen::Vector2d& q, int y, int x0, int x1, Best& best) const;
+    /// Rings of cells around q until no unvisited point can beat best.worst().
+    template <class Best>
+    void search_rings(const Eigen::Vector2d& q, Best& best) const;
 
     Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();  ///< lower-left corner of cell (0, 0)
     double cell_size_ = 1.0;
