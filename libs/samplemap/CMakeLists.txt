@@ -9,7 +9,7 @@ set_target_properties(samplemap_core PROPERTIES OUTPUT_NAME samplemap-core EXPOR
 target_include_directories(samplemap_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(samplemap_core PUBLIC Eigen3::Eigen PRIVATE ZLIB::ZLIB)
+target_link_libraries(samplemap_core PUBLIC Eigen3::Eigen PRIVATE ZLIB::ZLIB OpenMP::OpenMP_CXX)
 samplemap_warnings(samplemap_core)
 
 file(GLOB mrpt_sources CONFIGURE_DEPENDS src/mrpt/*.cpp)
