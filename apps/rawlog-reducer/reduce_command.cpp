@@ -13,6 +13,7 @@
 #include "input_options.h"
 #include "json.h"
 #include "map_exports.h"
+#include "samplemap/optimise.h"
 #include "samplemap/output_files.h"
 #include "samplemap/reduce.h"
 
@@ -43,6 +44,11 @@ options:
                       directly; gbs, ogs and ic search their resolution or radius for it and
                       report the nearest size when the exact one cannot be reached
   --seed N            ic, fps: seed of the random first sample (default 0)
+  --optimise LIST     then improve the map with Chapter 4's optimisers, in order, e.g.
+                      --optimise kmeans (k-means, Alg. 4.1); each ends by snapping its means
+                      to distinct samples, so the map size stays
+  --sigma S           sigma of the Gaussians of the likelihood (Eq. 2.7), metres (default 0.05)
+  --threads N         threads for the optimisers (default: all); results do not depend on it
   --export LIST       also write OUT.ply, OUT.txt and/or OUT.png, e.g. --export ply,png
   --json              print a JSON summary instead of text
   --quiet             no progress on stderr
@@ -91,7 +97,8 @@ int run_reduce(const std::vector<std::string>& args) {
     const CommandLine cli(
         args, with_input_options({{"--json", "--quiet", "--help", "-h"},
                                   {"--method", "-o", "--output", "--resolution", "--origin",
-                                   "--threshold", "--radius", "--size", "--seed", "--export"}}));
+                                   "--threshold", "--radius", "--size", "--seed", "--export",
+                                   "--optimise", "--sigma", "--threads"}}));
     if (cli.flag("--help") || cli.flag("-h")) {
         std::fputs(kReduceHelp, stdout);
         std::fputs(kInputOptionsHelp, stdout);
@@ -133,6 +140,20 @@ int run_reduce(const std::vector<std::string>& args) {
                 throw UsageError("--export takes ply, txt and png, not '" + e + "'");
             exports.push_back(e);
         }
+    std::vector<samplemap::Optimiser> optimisers;
+    if (const auto list = cli.value("--optimise"))
+        for (const std::string& name : split(*list, ',')) {
+            const auto o = samplemap::parse_optimiser(name);
+            if (!o) throw UsageError("unknown optimiser '" + name + "' (kmeans)");
+            optimisers.push_back(*o);
+        }
+    samplemap::OptimiseOptions optimise_options;
+    optimise_options.sigma = cli.number("--sigma", optimise_options.sigma);
+    if (!(optimise_options.sigma > 0)) throw UsageError("--sigma must be positive");
+    const double threads = cli.number("--threads", 0);
+    if (threads < 0 || threads != std::floor(threads) || threads > 1024)
+        throw UsageError("--threads must be a whole number from 1 to 1024");
+    optimise_options.threads = static_cast<int>(threads);
     if (options.method == samplemap::ReduceMethod::FarthestPoint && !cli.value("--size"))
         throw UsageError("--method fps needs --size");
 
@@ -160,8 +181,30 @@ int run_reduce(const std::vector<std::string>& args) {
             std::fprintf(stderr, "\rsearching %s for %zu samples: run %d, %.6g m -> %zu   ",
                          parameter_name, *options.size, run, parameter, size);
         };
-    const samplemap::Reduction reduction = samplemap::reduce(input.log, input.samples, options);
+    samplemap::Reduction reduction = samplemap::reduce(input.log, input.samples, options);
     if (show_progress && options.size) std::fputc('\n', stderr);
+
+    struct Stage {
+        samplemap::Optimiser optimiser;
+        samplemap::OptimiseReport report;
+        double seconds;
+    };
+    std::vector<Stage> stages;
+    for (const samplemap::Optimiser optimiser : optimisers) {
+        const char* name = samplemap::optimiser_name(optimiser);
+        if (show_progress)
+            optimise_options.progress = [&](int iteration, const std::string& status) {
+                std::fprintf(stderr, "\r%s: iteration %d, %s   ", name, iteration, status.c_str());
+            };
+        const auto stage_start = std::chrono::steady_clock::now();
+        Stage stage{optimiser, {}, 0.0};
+        reduction.model = samplemap::optimise(input.samples.points, reduction.model, optimiser,
+                                              optimise_options, stage.report);
+        stage.seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - stage_start).count();
+        if (show_progress) std::fputc('\n', stderr);
+        stages.push_back(stage);
+    }
 
     const bool gridded = options.method == samplemap::ReduceMethod::GridSampling ||
                          options.method == samplemap::ReduceMethod::OccupancyGridSampling;
@@ -181,6 +224,14 @@ int run_reduce(const std::vector<std::string>& args) {
     if (seeded) provenance.parameters.push_back({"seed", std::to_string(options.seed)});
     if (options.size)
         provenance.parameters.push_back({"target_size", std::to_string(*options.size)});
+    if (!optimisers.empty()) {
+        std::string chain;
+        for (const Stage& stage : stages)
+            chain += (chain.empty() ? "" : ",") +
+                     std::string(samplemap::optimiser_name(stage.optimiser));
+        provenance.parameters.push_back({"optimise", chain});
+        provenance.parameters.push_back({"sigma", round_trip_decimal(optimise_options.sigma)});
+    }
     std::vector<std::pair<std::string, std::string>> files = {
         {*output, samplemap_text(input.samples, reduction.model, provenance)}};
     for (std::size_t e = 0; e < exports.size(); ++e) {
@@ -202,7 +253,17 @@ int run_reduce(const std::vector<std::string>& args) {
         if (options.method != samplemap::ReduceMethod::FarthestPoint)
             std::cout << ", " << json_string(std::string(parameter_name) + "_m") << ": "
                       << json_number(reduction.parameter);
-        std::cout << ", \"reducer_runs\": " << reduction.evaluations
+        std::cout << ", \"reducer_runs\": " << reduction.evaluations << ", \"optimisers\": [";
+        for (std::size_t i = 0; i < stages.size(); ++i)
+            std::cout << (i ? ", " : "") << "{\"name\": "
+                      << json_string(samplemap::optimiser_name(stages[i].optimiser))
+                      << ", \"iterations\": " << stages[i].report.iterations
+                      << ", \"log_likelihood_before\": "
+                      << json_number(stages[i].report.log_likelihood_before)
+                      << ", \"log_likelihood_after\": "
+                      << json_number(stages[i].report.log_likelihood_after)
+                      << ", \"seconds\": " << json_number(stages[i].seconds) << "}";
+        std::cout << "]"
                   << ", \"seconds\": " << json_number(seconds) << ", \"outputs\": [";
         for (std::size_t i = 0; i < outputs.size(); ++i)
             std::cout << (i ? ", " : "") << json_string(outputs[i]);
@@ -212,9 +273,14 @@ int run_reduce(const std::vector<std::string>& args) {
                     100.0 * static_cast<double>(k) / static_cast<double>(n));
         if (options.method != samplemap::ReduceMethod::FarthestPoint)
             std::printf(", %s %.6g m", parameter_name, reduction.parameter);
-        if (options.size)
+        if (options.size && options.method != samplemap::ReduceMethod::FarthestPoint)
             std::printf(" (asked for %zu; %d reducer runs)", *options.size, reduction.evaluations);
         std::printf(", %.2f s\n", seconds);
+        for (const Stage& stage : stages)
+            std::printf("  %s: %d iterations, log-likelihood %.1f -> %.1f (sigma %g m), %.2f s\n",
+                        samplemap::optimiser_name(stage.optimiser), stage.report.iterations,
+                        stage.report.log_likelihood_before, stage.report.log_likelihood_after,
+                        optimise_options.sigma, stage.seconds);
         for (const std::string& o : outputs)
             std::printf("  wrote %s\n", o.c_str());
     }
@@ -223,7 +289,7 @@ int run_reduce(const std::vector<std::string>& args) {
 
 }  // namespace
 
-const Command kReduceCommand{"reduce", "reduce a log to a sample-based map (gbs, ogs, ic, fps)",
-                             run_reduce};
+const Command kReduceCommand{
+    "reduce", "make a sample-based map: reduce (gbs, ogs, ic, fps), optimise", run_reduce};
 
 }  // namespace rawlog_reducer

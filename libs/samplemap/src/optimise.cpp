@@ -1,0 +1,60 @@
+#include "samplemap/optimise.h"
+
+#include "samplemap/kmeans.h"
+#include "samplemap/likelihood.h"
+#include "samplemap/snapping.h"
+
+namespace samplemap {
+namespace {
+
+struct OptimiserName {
+    Optimiser optimiser;
+    const char* name;
+};
+constexpr OptimiserName kOptimiserNames[] = {{Optimiser::KMeans, "kmeans"}};
+
+double model_log_likelihood(const std::vector<Eigen::Vector2d>& samples, const Model& model,
+                            double sigma) {
+    LikelihoodOptions o;
+    o.sigma = sigma;
+    return log_likelihood(samples, model_points(samples, model), o).value;
+}
+
+}  // namespace
+
+std::optional<Optimiser> parse_optimiser(const std::string& name) {
+    for (const OptimiserName& o : kOptimiserNames)
+        if (name == o.name) return o.optimiser;
+    return std::nullopt;
+}
+
+const char* optimiser_name(Optimiser optimiser) {
+    for (const OptimiserName& o : kOptimiserNames)
+        if (optimiser == o.optimiser) return o.name;
+    return "?";
+}
+
+Model optimise(const std::vector<Eigen::Vector2d>& samples, const Model& model, Optimiser optimiser,
+               const OptimiseOptions& options, OptimiseReport& report) {
+    report.log_likelihood_before = model_log_likelihood(samples, model, options.sigma);
+    std::vector<Eigen::Vector2d> means;
+    switch (optimiser) {
+        case Optimiser::KMeans: {
+            KMeansOptions k;
+            k.threads = options.threads;
+            if (options.progress)
+                k.progress = [&](int iteration, std::size_t changed) {
+                    options.progress(iteration, std::to_string(changed) + " assignments changed");
+                };
+            KMeansResult r = kmeans(samples, model_points(samples, model), k);
+            report.iterations = r.iterations;
+            means = std::move(r.means);
+            break;
+        }
+    }
+    Model snapped = snap_to_distinct_samples(samples, means);
+    report.log_likelihood_after = model_log_likelihood(samples, snapped, options.sigma);
+    return snapped;
+}
+
+}  // namespace samplemap
