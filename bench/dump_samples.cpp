@@ -1,10 +1,28 @@
 // Writes a log's samples as raw little-endian float64 pairs (x, y), so that the Python peers
-// in bench/peers.py run on exactly the points samplemap uses.
+// in bench/peers.py run on exactly the points samplemap uses; with K and a second file, also
+// the grid-sampling model of size K that the k-means benchmarks start from.
 #include <cstdio>
 #include <exception>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "samplemap/mrpt/log_reader.h"
 #include "samplemap/projection.h"
+#include "samplemap/reduce.h"
+#include "samplemap/snapping.h"
+
+namespace {
+
+void write_points(const char* path, const std::vector<Eigen::Vector2d>& points) {
+    std::FILE* out = std::fopen(path, "wb");
+    if (!out) throw std::runtime_error(std::string("cannot write ") + path);
+    for (const auto& p : points)
+        std::fwrite(p.data(), sizeof(double), 2, out);
+    std::fclose(out);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     if (argc != 3) {

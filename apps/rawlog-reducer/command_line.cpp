@@ -1,7 +1,9 @@
 #include "command_line.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
 
 namespace rawlog_reducer {
 
@@ -40,12 +42,32 @@ std::optional<std::string> CommandLine::value(const std::string& name) const {
 
 double CommandLine::number(const std::string& name, double fallback) const {
     const auto text = value(name);
-    if (!text) return fallback;
+    return text ? parse_number(*text, name) : fallback;
+}
+
+std::vector<std::string> split(const std::string& text, char separator) {
+    std::vector<std::string> parts;
+    std::stringstream stream(text);
+    for (std::string part; std::getline(stream, part, separator);)
+        parts.push_back(part);
+    return parts;
+}
+
+double parse_number(const std::string& text, const std::string& option) {
     char* end = nullptr;
-    const double v = std::strtod(text->c_str(), &end);
-    if (text->empty() || *end != '\0' || !std::isfinite(v))
-        throw UsageError(name + " expects a number, got '" + *text + "'");
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(v))
+        throw UsageError(option + " expects a number, got '" + text + "'");
     return v;
+}
+
+std::size_t parse_size(const std::string& text, std::size_t n, const std::string& option) {
+    const bool percent = !text.empty() && text.back() == '%';
+    const double v = parse_number(percent ? text.substr(0, text.size() - 1) : text, option);
+    if (percent ? !(v > 0 && v <= 100) : !(v >= 1 && v == std::floor(v)))
+        throw UsageError(option + " must be a positive count or a percentage in (0, 100]");
+    return percent ? std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(v / 100 * n)))
+                   : static_cast<std::size_t>(v);
 }
 
 }  // namespace rawlog_reducer

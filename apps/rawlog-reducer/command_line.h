@@ -38,4 +38,13 @@ class CommandLine {
     std::vector<std::string> positional_;
 };
 
+/// The pieces of "a,b,c".
+std::vector<std::string> split(const std::string& text, char separator);
+
+/// A finite number, or UsageError naming `option`.
+double parse_number(const std::string& text, const std::string& option);
+
+/// "K" (a count) or "P%" (a percentage of n, at least 1), or UsageError naming `option`.
+std::size_t parse_size(const std::string& text, std::size_t n, const std::string& option);
+
 }  // namespace rawlog_reducer

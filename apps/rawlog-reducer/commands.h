@@ -15,5 +15,6 @@ struct Command {
 
 extern const Command kInfoCommand;
 extern const Command kReduceCommand;
+extern const Command kSizeCommand;
 
 }  // namespace rawlog_reducer

@@ -14,7 +14,8 @@ namespace {
 
 using rawlog_reducer::Command;
 
-const Command* const kCommands[] = {&rawlog_reducer::kInfoCommand, &rawlog_reducer::kReduceCommand};
+const Command* const kCommands[] = {&rawlog_reducer::kInfoCommand, &rawlog_reducer::kReduceCommand,
+                                    &rawlog_reducer::kSizeCommand};
 
 void print_usage(std::FILE* out) {
     std::fputs(

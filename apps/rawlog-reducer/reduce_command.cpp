@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <sstream>
 
 #include "command_line.h"
 #include "commands.h"
@@ -53,32 +52,6 @@ options:
   --json              print a JSON summary instead of text
   --quiet             no progress on stderr
 )";
-
-std::vector<std::string> split(const std::string& text, char separator) {
-    std::vector<std::string> parts;
-    std::stringstream stream(text);
-    for (std::string part; std::getline(stream, part, separator);)
-        parts.push_back(part);
-    return parts;
-}
-
-double parse_number(const std::string& text, const std::string& what) {
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !std::isfinite(v))
-        throw UsageError(what + " expects a number, got '" + text + "'");
-    return v;
-}
-
-// "K" or "P%" of n samples.
-std::size_t parse_size(const std::string& text, std::size_t n) {
-    const bool percent = !text.empty() && text.back() == '%';
-    const double v = parse_number(percent ? text.substr(0, text.size() - 1) : text, "--size");
-    if (percent ? !(v > 0 && v <= 100) : !(v >= 1 && v == std::floor(v)))
-        throw UsageError("--size must be a positive count or a percentage in (0, 100]");
-    return percent ? std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(v / 100 * n)))
-                   : static_cast<std::size_t>(v);
-}
 
 // OUT.samplemap -> OUT.<extension>
 std::string sibling(const std::string& output, const std::string& extension) {
@@ -168,7 +141,7 @@ int run_reduce(const std::vector<std::string>& args) {
     LoadedInput input = load_input(input_path, cli);
     options.ranges = input.ranges;
     if (const auto size = cli.value("--size")) {
-        options.size = parse_size(*size, input.samples.size());
+        options.size = parse_size(*size, input.samples.size(), "--size");
         if (*options.size > input.samples.size())
             throw UsageError("--size " + *size + " exceeds the " +
                              std::to_string(input.samples.size()) + " samples of " + input_path);

@@ -20,6 +20,21 @@ struct Candidate {
     bool beats(const Candidate& o) const { return d2 > o.d2 || (d2 == o.d2 && index < o.index); }
 };
 
+// Neumaier's compensated sum: E starts as a sum of squared distances to one sample (large)
+// and then falls by millions of small steps, which plain summation would blur.
+class CompensatedSum {
+public:
+    void add(double x) {
+        const double t = sum_ + x;
+        compensation_ += std::abs(sum_) >= std::abs(x) ? (sum_ - t) + x : (x - t) + sum_;
+        sum_ = t;
+    }
+    double value() const { return sum_ + compensation_; }
+
+private:
+    double sum_ = 0.0, compensation_ = 0.0;
+};
+
 // Max-tournament over the buckets: root() is the overall farthest sample.
 class Tournament {
   public:
@@ -152,13 +167,19 @@ FarthestPointResult farthest_point_sampling(const std::vector<Eigen::Vector2d>& 
     double radius2 = kInf;
     result.order.reserve(options.size);
     result.squared_radius.reserve(options.size);
+    if (options.record_squared_error) result.squared_error.reserve(options.size);
+    CompensatedSum error;  // E (Eq. 2.8) of the model so far, when recorded
     while (true) {
         result.order.push_back(next);
         result.squared_radius.push_back(radius2);
-        if (result.order.size() == options.size) break;
+        const bool complete = result.order.size() == options.size;
+        if (complete && !options.record_squared_error) break;
 
         const Eigen::Vector2d p = points[next];
         b.d2[slot_of[next]] = kSelected;
+        // E changes by every distance that shrinks; the first step starts it from scratch.
+        const bool accumulate = options.record_squared_error && result.order.size() > 1;
+        if (accumulate) error.add(-radius2);
         // Only samples closer to p than to the model change, and none is farther than radius2
         // from the model, so only buckets within that radius of p are visited.
         const double r = std::sqrt(radius2);
@@ -185,6 +206,7 @@ FarthestPointResult farthest_point_sampling(const std::vector<Eigen::Vector2d>& 
                 for (std::uint32_t s = first; s < last; ++s) {
                     const double d2 = (b.xy[s] - p).squaredNorm();
                     if (d2 < b.d2[s]) {
+                        if (accumulate) error.add(d2 - b.d2[s]);
                         b.d2[s] = d2;
                         changed = true;
                     }
@@ -196,6 +218,12 @@ FarthestPointResult farthest_point_sampling(const std::vector<Eigen::Vector2d>& 
                 }
             }
         }
+        if (options.record_squared_error) {
+            if (!accumulate)
+                for (double d2 : b.d2) error.add(std::max(d2, 0.0));
+            result.squared_error.push_back(error.value());
+        }
+        if (complete) break;
         const Candidate& farthest = tournament.root();
         next = farthest.index;
         radius2 = farthest.d2;

@@ -16,6 +16,9 @@ struct FarthestPointOptions {
     /// Side of the bucket grid, metres; 0 picks one from the data's extent and size. Affects
     /// speed only, never the result.
     double cell_size = 0.0;
+    /// Also record E(D|X) (Eq. 2.8) after every addition: the error curve of Sec. 2.2 from one
+    /// run, accumulated from the distances that shrink (so exact up to rounding).
+    bool record_squared_error = false;
 };
 
 struct FarthestPointResult {
@@ -23,6 +26,8 @@ struct FarthestPointResult {
     /// Squared distance of each selected sample to the model before it was added (∞ for the
     /// first): the farthest-point radius, non-increasing.
     std::vector<double> squared_radius;
+    /// With record_squared_error: squared_error[m] = E of the first m + 1 selected samples.
+    std::vector<double> squared_error;
 };
 
 /// Exactly the sequence of the naive O(nk) loop of Alg. 3.4: each step adds the sample with the

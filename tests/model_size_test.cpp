@@ -1,0 +1,46 @@
+// The BIC_E model-size curve (Sec. 2.2): the incremental error of one farthest-point run
+// against E computed from scratch, and the minimiser against brute force.
+#include <gtest/gtest.h>
+
+#include "samplemap/model_size.h"
+#include "samplemap/mrpt/log_reader.h"
+#include "samplemap/projection.h"
+#include "samplemap/snapping.h"
+#include "samplemap/squared_error.h"
+#include "test_data.h"
+
+namespace {
+
+TEST(ModelSize, CurveMatchesErrorFromScratchOnRealData) {
+    const std::string path = samplemap::test::carmen_log("seattle");
+    SAMPLEMAP_REQUIRE_FILE(path);
+    const auto points = samplemap::project(samplemap::mrpt_adapter::read_log(path)).points;
+    const auto curve = samplemap::farthest_point_error_curve(points, 3000, 5);
+    ASSERT_EQ(curve.squared_error.size(), 3000u);
+    for (std::size_t k : {1u, 2u, 10u, 500u, 3000u}) {
+        const samplemap::Model prefix(curve.order.begin(), curve.order.begin() + k);
+        const double scratch =
+            samplemap::squared_error(points, samplemap::model_points(points, prefix));
+        EXPECT_NEAR(curve.squared_error[k - 1], scratch, 1e-9 * scratch + 1e-12) << "k " << k;
+    }
+    for (std::size_t m = 1; m < curve.squared_error.size(); ++m)
+        ASSERT_LE(curve.squared_error[m], curve.squared_error[m - 1] * (1 + 1e-12)) << m;
+}
+
+TEST(ModelSize, OptimalSizeMinimisesBicAndGrowsWithAlpha) {
+    const std::string path = samplemap::test::carmen_log("intel");
+    SAMPLEMAP_REQUIRE_FILE(path);
+    const auto points = samplemap::project(samplemap::mrpt_adapter::read_log(path)).points;
+    const auto curve = samplemap::farthest_point_error_curve(points, 20000);
+    std::size_t previous = 0;
+    for (double alpha : {50.0, 100.0, 200.0}) {  // the values of Fig. 2.7
+        const std::size_t k = samplemap::bic_optimal_size(curve, alpha, points.size());
+        for (std::size_t m = 1; m <= curve.squared_error.size(); m += 97)
+            ASSERT_LE(samplemap::bic_e(curve.squared_error[k - 1], k, points.size(), alpha),
+                      samplemap::bic_e(curve.squared_error[m - 1], m, points.size(), alpha));
+        EXPECT_GT(k, previous) << "alpha " << alpha;  // Fig. 2.7: larger alpha, larger model
+        previous = k;
+    }
+}
+
+}  // namespace

@@ -1,0 +1,36 @@
+// rawlog-reducer size end to end.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "cli_runner.h"
+#include "test_data.h"
+
+namespace {
+
+using samplemap::test::rawlog_reducer;
+using samplemap::test::scratch_dir;
+using samplemap::test::slurp;
+
+TEST(SizeCli, ReportsOptimalSizesAndWritesTheCurve) {
+    const std::string seattle = samplemap::test::carmen_log("seattle");
+    SAMPLEMAP_REQUIRE_FILE(seattle);
+    const auto csv = (scratch_dir() / "curve.csv").string();
+    const auto run = rawlog_reducer("size '" + seattle +
+                                    "' --alpha 50,200 --max-size 5000 --csv '" + csv + "' --json");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_NE(run.out.find("\"max_size\": 5000"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("{\"alpha\": 50, \"size\": "), std::string::npos) << run.out;
+    const std::string text = slurp(csv);
+    EXPECT_EQ(text.rfind("k,squared_error_m2,bic_alpha_50,bic_alpha_200\n", 0), 0u);
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 5001);
+}
+
+TEST(SizeCli, RefusesBadOptions) {
+    const std::string seattle = samplemap::test::carmen_log("seattle");
+    SAMPLEMAP_REQUIRE_FILE(seattle);
+    for (const std::string bad : {" --alpha -1", " --alpha x", " --max-size 0", " --max-size 200%"})
+        EXPECT_EQ(rawlog_reducer("size '" + seattle + "'" + bad).exit_code, 2) << bad;
+}
+
+}  // namespace
