@@ -25,17 +25,20 @@ void write_points(const char* path, const std::vector<Eigen::Vector2d>& points) 
 }  // namespace
 
 int main(int argc, char** argv) {
-    if (argc != 3) {
-        std::fprintf(stderr, "usage: dump_samples LOG OUT.f64\n");
+    if (argc != 3 && argc != 5) {
+        std::fprintf(stderr, "usage: dump_samples LOG OUT.f64 [K MODEL.f64]\n");
         return 2;
     }
     try {
-        const auto samples = samplemap::project(samplemap::mrpt_adapter::read_log(argv[1]));
-        std::FILE* out = std::fopen(argv[2], "wb");
-        if (!out) throw std::runtime_error(std::string("cannot write ") + argv[2]);
-        for (const auto& p : samples.points)
-            std::fwrite(p.data(), sizeof(double), 2, out);
-        std::fclose(out);
+        const auto log = samplemap::mrpt_adapter::read_log(argv[1]);
+        const auto samples = samplemap::project(log);
+        write_points(argv[2], samples.points);
+        if (argc == 5) {
+            samplemap::ReduceOptions o;
+            o.size = std::stoul(argv[3]);
+            const auto model = samplemap::reduce(log, samples, o).model;
+            write_points(argv[4], samplemap::model_points(samples.points, model));
+        }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "dump_samples: %s\n", e.what());
         return 1;
