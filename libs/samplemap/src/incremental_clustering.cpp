@@ -14,7 +14,8 @@ constexpr int kCellRings = 3;  // rings of cells searched before falling back to
 constexpr std::uint32_t kUnassigned = std::numeric_limits<std::uint32_t>::max();
 
 // Unassigned samples bucketed by cell; each cell keeps its live members at the front of its
-// slot range, so removing one is a swap.
+// slot range, so removing one is a swap within the cell (no per-sample bookkeeping, whose
+// scattered accesses cost more than the distances).
 class LiveGrid {
   public:
     LiveGrid(const std::vector<Eigen::Vector2d>& points, double cell) {
@@ -37,48 +38,29 @@ class LiveGrid {
         const std::size_t cells = static_cast<std::size_t>(nx_) * ny_;
         start_.assign(cells + 1, 0);
         std::vector<std::uint32_t> cell_of(points.size());
-        block_of_sample_.resize(points.size());
+        block_live_.assign(static_cast<std::size_t>(bx_) * by_, 0);
         for (std::size_t i = 0; i < points.size(); ++i) {
             const Eigen::Vector2i c = cell_of_point(points[i]);
             cell_of[i] = static_cast<std::uint32_t>(c.y() * nx_ + c.x());
-            block_of_sample_[i] =
-                static_cast<std::uint32_t>((c.y() / kBlock) * bx_ + c.x() / kBlock);
             ++start_[cell_of[i] + 1];
+            ++block_live_[block_of(c.x(), c.y())];
         }
         for (std::size_t c = 0; c < cells; ++c)
             start_[c + 1] += start_[c];
         live_.assign(cells, 0);
         slots_.resize(points.size());
         slot_xy_.resize(points.size());
-        slot_of_.resize(points.size());
-        block_live_.assign(static_cast<std::size_t>(bx_) * by_, 0);
         for (std::size_t i = 0; i < points.size(); ++i) {  // in index order within each cell
             const std::uint32_t c = cell_of[i];
             const std::uint32_t slot = start_[c] + live_[c]++;
             slots_[slot] = static_cast<SampleIndex>(i);
             slot_xy_[slot] = points[i];
-            slot_of_[i] = slot;
-            ++block_live_[block_of_sample_[i]];
         }
-        cell_of_sample_ = std::move(cell_of);
     }
 
-    double cell() const { return cell_; }
-
-    void remove(SampleIndex i) {
-        const std::uint32_t c = cell_of_sample_[i];
-        const std::uint32_t last = start_[c] + --live_[c];
-        const std::uint32_t slot = slot_of_[i];
-        std::swap(slots_[slot], slots_[last]);
-        std::swap(slot_xy_[slot], slot_xy_[last]);
-        slot_of_[slots_[slot]] = slot;
-        slot_of_[slots_[last]] = last;
-        --block_live_[block_of_sample_[i]];
-    }
-
-    /// Calls f(i), which must remove(i), for each live sample within `radius` (inclusive) of
-    /// q; then returns the live sample nearest q (as nearest() does). The scan that absorbs
-    /// also looks a radius further out, which usually proves the nearest without a search.
+    /// Removes every live sample within `radius` (inclusive) of q, calling absorb(i) for each;
+    /// then returns the live sample nearest q (as nearest() does). The scan that absorbs also
+    /// looks a radius further out, which usually proves the nearest without a search.
     template <class F>
     SampleIndex absorb_then_nearest(const Eigen::Vector2d& q, double radius, F&& absorb) {
         const double r2 = radius * radius;
@@ -89,12 +71,17 @@ class LiveGrid {
         for (int y = a.y(); y <= b.y(); ++y)
             for (int x = a.x(); x <= b.x(); ++x) {
                 const std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
-                // Walk backwards so that a removal (swap with the last live) is safe.
+                // Walk backwards: a removal swaps the last live slot, already visited, in.
                 for (std::uint32_t k = live_[c]; k-- > 0;) {
-                    const double d2 = (slot_xy_[start_[c] + k] - q).squaredNorm();
-                    const SampleIndex i = slots_[start_[c] + k];
+                    const std::uint32_t slot = start_[c] + k;
+                    const double d2 = (slot_xy_[slot] - q).squaredNorm();
+                    const SampleIndex i = slots_[slot];
                     if (d2 <= r2) {
                         absorb(i);
+                        const std::uint32_t last = start_[c] + --live_[c];
+                        std::swap(slots_[slot], slots_[last]);
+                        std::swap(slot_xy_[slot], slot_xy_[last]);
+                        --block_live_[block_of(x, y)];
                     } else if (d2 < best_d2 || (d2 == best_d2 && i < best)) {
                         best_d2 = d2;
                         best = i;
@@ -136,6 +123,9 @@ class LiveGrid {
     }
 
   private:
+    std::size_t block_of(int x, int y) const {
+        return static_cast<std::size_t>(y / kBlock) * bx_ + x / kBlock;
+    }
     Eigen::Vector2i cell_of_point(const Eigen::Vector2d& p) const {
         const Eigen::Vector2d c = ((p - lo_) / cell_).array().floor();
         return {static_cast<int>(std::clamp(c.x(), 0.0, nx_ - 1.0)),
@@ -192,7 +182,6 @@ class LiveGrid {
     std::vector<std::uint32_t> start_, live_, block_live_;
     std::vector<SampleIndex> slots_;
     std::vector<Eigen::Vector2d> slot_xy_;  // the samples' coordinates, in slot order
-    std::vector<std::uint32_t> slot_of_, cell_of_sample_, block_of_sample_;
 };
 
 }  // namespace
@@ -217,10 +206,8 @@ IncrementalClusteringResult incremental_clustering(const std::vector<Eigen::Vect
     while (seed != kUnassigned) {
         const auto cluster = static_cast<std::uint32_t>(result.seeds.size());
         result.seeds.push_back(seed);
-        seed = grid.absorb_then_nearest(points[seed], options.max_radius, [&](SampleIndex i) {
-            result.cluster_of[i] = cluster;
-            grid.remove(i);
-        });
+        seed = grid.absorb_then_nearest(points[seed], options.max_radius,
+                                        [&](SampleIndex i) { result.cluster_of[i] = cluster; });
     }
     return result;
 }
