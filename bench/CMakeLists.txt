@@ -17,6 +17,9 @@ target_include_directories(reducers_bench SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS}
 target_link_libraries(reducers_bench PRIVATE ${OCTOMAP_LIBRARIES})
 
 # The raw points the peers read, and PCL's down-samplers (bench/peers installs libpcl-dev).
+add_executable(thesis_tables thesis_tables.cpp)
+target_link_libraries(thesis_tables PRIVATE samplemap::samplemap)
+samplemap_warnings(thesis_tables)
 add_executable(dump_samples dump_samples.cpp)
 target_link_libraries(dump_samples PRIVATE samplemap::samplemap)
 find_package(PCL QUIET COMPONENTS common filters)
