@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "samplemap/bounding_box.h"
 #include "samplemap/png_writer.h"
 
 namespace rawlog_reducer {
@@ -78,11 +79,8 @@ std::string xy_text(const samplemap::SampleSet& samples, const samplemap::Model&
 
 std::string map_png(const samplemap::SampleSet& samples, const samplemap::Model& model,
                     int max_side) {
-    Eigen::Vector2d lo = samples.points.front(), hi = lo;
-    for (const auto& p : samples.points) {
-        lo = lo.cwiseMin(p);
-        hi = hi.cwiseMax(p);
-    }
+    const samplemap::BoundingBox box = samplemap::bounding_box(samples.points);
+    const Eigen::Vector2d lo = box.lo, hi = box.hi;
     const double margin = 4;  // pixels around the data
     const double pixel = std::max((hi - lo).maxCoeff() / (max_side - 2 * margin), 1e-6);
     const int width = static_cast<int>(std::ceil((hi.x() - lo.x()) / pixel + 2 * margin)) + 1;

@@ -1,5 +1,7 @@
 #include "samplemap/cell_groups.h"
 
+#include "samplemap/bounding_box.h"
+
 #include <algorithm>
 #include <limits>
 #include <numeric>
@@ -21,13 +23,9 @@ CellGroups group_by_cell(const std::vector<Eigen::Vector2d>& points, const GridF
     groups.offsets.push_back(0);
     if (points.empty()) return groups;
 
-    Eigen::Vector2d lo = points.front(), hi = points.front();
-    for (const auto& p : points) {
-        lo = lo.cwiseMin(p);
-        hi = hi.cwiseMax(p);
-    }
-    const Eigen::Vector2d lo_cell = ((lo - frame.origin) / frame.resolution).array().floor();
-    const Eigen::Vector2d hi_cell = ((hi - frame.origin) / frame.resolution).array().floor();
+    const BoundingBox box = bounding_box(points);
+    const Eigen::Vector2d lo_cell = ((box.lo - frame.origin) / frame.resolution).array().floor();
+    const Eigen::Vector2d hi_cell = ((box.hi - frame.origin) / frame.resolution).array().floor();
     constexpr double kIntLimit = std::numeric_limits<int>::max() / 2;
     if (lo_cell.cwiseAbs().maxCoeff() > kIntLimit || hi_cell.cwiseAbs().maxCoeff() > kIntLimit)
         throw std::invalid_argument("grid resolution too fine for the extent of the data");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "samplemap/bounding_box.h"
 #include "samplemap/cell_groups.h"
 
 namespace samplemap {
@@ -27,11 +28,9 @@ DatasetStats dataset_stats(const ScanLog& log, const SampleSet& samples,
     }
     if (samples.empty()) return stats;
 
-    stats.min_corner = stats.max_corner = samples.points.front();
-    for (const Eigen::Vector2d& p : samples.points) {
-        stats.min_corner = stats.min_corner.cwiseMin(p);
-        stats.max_corner = stats.max_corner.cwiseMax(p);
-    }
+    const BoundingBox box = bounding_box(samples.points);
+    stats.min_corner = box.lo;
+    stats.max_corner = box.hi;
     GridFrame frame;
     frame.resolution = options.cell_size;
     stats.occupied_cells = group_by_cell(samples.points, frame).size();

@@ -1,5 +1,7 @@
 #include "samplemap/farthest_point_sampling.h"
 
+#include "samplemap/bounding_box.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -23,7 +25,7 @@ struct Candidate {
 // Neumaier's compensated sum: E starts as a sum of squared distances to one sample (large)
 // and then falls by millions of small steps, which plain summation would blur.
 class CompensatedSum {
-public:
+  public:
     void add(double x) {
         const double t = sum_ + x;
         compensation_ += std::abs(sum_) >= std::abs(x) ? (sum_ - t) + x : (x - t) + sum_;
@@ -31,7 +33,7 @@ public:
     }
     double value() const { return sum_ + compensation_; }
 
-private:
+  private:
     double sum_ = 0.0, compensation_ = 0.0;
 };
 
@@ -79,25 +81,20 @@ struct Buckets {
 
 Buckets make_buckets(const std::vector<Eigen::Vector2d>& points, double cell_size, std::size_t k) {
     Buckets b;
-    Eigen::Vector2d lo = points.front(), hi = points.front();
-    for (const auto& p : points) {
-        lo = lo.cwiseMin(p);
-        hi = hi.cwiseMax(p);
-    }
-    const Eigen::Vector2d extent = hi - lo;
+    const BoundingBox box = bounding_box(points);
+    const Eigen::Vector2d extent = box.extent();
     const double n = static_cast<double>(points.size());
-    // Measured on the Radish logs: the best bucket holds about four samples per bucket if they
-    // spread over the box (or along a line, for collinear data), times 0.6·√(n/k) within
-    // [1, 4], as the final model spacing shrinks with √k. Never more than ~4n buckets.
-    const double area = std::max(extent.x() * extent.y(), extent.squaredNorm() / n);
+    // Measured on the Radish logs: the best bucket holds about four samples if they spread
+    // evenly, times 0.6·√(n/k) within [1, 4], as the final model spacing shrinks with √k.
+    // Never more than ~4n buckets, whatever the caller asked for.
     const double spread = std::clamp(0.6 * std::sqrt(n / static_cast<double>(k)), 1.0, 4.0);
-    b.cell = cell_size > 0 ? cell_size : std::max(spread * std::sqrt(4.0 * area / n), 1e-9);
+    b.cell = cell_size > 0 ? cell_size : spread * cell_size_for(points, 4.0);
     const auto grid_size = [&](double extent_axis) {
         return static_cast<int>(std::min(std::floor(extent_axis / b.cell), 4.0 * n + 16.0)) + 1;
     };
     while (static_cast<double>(grid_size(extent.x())) * grid_size(extent.y()) > 4.0 * n + 16.0)
         b.cell *= 2.0;
-    b.origin = lo;
+    b.origin = box.lo;
     b.nx = grid_size(extent.x());
     b.ny = grid_size(extent.y());
 
@@ -220,7 +217,8 @@ FarthestPointResult farthest_point_sampling(const std::vector<Eigen::Vector2d>& 
         }
         if (options.record_squared_error) {
             if (!accumulate)
-                for (double d2 : b.d2) error.add(std::max(d2, 0.0));
+                for (double d2 : b.d2)
+                    error.add(std::max(d2, 0.0));
             result.squared_error.push_back(error.value());
         }
         if (complete) break;

@@ -1,5 +1,7 @@
 #include "samplemap/incremental_clustering.h"
 
+#include "samplemap/bounding_box.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -19,11 +21,9 @@ constexpr std::uint32_t kUnassigned = std::numeric_limits<std::uint32_t>::max();
 class LiveGrid {
   public:
     LiveGrid(const std::vector<Eigen::Vector2d>& points, double cell) {
-        lo_ = hi_ = points.front();
-        for (const auto& p : points) {
-            lo_ = lo_.cwiseMin(p);
-            hi_ = hi_.cwiseMax(p);
-        }
+        const BoundingBox box = bounding_box(points);
+        lo_ = box.lo;
+        hi_ = box.hi;
         // Never more cells than ~4 per sample: a tiny radius over a large extent gets coarser
         // cells (still correct, only slower).
         const double n = static_cast<double>(points.size());

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "samplemap/bounding_box.h"
 #include "samplemap/point_grid.h"
 #include "thread_count.h"
 
@@ -14,19 +15,6 @@ namespace {
 // Bounds are kept slightly loose so that rounding in their updates can never make a bound
 // skip a sample whose nearest mean changed (the result must equal the plain loop's).
 constexpr double kLoosen = 1e-12;
-
-// A grid cell holding about two means, from their bounding box (or length, if collinear).
-double cell_size_for(const std::vector<Eigen::Vector2d>& means) {
-    Eigen::Vector2d lo = means.front(), hi = lo;
-    for (const auto& m : means) {
-        lo = lo.cwiseMin(m);
-        hi = hi.cwiseMax(m);
-    }
-    const Eigen::Vector2d extent = hi - lo;
-    const double k = static_cast<double>(means.size());
-    const double area = std::max(extent.x() * extent.y(), extent.squaredNorm() / k);
-    return std::max(std::sqrt(2.0 * area / k), 1e-9);
-}
 
 }  // namespace
 
@@ -49,7 +37,7 @@ KMeansResult kmeans(const std::vector<Eigen::Vector2d>& data, std::vector<Eigen:
             lower[i] = std::sqrt(second.squared_distance);
         }
     };
-    assign_all(PointGrid(means, cell_size_for(means)));
+    assign_all(PointGrid(means, cell_size_for(means, 2.0)));
 
     std::vector<Eigen::Vector2d> sums(k);
     std::vector<std::size_t> counts(k);
@@ -81,7 +69,7 @@ KMeansResult kmeans(const std::vector<Eigen::Vector2d>& data, std::vector<Eigen:
         ++result.iterations;
         if (max_moved == 0.0) break;  // the assignment that made these means is stable
 
-        const PointGrid grid(means, cell_size_for(means));
+        const PointGrid grid(means, cell_size_for(means, 2.0));
         for (std::size_t j = 0; j < k; ++j)  // a sample nearer than this to its mean stays
             half_gap[j] =
                 0.5 * std::sqrt(grid.nearest_two(means[j]).second.squared_distance) * (1 - kLoosen);

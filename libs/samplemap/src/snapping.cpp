@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "samplemap/bounding_box.h"
 #include "samplemap/point_grid.h"
 
 namespace samplemap {
@@ -14,14 +15,7 @@ Model snap_to_distinct_samples(const std::vector<Eigen::Vector2d>& samples,
         throw std::invalid_argument("snapping: more means than samples");
     Model model;
     if (means.empty()) return model;
-    // About one sample per cell along the data's extent keeps the widening searches short.
-    Eigen::Vector2d lo = samples.front(), hi = lo;
-    for (const auto& p : samples) {
-        lo = lo.cwiseMin(p);
-        hi = hi.cwiseMax(p);
-    }
-    const double extent = std::max((hi - lo).maxCoeff(), 1e-9);
-    const PointGrid grid(samples, extent / std::sqrt(static_cast<double>(samples.size())));
+    const PointGrid grid(samples, cell_size_for(samples, 1.0));
     std::vector<bool> taken(samples.size(), false);
     model.reserve(means.size());
     for (const Eigen::Vector2d& mean : means) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "samplemap/bounding_box.h"
 #include "samplemap/point_grid.h"
 
 namespace samplemap {
@@ -15,27 +16,12 @@ namespace {
 /// the time stays within 10% from 0.25 to 2 points per cell.
 constexpr double kPointsPerCell = 1.0;
 
-double cell_size_for(const std::vector<Eigen::Vector2d>& model) {
-    Eigen::Vector2d lo = model.front(), hi = model.front();
-    for (const Eigen::Vector2d& p : model) {
-        lo = lo.cwiseMin(p);
-        hi = hi.cwiseMax(p);
-    }
-    const Eigen::Vector2d extent = hi - lo;
-    const double k = static_cast<double>(model.size());
-    const double area = extent.x() * extent.y();
-    // A model on a line (or a single point) has no area: spread it along its length instead.
-    const double s =
-        area > 0.0 ? std::sqrt(kPointsPerCell * area / k) : kPointsPerCell * extent.maxCoeff() / k;
-    return s > 0.0 && std::isfinite(s) ? s : 1.0;
-}
-
 }  // namespace
 
 double squared_error(const std::vector<Eigen::Vector2d>& data,
                      const std::vector<Eigen::Vector2d>& model) {
     if (model.empty()) throw std::invalid_argument("squared_error: the model is empty");
-    const PointGrid grid(model, cell_size_for(model));
+    const PointGrid grid(model, cell_size_for(model, kPointsPerCell));
     double total = 0.0;
     for (const Eigen::Vector2d& x : data) {
         if (!x.allFinite()) throw std::invalid_argument("squared_error: a point is not finite");
