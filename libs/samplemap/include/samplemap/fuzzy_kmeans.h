@@ -1,0 +1,66 @@
+// Fuzzy k-means (thesis Sec. 4.1.2, Alg. 4.2): EM for the means of the map's mixture of k
+// isotropic Gaussians with a fixed σ and equal priors 1/k (Sec. 4.1), the model whose
+// log-likelihood likelihood.h evaluates.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <vector>
+
+namespace samplemap {
+
+struct FuzzyKMeansOptions {
+    /// σ of the Gaussians, metres.
+    double sigma = 0.05;
+    /// Stop after the first iteration in which no mean moved by epsilon or more (Alg. 4.2,
+    /// line 17), metres. The default, 1 cm = σ/5 at the default σ, is where EM's gain has
+    /// mostly been made: on intel from grid sampling (k = 6,969) it stops after 119 iterations
+    /// with 91 % of the log-likelihood gain of running to 0.1 mm (4,903 iterations; 1 mm: 1,093
+    /// iterations, 99 %). EM creeps where the Gaussians overlap; the thesis's 18 iterations
+    /// (Table 5.3) match ε ≈ 4 cm. 0 runs max_iterations.
+    double epsilon = 0.01;
+    /// Iterations at most: on large maps the budget that ends a run (see epsilon).
+    int max_iterations = 1000;
+    /// c in units of σ, as LikelihoodOptions::cutoff: 0 chooses it as log_likelihood() does.
+    double cutoff = 0.0;
+    /// 0 = all the threads OpenMP offers. The result is the same, bit for bit, for any value.
+    int threads = 0;
+    /// If set, called after each iteration with (iteration, log-likelihood of the new means,
+    /// largest distance a mean moved in it).
+    std::function<void(int, double, double)> progress;
+};
+
+struct FuzzyKMeansResult {
+    std::vector<Eigen::Vector2d> means;  ///< not snapped to samples (see snapping.h)
+    int iterations = 0;                  ///< EM iterations run (mean updates)
+    bool converged = false;              ///< stopped by epsilon, not by max_iterations
+    /// LL(D|Θ) of the initial means and after each iteration (iterations + 1 values), the fast
+    /// log-likelihood with the cutoff below (equal to log_likelihood()'s up to rounding).
+    std::vector<double> log_likelihood;
+    double cutoff = 0.0;  ///< the c used
+};
+
+/// EM from the given means. The E-step computes the posteriors P(ω_j|x_i) of Eq. 4.20 from
+/// the terms of the fast log-likelihood (its normaliser η_i is that sum) and credits them to the
+/// components within √(d*² + (cσ)²) of x_i only, d* the distance to the nearest: every
+/// posterior left out is below e^(−c²/2). The M-step moves each mean to the posterior-weighted
+/// mean of the samples, Eq. 4.21. Unlike lines 17-18 of Alg. 4.2, every mean takes its update,
+/// also one below ε: it costs nothing, and as the expected complete-data log-likelihood
+/// separates over the means, it can only raise the likelihood. A mean that no sample credits
+/// keeps its place: exact EM would move it by posteriors below e^(−c²/2), which the truncation
+/// does not resolve (nor, far enough away, does std::exp).
+///
+/// Per iteration, the truncation moves a mean of total posterior weight W by at most about
+/// e^(−c²/2)·(n/W + k) times the extent of the data (the omitted posteriors, and the error of
+/// the others' normaliser): with the automatic c, about 1e-12·(n/(kW) + 1) of it.
+///
+/// The data are split into chunks of a fixed size, whose sums are added in chunk order, so the
+/// thread count does not change any result. O(n·m) per iteration for m components near a
+/// sample, instead of the O(nk) of Alg. 4.2. Throws std::invalid_argument for an empty model,
+/// a non-finite point, and options out of range (σ <= 0, cutoff or epsilon negative or not
+/// finite, max_iterations or threads negative).
+FuzzyKMeansResult fuzzy_kmeans(const std::vector<Eigen::Vector2d>& data,
+                               std::vector<Eigen::Vector2d> initial_means,
+                               const FuzzyKMeansOptions& options = {});
+
+}  // namespace samplemap

@@ -1,0 +1,295 @@
+// Fuzzy k-means (Alg. 4.2, Eq. 4.20-4.21): hand examples, exact EM on subsets of real logs,
+// EM's monotone log-likelihood, independence of the thread count, and the stopping rule.
+#include "samplemap/fuzzy_kmeans.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "samplemap/carmen_reader.h"
+#include "samplemap/likelihood.h"
+#include "samplemap/projection.h"
+#include "test_data.h"
+
+namespace {
+
+using samplemap::fuzzy_kmeans;
+using samplemap::FuzzyKMeansOptions;
+using samplemap::FuzzyKMeansResult;
+using Points = std::vector<Eigen::Vector2d>;
+
+/// The samples of a shared CARMEN log, read once per test run.
+const Points& samples(const std::string& name) {
+    static std::map<std::string, Points> cache;
+    auto it = cache.find(name);
+    if (it == cache.end())
+        it = cache
+                 .emplace(name, samplemap::project(
+                                    samplemap::read_carmen(samplemap::test::carmen_log(name)))
+                                    .points)
+                 .first;
+    return it->second;
+}
+
+/// points[offset], points[offset + step], ...: a deterministic subset spread over the log.
+Points every_nth(const Points& points, std::size_t step, std::size_t offset = 0) {
+    Points out;
+    for (std::size_t i = offset; i < points.size(); i += step)
+        out.push_back(points[i]);
+    return out;
+}
+
+/// Alg. 4.2 with all n·k terms and std::exp, for `iterations` mean updates. Each sample's η_i is
+/// taken relative to its largest term, which cancels in P(ω_j|x_i) = p(x_i|ω_j)/η_i (Eq. 4.20)
+/// and keeps η_i from underflowing; a mean whose posteriors all underflow keeps its place.
+Points exact_em(const Points& data, Points means, double sigma, int iterations) {
+    const double inv = 1.0 / (2 * sigma * sigma);
+    std::vector<double> p(means.size());
+    for (int iteration = 0; iteration < iterations; ++iteration) {
+        std::vector<Eigen::Vector3d> sums(means.size(), Eigen::Vector3d::Zero());
+        for (const Eigen::Vector2d& x : data) {
+            double nearest = std::numeric_limits<double>::infinity();
+            for (std::size_t j = 0; j < means.size(); ++j) {
+                p[j] = (x - means[j]).squaredNorm();
+                nearest = std::min(nearest, p[j]);
+            }
+            double eta = 0.0;
+            for (double& pj : p) {
+                pj = std::exp(-(pj - nearest) * inv);
+                eta += pj;
+            }
+            for (std::size_t j = 0; j < means.size(); ++j)
+                sums[j] += (p[j] / eta) * Eigen::Vector3d(1.0, x.x(), x.y());
+        }
+        for (std::size_t j = 0; j < means.size(); ++j)
+            if (sums[j].x() > 0.0) means[j] = sums[j].tail<2>() / sums[j].x();
+    }
+    return means;
+}
+
+double max_distance(const Points& a, const Points& b) {
+    double d = 0.0;
+    for (std::size_t j = 0; j < a.size(); ++j)
+        d = std::max(d, (a[j] - b[j]).norm());
+    return d;
+}
+
+FuzzyKMeansOptions fixed_iterations(double sigma, int iterations) {
+    FuzzyKMeansOptions options;
+    options.sigma = sigma;
+    options.epsilon = 0.0;  // never below: runs max_iterations
+    options.max_iterations = iterations;
+    return options;
+}
+
+// One component per cluster, 11 m apart: every posterior is 1 (or exactly 0, beyond the
+// cutoff), so the first M-step lands on the centroids and the second moves nothing. A mean
+// that no sample reaches keeps its place.
+TEST(FuzzyKMeans, OneMeanPerClusterGoesToItsCentroid) {
+    Points data;
+    for (const Eigen::Vector2d& centre : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(10.0, 5.0)})
+        for (const Eigen::Vector2d& offset :
+             {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.02, 0.01), Eigen::Vector2d(-0.02, -0.01),
+              Eigen::Vector2d(0.01, -0.03), Eigen::Vector2d(-0.01, 0.03)})
+            data.push_back(centre + offset);
+    const Eigen::Vector2d far(1000.0, -1000.0);
+    const FuzzyKMeansResult r = fuzzy_kmeans(data, {{0.04, -0.02}, {9.97, 5.03}, far});
+    ASSERT_EQ(r.means.size(), 3u);
+    EXPECT_NEAR(r.means[0].x(), 0.0, 1e-15);
+    EXPECT_NEAR(r.means[0].y(), 0.0, 1e-15);
+    EXPECT_NEAR(r.means[1].x(), 10.0, 1e-14);
+    EXPECT_NEAR(r.means[1].y(), 5.0, 1e-14);
+    EXPECT_EQ(r.means[2], far);
+    EXPECT_EQ(r.iterations, 2);
+    EXPECT_TRUE(r.converged);
+    ASSERT_EQ(r.log_likelihood.size(), 3u);
+    EXPECT_GT(r.log_likelihood[1], r.log_likelihood[0]);
+    EXPECT_EQ(r.log_likelihood[2], r.log_likelihood[1]);
+}
+
+// Two points ∓1 on a line and two means: by symmetry the means stay at ∓a, and Eq. 4.21 gives
+// a = P·1 − (1 − P)·1 with P = 1/(1 + e^(−2a/σ²)) the posterior of the nearer mean (Eq. 4.20),
+// that is a = tanh(a/σ²): for σ = 0.5, a = 0.99932...
+TEST(FuzzyKMeans, TwoMeansReachTheFixedPointOfEq421) {
+    const double sigma = 0.5;
+    FuzzyKMeansOptions options;
+    options.sigma = sigma;
+    options.epsilon = 1e-13;
+    const FuzzyKMeansResult r =
+        fuzzy_kmeans({{-1.0, 0.0}, {1.0, 0.0}}, {{-0.5, 0.0}, {0.3, 0.0}}, options);
+    EXPECT_TRUE(r.converged);
+    const double a = r.means[1].x();
+    EXPECT_NEAR(a, std::tanh(a / (sigma * sigma)), 1e-12);
+    EXPECT_NEAR(a, 0.99933, 1e-5);
+    EXPECT_NEAR(r.means[0].x(), -a, 1e-12);
+    EXPECT_NEAR(r.means[0].y(), 0.0, 1e-15);
+    EXPECT_NEAR(r.means[1].y(), 0.0, 1e-15);
+}
+
+TEST(FuzzyKMeans, EdgeCasesAndBadInput) {
+    const Points model = {{0.0, 0.0}, {1.0, 0.0}};
+    // No data: no weight anywhere, so nothing moves and the first iteration stops.
+    const FuzzyKMeansResult empty = fuzzy_kmeans({}, model);
+    EXPECT_EQ(empty.means, model);
+    EXPECT_EQ(empty.iterations, 1);
+    EXPECT_TRUE(empty.converged);
+    EXPECT_EQ(empty.log_likelihood, std::vector<double>(2, 0.0));
+    // No iterations: the initial means and their log-likelihood.
+    FuzzyKMeansOptions none;
+    none.max_iterations = 0;
+    const FuzzyKMeansResult zero = fuzzy_kmeans({{0.1, 0.0}}, model, none);
+    EXPECT_EQ(zero.means, model);
+    EXPECT_EQ(zero.iterations, 0);
+    EXPECT_FALSE(zero.converged);
+    ASSERT_EQ(zero.log_likelihood.size(), 1u);
+    EXPECT_EQ(zero.log_likelihood[0], samplemap::log_likelihood({{0.1, 0.0}}, model).value);
+
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    const Points data = {{0.0, 0.0}};
+    EXPECT_THROW(fuzzy_kmeans(data, {}), std::invalid_argument);
+    EXPECT_THROW(fuzzy_kmeans({{nan, 0.0}}, model), std::invalid_argument);
+    EXPECT_THROW(fuzzy_kmeans(data, {{0.0, inf}}), std::invalid_argument);
+    const auto with = [](auto set) {
+        FuzzyKMeansOptions o;
+        set(o);
+        return o;
+    };
+    for (const double bad : {0.0, -1.0, nan, inf})
+        EXPECT_THROW(fuzzy_kmeans(data, model, with([&](auto& o) { o.sigma = bad; })),
+                     std::invalid_argument);
+    for (const double bad : {-1e-9, nan, inf}) {
+        EXPECT_THROW(fuzzy_kmeans(data, model, with([&](auto& o) { o.epsilon = bad; })),
+                     std::invalid_argument);
+        EXPECT_THROW(fuzzy_kmeans(data, model, with([&](auto& o) { o.cutoff = bad; })),
+                     std::invalid_argument);
+    }
+    EXPECT_THROW(fuzzy_kmeans(data, model, with([](auto& o) { o.max_iterations = -1; })),
+                 std::invalid_argument);
+    EXPECT_THROW(fuzzy_kmeans(data, model, with([](auto& o) { o.threads = -1; })),
+                 std::invalid_argument);
+}
+
+struct ExactCase {
+    const char* log;
+    std::size_t data_size;
+    std::size_t model_size;
+    double sigma;
+};
+
+class FuzzyKMeansVsExactEM : public testing::TestWithParam<ExactCase> {};
+
+// A subset of a real log, a model of every (n/k)-th of its samples, ten iterations: the means
+// of the truncated EM and of the exact one agree to a micrometre, and the log-likelihood of
+// the result is the exact one's.
+TEST_P(FuzzyKMeansVsExactEM, AgreesToAMicrometre) {
+    const ExactCase& p = GetParam();
+    SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log(p.log));
+    const Points& all = samples(p.log);
+    const Points data = every_nth(all, all.size() / p.data_size);
+    const Points initial = every_nth(data, data.size() / p.model_size, 3);
+    constexpr int kIterations = 10;
+    const FuzzyKMeansResult fast =
+        fuzzy_kmeans(data, initial, fixed_iterations(p.sigma, kIterations));
+    ASSERT_EQ(fast.iterations, kIterations);
+    const Points exact = exact_em(data, initial, p.sigma, kIterations);
+    EXPECT_LE(max_distance(fast.means, exact), 1e-6);
+    EXPECT_GT(max_distance(fast.means, initial), 1e-3);  // the means did move
+    const double ll_exact = samplemap::log_likelihood_exact(data, fast.means, p.sigma);
+    EXPECT_NEAR(fast.log_likelihood.back(), ll_exact, 1e-9 * std::abs(ll_exact));
+}
+
+INSTANTIATE_TEST_SUITE_P(Radish, FuzzyKMeansVsExactEM,
+                         testing::Values(ExactCase{"intel", 10000, 100, 0.05},
+                                         ExactCase{"intel", 10000, 1000, 0.05},
+                                         ExactCase{"intel", 20000, 1000, 0.1},
+                                         ExactCase{"seattle", 10000, 100, 0.1},
+                                         ExactCase{"seattle", 10000, 1000, 0.05},
+                                         ExactCase{"seattle", 20000, 1000, 0.1}),
+                         [](const testing::TestParamInfo<ExactCase>& info) {
+                             const ExactCase& p = info.param;
+                             return std::string(p.log) + "_n" + std::to_string(p.data_size) + "_k" +
+                                    std::to_string(p.model_size) + "_sigma" +
+                                    std::to_string(static_cast<int>(p.sigma * 100)) + "cm";
+                         });
+
+// EM never lowers the likelihood (Dempster et al., 1977), up to the rounding of the sums and
+// the terms the truncation omits (at most 1e-12 nats per sample, |LL|/n ≈ 4 nats here, so
+// 1e-12·|LL| leaves room for both). The values reported are log_likelihood()'s for the same
+// means.
+TEST(FuzzyKMeans, LogLikelihoodNeverDecreases) {
+    for (const char* log : {"intel", "seattle"}) {
+        SCOPED_TRACE(log);
+        SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log(log));
+        const Points data = every_nth(samples(log), 4);
+        const Points initial = every_nth(data, 20, 7);
+        int calls = 0;
+        FuzzyKMeansOptions options;
+        options.max_iterations = 60;
+        options.progress = [&](int iteration, double, double) { EXPECT_EQ(iteration, ++calls); };
+        const FuzzyKMeansResult r = fuzzy_kmeans(data, initial, options);
+        ASSERT_EQ(r.log_likelihood.size(), static_cast<std::size_t>(r.iterations) + 1);
+        EXPECT_EQ(calls, r.iterations);
+        for (std::size_t t = 1; t < r.log_likelihood.size(); ++t)
+            EXPECT_GE(r.log_likelihood[t],
+                      r.log_likelihood[t - 1] - 1e-12 * std::abs(r.log_likelihood[t - 1]))
+                << "iteration " << t;
+        EXPECT_GT(r.log_likelihood.back(), r.log_likelihood.front() + 1.0);
+        const samplemap::LogLikelihood before = samplemap::log_likelihood(data, initial);
+        const samplemap::LogLikelihood after = samplemap::log_likelihood(data, r.means);
+        EXPECT_EQ(r.cutoff, before.cutoff);
+        EXPECT_NEAR(r.log_likelihood.front(), before.value, 1e-12 * std::abs(before.value));
+        EXPECT_NEAR(r.log_likelihood.back(), after.value, 1e-12 * std::abs(after.value));
+    }
+}
+
+// Chunks of a fixed size added in a fixed order: the same bits for any thread count.
+TEST(FuzzyKMeans, SameResultForAnyThreadCount) {
+    SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log("intel"));
+    const Points& data = samples("intel");
+    const Points initial = every_nth(data, 50);
+    FuzzyKMeansOptions options = fixed_iterations(0.05, 4);
+    options.threads = 1;
+    const FuzzyKMeansResult one = fuzzy_kmeans(data, initial, options);
+    for (const int threads : {2, 3}) {
+        options.threads = threads;
+        const FuzzyKMeansResult r = fuzzy_kmeans(data, initial, options);
+        EXPECT_EQ(r.means, one.means) << threads << " threads";
+        EXPECT_EQ(r.log_likelihood, one.log_likelihood) << threads << " threads";
+    }
+}
+
+// Alg. 4.2, line 17: iterations go on while some mean moves by epsilon or more, and the
+// iteration in which none does is the last. The shift reported is the largest move.
+TEST(FuzzyKMeans, StopsWhenNoMeanMovesByEpsilon) {
+    SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log("seattle"));
+    const Points data = every_nth(samples("seattle"), 8);
+    const Points initial = every_nth(data, 10);
+    FuzzyKMeansOptions options;
+    options.epsilon = 1e-3;
+    std::vector<double> shifts;
+    options.progress = [&](int, double, double shift) { shifts.push_back(shift); };
+    const FuzzyKMeansResult r = fuzzy_kmeans(data, initial, options);
+    ASSERT_TRUE(r.converged);
+    ASSERT_GE(r.iterations, 3);
+    ASSERT_EQ(shifts.size(), static_cast<std::size_t>(r.iterations));
+    for (int t = 0; t + 1 < r.iterations; ++t)
+        EXPECT_GE(shifts[t], options.epsilon) << "iteration " << t + 1;
+    EXPECT_LT(shifts.back(), options.epsilon);
+
+    // The same run cut one iteration short: its means are those before the last update.
+    FuzzyKMeansOptions shorter = fixed_iterations(options.sigma, r.iterations - 1);
+    const FuzzyKMeansResult before = fuzzy_kmeans(data, initial, shorter);
+    EXPECT_FALSE(before.converged);
+    EXPECT_DOUBLE_EQ(max_distance(r.means, before.means), shifts.back());
+    EXPECT_EQ(std::vector<double>(r.log_likelihood.begin(), r.log_likelihood.end() - 1),
+              before.log_likelihood);
+}
+
+}  // namespace
