@@ -78,9 +78,9 @@ TEST(ReduceCli, SizeTargetingReportsWhatItFound) {
 TEST(ReduceCli, OptimisersRaiseTheLikelihoodAndKeepTheSize) {
     const auto input = write_file("corner.log", corner_log()).string();
     const auto out = (scratch_dir() / "m.samplemap").string();
-    const auto run =
-        rawlog_reducer("reduce '" + input + "' --method fps --size 60 --optimise kmeans -o '" +
-                       out + "' --json --threads 1");
+    const auto run = rawlog_reducer("reduce '" + input +
+                                    "' --method fps --size 60 --optimise kmeans,fuzzy -o '" + out +
+                                    "' --json --threads 1");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     EXPECT_NE(run.out.find("\"size\": 60,"), std::string::npos) << run.out;
     const auto number_after = [&](const std::string& key) {
@@ -88,9 +88,11 @@ TEST(ReduceCli, OptimisersRaiseTheLikelihoodAndKeepTheSize) {
         EXPECT_NE(at, std::string::npos) << key;
         return std::stod(run.out.substr(at + key.size() + 4));
     };
+    // The first stage's numbers: k-means from the farthest-point start.
     EXPECT_GT(number_after("log_likelihood_after"), number_after("log_likelihood_before"));
+    EXPECT_NE(run.out.find("{\"name\": \"fuzzy\""), std::string::npos) << run.out;
     const std::string map = slurp(out);
-    EXPECT_NE(map.find("\noptimise kmeans\n"), std::string::npos);
+    EXPECT_NE(map.find("\noptimise kmeans,fuzzy\n"), std::string::npos);
     EXPECT_NE(map.find("\npoints 60\n"), std::string::npos);
     EXPECT_EQ(rawlog_reducer("reduce '" + input + "' --method gbs --optimise nope -o '" + out + "'")
                   .exit_code,

@@ -44,9 +44,12 @@ options:
                       report the nearest size when the exact one cannot be reached
   --seed N            ic, fps: seed of the random first sample (default 0)
   --optimise LIST     then improve the map with Chapter 4's optimisers, in order, e.g.
-                      --optimise kmeans (k-means, Alg. 4.1); each ends by snapping its means
-                      to distinct samples, so the map size stays
-  --sigma S           sigma of the Gaussians of the likelihood (Eq. 2.7), metres (default 0.05)
+                      --optimise kmeans,fuzzy: kmeans (Alg. 4.1), fuzzy (fuzzy k-means, EM,
+                      Alg. 4.2); each ends by snapping its means to distinct samples, so the
+                      map keeps its size and stays a subset of the data
+  --sigma S           sigma of the Gaussians (Eq. 2.7) of fuzzy k-means and of the reported
+                      log-likelihood, metres (default 0.05)
+  --epsilon E         fuzzy: stop when no mean moves E metres or more (default 0.01)
   --threads N         threads for the optimisers (default: all); results do not depend on it
   --export LIST       also write OUT.ply, OUT.txt and/or OUT.png, e.g. --export ply,png
   --json              print a JSON summary instead of text
@@ -71,7 +74,7 @@ int run_reduce(const std::vector<std::string>& args) {
         args, with_input_options({{"--json", "--quiet", "--help", "-h"},
                                   {"--method", "-o", "--output", "--resolution", "--origin",
                                    "--threshold", "--radius", "--size", "--seed", "--export",
-                                   "--optimise", "--sigma", "--threads"}}));
+                                   "--optimise", "--sigma", "--threads", "--epsilon"}}));
     if (cli.flag("--help") || cli.flag("-h")) {
         std::fputs(kReduceHelp, stdout);
         std::fputs(kInputOptionsHelp, stdout);
@@ -117,12 +120,14 @@ int run_reduce(const std::vector<std::string>& args) {
     if (const auto list = cli.value("--optimise"))
         for (const std::string& name : split(*list, ',')) {
             const auto o = samplemap::parse_optimiser(name);
-            if (!o) throw UsageError("unknown optimiser '" + name + "' (kmeans)");
+            if (!o) throw UsageError("unknown optimiser '" + name + "' (kmeans, fuzzy)");
             optimisers.push_back(*o);
         }
     samplemap::OptimiseOptions optimise_options;
     optimise_options.sigma = cli.number("--sigma", optimise_options.sigma);
     if (!(optimise_options.sigma > 0)) throw UsageError("--sigma must be positive");
+    optimise_options.epsilon = cli.number("--epsilon", optimise_options.epsilon);
+    if (!(optimise_options.epsilon >= 0)) throw UsageError("--epsilon must not be negative");
     const double threads = cli.number("--threads", 0);
     if (threads < 0 || threads != std::floor(threads) || threads > 1024)
         throw UsageError("--threads must be a whole number from 1 to 1024");
@@ -204,6 +209,7 @@ int run_reduce(const std::vector<std::string>& args) {
                      std::string(samplemap::optimiser_name(stage.optimiser));
         provenance.parameters.push_back({"optimise", chain});
         provenance.parameters.push_back({"sigma", round_trip_decimal(optimise_options.sigma)});
+        provenance.parameters.push_back({"epsilon", round_trip_decimal(optimise_options.epsilon)});
     }
     std::vector<std::pair<std::string, std::string>> files = {
         {*output, samplemap_text(input.samples, reduction.model, provenance)}};

@@ -1,5 +1,8 @@
 #include "samplemap/optimise.h"
 
+#include <cstdio>
+
+#include "samplemap/fuzzy_kmeans.h"
 #include "samplemap/kmeans.h"
 #include "samplemap/likelihood.h"
 #include "samplemap/snapping.h"
@@ -11,7 +14,8 @@ struct OptimiserName {
     Optimiser optimiser;
     const char* name;
 };
-constexpr OptimiserName kOptimiserNames[] = {{Optimiser::KMeans, "kmeans"}};
+constexpr OptimiserName kOptimiserNames[] = {{Optimiser::KMeans, "kmeans"},
+                                             {Optimiser::Fuzzy, "fuzzy"}};
 
 double model_log_likelihood(const std::vector<Eigen::Vector2d>& samples, const Model& model,
                             double sigma) {
@@ -47,6 +51,23 @@ Model optimise(const std::vector<Eigen::Vector2d>& samples, const Model& model, 
                     options.progress(iteration, std::to_string(changed) + " assignments changed");
                 };
             KMeansResult r = kmeans(samples, model_points(samples, model), k);
+            report.iterations = r.iterations;
+            means = std::move(r.means);
+            break;
+        }
+        case Optimiser::Fuzzy: {
+            FuzzyKMeansOptions f;
+            f.sigma = options.sigma;
+            f.epsilon = options.epsilon;
+            f.threads = options.threads;
+            if (options.progress)
+                f.progress = [&](int iteration, double ll, double shift) {
+                    char status[96];
+                    std::snprintf(status, sizeof(status),
+                                  "log-likelihood %.1f, largest move %.3g m", ll, shift);
+                    options.progress(iteration, status);
+                };
+            FuzzyKMeansResult r = fuzzy_kmeans(samples, model_points(samples, model), f);
             report.iterations = r.iterations;
             means = std::move(r.means);
             break;

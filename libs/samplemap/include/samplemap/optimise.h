@@ -10,15 +10,17 @@
 
 namespace samplemap {
 
-enum class Optimiser { KMeans };
+enum class Optimiser { KMeans, Fuzzy };
 
-/// "kmeans" (the names the command line uses); nullopt for anything else.
+/// "kmeans", "fuzzy" (the names the command line uses); nullopt for anything else.
 std::optional<Optimiser> parse_optimiser(const std::string& name);
 const char* optimiser_name(Optimiser optimiser);
 
 struct OptimiseOptions {
-    double sigma = 0.05;  ///< σ of the likelihood that is reported (Eq. 2.7)
-    int threads = 0;      ///< 0 = all hardware threads; results identical for any value
+    double sigma = 0.05;    ///< σ of the mixture (Eq. 2.7): fuzzy k-means' model, and the
+                            ///< likelihood that is reported
+    double epsilon = 0.01;  ///< fuzzy k-means: stop when no mean moves this far (metres)
+    int threads = 0;        ///< 0 = all hardware threads; results identical for any value
     /// Called after each iteration with (iteration, a short status such as "12 changed").
     std::function<void(int, const std::string&)> progress;
 };
