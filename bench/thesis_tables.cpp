@@ -1,8 +1,10 @@
-// Reproduces the optimiser experiments of Sec. 5.2-5.3 (Tables 5.1-5.6, Fig. 5.7): for each
-// reducer at the thesis's four reference sizes, the log-likelihood (σ = 5 cm) of the start and
-// after each optimiser, with iterations and seconds.
-// Usage: thesis_tables LOG SIZE... [--optimise kmeans,...]   e.g. the Sieg Hall sizes
-//        thesis_tables seattle-corrected.log.gz 2539 4028 9278 21290
+// Reproduces the optimiser experiments of Sec. 5.2-5.4 (Tables 5.1-5.6, Fig. 5.7, 5.12): for
+// each reducer at the thesis's four reference sizes, the log-likelihood (σ = 5 cm) of the start
+// and after each column's optimisers, with iterations and seconds. Every column starts from the
+// reducer's model; "kmeans>fuzzy" chains optimisers within a column.
+// Usage: thesis_tables LOG SIZE... [--columns kmeans,fuzzy,...]   e.g. the Sieg Hall sizes
+//        thesis_tables seattle-corrected.log.gz 2539 4028 9278 21290 --columns kmeans,fuzzy
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -13,28 +15,42 @@
 #include "samplemap/optimise.h"
 #include "samplemap/reduce.h"
 
+namespace {
+
+std::vector<std::string> split(const std::string& text, char separator) {
+    std::vector<std::string> parts;
+    for (std::size_t start = 0; start <= text.size();) {
+        const std::size_t end = std::min(text.find(separator, start), text.size());
+        parts.push_back(text.substr(start, end - start));
+        start = end + 1;
+    }
+    return parts;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
     if (argc < 3) {
-        std::fprintf(stderr, "usage: thesis_tables LOG SIZE... [--optimise kmeans,...]\n");
+        std::fprintf(stderr, "usage: thesis_tables LOG SIZE... [--columns kmeans,fuzzy,...]\n");
         return 2;
     }
     try {
         std::vector<std::size_t> sizes;
-        std::vector<samplemap::Optimiser> chain = {samplemap::Optimiser::KMeans};
+        std::vector<std::string> columns = {"kmeans"};
         for (int a = 2; a < argc; ++a) {
             const std::string arg = argv[a];
-            if (arg == "--optimise" && a + 1 < argc) {
-                chain.clear();
-                std::string list = argv[++a];
-                for (std::size_t start = 0; start <= list.size();) {
-                    const std::size_t end = std::min(list.find(',', start), list.size());
-                    const auto o = samplemap::parse_optimiser(list.substr(start, end - start));
-                    if (!o) throw std::runtime_error("unknown optimiser in " + list);
-                    chain.push_back(*o);
-                    start = end + 1;
-                }
-            } else {
+            if (arg == "--columns" && a + 1 < argc)
+                columns = split(argv[++a], ',');
+            else
                 sizes.push_back(std::stoul(arg));
+        }
+        std::vector<std::vector<samplemap::Optimiser>> chains;
+        for (const std::string& column : columns) {
+            chains.emplace_back();
+            for (const std::string& name : split(column, '>')) {
+                const auto o = samplemap::parse_optimiser(name);
+                if (!o) throw std::runtime_error("unknown optimiser " + name);
+                chains.back().push_back(*o);
             }
         }
         const auto log = samplemap::mrpt_adapter::read_log(argv[1]);
@@ -42,33 +58,36 @@ int main(int argc, char** argv) {
         std::printf("%s: %zu samples; log-likelihood at sigma 0.05 m (2-D normaliser)\n", argv[1],
                     samples.size());
         std::printf("%-4s %7s %14s", "", "size", "start LL");
-        for (const auto o : chain)
-            std::printf("   %-8s %14s %5s %8s", samplemap::optimiser_name(o), "LL", "iter",
-                        "seconds");
+        for (const std::string& column : columns)
+            std::printf("   %-12s %12s %5s %7s", column.c_str(), "LL", "iter", "seconds");
         std::printf("\n");
         for (const char* method : {"gbs", "ic", "fps", "ogs"}) {
             for (std::size_t size : sizes) {
                 samplemap::ReduceOptions ro;
                 ro.method = *samplemap::parse_reduce_method(method);
                 ro.size = size;
-                const auto reduction = samplemap::reduce(log, samples, ro);
-                samplemap::Model model = reduction.model;
-                std::vector<samplemap::OptimiseReport> reports;
-                std::vector<double> seconds;
-                for (const auto o : chain) {
+                const auto start_model = samplemap::reduce(log, samples, ro).model;
+                std::printf("%-4s %7zu", method, start_model.size());
+                bool first = true;
+                for (const auto& chain : chains) {
+                    samplemap::Model model = start_model;
                     samplemap::OptimiseReport report;
+                    int iterations = 0;
+                    double start_ll = 0.0;
                     const auto start = std::chrono::steady_clock::now();
-                    model = samplemap::optimise(samples.points, model, o, {}, report);
-                    seconds.push_back(
+                    for (const auto o : chain) {
+                        model = samplemap::optimise(samples.points, model, o, {}, report);
+                        if (iterations == 0) start_ll = report.log_likelihood_before;
+                        iterations += report.iterations;
+                    }
+                    const double seconds =
                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-                            .count());
-                    reports.push_back(report);
+                            .count();
+                    if (first) std::printf(" %14.1f", start_ll);
+                    first = false;
+                    std::printf("   %-12s %12.1f %5d %7.2f", "", report.log_likelihood_after,
+                                iterations, seconds);
                 }
-                std::printf("%-4s %7zu %14.1f", method, reduction.model.size(),
-                            reports.front().log_likelihood_before);
-                for (std::size_t s = 0; s < chain.size(); ++s)
-                    std::printf("   %-8s %14.1f %5d %8.2f", "", reports[s].log_likelihood_after,
-                                reports[s].iterations, seconds[s]);
                 std::printf("\n");
                 std::fflush(stdout);
             }
