@@ -9,51 +9,20 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
-#include <cstdlib>
-#include <map>
-#include <string>
 #include <vector>
 
+#include "bench_data.h"
 #include "samplemap/fuzzy_kmeans.h"
 #include "samplemap/likelihood.h"
-#include "samplemap/mrpt/log_reader.h"
-#include "samplemap/reduce.h"
 #include "samplemap/snapping.h"
 
 namespace {
 
-const samplemap::ScanLog& intel_log() {
-    static const samplemap::ScanLog log = [] {
-        const char* dir = std::getenv("SAMPLEMAP_DATA_DIR");
-        return samplemap::mrpt_adapter::read_log(std::string(dir ? dir : "../shared/datasets") +
-                                                 "/carmen/intel-corrected.log.gz");
-    }();
-    return log;
-}
-
-const samplemap::SampleSet& intel() {
-    static const samplemap::SampleSet samples = samplemap::project(intel_log());
-    return samples;
-}
-
-/// Grid sampling at the resolution whose size is nearest k (the thesis's reference sizes).
-const std::vector<Eigen::Vector2d>& initial_means(std::size_t k) {
-    static std::map<std::size_t, std::vector<Eigen::Vector2d>> cache;
-    auto it = cache.find(k);
-    if (it == cache.end()) {
-        samplemap::ReduceOptions options;
-        options.size = k;
-        const samplemap::Model model = samplemap::reduce(intel_log(), intel(), options).model;
-        it = cache.emplace(k, samplemap::model_points(intel().points, model)).first;
-    }
-    return it->second;
-}
-
 // Arguments: k, threads, ε in micrometres.
 void BM_fuzzy_kmeans(benchmark::State& state) {
-    const std::vector<Eigen::Vector2d>& data = intel().points;
+    const std::vector<Eigen::Vector2d>& data = samplemap::bench::intel_samples().points;
     const std::vector<Eigen::Vector2d>& initial =
-        initial_means(static_cast<std::size_t>(state.range(0)));
+        samplemap::bench::intel_grid_model(static_cast<std::size_t>(state.range(0)));
     samplemap::FuzzyKMeansOptions options;
     options.threads = static_cast<int>(state.range(1));
     options.epsilon = 1e-6 * static_cast<double>(state.range(2));

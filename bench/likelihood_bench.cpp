@@ -16,26 +16,19 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <numeric>
 #include <random>
 #include <string>
 #include <vector>
 
-#include "samplemap/carmen_reader.h"
+#include "bench_data.h"
 #include "samplemap/likelihood.h"
-#include "samplemap/projection.h"
 
 namespace {
 
 constexpr std::size_t kModelSize = 6970;
 constexpr double kSigma = 0.05;
-
-std::string intel_path() {
-    const char* dir = std::getenv("SAMPLEMAP_DATA_DIR");
-    return std::string(dir ? dir : "../shared/datasets") + "/carmen/intel-corrected.log.gz";
-}
 
 struct Problem {
     std::vector<Eigen::Vector2d> data;
@@ -45,7 +38,7 @@ struct Problem {
 const Problem& problem() {
     static const Problem p = [] {
         Problem q;
-        q.data = samplemap::project(samplemap::read_carmen(intel_path())).points;
+        q.data = samplemap::bench::intel_samples().points;
         std::vector<std::uint32_t> order(q.data.size());
         std::iota(order.begin(), order.end(), 0u);
         std::mt19937 rng(1);

@@ -10,9 +10,9 @@
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/obs/carmen_log_tools.h>
 
-#include <cstdlib>
 #include <sstream>
 
+#include "bench_data.h"
 #include "samplemap/dataset_stats.h"
 #include "samplemap/file_reader.h"
 #include "samplemap/mrpt/log_reader.h"
@@ -20,13 +20,8 @@
 
 namespace {
 
-std::string intel_path() {
-    const char* dir = std::getenv("SAMPLEMAP_DATA_DIR");
-    return std::string(dir ? dir : "../shared/datasets") + "/carmen/intel-corrected.log.gz";
-}
-
 void BM_samplemap_read_project_stats(benchmark::State& state) {
-    const std::string path = intel_path();
+    const std::string path = samplemap::bench::carmen_log_path("intel");
     std::size_t samples = 0;
     for (auto _ : state) {
         const auto log = samplemap::mrpt_adapter::read_log(path);
@@ -39,7 +34,7 @@ void BM_samplemap_read_project_stats(benchmark::State& state) {
 }
 
 void BM_mrpt_carmen_to_points_map(benchmark::State& state) {
-    const std::string path = intel_path();
+    const std::string path = samplemap::bench::carmen_log_path("intel");
     std::size_t points = 0;
     for (auto _ : state) {
         std::istringstream text(samplemap::read_input_file(path));

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "bench_data.h"
 #include "samplemap/farthest_point_sampling.h"
 #include "samplemap/grid_sampling.h"
 #include "samplemap/incremental_clustering.h"
@@ -48,18 +49,10 @@ double peak_heap_mb(F&& run) {
     return static_cast<double>(heap_peak - base) / 1e6;
 }
 
-const samplemap::ScanLog& intel_log() {
-    static const samplemap::ScanLog log = [] {
-        const char* dir = std::getenv("SAMPLEMAP_DATA_DIR");
-        return samplemap::mrpt_adapter::read_log(std::string(dir ? dir : "../shared/datasets") +
-                                                 "/carmen/intel-corrected.log.gz");
-    }();
-    return log;
-}
+using samplemap::bench::intel_log;
 
 const samplemap::SampleSet& intel() {
-    static const samplemap::SampleSet samples = samplemap::project(intel_log());
-    return samples;
+    return samplemap::bench::intel_samples();
 }
 
 void BM_gbs_5cm(benchmark::State& state) {
