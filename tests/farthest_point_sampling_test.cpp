@@ -45,11 +45,6 @@ Model fps(const Points& points, std::size_t k, std::int64_t first, double cell =
     return samplemap::farthest_point_sampling(points, o).order;
 }
 
-Points real_samples(const std::string& name) {
-    return samplemap::project(samplemap::mrpt_adapter::read_log(samplemap::test::carmen_log(name)))
-        .points;
-}
-
 TEST(FarthestPointSampling, HandExample) {
     // From 0: the farthest is 3 (x = 10), then 2 (x = 6 is 4 from 10, 6 from 0), then 1.
     const Points points = {{0, 0}, {2, 0}, {6, 0}, {10, 0}};
@@ -102,7 +97,7 @@ class FarthestPointRealData : public ::testing::TestWithParam<const char*> {};
 TEST_P(FarthestPointRealData, MatchesNaive) {
     const std::string path = samplemap::test::carmen_log(GetParam());
     SAMPLEMAP_REQUIRE_FILE(path);
-    const Points all = real_samples(GetParam());
+    const Points& all = samplemap::test::carmen_samples(GetParam());
     // Every third sample keeps the naive reference quick while keeping the real structure.
     Points points;
     for (std::size_t i = 0; i < all.size(); i += 3)

@@ -24,27 +24,6 @@ using samplemap::FuzzyKMeansOptions;
 using samplemap::FuzzyKMeansResult;
 using Points = std::vector<Eigen::Vector2d>;
 
-/// The samples of a shared CARMEN log, read once per test run.
-const Points& samples(const std::string& name) {
-    static std::map<std::string, Points> cache;
-    auto it = cache.find(name);
-    if (it == cache.end())
-        it = cache
-                 .emplace(name, samplemap::project(
-                                    samplemap::read_carmen(samplemap::test::carmen_log(name)))
-                                    .points)
-                 .first;
-    return it->second;
-}
-
-/// points[offset], points[offset + step], ...: a deterministic subset spread over the log.
-Points every_nth(const Points& points, std::size_t step, std::size_t offset = 0) {
-    Points out;
-    for (std::size_t i = offset; i < points.size(); i += step)
-        out.push_back(points[i]);
-    return out;
-}
-
 /// Alg. 4.2 with all n·k terms and std::exp, for `iterations` mean updates. Each sample's η_i is
 /// taken relative to its largest term, which cancels in P(ω_j|x_i) = p(x_i|ω_j)/η_i (Eq. 4.20)
 /// and keeps η_i from underflowing; a mean whose posteriors all underflow keeps its place.
@@ -191,9 +170,9 @@ class FuzzyKMeansVsExactEM : public testing::TestWithParam<ExactCase> {};
 TEST_P(FuzzyKMeansVsExactEM, AgreesToAMicrometre) {
     const ExactCase& p = GetParam();
     SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log(p.log));
-    const Points& all = samples(p.log);
-    const Points data = every_nth(all, all.size() / p.data_size);
-    const Points initial = every_nth(data, data.size() / p.model_size, 3);
+    const Points& all = samplemap::test::carmen_samples(p.log);
+    const Points data = samplemap::test::every_nth(all, all.size() / p.data_size);
+    const Points initial = samplemap::test::every_nth(data, data.size() / p.model_size, 3);
     constexpr int kIterations = 10;
     const FuzzyKMeansResult fast =
         fuzzy_kmeans(data, initial, fixed_iterations(p.sigma, kIterations));
@@ -227,8 +206,8 @@ TEST(FuzzyKMeans, LogLikelihoodNeverDecreases) {
     for (const char* log : {"intel", "seattle"}) {
         SCOPED_TRACE(log);
         SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log(log));
-        const Points data = every_nth(samples(log), 4);
-        const Points initial = every_nth(data, 20, 7);
+        const Points data = samplemap::test::every_nth(samplemap::test::carmen_samples(log), 4);
+        const Points initial = samplemap::test::every_nth(data, 20, 7);
         int calls = 0;
         FuzzyKMeansOptions options;
         options.max_iterations = 60;
@@ -252,8 +231,8 @@ TEST(FuzzyKMeans, LogLikelihoodNeverDecreases) {
 // Chunks of a fixed size added in a fixed order: the same bits for any thread count.
 TEST(FuzzyKMeans, SameResultForAnyThreadCount) {
     SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log("intel"));
-    const Points& data = samples("intel");
-    const Points initial = every_nth(data, 50);
+    const Points& data = samplemap::test::carmen_samples("intel");
+    const Points initial = samplemap::test::every_nth(data, 50);
     FuzzyKMeansOptions options = fixed_iterations(0.05, 4);
     options.threads = 1;
     const FuzzyKMeansResult one = fuzzy_kmeans(data, initial, options);
@@ -269,8 +248,8 @@ TEST(FuzzyKMeans, SameResultForAnyThreadCount) {
 // iteration in which none does is the last. The shift reported is the largest move.
 TEST(FuzzyKMeans, StopsWhenNoMeanMovesByEpsilon) {
     SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log("seattle"));
-    const Points data = every_nth(samples("seattle"), 8);
-    const Points initial = every_nth(data, 10);
+    const Points data = samplemap::test::every_nth(samplemap::test::carmen_samples("seattle"), 8);
+    const Points initial = samplemap::test::every_nth(data, 10);
     FuzzyKMeansOptions options;
     options.epsilon = 1e-3;
     std::vector<double> shifts;

@@ -67,18 +67,6 @@ Lloyd brute_force_lloyd(const Points& data, Points means, int max_iterations = 1
     return r;
 }
 
-Points every_nth(const Points& points, std::size_t step, std::size_t offset = 0) {
-    Points out;
-    for (std::size_t i = offset; i < points.size(); i += step)
-        out.push_back(points[i]);
-    return out;
-}
-
-Points real_samples(const char* name) {
-    return samplemap::project(samplemap::mrpt_adapter::read_log(samplemap::test::carmen_log(name)))
-        .points;
-}
-
 TEST(KMeans, HandExample) {
     // Two clusters around (0, 0) and (10, 0); the means start inside the left one.
     const Points data = {{-1, 0}, {1, 0}, {0, 1}, {9, 0}, {11, 0}, {10, 1}};
@@ -105,7 +93,7 @@ TEST(KMeans, MatchesBruteForceOnRandomClusters) {
         for (int i = 0; i < 50; ++i)
             data.push_back(centre + Eigen::Vector2d(g(rng), g(rng)));
     }
-    const Points initial = every_nth(data, 37);
+    const Points initial = samplemap::test::every_nth(data, 37);
     const auto fast = samplemap::kmeans(data, initial);
     const auto slow = brute_force_lloyd(data, initial);
     EXPECT_EQ(fast.iterations, slow.iterations);
@@ -118,9 +106,9 @@ class KMeansRealData : public ::testing::TestWithParam<const char*> {};
 TEST_P(KMeansRealData, MatchesBruteForceLloyd) {
     const std::string path = samplemap::test::carmen_log(GetParam());
     SAMPLEMAP_REQUIRE_FILE(path);
-    const Points data = every_nth(real_samples(GetParam()), 8);
+    const Points data = samplemap::test::every_nth(samplemap::test::carmen_samples(GetParam()), 8);
     for (std::size_t step : {25u, 60u}) {
-        const Points initial = every_nth(data, step, 3);
+        const Points initial = samplemap::test::every_nth(data, step, 3);
         const auto fast = samplemap::kmeans(data, initial);
         const auto slow = brute_force_lloyd(data, initial);
         EXPECT_EQ(fast.iterations, slow.iterations) << "k " << initial.size();
@@ -137,8 +125,8 @@ TEST_P(KMeansRealData, MatchesBruteForceLloyd) {
 TEST_P(KMeansRealData, ErrorFallsAndLikelihoodRisesEveryIteration) {
     const std::string path = samplemap::test::carmen_log(GetParam());
     SAMPLEMAP_REQUIRE_FILE(path);
-    const Points data = every_nth(real_samples(GetParam()), 16);
-    const Points initial = every_nth(data, 30, 1);
+    const Points data = samplemap::test::every_nth(samplemap::test::carmen_samples(GetParam()), 16);
+    const Points initial = samplemap::test::every_nth(data, 30, 1);
     double sse = samplemap::squared_error(data, initial);
     double ll = samplemap::log_likelihood(data, initial).value;
     const int iterations = samplemap::kmeans(data, initial).iterations;
@@ -170,8 +158,8 @@ TEST(Snapping, TakesTheNearestFreeSample) {
 TEST(Snapping, GivesDistinctSamplesOnRealData) {
     const std::string path = samplemap::test::carmen_log("intel");
     SAMPLEMAP_REQUIRE_FILE(path);
-    const Points data = real_samples("intel");
-    Points means = every_nth(data, 10);
+    const Points data = samplemap::test::carmen_samples("intel");
+    Points means = samplemap::test::every_nth(data, 10);
     means.insert(means.end(), means.begin(), means.begin() + 500);  // collapsed means
     const auto model = samplemap::snap_to_distinct_samples(data, means);
     ASSERT_EQ(model.size(), means.size());

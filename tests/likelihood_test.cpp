@@ -46,19 +46,6 @@ Points random_subset(const Points& points, std::size_t count, unsigned seed) {
     return subset;
 }
 
-/// The samples of a shared CARMEN log, read once per test run.
-const Points& samples(const std::string& name) {
-    static std::map<std::string, Points> cache;
-    auto it = cache.find(name);
-    if (it == cache.end())
-        it = cache
-                 .emplace(name, samplemap::project(
-                                    samplemap::read_carmen(samplemap::test::carmen_log(name)))
-                                    .points)
-                 .first;
-    return it->second;
-}
-
 TEST(Likelihood, OneComponentByHand) {
     // σ = 0.1: a sample on the mean has ln(1/(2π·0.01)); one 0.1 m away loses 1/2 nat.
     const Points data = {{0.0, 0.0}, {0.1, 0.0}};
@@ -169,7 +156,7 @@ class FastVsExact : public testing::TestWithParam<RealCase> {};
 TEST_P(FastVsExact, AgreeWithinTheBound) {
     const RealCase& p = GetParam();
     SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log(p.log));
-    const Points& all = samples(p.log);
+    const Points& all = samplemap::test::carmen_samples(p.log);
     for (const unsigned seed : {1u, 2u}) {
         SCOPED_TRACE(testing::Message() << "seed " << seed);
         const Points data = random_subset(all, 20000, seed);

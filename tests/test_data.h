@@ -6,7 +6,12 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <string>
+#include <vector>
+
+#include "samplemap/carmen_reader.h"
+#include "samplemap/projection.h"
 
 namespace samplemap::test {
 
@@ -24,6 +29,24 @@ inline std::string carmen_log(const std::string& name) {
 /// Path of a file installed by Debian's mrpt-common.
 inline std::string mrpt_dataset(const std::string& file) {
     return "/usr/share/mrpt/datasets/" + file;
+}
+
+/// The samples of a shared CARMEN log (0 < d <= 10 m), read once per test process.
+inline const std::vector<Eigen::Vector2d>& carmen_samples(const std::string& name) {
+    static std::map<std::string, std::vector<Eigen::Vector2d>> cache;
+    auto it = cache.find(name);
+    if (it == cache.end())
+        it = cache.emplace(name, project(read_carmen(carmen_log(name))).points).first;
+    return it->second;
+}
+
+/// points[offset], points[offset + step], ...: a deterministic subset spread over the log.
+inline std::vector<Eigen::Vector2d> every_nth(const std::vector<Eigen::Vector2d>& points,
+                                              std::size_t step, std::size_t offset = 0) {
+    std::vector<Eigen::Vector2d> out;
+    for (std::size_t i = offset; i < points.size(); i += step)
+        out.push_back(points[i]);
+    return out;
 }
 
 }  // namespace samplemap::test
