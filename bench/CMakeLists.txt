@@ -18,6 +18,9 @@ target_include_directories(reducers_bench SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS}
 target_link_libraries(reducers_bench PRIVATE ${OCTOMAP_LIBRARIES})
 
 # The raw points the peers read, and PCL's down-samplers (bench/peers installs libpcl-dev).
+add_executable(annealing_bench annealing_bench.cpp)
+target_link_libraries(annealing_bench PRIVATE samplemap::samplemap)
+samplemap_warnings(annealing_bench)
 add_executable(thesis_tables thesis_tables.cpp)
 target_link_libraries(thesis_tables PRIVATE samplemap::samplemap)
 samplemap_warnings(thesis_tables)
