@@ -99,6 +99,34 @@ TEST(ReduceCli, OptimisersRaiseTheLikelihoodAndKeepTheSize) {
               2);
 }
 
+TEST(ReduceCli, AnnealingIsSeededAndRaisesTheLikelihood) {
+    const auto input = write_file("corner.log", corner_log()).string();
+    const auto a = (scratch_dir() / "a.samplemap").string(),
+               b = (scratch_dir() / "b.samplemap").string();
+    std::string json;
+    for (const auto& out : {a, b}) {
+        const auto run =
+            rawlog_reducer("reduce '" + input +
+                           "' --method fps --size 40 --optimise sa --sa-iterations 3000 "
+                           "--seed 4 --json -o '" +
+                           out + "'");
+        ASSERT_EQ(run.exit_code, 0) << run.err;
+        json = run.out;
+    }
+    EXPECT_EQ(slurp(a), slurp(b));
+    EXPECT_NE(json.find("\"name\": \"sa\", \"iterations\": 3000"), std::string::npos) << json;
+    const auto number_after = [&](const std::string& key) {
+        return std::stod(json.substr(json.find("\"" + key + "\": ") + key.size() + 4));
+    };
+    EXPECT_GE(number_after("log_likelihood_after"), number_after("log_likelihood_before"));
+    for (const std::string bad : {" --sa-cooling 1", " --sa-proposal far", " --sa-acceptance 0"})
+        EXPECT_EQ(rawlog_reducer("reduce '" + input + "' --method fps --size 40 --optimise sa" +
+                                 bad + " -o '" + a + "'")
+                      .exit_code,
+                  2)
+            << bad;
+}
+
 TEST(ReduceCli, SameSeedSameMap) {
     const auto input = write_file("corner.log", corner_log()).string();
     const auto a = (scratch_dir() / "a.samplemap").string(),

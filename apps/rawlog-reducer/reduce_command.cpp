@@ -44,12 +44,20 @@ options:
                       report the nearest size when the exact one cannot be reached
   --seed N            ic, fps: seed of the random first sample (default 0)
   --optimise LIST     then improve the map with Chapter 4's optimisers, in order, e.g.
-                      --optimise kmeans,fuzzy: kmeans (Alg. 4.1), fuzzy (fuzzy k-means, EM,
-                      Alg. 4.2); each ends by snapping its means to distinct samples, so the
-                      map keeps its size and stays a subset of the data
+                      --optimise kmeans,fuzzy,sa: kmeans (Alg. 4.1), fuzzy (fuzzy k-means,
+                      EM, Alg. 4.2), each ending by snapping its means to distinct samples,
+                      and sa (simulated annealing, Alg. 4.3, seeded by --seed), which returns
+                      the best map it saw; the map keeps its size and stays a subset of the data
   --sigma S           sigma of the Gaussians (Eq. 2.7) of fuzzy k-means and of the reported
                       log-likelihood, metres (default 0.05)
   --epsilon E         fuzzy: stop when no mean moves E metres or more (default 0.01)
+  --sa-cooling A      sa: t <- A t every --sa-steps moves (default 0.95, Sec. 5.4)
+  --sa-steps M        sa: moves per temperature (default: the map size k)
+  --sa-final-temperature T   sa: stop when t < T (default 0.05)
+  --sa-acceptance P   sa: t0 makes a mean worse trial move accepted with P (default e^-1)
+  --sa-proposal X     sa: uniform (the thesis's: any sample) or local (near the removed one)
+  --sa-iterations N   sa: at most N moves (default: the whole schedule)
+  --sa-seconds S      sa: at most S seconds (then the result depends on the machine)
   --threads N         threads for the optimisers (default: all); results do not depend on it
   --export LIST       also write OUT.ply, OUT.txt and/or OUT.png, e.g. --export ply,png
   --json              print a JSON summary instead of text
@@ -70,11 +78,28 @@ bool same_file(const std::string& a, const std::string& b) {
 }
 
 int run_reduce(const std::vector<std::string>& args) {
-    const CommandLine cli(
-        args, with_input_options({{"--json", "--quiet", "--help", "-h"},
-                                  {"--method", "-o", "--output", "--resolution", "--origin",
-                                   "--threshold", "--radius", "--size", "--seed", "--export",
-                                   "--optimise", "--sigma", "--threads", "--epsilon"}}));
+    const CommandLine cli(args, with_input_options({{"--json", "--quiet", "--help", "-h"},
+                                                    {"--method",
+                                                     "-o",
+                                                     "--output",
+                                                     "--resolution",
+                                                     "--origin",
+                                                     "--threshold",
+                                                     "--radius",
+                                                     "--size",
+                                                     "--seed",
+                                                     "--export",
+                                                     "--optimise",
+                                                     "--sigma",
+                                                     "--threads",
+                                                     "--epsilon",
+                                                     "--sa-cooling",
+                                                     "--sa-steps",
+                                                     "--sa-final-temperature",
+                                                     "--sa-acceptance",
+                                                     "--sa-proposal",
+                                                     "--sa-iterations",
+                                                     "--sa-seconds"}}));
     if (cli.flag("--help") || cli.flag("-h")) {
         std::fputs(kReduceHelp, stdout);
         std::fputs(kInputOptionsHelp, stdout);
@@ -120,7 +145,7 @@ int run_reduce(const std::vector<std::string>& args) {
     if (const auto list = cli.value("--optimise"))
         for (const std::string& name : split(*list, ',')) {
             const auto o = samplemap::parse_optimiser(name);
-            if (!o) throw UsageError("unknown optimiser '" + name + "' (kmeans, fuzzy)");
+            if (!o) throw UsageError("unknown optimiser '" + name + "' (kmeans, fuzzy, sa)");
             optimisers.push_back(*o);
         }
     samplemap::OptimiseOptions optimise_options;
@@ -128,6 +153,33 @@ int run_reduce(const std::vector<std::string>& args) {
     if (!(optimise_options.sigma > 0)) throw UsageError("--sigma must be positive");
     optimise_options.epsilon = cli.number("--epsilon", optimise_options.epsilon);
     if (!(optimise_options.epsilon >= 0)) throw UsageError("--epsilon must not be negative");
+    samplemap::AnnealingOptions& sa = optimise_options.annealing;
+    sa.cooling = cli.number("--sa-cooling", sa.cooling);
+    if (!(sa.cooling > 0 && sa.cooling < 1)) throw UsageError("--sa-cooling must be in (0, 1)");
+    sa.final_temperature = cli.number("--sa-final-temperature", sa.final_temperature);
+    if (!(sa.final_temperature > 0)) throw UsageError("--sa-final-temperature must be positive");
+    sa.initial_acceptance = cli.number("--sa-acceptance", sa.initial_acceptance);
+    if (!(sa.initial_acceptance > 0 && sa.initial_acceptance < 1))
+        throw UsageError("--sa-acceptance must be in (0, 1)");
+    sa.max_seconds = cli.number("--sa-seconds", 0.0);
+    if (!(sa.max_seconds >= 0)) throw UsageError("--sa-seconds must not be negative");
+    const auto count = [&](const char* option) {
+        const double v = cli.number(option, 0.0);
+        if (v < 0 || v != std::floor(v) || v > 1e18)
+            throw UsageError(std::string(option) + " must be a count");
+        return static_cast<std::uint64_t>(v);
+    };
+    sa.max_iterations = count("--sa-iterations");
+    sa.steps_per_temperature = static_cast<std::size_t>(count("--sa-steps"));
+    sa.seed = options.seed;
+    if (const auto proposal = cli.value("--sa-proposal")) {
+        if (*proposal == "uniform")
+            sa.proposal = samplemap::AnnealingProposal::Uniform;
+        else if (*proposal == "local")
+            sa.proposal = samplemap::AnnealingProposal::Local;
+        else
+            throw UsageError("--sa-proposal is uniform or local, not '" + *proposal + "'");
+    }
     const double threads = cli.number("--threads", 0);
     if (threads < 0 || threads != std::floor(threads) || threads > 1024)
         throw UsageError("--threads must be a whole number from 1 to 1024");
@@ -160,6 +212,8 @@ int run_reduce(const std::vector<std::string>& args) {
                          parameter_name, *options.size, run, parameter, size);
         };
     samplemap::Reduction reduction = samplemap::reduce(input.log, input.samples, options);
+    const double reduce_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (show_progress && options.size) std::fputc('\n', stderr);
 
     struct Stage {
@@ -254,7 +308,7 @@ int run_reduce(const std::vector<std::string>& args) {
             std::printf(", %s %.6g m", parameter_name, reduction.parameter);
         if (options.size && options.method != samplemap::ReduceMethod::FarthestPoint)
             std::printf(" (asked for %zu; %d reducer runs)", *options.size, reduction.evaluations);
-        std::printf(", %.2f s\n", seconds);
+        std::printf(", %.2f s\n", reduce_seconds);
         for (const Stage& stage : stages)
             std::printf("  %s: %d iterations, log-likelihood %.1f -> %.1f (sigma %g m), %.2f s\n",
                         samplemap::optimiser_name(stage.optimiser), stage.report.iterations,
@@ -262,6 +316,7 @@ int run_reduce(const std::vector<std::string>& args) {
                         optimise_options.sigma, stage.seconds);
         for (const std::string& o : outputs)
             std::printf("  wrote %s\n", o.c_str());
+        if (!stages.empty()) std::printf("  %.2f s in all\n", seconds);
     }
     return 0;
 }

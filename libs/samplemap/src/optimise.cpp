@@ -14,8 +14,8 @@ struct OptimiserName {
     Optimiser optimiser;
     const char* name;
 };
-constexpr OptimiserName kOptimiserNames[] = {{Optimiser::KMeans, "kmeans"},
-                                             {Optimiser::Fuzzy, "fuzzy"}};
+constexpr OptimiserName kOptimiserNames[] = {
+    {Optimiser::KMeans, "kmeans"}, {Optimiser::Fuzzy, "fuzzy"}, {Optimiser::Annealing, "sa"}};
 
 double model_log_likelihood(const std::vector<Eigen::Vector2d>& samples, const Model& model,
                             double sigma) {
@@ -71,6 +71,21 @@ Model optimise(const std::vector<Eigen::Vector2d>& samples, const Model& model, 
             report.iterations = r.iterations;
             means = std::move(r.means);
             break;
+        }
+        case Optimiser::Annealing: {
+            AnnealingOptions a = options.annealing;
+            a.sigma = options.sigma;
+            if (options.progress)
+                a.progress = [&](std::uint64_t iteration, double temperature, double ll) {
+                    char status[96];
+                    std::snprintf(status, sizeof(status), "temperature %.4g, log-likelihood %.1f",
+                                  temperature, ll);
+                    options.progress(static_cast<int>(iteration), status);
+                };
+            const AnnealingResult r = simulated_annealing(samples, model, a);
+            report.iterations = static_cast<int>(r.iterations);
+            report.log_likelihood_after = r.best_log_likelihood;
+            return r.best;
         }
     }
     Model snapped = snap_to_distinct_samples(samples, means);

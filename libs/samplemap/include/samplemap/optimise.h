@@ -6,13 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "samplemap/simulated_annealing.h"
 #include "samplemap/types.h"
 
 namespace samplemap {
 
-enum class Optimiser { KMeans, Fuzzy };
+enum class Optimiser { KMeans, Fuzzy, Annealing };
 
-/// "kmeans", "fuzzy" (the names the command line uses); nullopt for anything else.
+/// "kmeans", "fuzzy", "sa" (the names the command line uses); nullopt for anything else.
 std::optional<Optimiser> parse_optimiser(const std::string& name);
 const char* optimiser_name(Optimiser optimiser);
 
@@ -20,7 +21,9 @@ struct OptimiseOptions {
     double sigma = 0.05;    ///< σ of the mixture (Eq. 2.7): fuzzy k-means' model, and the
                             ///< likelihood that is reported
     double epsilon = 0.01;  ///< fuzzy k-means: stop when no mean moves this far (metres)
-    int threads = 0;        ///< 0 = all hardware threads; results identical for any value
+    /// Simulated annealing's schedule, proposal, budget and seed (its sigma is the one above).
+    AnnealingOptions annealing;
+    int threads = 0;  ///< 0 = all hardware threads; results identical for any value
     /// Called after each iteration with (iteration, a short status such as "12 changed").
     std::function<void(int, const std::string&)> progress;
 };
@@ -31,8 +34,9 @@ struct OptimiseReport {
     double log_likelihood_after = 0.0;   ///< of the returned model, after snapping
 };
 
-/// Runs one optimiser from `model` and snaps its means back to distinct samples, so the
-/// result is again a model of the same size. The likelihoods use the fast evaluation.
+/// Runs one optimiser from `model` and returns a model of the same size: k-means and fuzzy
+/// k-means snap their means back to distinct samples; simulated annealing returns the best
+/// model it saw. The likelihoods use the fast evaluation.
 Model optimise(const std::vector<Eigen::Vector2d>& samples, const Model& model, Optimiser optimiser,
                const OptimiseOptions& options, OptimiseReport& report);
 
