@@ -1,5 +1,8 @@
 #include "samplemap/optimise.h"
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "samplemap/fuzzy_kmeans.h"
@@ -75,11 +78,29 @@ Model optimise(const std::vector<Eigen::Vector2d>& samples, const Model& model, 
         case Optimiser::Annealing: {
             AnnealingOptions a = options.annealing;
             a.sigma = options.sigma;
+            const auto start = std::chrono::steady_clock::now();
             if (options.progress)
                 a.progress = [&](std::uint64_t iteration, double temperature, double ll) {
-                    char status[96];
-                    std::snprintf(status, sizeof(status), "temperature %.4g, log-likelihood %.1f",
-                                  temperature, ll);
+                    // The schedule is geometric, so the temperature steps left are known:
+                    // ⌈log_α(t_f / t)⌉ of m moves each (Eq. 4.24).
+                    const double m = static_cast<double>(
+                        a.steps_per_temperature > 0 ? a.steps_per_temperature : model.size());
+                    const double steps_left =
+                        std::max(0.0, std::ceil(std::log(a.final_temperature / temperature) /
+                                                std::log(a.cooling)) -
+                                          1.0);
+                    const double elapsed =
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+                            .count();
+                    double moves_left = steps_left * m;
+                    if (a.max_iterations > 0)
+                        moves_left =
+                            std::min(moves_left, static_cast<double>(a.max_iterations - iteration));
+                    const double eta = elapsed / static_cast<double>(iteration) * moves_left;
+                    char status[128];
+                    std::snprintf(status, sizeof(status),
+                                  "temperature %.4g, log-likelihood %.1f, about %.0f s left",
+                                  temperature, ll, eta);
                     options.progress(static_cast<int>(iteration), status);
                 };
             const AnnealingResult r = simulated_annealing(samples, model, a);
