@@ -13,7 +13,11 @@
 #include <utility>
 #include <vector>
 
+#include "test_data.h"
+
 namespace {
+
+using samplemap::test::uniform_points;
 
 using samplemap::PointGrid;
 using Points = std::vector<Eigen::Vector2d>;
@@ -48,14 +52,6 @@ Hits grid_within(const PointGrid& grid, const Eigen::Vector2d& q, double radius)
     grid.for_each_within(q, radius, [&](std::size_t i, double d2) { hits.emplace_back(i, d2); });
     std::sort(hits.begin(), hits.end());
     return hits;
-}
-
-Points uniform_points(std::mt19937& rng, std::size_t n, double lo, double hi) {
-    std::uniform_real_distribution<double> u(lo, hi);
-    Points points(n);
-    for (Eigen::Vector2d& p : points)
-        p = {u(rng), u(rng)};
-    return points;
 }
 
 /// Queries inside the points' square [0, 10]², around it, and far away in every direction.

@@ -9,7 +9,11 @@
 #include <stdexcept>
 #include <vector>
 
+#include "test_data.h"
+
 namespace {
+
+using samplemap::test::uniform_points;
 
 using samplemap::bic_e;
 using samplemap::squared_error;
@@ -24,14 +28,6 @@ double brute_squared_error(const Points& data, const Points& model) {
         total += best;
     }
     return total;
-}
-
-Points uniform_points(std::mt19937& rng, std::size_t n, double lo, double hi) {
-    std::uniform_real_distribution<double> u(lo, hi);
-    Points points(n);
-    for (Eigen::Vector2d& p : points)
-        p = {u(rng), u(rng)};
-    return points;
 }
 
 TEST(SquaredError, MatchesBruteForce) {

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,16 @@ inline const std::vector<Eigen::Vector2d>& carmen_samples(const std::string& nam
     if (it == cache.end())
         it = cache.emplace(name, project(read_carmen(carmen_log(name))).points).first;
     return it->second;
+}
+
+/// n points uniformly distributed over the square [lo, hi]², from `rng`.
+inline std::vector<Eigen::Vector2d> uniform_points(std::mt19937& rng, std::size_t n, double lo,
+                                                   double hi) {
+    std::uniform_real_distribution<double> u(lo, hi);
+    std::vector<Eigen::Vector2d> points(n);
+    for (Eigen::Vector2d& p : points)
+        p = {u(rng), u(rng)};
+    return points;
 }
 
 /// points[offset], points[offset + step], ...: a deterministic subset spread over the log.
