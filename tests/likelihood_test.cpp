@@ -186,3 +186,20 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 }  // namespace
+
+namespace {
+
+TEST(LogLikelihood, SameValueForAnyThreadCount) {
+    std::mt19937 rng(21);
+    const Points data = samplemap::test::uniform_points(rng, 20000, 0.0, 10.0);
+    const Points model = samplemap::test::every_nth(data, 40);
+    samplemap::LikelihoodOptions options;
+    options.sigma = 0.1;
+    const double one = samplemap::log_likelihood(data, model, options).value;
+    for (int threads : {2, 3, 0}) {
+        options.threads = threads;
+        EXPECT_EQ(samplemap::log_likelihood(data, model, options).value, one) << threads;
+    }
+}
+
+}  // namespace

@@ -3,13 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "mixture_neighbourhood.h"
+#include "thread_count.h"
 
 namespace samplemap {
 namespace {
 
 constexpr const char* kWho = "likelihood";
+constexpr std::size_t kChunkSize = 4096;
 
 }  // namespace
 
@@ -38,10 +41,22 @@ LogLikelihood log_likelihood(const std::vector<Eigen::Vector2d>& data,
     const std::size_t k = model.size();
     const double c = detail::resolve_cutoff(options.cutoff, k, kWho);
     const detail::MixtureNeighbourhood mixture(model, options.sigma, c);
-    detail::MixtureTerms terms(k);
+    // Fixed chunks, summed in chunk order: the value does not depend on the thread count.
+    const std::size_t chunks = (data.size() + kChunkSize - 1) / kChunkSize;
+    std::vector<double> partial(chunks, 0.0);
+#pragma omp parallel num_threads(thread_count(options.threads))
+    {
+        detail::MixtureTerms terms(k);
+#pragma omp for schedule(dynamic)
+        for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
+            const std::size_t end = std::min(data.size(), (chunk + 1) * kChunkSize);
+            for (std::size_t i = chunk * kChunkSize; i < end; ++i)
+                partial[chunk] += mixture.log_sum<false>(data[i], terms);
+        }
+    }
     double total = 0.0;
-    for (const Eigen::Vector2d& x : data)
-        total += mixture.log_sum<false>(x, terms);
+    for (double p : partial)
+        total += p;
 
     const double n = static_cast<double>(data.size());
     LogLikelihood result;

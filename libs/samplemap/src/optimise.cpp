@@ -21,9 +21,10 @@ constexpr OptimiserName kOptimiserNames[] = {
     {Optimiser::KMeans, "kmeans"}, {Optimiser::Fuzzy, "fuzzy"}, {Optimiser::Annealing, "sa"}};
 
 double model_log_likelihood(const std::vector<Eigen::Vector2d>& samples, const Model& model,
-                            double sigma) {
+                            double sigma, int threads) {
     LikelihoodOptions o;
     o.sigma = sigma;
+    o.threads = threads;
     return log_likelihood(samples, model_points(samples, model), o).value;
 }
 
@@ -43,7 +44,8 @@ const char* optimiser_name(Optimiser optimiser) {
 
 Model optimise(const std::vector<Eigen::Vector2d>& samples, const Model& model, Optimiser optimiser,
                const OptimiseOptions& options, OptimiseReport& report) {
-    report.log_likelihood_before = model_log_likelihood(samples, model, options.sigma);
+    report.log_likelihood_before =
+        model_log_likelihood(samples, model, options.sigma, options.threads);
     std::vector<Eigen::Vector2d> means;
     switch (optimiser) {
         case Optimiser::KMeans: {
@@ -110,7 +112,8 @@ Model optimise(const std::vector<Eigen::Vector2d>& samples, const Model& model, 
         }
     }
     Model snapped = snap_to_distinct_samples(samples, means);
-    report.log_likelihood_after = model_log_likelihood(samples, snapped, options.sigma);
+    report.log_likelihood_after =
+        model_log_likelihood(samples, snapped, options.sigma, options.threads);
     return snapped;
 }
 

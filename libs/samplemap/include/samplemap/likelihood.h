@@ -34,6 +34,8 @@ struct LikelihoodOptions {
     /// e^(−c²/2) of the largest. 0 chooses c automatically: the smallest c with
     /// ln(1 + k·e^(−c²/2)) <= 1e-12 nats per sample (c ≈ 8.5 for k ≈ 7000).
     double cutoff = 0.0;
+    /// Threads; 0 = all OpenMP offers. The value is the same, bit for bit, for any number.
+    int threads = 1;
 };
 
 struct LogLikelihood {
