@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <sstream>
+
+#include "samplemap/size_targeting.h"
 
 namespace rawlog_reducer {
 
@@ -62,12 +65,9 @@ double parse_number(const std::string& text, const std::string& option) {
 }
 
 std::size_t parse_size(const std::string& text, std::size_t n, const std::string& option) {
-    const bool percent = !text.empty() && text.back() == '%';
-    const double v = parse_number(percent ? text.substr(0, text.size() - 1) : text, option);
-    if (percent ? !(v > 0 && v <= 100) : !(v >= 1 && v == std::floor(v)))
-        throw UsageError(option + " must be a positive count or a percentage in (0, 100]");
-    return percent ? std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(v / 100 * n)))
-                   : static_cast<std::size_t>(v);
+    const std::optional<std::size_t> size = samplemap::parse_map_size(text, n);
+    if (!size) throw UsageError(option + " must be a positive count or a percentage in (0, 100]");
+    return *size;
 }
 
 }  // namespace rawlog_reducer

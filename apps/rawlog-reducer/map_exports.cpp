@@ -6,8 +6,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "samplemap/bounding_box.h"
-#include "samplemap/png_writer.h"
+#include "samplemap/map_picture.h"
 
 namespace rawlog_reducer {
 namespace {
@@ -79,28 +78,11 @@ std::string xy_text(const samplemap::SampleSet& samples, const samplemap::Model&
 
 std::string map_png(const samplemap::SampleSet& samples, const samplemap::Model& model,
                     int max_side) {
-    const samplemap::BoundingBox box = samplemap::bounding_box(samples.points);
-    const Eigen::Vector2d lo = box.lo, hi = box.hi;
-    const double margin = 4;  // pixels around the data
-    const double pixel = std::max((hi - lo).maxCoeff() / (max_side - 2 * margin), 1e-6);
-    const int width = static_cast<int>(std::ceil((hi.x() - lo.x()) / pixel + 2 * margin)) + 1;
-    const int height = static_cast<int>(std::ceil((hi.y() - lo.y()) / pixel + 2 * margin)) + 1;
-    samplemap::RgbImage image(width, height, 255, 255, 255);
-    const auto to_pixel = [&](const Eigen::Vector2d& p) {
-        return Eigen::Vector2i(static_cast<int>((p.x() - lo.x()) / pixel + margin),
-                               height - 1 - static_cast<int>((p.y() - lo.y()) / pixel + margin));
-    };
-    for (const auto& p : samples.points) {
-        const Eigen::Vector2i q = to_pixel(p);
-        image.set(q.x(), q.y(), 200, 200, 200);
-    }
-    for (samplemap::SampleIndex i : model) {  // 3x3 dots, so a sparse map stays visible
-        const Eigen::Vector2i q = to_pixel(samples.points[i]);
-        for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx)
-                image.set(q.x() + dx, q.y() + dy, 20, 20, 160);
-    }
-    return samplemap::encode_png(image);
+    std::vector<Eigen::Vector2d> map;
+    map.reserve(model.size());
+    for (samplemap::SampleIndex i : model)
+        map.push_back(samples.points[i]);
+    return samplemap::map_picture_png(samples.points, map, max_side);
 }
 
 }  // namespace rawlog_reducer

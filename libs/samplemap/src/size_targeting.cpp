@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace samplemap {
@@ -45,6 +46,17 @@ SizeSearchResult search_parameter_for_size(const std::function<std::size_t(doubl
         (evaluate(mid) > target ? lo : hi) = mid;
     }
     return best;
+}
+
+std::optional<std::size_t> parse_map_size(const std::string& text, std::size_t n) {
+    const bool percent = !text.empty() && text.back() == '%';
+    const std::string number = percent ? text.substr(0, text.size() - 1) : text;
+    char* end = nullptr;
+    const double v = std::strtod(number.c_str(), &end);
+    if (number.empty() || *end != '\0' || !std::isfinite(v)) return std::nullopt;
+    if (percent ? !(v > 0 && v <= 100) : !(v >= 1 && v == std::floor(v))) return std::nullopt;
+    return percent ? std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(v / 100 * n)))
+                   : static_cast<std::size_t>(v);
 }
 
 }  // namespace samplemap

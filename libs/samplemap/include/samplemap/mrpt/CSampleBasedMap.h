@@ -1,0 +1,191 @@
+// CSampleBasedMap: a sample-based map as a metric map of MRPT's framework, so that stock MRPT
+// applications (pf-localization, rawlog-edit) create, fill, save and localise with it from
+// .ini text once libsamplemap is loaded.
+#pragma once
+
+#include <mrpt/config/CLoadableOptions.h>
+#include <mrpt/maps/CMetricMap.h>
+#include <mrpt/maps/CSimplePointsMap.h>
+#include <mrpt/obs/obs_frwds.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "samplemap/optimise.h"
+#include "samplemap/reduce.h"
+#include "samplemap/scan_likelihood.h"
+#include "samplemap/types.h"
+
+namespace samplemap::mrpt_adapter {
+
+/// A set of real laser end-points (samples) learned from aligned scans, and the mixture of
+/// Gaussians over them (Eq. 2.4) as its observation model.
+///
+/// Derived from CMetricMap, not CSimplePointsMap: a points map stores float coordinates,
+/// treats every insertion as final map content, and scores scans by clamped nearest-neighbour
+/// distances; this map keeps double coordinates (every point is a measurement, to the bit),
+/// learns its points from the inserted scans with Chapter 3's reducers and Chapter 4's
+/// optimisers, and scores scans by the thesis's mixture. What a points map offers (ICP,
+/// rendering) stays available through getAsSimplePointsMap().
+///
+/// Life cycle: insertObservation() stores 2-D scans; learn() runs the pipeline of
+/// learningOptions over every scan inserted since clear() and replaces the points. Any use of
+/// the points (likelihood, saving, drawing) learns first when scans are waiting, so a map
+/// MRPT fills by itself (pf-localization's map_file=*.simplemap) is learned when first used.
+/// The scans stay until clear(), so a later learning step sees all the data.
+///
+/// In an .ini (`[MetricMap] CSampleBasedMap_count=1`), with prefix MetricMap_CSampleBasedMap_00:
+///   _creationOpts:   sigma, file (a learned .samplemap to start from), and MRPT's generic
+///                    enableSaveAs3DObject, enableObservationLikelihood, enableObservationInsertion
+///   _learningOpts:   reducer, resolution, origin, radius, threshold, size, optimisers, epsilon,
+///   seed,
+///                    max_range, threads (see TLearningOptions)
+///   _likelihoodOpts: sigma, cutoff, outlier_weight, decimation (see TLikelihoodOptions)
+/// A key these sections do not know is an error, not silently ignored.
+class CSampleBasedMap : public mrpt::maps::CMetricMap {
+    DEFINE_SERIALIZABLE(CSampleBasedMap, samplemap::mrpt_adapter)
+
+  public:
+    /// The learning pipeline: a reducer (Ch. 3), then optimisers in order (Ch. 4).
+    struct TLearningOptions : public mrpt::config::CLoadableOptions {
+        /// gbs, ogs, ic, fps; nullopt ("none") keeps every sample.
+        std::optional<ReduceMethod> reducer = ReduceMethod::GridSampling;
+        double resolution = 0.05;                          ///< gbs, ogs: cell size, metres
+        Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< gbs, ogs: a cell corner
+        double radius = 0.05;                              ///< ic: r_max, metres
+        double threshold = 0.5;                            ///< ogs: occupancy threshold ψ
+        /// Wanted map size, "K" or "P%" of the samples; empty: the reducer's own parameter
+        /// decides. fps needs it.
+        std::string size;
+        std::vector<Optimiser> optimisers;  ///< kmeans, fuzzy, sa, applied in order
+        double epsilon = 0.01;              ///< fuzzy: stop when no mean moves this far, metres
+        std::uint64_t seed = 0;             ///< ic, fps, sa
+        double max_range = 10.0;            ///< readings 0 < d <= max_range become samples
+        int threads = 0;                    ///< optimisers; 0 = all; results do not depend on it
+
+        /// Throws std::invalid_argument naming the key for an unknown key or a bad value.
+        void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
+                                const std::string& section) override;
+        void saveToConfigFile(mrpt::config::CConfigFileBase& target,
+                              const std::string& section) const override;
+        /// One line, e.g. "ic radius=0.05 size=5% seed=0 > fuzzy epsilon=0.01".
+        std::string describe() const;
+        bool operator==(const TLearningOptions& other) const;
+    };
+
+    /// The observation model for localisation (see ScanLikelihoodOptions).
+    struct TLikelihoodOptions : public mrpt::config::CLoadableOptions {
+        ScanLikelihoodOptions mixture;
+        unsigned decimation = 10;  ///< use every n-th beam of a scan
+
+        void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
+                                const std::string& section) override;
+        void saveToConfigFile(mrpt::config::CConfigFileBase& target,
+                              const std::string& section) const override;
+        bool operator==(const TLikelihoodOptions& other) const;
+    };
+
+    /// What the points were learned from.
+    struct TInputFingerprint {
+        std::string name;           ///< the log's file name, or what inserted the scans
+        std::uint64_t samples = 0;  ///< samples in the data the map was learned from
+        bool operator==(const TInputFingerprint& other) const {
+            return name == other.name && samples == other.samples;
+        }
+    };
+
+    /// σ of the mixture the map was learned for (Eq. 2.7), metres: fuzzy k-means' and
+    /// simulated annealing's model.
+    double sigma = 0.05;
+    TLearningOptions learningOptions;
+    TLikelihoodOptions likelihoodOptions;
+
+    CSampleBasedMap() = default;
+    CSampleBasedMap(const CSampleBasedMap& other);
+    CSampleBasedMap& operator=(const CSampleBasedMap& other);
+
+    /// Runs the learning pipeline over every scan inserted since clear(), replacing the points.
+    /// Throws std::invalid_argument when the options cannot work (e.g. fps without a size).
+    void learn();
+    /// Scans inserted but not learned yet.
+    bool hasPendingScans() const;
+    /// The scans inserted since clear().
+    const ScanLog& insertedScans() const { return m_scans; }
+
+    /// The map's points; learns first if scans are waiting.
+    const std::vector<Eigen::Vector2d>& points() const;
+    /// Sets the points directly (e.g. from rawlog-reducer's pipeline) and forgets any scans.
+    void setPoints(std::vector<Eigen::Vector2d> points, TInputFingerprint input);
+    const TInputFingerprint& input() const;
+
+    /// The .samplemap file: this map as a gzipped MRPT archive.
+    std::string toFileBytes() const;
+    /// Writes toFileBytes() to a temporary file beside `path`, then renames it into place.
+    /// Throws OutputError naming the file.
+    void saveToFile(const std::string& path) const;
+    /// Reads a .samplemap: the archive, or the text layout of earlier rawlog-reducer
+    /// versions. Throws InputError (one line, naming the file) for anything unreadable; the
+    /// map is left unchanged then.
+    void loadFromFile(const std::string& path);
+
+    /// ln p(scan | pose): Σ over every decimation-th valid beam of ln p(end-point), the
+    /// mixture of Eq. 2.4 over the map points with an outlier floor.
+    double scanLogLikelihood(const mrpt::obs::CObservation2DRangeScan& scan,
+                             const mrpt::poses::CPose3D& robotPose) const;
+
+    // CMetricMap
+    bool isEmpty() const override;
+    /// PREFIX_points.txt ("x y" per line) and PREFIX.png (a top-down picture).
+    void saveMetricMapRepresentationToFile(const std::string& prefix) const override;
+    std::string asString() const override;
+    void getVisualizationInto(mrpt::opengl::CSetOfObjects& outObj) const override;
+    /// The points in float precision, for MRPT algorithms that need a points map (ICP).
+    const mrpt::maps::CSimplePointsMap* getAsSimplePointsMap() const override;
+
+    MAP_DEFINITION_START(CSampleBasedMap)
+    double sigma = 0.05;
+    std::string file;  ///< a learned .samplemap the map starts from; empty: start empty
+    TLearningOptions learningOpts;
+    TLikelihoodOptions likelihoodOpts;
+    MAP_DEFINITION_END(CSampleBasedMap)
+
+  private:
+    void internal_clear() override;
+    bool internal_insertObservation(
+        const mrpt::obs::CObservation& obs,
+        const std::optional<const mrpt::poses::CPose3D>& robotPose = std::nullopt) override;
+    double internal_computeObservationLikelihood(
+        const mrpt::obs::CObservation& obs, const mrpt::poses::CPose3D& takenFrom) const override;
+    bool internal_canComputeObservationLikelihood(
+        const mrpt::obs::CObservation& obs) const override;
+
+    /// Learning is the one step that changes a const map's data: it computes the points the
+    /// inserted scans already determine. The caller holds m_derived->mutex.
+    void learnLocked() const;
+    void learnIfPending() const;
+    const ScanLikelihood& likelihoodModel() const;
+
+    // The map's data. Mutable because the first use of a map with waiting scans learns.
+    mutable std::vector<Eigen::Vector2d> m_points;
+    mutable TInputFingerprint m_input;
+    mutable std::size_t m_learnedScans = 0;  ///< scans of m_scans the points were learned from
+    ScanLog m_scans;
+
+    /// What is derived from the data on demand; a copy of the map starts with none.
+    struct Derived {
+        std::mutex mutex;
+        std::optional<ScanLikelihood> likelihood;
+        TLikelihoodOptions likelihoodFor;  ///< the options `likelihood` was built with
+        std::optional<mrpt::maps::CSimplePointsMap> simplePoints;
+    };
+    std::unique_ptr<Derived> m_derived = std::make_unique<Derived>();
+    void forgetDerived() const;
+    void forgetDerivedLocked() const;
+};
+
+}  // namespace samplemap::mrpt_adapter

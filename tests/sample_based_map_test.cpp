@@ -1,0 +1,421 @@
+// CSampleBasedMap inside MRPT: created from .ini text, filled by MRPT, learned, scored,
+// serialised, and loaded back from good, old and damaged files.
+#include "samplemap/mrpt/CSampleBasedMap.h"
+
+#include <gtest/gtest.h>
+#include <mrpt/config/CConfigFileMemory.h>
+#include <mrpt/io/CMemoryStream.h>
+#include <mrpt/io/zip.h>
+#include <mrpt/maps/CMultiMetricMap.h>
+#include <mrpt/maps/CSimpleMap.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/obs/CSensoryFrame.h>
+#include <mrpt/opengl/CSetOfObjects.h>
+#include <mrpt/serialization/CArchive.h>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+
+#include "cli_runner.h"
+#include "samplemap/input_error.h"
+#include "samplemap/mrpt/log_reader.h"
+#include "samplemap/projection.h"
+#include "samplemap/reduce.h"
+#include "test_data.h"
+
+namespace {
+
+using samplemap::mrpt_adapter::CSampleBasedMap;
+namespace fs = std::filesystem;
+
+const std::string kMalaga = samplemap::test::mrpt_dataset("malaga-cs-fac-building.simplemap.gz");
+
+mrpt::maps::CSimpleMap load_simplemap(const std::string& path) {
+    mrpt::maps::CSimpleMap simplemap;
+    simplemap.loadFromFile(path);
+    return simplemap;
+}
+
+/// The maps an .ini creates, as pf-localization and rawlog-edit create them.
+mrpt::maps::CMultiMetricMap maps_from_ini(const std::string& ini) {
+    mrpt::config::CConfigFileMemory config(ini);
+    mrpt::maps::TSetOfMetricMapInitializers initializers;
+    initializers.loadFromConfigFile(config, "MetricMap");
+    mrpt::maps::CMultiMetricMap maps;
+    maps.setListOfMaps(initializers);
+    return maps;
+}
+
+std::string error_of(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(CSampleBasedMapIni, CreatesTheMapWithTheConfiguredOptions) {
+    const auto maps = maps_from_ini(R"ini(
+[MetricMap]
+CSampleBasedMap_count=1
+[MetricMap_CSampleBasedMap_00_creationOpts]
+sigma=0.07
+enableSaveAs3DObject=false
+[MetricMap_CSampleBasedMap_00_learningOpts]
+reducer=ic
+radius=0.08
+size=5%
+optimisers=kmeans, fuzzy
+epsilon=0.002
+seed=42
+max_range=8
+[MetricMap_CSampleBasedMap_00_likelihoodOpts]
+sigma=0.3
+cutoff=4
+outlier_weight=0.2
+decimation=5
+)ini");
+    ASSERT_EQ(maps.maps.size(), 1u);
+    const auto map = maps.mapByClass<CSampleBasedMap>();
+    ASSERT_TRUE(map);
+    EXPECT_EQ(map->sigma, 0.07);
+    EXPECT_FALSE(map->genericMapParams.enableSaveAs3DObject);
+    const CSampleBasedMap::TLearningOptions& l = map->learningOptions;
+    EXPECT_EQ(l.reducer, samplemap::ReduceMethod::IncrementalClustering);
+    EXPECT_EQ(l.radius, 0.08);
+    EXPECT_EQ(l.size, "5%");
+    EXPECT_EQ(l.optimisers, (std::vector<samplemap::Optimiser>{samplemap::Optimiser::KMeans,
+                                                               samplemap::Optimiser::Fuzzy}));
+    EXPECT_EQ(l.epsilon, 0.002);
+    EXPECT_EQ(l.seed, 42u);
+    EXPECT_EQ(l.max_range, 8.0);
+    const CSampleBasedMap::TLikelihoodOptions& m = map->likelihoodOptions;
+    EXPECT_EQ(m.mixture.sigma, 0.3);
+    EXPECT_EQ(m.mixture.cutoff, 4.0);
+    EXPECT_EQ(m.mixture.outlier_weight, 0.2);
+    EXPECT_EQ(m.decimation, 5u);
+    EXPECT_EQ(l.describe(), "ic size=5% seed=42 max_range=8 > kmeans > fuzzy epsilon=0.002");
+}
+
+TEST(CSampleBasedMapIni, DefaultsWithoutOptionSections) {
+    const auto maps = maps_from_ini("[MetricMap]\nCSampleBasedMap_count=2\n");
+    ASSERT_EQ(maps.maps.size(), 2u);
+    const auto map = maps.mapByClass<CSampleBasedMap>();
+    ASSERT_TRUE(map);
+    EXPECT_EQ(map->learningOptions, CSampleBasedMap::TLearningOptions());
+    EXPECT_EQ(map->likelihoodOptions, CSampleBasedMap::TLikelihoodOptions());
+    EXPECT_TRUE(map->isEmpty());
+}
+
+TEST(CSampleBasedMapIni, ReportsUnknownKeysAndBadValuesByName) {
+    const auto expect_error = [](const std::string& body, const std::string& what) {
+        const std::string message =
+            error_of([&] { maps_from_ini("[MetricMap]\nCSampleBasedMap_count=1\n" + body); });
+        EXPECT_NE(message.find(what), std::string::npos) << "got: " << message;
+    };
+    expect_error("[MetricMap_CSampleBasedMap_00_learningOpts]\nradiuss=0.1\n",
+                 "section MetricMap_CSampleBasedMap_00_learningOpts, key radiuss: unknown key");
+    expect_error("[MetricMap_CSampleBasedMap_00_creationOpts]\nsigma=0.o5\n",
+                 "sigma: expected a number, got '0.o5'");
+    expect_error("[MetricMap_CSampleBasedMap_00_learningOpts]\nreducer=kmeans\n",
+                 "reducer: expected none, gbs, ogs, ic or fps");
+    expect_error("[MetricMap_CSampleBasedMap_00_learningOpts]\noptimisers=fuzzy,em\n",
+                 "unknown optimiser 'em'");
+    expect_error("[MetricMap_CSampleBasedMap_00_learningOpts]\nreducer=fps\n",
+                 "size: reducer fps needs a size");
+    expect_error("[MetricMap_CSampleBasedMap_00_likelihoodOpts]\noutlier_weight=1.5\n",
+                 "outlier_weight: must be > 0 and <= 1");
+    expect_error("[MetricMap_CSampleBasedMap_00_insertOpts]\nminDistBetweenLaserPoints=0.1\n",
+                 "CSampleBasedMap has no such section");
+    expect_error("[MetricMap_CSampleBasedMap_00_creationOpts]\nfile=x.samplemap\nsigma=0.1\n",
+                 "a learned map brings its own sigma");
+}
+
+/// Malaga's scans inserted by MRPT itself, as pf-localization does with map_file=*.simplemap.
+TEST(CSampleBasedMapLearning, LearnsOnFirstUseWhatTheCorePipelineGives) {
+    SAMPLEMAP_REQUIRE_FILE(kMalaga);
+    auto maps = maps_from_ini(R"ini(
+[MetricMap]
+CSampleBasedMap_count=1
+[MetricMap_CSampleBasedMap_00_learningOpts]
+reducer=ic
+radius=0.1
+seed=3
+)ini");
+    maps.loadFromProbabilisticPosesAndObservations(load_simplemap(kMalaga));
+    const auto map = maps.mapByClass<CSampleBasedMap>();
+    ASSERT_TRUE(map);
+    EXPECT_TRUE(map->hasPendingScans());
+    EXPECT_EQ(map->insertedScans().scans.size(), 99u);
+
+    // The reference: the same scans through the core, as rawlog-reducer runs them.
+    const samplemap::ScanLog log = samplemap::mrpt_adapter::read_log(kMalaga);
+    const samplemap::SampleSet samples = samplemap::project(log);
+    ASSERT_EQ(samples.size(), 18506u);
+    samplemap::ReduceOptions options;
+    options.method = samplemap::ReduceMethod::IncrementalClustering;
+    options.radius = 0.1;
+    options.seed = 3;
+    const samplemap::Model model = samplemap::reduce(log, samples, options).model;
+
+    const std::vector<Eigen::Vector2d>& points = map->points();  // first use: learns
+    EXPECT_FALSE(map->hasPendingScans());
+    ASSERT_EQ(points.size(), model.size());
+    for (std::size_t i = 0; i < model.size(); ++i)
+        ASSERT_EQ(points[i], samples.points[model[i]]) << "point " << i;
+    EXPECT_EQ(map->input().samples, 18506u);
+    EXPECT_NE(map->asString().find(std::to_string(model.size()) + " points"), std::string::npos);
+}
+
+TEST(CSampleBasedMapLearning, SameSeedSameMapAndTheOptimisersKeepItASubset) {
+    SAMPLEMAP_REQUIRE_FILE(kMalaga);
+    const mrpt::maps::CSimpleMap simplemap = load_simplemap(kMalaga);
+    const auto learned = [&](std::uint64_t seed) {
+        CSampleBasedMap map;
+        map.learningOptions.reducer = samplemap::ReduceMethod::FarthestPoint;
+        map.learningOptions.size = "5%";
+        map.learningOptions.optimisers = {samplemap::Optimiser::KMeans,
+                                          samplemap::Optimiser::Fuzzy};
+        map.learningOptions.seed = seed;
+        map.loadFromProbabilisticPosesAndObservations(simplemap);
+        map.learn();
+        return map.points();
+    };
+    const std::vector<Eigen::Vector2d> a = learned(1), b = learned(1), c = learned(2);
+    EXPECT_EQ(a, b);
+    EXPECT_NE(a, c);
+    EXPECT_EQ(a.size(), 925u);  // 5 % of 18,506
+    const auto& all = samplemap::project(samplemap::mrpt_adapter::read_log(kMalaga)).points;
+    for (const Eigen::Vector2d& p : a)
+        ASSERT_NE(std::find(all.begin(), all.end(), p), all.end())
+            << "not a sample: " << p.transpose();
+}
+
+TEST(CSampleBasedMapLikelihood, PeaksAtTheTruePoseOfItsOwnScans) {
+    SAMPLEMAP_REQUIRE_FILE(kMalaga);
+    const mrpt::maps::CSimpleMap simplemap = load_simplemap(kMalaga);
+    CSampleBasedMap map;  // default pipeline: gbs 5 cm
+    map.loadFromProbabilisticPosesAndObservations(simplemap);
+    int better = 0, scans = 0;
+    for (std::size_t i = 0; i < simplemap.size(); i += 10) {
+        const auto& [pose_pdf, frame] = simplemap.get(i);
+        const auto scan = frame->getObservationByClass<mrpt::obs::CObservation2DRangeScan>();
+        ASSERT_TRUE(scan);
+        const mrpt::poses::CPose3D pose = pose_pdf->getMeanVal();
+        const double at_truth = map.computeObservationLikelihood(*scan, pose);
+        for (const auto& offset :
+             {mrpt::poses::CPose3D(0.3, 0, 0, 0, 0, 0), mrpt::poses::CPose3D(0, -0.3, 0, 0, 0, 0),
+              mrpt::poses::CPose3D(0, 0, 0, 0.1, 0, 0)}) {
+            better += at_truth > map.computeObservationLikelihood(*scan, pose + offset);
+            ++scans;
+        }
+    }
+    EXPECT_EQ(better, scans);
+    const auto first =
+        std::get<1>(simplemap.get(0))->getObservationByClass<mrpt::obs::CObservation2DRangeScan>();
+    EXPECT_TRUE(map.canComputeObservationLikelihood(*first));
+}
+
+// --- files -----------------------------------------------------------------------------------
+
+CSampleBasedMap intel_map() {
+    CSampleBasedMap map;
+    const auto& samples = samplemap::test::carmen_samples("intel");
+    map.setPoints(samplemap::test::every_nth(samples, 20),
+                  {"intel-corrected.log.gz", samples.size()});
+    map.sigma = 0.06;
+    map.learningOptions.reducer = samplemap::ReduceMethod::IncrementalClustering;
+    map.learningOptions.size = "5%";
+    map.learningOptions.optimisers = {samplemap::Optimiser::Fuzzy};
+    map.learningOptions.seed = 9;
+    map.likelihoodOptions.mixture.sigma = 0.25;
+    map.likelihoodOptions.decimation = 4;
+    return map;
+}
+
+void expect_same_map(const CSampleBasedMap& a, const CSampleBasedMap& b) {
+    EXPECT_EQ(a.points(), b.points());  // bit for bit: doubles are stored as they are
+    EXPECT_EQ(a.sigma, b.sigma);
+    EXPECT_EQ(a.learningOptions, b.learningOptions);
+    EXPECT_EQ(a.likelihoodOptions, b.likelihoodOptions);
+    EXPECT_EQ(a.input(), b.input());
+}
+
+struct SampleMapFiles : ::testing::Test {
+    fs::path dir = samplemap::test::scratch_dir();
+    static std::string write_file(const std::string& name, const std::string& bytes) {
+        return samplemap::test::write_file(name, bytes).string();
+    }
+};
+
+TEST_F(SampleMapFiles, SaveAndLoadGiveTheSameMap) {
+    SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log("intel"));
+    const CSampleBasedMap map = intel_map();
+    const std::string path = (dir / "intel.samplemap").string();
+    map.saveToFile(path);
+    const std::string bytes = samplemap::test::slurp(path);
+    ASSERT_GE(bytes.size(), 2u);
+    EXPECT_EQ(static_cast<unsigned char>(bytes[0]), 0x1f);  // gzip
+    CSampleBasedMap loaded;
+    loaded.loadFromFile(path);
+    expect_same_map(map, loaded);
+
+    // Through MRPT's own archive, as a CSerializable inside any other MRPT file.
+    mrpt::io::CMemoryStream buffer;
+    mrpt::serialization::archiveFrom(buffer) << map;
+    buffer.Seek(0);
+    const mrpt::serialization::CSerializable::Ptr object =
+        mrpt::serialization::archiveFrom(buffer).ReadObject();
+    const auto copy = std::dynamic_pointer_cast<CSampleBasedMap>(object);
+    ASSERT_TRUE(copy);
+    expect_same_map(map, *copy);
+}
+
+/// Writes the version-0 layout by hand: the map and its learning, no likelihood options.
+std::string version_0_archive(const std::vector<Eigen::Vector2d>& points) {
+    mrpt::io::CMemoryStream buffer;
+    auto out = mrpt::serialization::archiveFrom(buffer);
+    const std::string name = "samplemap::mrpt_adapter::CSampleBasedMap";
+    out << static_cast<std::int8_t>(name.size() | 0x80);
+    out.WriteBuffer(name.data(), name.size());
+    out << static_cast<std::uint8_t>(0);
+    out << static_cast<std::uint64_t>(points.size());
+    for (const auto& p : points)
+        out << p.x() << p.y();
+    out << 0.05;                                                    // sigma
+    out << std::string("gbs") << 0.1 << 0.0 << 0.0 << 0.05 << 0.5;  // reducer, res, origin, r, ψ
+    out << std::string("") << static_cast<std::uint32_t>(1) << std::string("kmeans");
+    out << 0.01 << static_cast<std::uint64_t>(0) << 10.0 << static_cast<std::int32_t>(0);
+    out << std::string("old.log") << static_cast<std::uint64_t>(1234);
+    out << static_cast<std::uint8_t>(0x88);  // MRPT's end-of-object flag
+    const auto* data = static_cast<const char*>(buffer.getRawBufferData());
+    return std::string(data, data + buffer.getTotalBytesCount());
+}
+
+std::string gzipped(const std::string& raw) {
+    std::vector<std::uint8_t> gz;
+    EXPECT_TRUE(mrpt::io::zip::compress_gz_data_block(
+        std::vector<std::uint8_t>(raw.begin(), raw.end()), gz));
+    return std::string(gz.begin(), gz.end());
+}
+
+TEST_F(SampleMapFiles, LoadsTheVersion0Layout) {
+    const std::vector<Eigen::Vector2d> points = {{1.5, -2.25}, {0.1, 0.2}, {1e-17, 3e5}};
+    const std::string path = write_file("old.samplemap", gzipped(version_0_archive(points)));
+    CSampleBasedMap map;
+    map.loadFromFile(path);
+    EXPECT_EQ(map.points(), points);
+    EXPECT_EQ(map.learningOptions.resolution, 0.1);
+    EXPECT_EQ(map.learningOptions.optimisers,
+              std::vector<samplemap::Optimiser>{samplemap::Optimiser::KMeans});
+    EXPECT_EQ(map.input(), (CSampleBasedMap::TInputFingerprint{"old.log", 1234}));
+    EXPECT_EQ(map.likelihoodOptions, CSampleBasedMap::TLikelihoodOptions());
+}
+
+TEST_F(SampleMapFiles, LoadsTheTextLayoutOfEarlierRawlogReducers) {
+    const std::string path = write_file("text.samplemap",
+                                        "# samplemap: a sample-based map\n"
+                                        "format samplemap-text 1\n"
+                                        "source intel-corrected.log.gz\n"
+                                        "source_samples 155648\n"
+                                        "method ic\n"
+                                        "max_range 10\n"
+                                        "radius 0.0874983\n"
+                                        "seed 0\n"
+                                        "target_size 7782\n"
+                                        "optimise kmeans,fuzzy\n"
+                                        "sigma 0.05\n"
+                                        "epsilon 0.01\n"
+                                        "points 2\n"
+                                        "# x y scan beam sample\n"
+                                        "1.25 -3.5 0 1 1\n"
+                                        "0.125 7 4 9 903\n");
+    CSampleBasedMap map;
+    map.loadFromFile(path);
+    EXPECT_EQ(map.points(), (std::vector<Eigen::Vector2d>{{1.25, -3.5}, {0.125, 7}}));
+    EXPECT_EQ(map.learningOptions.reducer, samplemap::ReduceMethod::IncrementalClustering);
+    EXPECT_EQ(map.learningOptions.size, "7782");
+    EXPECT_EQ(map.input(), (CSampleBasedMap::TInputFingerprint{"intel-corrected.log.gz", 155648}));
+}
+
+TEST_F(SampleMapFiles, TruncatedAndCorruptFilesAreOneLineErrorsAndLeaveTheMapAlone) {
+    SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log("intel"));
+    const CSampleBasedMap original = intel_map();
+    mrpt::io::CMemoryStream buffer;
+    mrpt::serialization::archiveFrom(buffer) << original;
+    const auto* data = static_cast<const char*>(buffer.getRawBufferData());
+    const std::string raw(data, data + buffer.getTotalBytesCount());
+    const std::size_t header = 1 + std::string(CSampleBasedMap::className).size() + 1;
+
+    CSampleBasedMap target;
+    target.setPoints({{1, 2}}, {"kept", 1});
+    const auto expect_error = [&](const std::string& name, const std::string& bytes,
+                                  const std::string& what) {
+        const std::string path = write_file(name, bytes);
+        try {
+            target.loadFromFile(path);
+            ADD_FAILURE() << name << " loaded";
+        } catch (const samplemap::InputError& e) {
+            const std::string message = e.what();
+            EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+            EXPECT_NE(message.find(path), std::string::npos) << message;
+            EXPECT_NE(message.find(what), std::string::npos) << message;
+        }
+        EXPECT_EQ(target.points(), (std::vector<Eigen::Vector2d>{{1, 2}}));
+    };
+    // Cut anywhere: in the header, inside the points, inside the options, before the end flag.
+    for (const std::size_t cut :
+         {std::size_t{3}, header + 5, header + 8 + 16 * 100 + 3, raw.size() - 20, raw.size() - 1})
+        expect_error("cut" + std::to_string(cut), gzipped(raw.substr(0, cut)), "");
+    expect_error("cut-gz", gzipped(raw).substr(0, 200), "truncated");
+
+    // A count the file cannot back: an error after reading what is there, no 16 GB allocation.
+    std::string huge = raw;
+    const std::uint64_t billion = 1'000'000'000;
+    std::memcpy(&huge[header], &billion, sizeof billion);
+    expect_error("billion", gzipped(huge), "truncated");
+    std::string absurd = raw;
+    const std::uint64_t too_many = std::uint64_t{1} << 40;
+    std::memcpy(&absurd[header], &too_many, sizeof too_many);
+    expect_error("absurd", gzipped(absurd), "claims 1099511627776 points");
+
+    std::string newer = raw;
+    newer[header - 1] = 7;
+    expect_error("newer", gzipped(newer), "archive version 7 is newer");
+    std::string other_class = raw;
+    other_class[5] = 'X';
+    expect_error("other", gzipped(other_class), "not a .samplemap file");
+    expect_error("text", "format samplemap-text 1\npoints 3\n1 2 0 0 0\n", "truncated: 1 of 3");
+    expect_error("empty-ish", "hello\n", "not a .samplemap file");
+
+    // Every single-byte corruption of the options either loads or is an InputError.
+    for (std::size_t i = header + 8 + 16 * original.points().size(); i < raw.size(); ++i) {
+        std::string flipped = raw;
+        flipped[i] = static_cast<char>(flipped[i] ^ 0x5a);
+        const std::string path = write_file("flip", gzipped(flipped));
+        CSampleBasedMap map;
+        try {
+            map.loadFromFile(path);
+        } catch (const samplemap::InputError&) {
+        }
+    }
+}
+
+TEST_F(SampleMapFiles, WritesItsRepresentationAndDrawsItself) {
+    CSampleBasedMap map;
+    map.setPoints({{0, 0}, {1, 0.5}, {2, 1}}, {"three", 3});
+    const std::string prefix = (dir / "map").string();
+    map.saveMetricMapRepresentationToFile(prefix);
+    EXPECT_EQ(samplemap::test::slurp(prefix + "_points.txt"), "0 0\n1 0.5\n2 1\n");
+    EXPECT_EQ(samplemap::test::slurp(prefix + ".png").substr(1, 3), "PNG");
+    mrpt::opengl::CSetOfObjects scene;
+    map.getVisualizationInto(scene);
+    EXPECT_EQ(scene.size(), 1u);
+    ASSERT_TRUE(map.getAsSimplePointsMap());
+    EXPECT_EQ(map.getAsSimplePointsMap()->size(), 3u);
+}
+
+}  // namespace
