@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "cli_runner.h"
+#include "samplemap/mrpt/CSampleBasedMap.h"
 #include "samplemap/output_files.h"
 #include "test_data.h"
 
@@ -42,14 +43,16 @@ TEST(ReduceCli, WritesTheMapAndItsExports) {
     const auto run = rawlog_reducer("reduce '" + input + "' --method gbs --resolution 0.1 -o '" +
                                     out + "' --export ply,txt,png --json");
     ASSERT_EQ(run.exit_code, 0) << run.err;
-    const std::string map = slurp(out);
-    EXPECT_EQ(map.rfind("# samplemap", 0), 0u);
-    EXPECT_NE(map.find("\nmethod gbs\n"), std::string::npos);
-    EXPECT_NE(map.find("\nresolution 0.1"), std::string::npos);
-    const std::size_t at = map.find("\npoints ");
-    ASSERT_NE(at, std::string::npos);
-    const std::size_t points = std::stoul(map.substr(at + 8));
+    samplemap::mrpt_adapter::CSampleBasedMap map;
+    map.loadFromFile(out);
+    EXPECT_EQ(map.learningOptions.reducer, samplemap::ReduceMethod::GridSampling);
+    EXPECT_EQ(map.learningOptions.resolution, 0.1);
+    EXPECT_EQ(map.input().name, "corner.log");
+    const std::size_t points = map.points().size();
     EXPECT_GT(points, 10u);
+    EXPECT_NE(run.out.find("\"samples\": " + std::to_string(map.input().samples) + ","),
+              std::string::npos)
+        << run.out;
     EXPECT_NE(run.out.find("\"size\": " + std::to_string(points)), std::string::npos) << run.out;
 
     const std::string ply = slurp(scratch_dir() / "corner.ply");
@@ -91,9 +94,12 @@ TEST(ReduceCli, OptimisersRaiseTheLikelihoodAndKeepTheSize) {
     // The first stage's numbers: k-means from the farthest-point start.
     EXPECT_GT(number_after("log_likelihood_after"), number_after("log_likelihood_before"));
     EXPECT_NE(run.out.find("{\"name\": \"fuzzy\""), std::string::npos) << run.out;
-    const std::string map = slurp(out);
-    EXPECT_NE(map.find("\noptimise kmeans,fuzzy\n"), std::string::npos);
-    EXPECT_NE(map.find("\npoints 60\n"), std::string::npos);
+    samplemap::mrpt_adapter::CSampleBasedMap map;
+    map.loadFromFile(out);
+    EXPECT_EQ(map.learningOptions.optimisers,
+              (std::vector<samplemap::Optimiser>{samplemap::Optimiser::KMeans,
+                                                 samplemap::Optimiser::Fuzzy}));
+    EXPECT_EQ(map.points().size(), 60u);
     EXPECT_EQ(rawlog_reducer("reduce '" + input + "' --method gbs --optimise nope -o '" + out + "'")
                   .exit_code,
               2);

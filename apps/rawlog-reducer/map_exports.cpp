@@ -31,27 +31,6 @@ void append_binary(std::string& out, T value) {
 
 }  // namespace
 
-std::string samplemap_text(const samplemap::SampleSet& samples, const samplemap::Model& model,
-                           const MapProvenance& p) {
-    std::string out =
-        "# samplemap: a sample-based map, a subset of a log's laser end-points (samples)\n";
-    out += "format samplemap-text 1\n";
-    out += "source " + p.source + "\n";
-    append_line(out, "source_samples %zu\n", samples.size());
-    out += "method " + p.method + "\n";
-    append_line(out, "max_range %.17g\n", p.max_range);
-    for (const auto& [key, value] : p.parameters)
-        out += key + " " + value + "\n";
-    append_line(out, "points %zu\n", model.size());
-    out += "# x y scan beam sample\n";
-    for (samplemap::SampleIndex i : model) {
-        const auto& x = samples.points[i];
-        const auto& o = samples.origins[i];
-        append_line(out, "%.17g %.17g %u %u %u\n", x.x(), x.y(), o.scan, o.beam, i);
-    }
-    return out;
-}
-
 std::string ply_bytes(const samplemap::SampleSet& samples, const samplemap::Model& model) {
     std::string out = "ply\nformat binary_little_endian 1.0\ncomment samplemap map points\n";
     append_line(out, "element vertex %zu\n", model.size());

@@ -12,6 +12,7 @@
 #include "input_options.h"
 #include "json.h"
 #include "map_exports.h"
+#include "samplemap/mrpt/CSampleBasedMap.h"
 #include "samplemap/optimise.h"
 #include "samplemap/output_files.h"
 #include "samplemap/reduce.h"
@@ -238,35 +239,32 @@ int run_reduce(const std::vector<std::string>& args) {
         stages.push_back(stage);
     }
 
+    // The map file records the pipeline as run: the reducer with the parameter it used (found
+    // by the size search when a size was asked for) and the optimisers.
+    samplemap::mrpt_adapter::CSampleBasedMap map;
+    map.sigma = optimise_options.sigma;
+    samplemap::mrpt_adapter::CSampleBasedMap::TLearningOptions& learning = map.learningOptions;
+    learning.reducer = options.method;
     const bool gridded = options.method == samplemap::ReduceMethod::GridSampling ||
                          options.method == samplemap::ReduceMethod::OccupancyGridSampling;
-    const bool seeded = !gridded;
-    MapProvenance provenance;
-    provenance.source = input_path;
-    provenance.method = *method_name;
-    provenance.max_range = input.ranges.max_range;
-    if (options.method != samplemap::ReduceMethod::FarthestPoint)
-        provenance.parameters.push_back({parameter_name, round_trip_decimal(reduction.parameter)});
-    if (gridded)
-        provenance.parameters.push_back(
-            {"origin", round_trip_decimal(options.frame.origin.x()) + " " +
-                           round_trip_decimal(options.frame.origin.y())});
-    if (options.method == samplemap::ReduceMethod::OccupancyGridSampling)
-        provenance.parameters.push_back({"threshold", round_trip_decimal(options.threshold)});
-    if (seeded) provenance.parameters.push_back({"seed", std::to_string(options.seed)});
-    if (options.size)
-        provenance.parameters.push_back({"target_size", std::to_string(*options.size)});
-    if (!optimisers.empty()) {
-        std::string chain;
-        for (const Stage& stage : stages)
-            chain += (chain.empty() ? "" : ",") +
-                     std::string(samplemap::optimiser_name(stage.optimiser));
-        provenance.parameters.push_back({"optimise", chain});
-        provenance.parameters.push_back({"sigma", round_trip_decimal(optimise_options.sigma)});
-        provenance.parameters.push_back({"epsilon", round_trip_decimal(optimise_options.epsilon)});
-    }
-    std::vector<std::pair<std::string, std::string>> files = {
-        {*output, samplemap_text(input.samples, reduction.model, provenance)}};
+    const bool clustered = options.method == samplemap::ReduceMethod::IncrementalClustering;
+    learning.resolution = gridded ? reduction.parameter : options.frame.resolution;
+    learning.origin = options.frame.origin;
+    learning.radius = clustered ? reduction.parameter : options.radius;
+    learning.threshold = options.threshold;
+    learning.size = cli.value("--size").value_or("");
+    learning.optimisers = optimisers;
+    learning.epsilon = optimise_options.epsilon;
+    learning.seed = options.seed;
+    learning.max_range = input.ranges.max_range;
+    learning.threads = optimise_options.threads;
+    std::vector<Eigen::Vector2d> points;
+    points.reserve(reduction.model.size());
+    for (const samplemap::SampleIndex i : reduction.model)
+        points.push_back(input.samples.points[i]);
+    map.setPoints(std::move(points),
+                  {std::filesystem::path(input_path).filename().string(), input.samples.size()});
+    std::vector<std::pair<std::string, std::string>> files = {{*output, map.toFileBytes()}};
     for (std::size_t e = 0; e < exports.size(); ++e) {
         const std::string& path = outputs[e + 1];
         if (exports[e] == "ply") files.push_back({path, ply_bytes(input.samples, reduction.model)});
