@@ -215,4 +215,30 @@ TEST(OutputFiles, AFailedWriteTouchesNoDestination) {
                  samplemap::OutputError);
 }
 
+TEST(ReduceCli, InfoDescribesTheMapAndRefusesADamagedOne) {
+    const auto input = write_file("corner.log", corner_log()).string();
+    const auto out = (scratch_dir() / "corner.samplemap").string();
+    ASSERT_EQ(
+        rawlog_reducer("reduce '" + input + "' --method ic --radius 0.2 --seed 4 -o '" + out + "'")
+            .exit_code,
+        0);
+    samplemap::mrpt_adapter::CSampleBasedMap map;
+    map.loadFromFile(out);
+    const auto info = rawlog_reducer("info '" + out + "' --json");
+    ASSERT_EQ(info.exit_code, 0) << info.err;
+    EXPECT_NE(info.out.find("\"points\": " + std::to_string(map.points().size()) + ","),
+              std::string::npos)
+        << info.out;
+    EXPECT_NE(info.out.find("\"pipeline\": \"ic radius=0.2 seed=4 max_range=10\""),
+              std::string::npos)
+        << info.out;
+
+    const std::string bytes = slurp(out);
+    const auto cut = write_file("cut.samplemap", bytes.substr(0, bytes.size() / 2)).string();
+    const auto damaged = rawlog_reducer("info '" + cut + "'");
+    EXPECT_EQ(damaged.exit_code, 1);
+    EXPECT_EQ(damaged.err, "rawlog-reducer: error: " + cut + ": truncated gzip file\n");
+    EXPECT_TRUE(damaged.out.empty());
+}
+
 }  // namespace

@@ -6,7 +6,9 @@
 #include "commands.h"
 #include "input_options.h"
 #include "json.h"
+#include "samplemap/bounding_box.h"
 #include "samplemap/dataset_stats.h"
+#include "samplemap/mrpt/CSampleBasedMap.h"
 
 namespace rawlog_reducer {
 namespace {
@@ -18,7 +20,8 @@ Describes a log the way the thesis's Appendix A does: scans, beams per scan, sam
 occupied on a grid of 5 cm cells anchored at the world origin.
 
 INPUT is a CARMEN log (.log, .clf), an MRPT .rawlog or an MRPT .simplemap, gzipped or not;
-the format is recognised from the content.
+the format is recognised from the content. For a .samplemap (a map `reduce` wrote), info
+describes the map instead: its points, extent, sigma, what it was learned from and how.
 
 The density is samples per square metre of the bounding box (the thesis's Appendix A
 figures are this divided by 100).
@@ -61,6 +64,35 @@ void print_json(const samplemap::ScanLog& log, const samplemap::DatasetStats& s,
               << ", \"occupied_area_m2\": " << json_number(s.occupied_area()) << "}\n";
 }
 
+int print_map(const std::string& path, bool json) {
+    samplemap::mrpt_adapter::CSampleBasedMap map;
+    map.loadFromFile(path);
+    const std::vector<Eigen::Vector2d>& points = map.points();
+    const samplemap::BoundingBox box = samplemap::bounding_box(points);
+    const std::size_t bytes = points.size() * sizeof(Eigen::Vector2d);
+    if (json) {
+        std::cout << "{\"input\": " << json_string(path) << ", \"format\": \"samplemap\""
+                  << ", \"points\": " << points.size() << ", \"bounding_box_m\": ["
+                  << json_number(box.lo.x()) << ", " << json_number(box.lo.y()) << ", "
+                  << json_number(box.hi.x()) << ", " << json_number(box.hi.y()) << "]"
+                  << ", \"sigma_m\": " << json_number(map.sigma)
+                  << ", \"learned_from\": " << json_string(map.input().name)
+                  << ", \"learned_from_samples\": " << map.input().samples
+                  << ", \"pipeline\": " << json_string(map.learningOptions.describe())
+                  << ", \"point_bytes\": " << bytes << "}\n";
+        return 0;
+    }
+    std::printf("%s (samplemap)\n", path.c_str());
+    std::printf("  points           %zu\n", points.size());
+    std::printf("  extent           %.1f m x %.1f m\n", box.extent().x(), box.extent().y());
+    std::printf("  sigma            %g m\n", map.sigma);
+    std::printf("  learned from     %s (%llu samples)\n", map.input().name.c_str(),
+                static_cast<unsigned long long>(map.input().samples));
+    std::printf("  pipeline         %s\n", map.learningOptions.describe().c_str());
+    std::printf("  memory           %zu bytes (2 doubles per point)\n", bytes);
+    return 0;
+}
+
 int run_info(const std::vector<std::string>& args) {
     const CommandLine cli(args, with_input_options({{"--json", "--help", "-h"}, {"--cell-size"}}));
     if (cli.flag("--help") || cli.flag("-h")) {
@@ -73,6 +105,8 @@ int run_info(const std::vector<std::string>& args) {
     stats_options.cell_size = cli.number("--cell-size", stats_options.cell_size);
     if (!(stats_options.cell_size > 0)) throw UsageError("--cell-size must be positive");
 
+    if (samplemap::mrpt_adapter::CSampleBasedMap::isSampleMapFile(cli.positional()[0]))
+        return print_map(cli.positional()[0], cli.flag("--json"));
     const LoadedInput input = load_input(cli.positional()[0], cli);
     const samplemap::DatasetStats stats =
         samplemap::dataset_stats(input.log, input.samples, stats_options);

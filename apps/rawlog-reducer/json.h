@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <string>
 
+#include "samplemap/number_text.h"
+
 namespace rawlog_reducer {
 
 /// A JSON string literal, quoted and escaped.
@@ -41,14 +43,7 @@ inline std::string json_string(const std::string& text) {
     return out + "\"";
 }
 
-/// The shortest of 15 or 17 significant digits that reads back as exactly `value`.
-inline std::string round_trip_decimal(double value) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof(buffer), "%.15g", value);
-    if (std::strtod(buffer, nullptr) != value)
-        std::snprintf(buffer, sizeof(buffer), "%.17g", value);
-    return buffer;
-}
+using samplemap::round_trip_decimal;
 
 /// A JSON number; JSON has no NaN or infinity, so those become null.
 inline std::string json_number(double value) {

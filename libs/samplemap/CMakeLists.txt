@@ -17,7 +17,7 @@ add_library(samplemap_mrpt SHARED ${mrpt_sources})
 add_library(samplemap::samplemap ALIAS samplemap_mrpt)
 set_target_properties(samplemap_mrpt PROPERTIES OUTPUT_NAME samplemap EXPORT_NAME samplemap
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
-target_link_libraries(samplemap_mrpt PUBLIC samplemap_core mrpt::obs mrpt::maps)
+target_link_libraries(samplemap_mrpt PUBLIC samplemap_core mrpt::obs mrpt::maps PRIVATE ZLIB::ZLIB)
 samplemap_warnings(samplemap_mrpt)
 
 install(TARGETS samplemap_core samplemap_mrpt EXPORT samplemapTargets

@@ -15,6 +15,8 @@
 #include <mrpt/rtti/CObject.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include <zlib.h>
+
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -313,6 +315,21 @@ CSampleBasedMap read_archive(const std::string& path, const std::string& bytes) 
 }
 
 }  // namespace
+
+bool CSampleBasedMap::isSampleMapFile(const std::string& path) {
+    gzFile file = gzopen(path.c_str(), "rb");  // reads plain files too
+    if (!file) return false;
+    char head[128];
+    const int n = gzread(file, head, sizeof head);
+    gzclose(file);
+    if (n <= 0) return false;
+    const std::string bytes(head, static_cast<std::size_t>(n));
+    const std::string name = CSampleBasedMap::className;
+    return starts_with(bytes, "format samplemap-text") || starts_with(bytes, "# samplemap") ||
+           (bytes.size() > name.size() &&
+            static_cast<unsigned char>(bytes[0]) == (0x80 | name.size()) &&
+            bytes.compare(1, name.size(), name) == 0);
+}
 
 void CSampleBasedMap::loadFromFile(const std::string& path) {
     const std::string bytes = read_input_file(path);  // gunzipped; InputError on failure

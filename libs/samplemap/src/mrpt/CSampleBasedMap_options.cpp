@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "samplemap/mrpt/CSampleBasedMap.h"
+#include "samplemap/number_text.h"
 #include "samplemap/size_targeting.h"
 
 namespace samplemap::mrpt_adapter {
@@ -93,13 +94,6 @@ std::vector<std::string> words(const std::string& text) {
     return out;
 }
 
-std::string decimal(double v) {
-    std::ostringstream out;
-    out.precision(17);
-    out << v;
-    return out.str();
-}
-
 }  // namespace
 
 void CSampleBasedMap::TLearningOptions::loadFromConfigFile(
@@ -155,18 +149,19 @@ void CSampleBasedMap::TLearningOptions::loadFromConfigFile(
 void CSampleBasedMap::TLearningOptions::saveToConfigFile(mrpt::config::CConfigFileBase& target,
                                                          const std::string& section) const {
     target.write(section, "reducer", reducer ? reduce_method_name(*reducer) : "none");
-    target.write(section, "resolution", decimal(resolution));
-    target.write(section, "origin", decimal(origin.x()) + " " + decimal(origin.y()));
-    target.write(section, "radius", decimal(radius));
-    target.write(section, "threshold", decimal(threshold));
+    target.write(section, "resolution", round_trip_decimal(resolution));
+    target.write(section, "origin",
+                 round_trip_decimal(origin.x()) + " " + round_trip_decimal(origin.y()));
+    target.write(section, "radius", round_trip_decimal(radius));
+    target.write(section, "threshold", round_trip_decimal(threshold));
     target.write(section, "size", size);
     std::string chain;
     for (const Optimiser o : optimisers)
         chain += (chain.empty() ? "" : ",") + std::string(optimiser_name(o));
     target.write(section, "optimisers", chain);
-    target.write(section, "epsilon", decimal(epsilon));
+    target.write(section, "epsilon", round_trip_decimal(epsilon));
     target.write(section, "seed", std::to_string(seed));
-    target.write(section, "max_range", decimal(max_range));
+    target.write(section, "max_range", round_trip_decimal(max_range));
     target.write(section, "threads", std::to_string(threads));
 }
 
@@ -174,18 +169,19 @@ std::string CSampleBasedMap::TLearningOptions::describe() const {
     std::string out = reducer ? reduce_method_name(*reducer) : "none";
     const bool gridded =
         reducer == ReduceMethod::GridSampling || reducer == ReduceMethod::OccupancyGridSampling;
-    if (gridded && size.empty()) out += " resolution=" + decimal(resolution);
+    if (gridded && size.empty()) out += " resolution=" + round_trip_decimal(resolution);
     if (gridded && !origin.isZero())
-        out += " origin=" + decimal(origin.x()) + "," + decimal(origin.y());
-    if (reducer == ReduceMethod::OccupancyGridSampling) out += " threshold=" + decimal(threshold);
+        out += " origin=" + round_trip_decimal(origin.x()) + "," + round_trip_decimal(origin.y());
+    if (reducer == ReduceMethod::OccupancyGridSampling)
+        out += " threshold=" + round_trip_decimal(threshold);
     if (reducer == ReduceMethod::IncrementalClustering && size.empty())
-        out += " radius=" + decimal(radius);
+        out += " radius=" + round_trip_decimal(radius);
     if (reducer && !size.empty()) out += " size=" + size;
     if (reducer && !gridded) out += " seed=" + std::to_string(seed);
-    out += " max_range=" + decimal(max_range);
+    out += " max_range=" + round_trip_decimal(max_range);
     for (const Optimiser o : optimisers) {
         out += std::string(" > ") + optimiser_name(o);
-        if (o == Optimiser::Fuzzy) out += " epsilon=" + decimal(epsilon);
+        if (o == Optimiser::Fuzzy) out += " epsilon=" + round_trip_decimal(epsilon);
         if (o == Optimiser::Annealing) out += " seed=" + std::to_string(seed);
     }
     return out;
@@ -213,9 +209,9 @@ void CSampleBasedMap::TLikelihoodOptions::loadFromConfigFile(
 
 void CSampleBasedMap::TLikelihoodOptions::saveToConfigFile(mrpt::config::CConfigFileBase& target,
                                                            const std::string& section) const {
-    target.write(section, "sigma", decimal(mixture.sigma));
-    target.write(section, "cutoff", decimal(mixture.cutoff));
-    target.write(section, "outlier_weight", decimal(mixture.outlier_weight));
+    target.write(section, "sigma", round_trip_decimal(mixture.sigma));
+    target.write(section, "cutoff", round_trip_decimal(mixture.cutoff));
+    target.write(section, "outlier_weight", round_trip_decimal(mixture.outlier_weight));
     target.write(section, "decimation", std::to_string(decimation));
 }
 

@@ -132,6 +132,9 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     /// versions. Throws InputError (one line, naming the file) for anything unreadable; the
     /// map is left unchanged then.
     void loadFromFile(const std::string& path);
+    /// True when `path` starts like a .samplemap (either layout, gzipped or not); reads only
+    /// the first bytes, so a caller can tell maps from logs cheaply.
+    static bool isSampleMapFile(const std::string& path);
 
     /// ln p(scan | pose): Σ over every decimation-th valid beam of ln p(end-point), the
     /// mixture of Eq. 2.4 over the map points with an outlier floor.
