@@ -77,6 +77,7 @@ sigma=0.3
 cutoff=4
 outlier_weight=0.2
 decimation=5
+lattice_step=0
 )ini");
     ASSERT_EQ(maps.maps.size(), 1u);
     const auto map = maps.mapByClass<CSampleBasedMap>();
@@ -97,6 +98,7 @@ decimation=5
     EXPECT_EQ(m.mixture.cutoff, 4.0);
     EXPECT_EQ(m.mixture.outlier_weight, 0.2);
     EXPECT_EQ(m.decimation, 5u);
+    EXPECT_EQ(m.mixture.lattice_step, 0.0);
     EXPECT_EQ(l.describe(), "ic size=5% seed=42 max_range=8 > kmeans > fuzzy epsilon=0.002");
 }
 
@@ -233,6 +235,7 @@ CSampleBasedMap intel_map() {
     map.learningOptions.seed = 9;
     map.likelihoodOptions.mixture.sigma = 0.25;
     map.likelihoodOptions.decimation = 4;
+    map.likelihoodOptions.mixture.lattice_step = 0.125;
     return map;
 }
 

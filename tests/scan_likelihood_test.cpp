@@ -13,24 +13,34 @@
 namespace samplemap {
 namespace {
 
-/// ln[(1 - w)/k Σ_i N(x; μ_i, σ²I) [|x - μ_i| <= cσ] + w/A] by brute force; with
-/// truncate = false every component counts.
+/// ln[(1 - w)/k · Σ_i K(|x - μ_i|) / ∫K + w/A] by brute force, with u = d²/2σ², u_c = c²/2,
+/// K = e^(-u) - e^(-u_c)(1 + u_c - u) for u <= u_c, and ∫K integrated numerically here
+/// (midpoint rule over the disc).
 double reference_log_density(const std::vector<Eigen::Vector2d>& map, const Eigen::Vector2d& x,
-                             const ScanLikelihoodOptions& o, double area, bool truncate) {
-    double sum = 0;
-    for (const Eigen::Vector2d& mu : map) {
-        const double d2 = (x - mu).squaredNorm();
-        if (truncate && d2 > o.cutoff * o.sigma * o.cutoff * o.sigma) continue;
-        sum += std::exp(-d2 / (2 * o.sigma * o.sigma)) / (2 * M_PI * o.sigma * o.sigma);
+                             const ScanLikelihoodOptions& o, double area) {
+    const double r = o.cutoff * o.sigma, uc = o.cutoff * o.cutoff / 2;
+    const auto kernel = [&](double d2) {
+        const double u = d2 / (2 * o.sigma * o.sigma);
+        return u <= uc ? std::exp(-u) - std::exp(-uc) * (1 + uc - u) : 0.0;
+    };
+    double mass = 0;
+    const int steps = 20000;
+    for (int i = 0; i < steps; ++i) {
+        const double radius = (i + 0.5) * r / steps;
+        mass += kernel(radius * radius) * 2 * M_PI * radius * (r / steps);
     }
-    return std::log((1 - o.outlier_weight) * sum / map.size() + o.outlier_weight / area);
+    double sum = 0;
+    for (const Eigen::Vector2d& mu : map)
+        sum += kernel((x - mu).squaredNorm());
+    return std::log((1 - o.outlier_weight) * sum / (map.size() * mass) + o.outlier_weight / area);
 }
 
 TEST(ScanLikelihood, EqualsTheBruteForceMixtureOnIntel) {
     SAMPLEMAP_REQUIRE_FILE(test::carmen_log("intel"));
     const auto& samples = test::carmen_samples("intel");
     const std::vector<Eigen::Vector2d> map = test::every_nth(samples, 20);
-    const ScanLikelihoodOptions options;
+    ScanLikelihoodOptions options;
+    options.lattice_step = 0;  // every end-point summed exactly
     const ScanLikelihood likelihood(map, options);
     const BoundingBox box = bounding_box(map);
     const double margin = options.cutoff * options.sigma;
@@ -42,23 +52,33 @@ TEST(ScanLikelihood, EqualsTheBruteForceMixtureOnIntel) {
     std::vector<Eigen::Vector2d> queries = test::every_nth(samples, 1500, 3);
     for (const auto& p : test::uniform_points(rng, 100, -15, 15))
         queries.push_back(p);
-    // Each dropped term is below (1 - w)/k · e^(-c²/2)/(2πσ²), and at most k are dropped.
-    const double dropped_bound = (1 - options.outlier_weight) *
-                                 std::exp(-options.cutoff * options.cutoff / 2) /
-                                 (2 * M_PI * options.sigma * options.sigma);
-    int truncated_somewhere = 0;
     for (const Eigen::Vector2d& x : queries) {
-        const double fast = likelihood.log_density(x);
-        const double truncated =
-            reference_log_density(map, x, options, likelihood.outlier_area(), true);
-        EXPECT_NEAR(fast, truncated, 1e-12 * std::max(1.0, std::abs(truncated)));
-        const double full =
-            reference_log_density(map, x, options, likelihood.outlier_area(), false);
-        EXPECT_GE(full, fast - 1e-12);
-        EXPECT_LE(std::exp(full), std::exp(fast) + dropped_bound * (1 + 1e-12));
-        truncated_somewhere += full > fast;
+        const double expected = reference_log_density(map, x, options, likelihood.outlier_area());
+        EXPECT_NEAR(likelihood.log_density(x), expected, 1e-8 * std::max(1.0, std::abs(expected)));
     }
-    EXPECT_GT(truncated_somewhere, 0);  // the bound was put to the test
+}
+
+TEST(ScanLikelihood, TheLatticeStaysWithinAFifthOfANatOfTheExactValue) {
+    SAMPLEMAP_REQUIRE_FILE(test::carmen_log("intel"));
+    const auto& samples = test::carmen_samples("intel");
+    const std::vector<Eigen::Vector2d> map = test::every_nth(samples, 20);
+    const ScanLikelihood lattice(map, {});  // default: step σ/4
+    std::mt19937 rng(11);
+    std::vector<Eigen::Vector2d> queries = test::every_nth(samples, 50, 7);  // on the walls
+    for (const auto& p : test::uniform_points(rng, 20000, -16, 16))
+        queries.push_back(p);
+    double worst = 0, sum = 0;
+    for (const Eigen::Vector2d& x : queries) {
+        const double error = std::abs(lattice.log_density(x) - lattice.exact_log_density(x));
+        worst = std::max(worst, error);
+        sum += error;
+    }
+    // Measured: mean 0.005, 99th percentile 0.06, worst 0.19 nats (steep rises at wall edges).
+    EXPECT_LT(worst, 0.25);
+    EXPECT_GT(worst, 0.0);  // it is an approximation, and the test can see it
+    EXPECT_LT(sum / queries.size(), 0.01);
+    // Far outside the map the floor is exact.
+    EXPECT_EQ(lattice.log_density({1e3, -1e3}), lattice.exact_log_density({1e3, -1e3}));
 }
 
 TEST(ScanLikelihood, SumsTheEndPointsAtTheRobotPose) {

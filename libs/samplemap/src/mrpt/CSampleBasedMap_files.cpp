@@ -7,7 +7,8 @@
 //              radius, threshold; string size; uint32 m, m × string optimiser; double epsilon;
 //              uint64 seed; double max_range; int32 threads;
 //              input: string name, uint64 samples
-//   version 1: version 0, then likelihood: double σ, cutoff, outlier_weight; uint32 decimation
+//   version 1: version 0, then likelihood: double σ, cutoff, outlier_weight; uint32 decimation;
+//              double lattice_step
 // Every length is checked against what the data can hold before anything is allocated.
 #include <mrpt/core/initializer.h>
 #include <mrpt/io/CMemoryStream.h>
@@ -112,7 +113,7 @@ void CSampleBasedMap::serializeTo(mrpt::serialization::CArchive& out) const {
     out << m_input.name << m_input.samples;
     const TLikelihoodOptions& m = likelihoodOptions;
     out << m.mixture.sigma << m.mixture.cutoff << m.mixture.outlier_weight
-        << static_cast<std::uint32_t>(m.decimation);
+        << static_cast<std::uint32_t>(m.decimation) << m.mixture.lattice_step;
 }
 
 void CSampleBasedMap::serializeFrom(mrpt::serialization::CArchive& in, std::uint8_t version) {
@@ -169,9 +170,10 @@ void CSampleBasedMap::serializeFrom(mrpt::serialization::CArchive& in, std::uint
         likelihood.mixture.cutoff = r.finite("likelihood cutoff");
         likelihood.mixture.outlier_weight = r.finite("outlier weight");
         likelihood.decimation = r.value<std::uint32_t>();
+        likelihood.mixture.lattice_step = r.finite("lattice step");
         if (!(likelihood.mixture.sigma > 0 && likelihood.mixture.cutoff > 0 &&
               likelihood.mixture.outlier_weight > 0 && likelihood.mixture.outlier_weight <= 1 &&
-              likelihood.decimation >= 1))
+              likelihood.decimation >= 1 && likelihood.mixture.lattice_step >= 0))
             throw CorruptArchive("likelihood options out of range");
     }
     setPoints(std::move(points), std::move(input));

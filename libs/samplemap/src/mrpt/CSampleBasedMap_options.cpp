@@ -196,7 +196,8 @@ bool CSampleBasedMap::TLearningOptions::operator==(const TLearningOptions& o) co
 
 void CSampleBasedMap::TLikelihoodOptions::loadFromConfigFile(
     const mrpt::config::CConfigFileBase& source, const std::string& name) {
-    const Section s(source, name, {"sigma", "cutoff", "outlier_weight", "decimation"});
+    const Section s(source, name,
+                    {"sigma", "cutoff", "outlier_weight", "decimation", "lattice_step"});
     mixture.sigma = s.positive("sigma", mixture.sigma);
     mixture.cutoff = s.positive("cutoff", mixture.cutoff);
     mixture.outlier_weight = s.number("outlier_weight", mixture.outlier_weight);
@@ -205,6 +206,8 @@ void CSampleBasedMap::TLikelihoodOptions::loadFromConfigFile(
     const std::uint64_t d = s.whole("decimation", decimation);
     if (d < 1 || d > 100000) s.fail("decimation", "must lie between 1 and 100000");
     decimation = static_cast<unsigned>(d);
+    mixture.lattice_step = s.number("lattice_step", mixture.lattice_step);
+    if (!(mixture.lattice_step >= 0)) s.fail("lattice_step", "must not be negative (0: exact)");
 }
 
 void CSampleBasedMap::TLikelihoodOptions::saveToConfigFile(mrpt::config::CConfigFileBase& target,
@@ -213,11 +216,13 @@ void CSampleBasedMap::TLikelihoodOptions::saveToConfigFile(mrpt::config::CConfig
     target.write(section, "cutoff", round_trip_decimal(mixture.cutoff));
     target.write(section, "outlier_weight", round_trip_decimal(mixture.outlier_weight));
     target.write(section, "decimation", std::to_string(decimation));
+    target.write(section, "lattice_step", round_trip_decimal(mixture.lattice_step));
 }
 
 bool CSampleBasedMap::TLikelihoodOptions::operator==(const TLikelihoodOptions& o) const {
     return mixture.sigma == o.mixture.sigma && mixture.cutoff == o.mixture.cutoff &&
-           mixture.outlier_weight == o.mixture.outlier_weight && decimation == o.decimation;
+           mixture.outlier_weight == o.mixture.outlier_weight &&
+           mixture.lattice_step == o.mixture.lattice_step && decimation == o.decimation;
 }
 
 // --- the map definition: what `[MetricMap] CSampleBasedMap_count=N` creates -------------------
@@ -261,7 +266,8 @@ void CSampleBasedMap::TMapDefinition::dumpToTextStream_map_specific(std::ostream
         << "\nlikelihood sigma = " << likelihoodOpts.mixture.sigma
         << ", cutoff = " << likelihoodOpts.mixture.cutoff
         << ", outlier_weight = " << likelihoodOpts.mixture.outlier_weight
-        << ", decimation = " << likelihoodOpts.decimation << "\n";
+        << ", decimation = " << likelihoodOpts.decimation
+        << ", lattice_step = " << likelihoodOpts.mixture.lattice_step << "\n";
 }
 
 mrpt::maps::CMetricMap* CSampleBasedMap::internal_CreateFromMapDefinition(

@@ -45,7 +45,8 @@ namespace samplemap::mrpt_adapter {
 ///   _learningOpts:   reducer, resolution, origin, radius, threshold, size, optimisers, epsilon,
 ///   seed,
 ///                    max_range, threads (see TLearningOptions)
-///   _likelihoodOpts: sigma, cutoff, outlier_weight, decimation (see TLikelihoodOptions)
+///   _likelihoodOpts: sigma, cutoff, outlier_weight, decimation, lattice_step (see
+///                    TLikelihoodOptions)
 /// A key these sections do not know is an error, not silently ignored.
 class CSampleBasedMap : public mrpt::maps::CMetricMap {
     DEFINE_SERIALIZABLE(CSampleBasedMap, samplemap::mrpt_adapter)
