@@ -1,5 +1,9 @@
 #include "samplemap/mrpt/scan_conversion.h"
 
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
 namespace samplemap::mrpt_adapter {
 
 Pose2 to_pose2(const mrpt::poses::CPose3D& pose) {
@@ -20,6 +24,36 @@ Scan to_scan(const mrpt::obs::CObservation2DRangeScan& observation, const Pose2&
                              : Scan::kNoReturn;
     }
     return scan;
+}
+
+mrpt::obs::CObservation2DRangeScan to_observation(const Scan& scan,
+                                                  const ObservationOptions& options) {
+    const std::size_t n = scan.angles.size();
+    if (n < 2 || scan.ranges.size() != n)
+        throw std::invalid_argument("to_observation: needs at least two beams, one range each");
+    const double first = scan.angles.front(), last = scan.angles.back();
+    const double step = (last - first) / static_cast<double>(n - 1);
+    for (std::size_t i = 0; i < n; ++i)
+        if (!(std::abs(scan.angles[i] - (first + step * static_cast<double>(i))) <=
+              options.angle_tolerance))
+            throw std::invalid_argument("to_observation: bearing " + std::to_string(i) +
+                                        " is not on an evenly spaced fan");
+
+    mrpt::obs::CObservation2DRangeScan observation;
+    observation.aperture = static_cast<float>(std::abs(last - first));
+    observation.rightToLeft = last >= first;  // counter-clockwise, as Scan::angles
+    observation.maxRange = options.max_range;
+    const Pose2 sensor = compose(scan.sensor_pose, {0.0, 0.0, 0.5 * (first + last)});
+    observation.sensorPose = mrpt::poses::CPose3D(sensor.x, sensor.y, 0.0, sensor.theta, 0.0, 0.0);
+    observation.resizeScan(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double r = scan.ranges[i];
+        if (!(r >= 0.0)) throw std::invalid_argument("to_observation: negative or NaN range");
+        const bool valid = !is_no_return(r);
+        observation.setScanRange(i, valid ? static_cast<float>(r) : options.max_range);
+        observation.setScanRangeValidity(i, valid);
+    }
+    return observation;
 }
 
 }  // namespace samplemap::mrpt_adapter

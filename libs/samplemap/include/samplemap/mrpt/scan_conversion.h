@@ -1,4 +1,4 @@
-// MRPT observations -> the core's plain scan type.
+// MRPT observations <-> the core's plain scan type.
 #pragma once
 
 #include <mrpt/obs/CObservation2DRangeScan.h>
@@ -14,5 +14,23 @@ Pose2 to_pose2(const mrpt::poses::CPose3D& pose);
 /// One MRPT 2-D laser scan taken with the robot at `robot_pose`. Beams MRPT marks invalid
 /// become Scan::kNoReturn; bearings follow CObservation2DRangeScan::getScanAngle.
 Scan to_scan(const mrpt::obs::CObservation2DRangeScan& observation, const Pose2& robot_pose);
+
+struct ObservationOptions {
+    /// CObservation2DRangeScan::maxRange (metres). Invalid beams carry it as their range, as
+    /// MRPT's own laser drivers write them; readers must look at the validity, not the range.
+    float max_range = 80.0f;
+    /// How far (radians) a bearing may be from the evenly spaced fan MRPT stores.
+    double angle_tolerance = 1e-6;
+};
+
+/// The reverse of to_scan, for writing MRPT files: the scan's beams in MRPT's layout. MRPT has
+/// no per-beam bearings; it spreads N beams evenly over `aperture`, centred on the sensor's x
+/// axis (getScanAngle). So the bearings must be evenly spaced, and their centre goes into the
+/// yaw of sensorPose: to_scan of the result gives the same beam end-points (to float
+/// precision), though not necessarily the same split between sensor yaw and bearings.
+/// No-return beams are marked invalid. Throws std::invalid_argument for fewer than two beams,
+/// bearings that are not evenly spaced, or a negative or NaN range.
+mrpt::obs::CObservation2DRangeScan to_observation(const Scan& scan,
+                                                  const ObservationOptions& options = {});
 
 }  // namespace samplemap::mrpt_adapter
