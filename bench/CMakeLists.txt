@@ -32,3 +32,8 @@ if(PCL_FOUND)
   target_include_directories(pcl_bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
   target_link_libraries(pcl_bench PRIVATE ${PCL_LIBRARIES})
 endif()
+
+# The inputs of bench/localisation_experiment (MRPT's pf-localization on intel).
+add_executable(localisation_data localisation_data.cpp)
+target_link_libraries(localisation_data PRIVATE samplemap::samplemap)
+samplemap_warnings(localisation_data)

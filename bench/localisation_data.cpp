@@ -1,0 +1,270 @@
+// Writes the inputs of bench/localisation_experiment from an aligned log (intel): the map data,
+// a rawlog to localise with MRPT's pf-localization, its ground truth and dead reckoning.
+//
+// Usage: localisation_data LOG OUT_DIR [--seed N] [--alpha A1,A2,A3,A4] [--max-range M]
+//
+// Hold-out: scans are numbered in log order from 0. The even ones build the maps, the odd ones
+// are localised, so no scan is ever matched against itself; the map still covers every place
+// the robot passes, from the scans taken just before and after.
+//
+// Beams become MRPT beams only where they are samples (0 < d <= --max-range, 10 m as
+// everywhere in samplemap); the others, no-returns included, are marked invalid. So a map built
+// from every map scan holds exactly the samples of the even scans, and the localised scans see
+// the same range window.
+//
+// Files written to OUT_DIR:
+//   map.simplemap       the even scans at their corrected poses, in MRPT's scan layout
+//                       (CObservation2DRangeScan::getScanAngle), for points maps.
+//   map-grid.simplemap  the same scans laid out for COccupancyGridMap2D: MRPT 2.5's grid
+//                       insertion steps its rays by aperture/N where getScanAngle steps by
+//                       aperture/(N-1), which would turn the last of 180 beams by 1° (17 cm at
+//                       10 m). Here aperture = N·step, so the grid's rays hit the true end-points.
+//   localise.rawlog     action/observation pairs, one per odd scan: a CActionRobotMovement2D
+//                       from the noisy odometry step (the first is zero, as pf-localization
+//                       skips its first entry), then a CSensoryFrame with the scan. Entry k is
+//                       stamped kTime0 + k·kTimeStep.
+//   ground_truth.txt    "time x y phi" per entry: the corrected pose, in the format
+//                       pf-localization's ground_truth_path_file reads (fractional times, so it
+//                       looks them up by time; MRPT 2.5 never advances the entry index it would
+//                       otherwise use).
+//   odometry.txt        "time x y phi": the noisy steps integrated from the true first pose.
+//   summary.txt         "key value" lines: counts, the first pose, the noise model.
+//
+// The odometry noise is the model of odometry_noise.h with --alpha (default 0.05,0.035,0.08,
+// 0.01) and t_min = 5 cm, drawn from std::mt19937_64 seeded with --seed (default 0). The
+// particle filter samples its motion from the Gaussian model stored with each action
+// (filter_motion below), wider than the noise. MRPT's Thrun model cannot be used there:
+// pf-localization's standard proposal draws from its particle set as if the weights were
+// normalised, so every particle gets the set's first sample.
+#include <mrpt/core/bits_math.h>
+#include <mrpt/io/CFileGZOutputStream.h>
+#include <mrpt/io/CFileOutputStream.h>
+#include <mrpt/maps/CSimpleMap.h>
+#include <mrpt/obs/CActionCollection.h>
+#include <mrpt/obs/CActionRobotMovement2D.h>
+#include <mrpt/obs/CSensoryFrame.h>
+#include <mrpt/poses/CPose3DPDFGaussian.h>
+#include <mrpt/serialization/CArchive.h>
+
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "odometry_noise.h"
+#include "samplemap/mrpt/log_reader.h"
+#include "samplemap/mrpt/scan_conversion.h"
+#include "samplemap/projection.h"
+
+namespace {
+
+using samplemap::Pose2;
+using samplemap::Scan;
+
+// Entry times: exact in binary, fractional (so pf-localization reads the first column as time)
+// and closer than the 200 ms its ground-truth interpolation accepts.
+constexpr double kTime0 = 1e9 + 0.0625;
+constexpr double kTimeStep = 0.125;
+
+struct Options {
+    std::string log;
+    std::filesystem::path out_dir;
+    unsigned long long seed = 0;
+    samplemap::bench::OdometryNoise noise;
+    samplemap::ProjectionOptions range;  // which beams are samples (0 < d <= 10 m)
+};
+
+// The filter's motion model (MRPT's mmGaussian): for a step of length s and turn φ,
+// σ_xy = 2 cm + 0.10·s + 0.02 m/rad·|φ| and σ_φ = 1° + 0.05 rad/m·s + 0.08·|φ|. On intel's
+// localised steps that is 1.5 (x, y) and 1.3 (φ) times the default --alpha's noise for the
+// median step and at least 0.8 times on every step: a filter's model should not be tighter
+// than the truth.
+mrpt::obs::CActionRobotMovement2D::TMotionModelOptions filter_motion() {
+    mrpt::obs::CActionRobotMovement2D::TMotionModelOptions m;
+    m.modelSelection = mrpt::obs::CActionRobotMovement2D::mmGaussian;
+    m.gaussianModel.minStdXY = 0.02;
+    m.gaussianModel.a1 = 0.10;
+    m.gaussianModel.a2 = 0.02;
+    m.gaussianModel.minStdPHI = mrpt::DEG2RAD(1.0);
+    m.gaussianModel.a3 = 0.05;
+    m.gaussianModel.a4 = 0.08;
+    return m;
+}
+
+Options parse(int argc, char** argv) {
+    if (argc < 3) throw std::invalid_argument("missing LOG or OUT_DIR");
+    Options o;
+    o.log = argv[1];
+    o.out_dir = argv[2];
+    for (int a = 3; a < argc; ++a) {
+        const std::string arg = argv[a];
+        if (a + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
+        const std::string value = argv[++a];
+        if (arg == "--seed") {
+            o.seed = std::stoull(value);
+        } else if (arg == "--max-range") {
+            o.range.max_range = std::stod(value);
+        } else if (arg == "--alpha") {
+            double* alphas[] = {&o.noise.rot_per_rot, &o.noise.rot_per_trans,
+                                &o.noise.trans_per_trans, &o.noise.trans_per_rot};
+            std::size_t start = 0;
+            for (double* alpha : alphas) {
+                if (start > value.size()) throw std::invalid_argument("--alpha needs 4 numbers");
+                const std::size_t end = std::min(value.find(',', start), value.size());
+                *alpha = std::stod(value.substr(start, end - start));
+                start = end + 1;
+            }
+            if (start <= value.size()) throw std::invalid_argument("--alpha needs 4 numbers");
+        } else {
+            throw std::invalid_argument("unknown option " + arg);
+        }
+    }
+    return o;
+}
+
+mrpt::poses::CPose3D to_pose3d(const Pose2& p) {
+    return mrpt::poses::CPose3D(p.x, p.y, 0.0, p.theta, 0.0, 0.0);
+}
+
+// The scan with every beam that is not a sample marked as a no-return.
+mrpt::obs::CObservation2DRangeScan::Ptr observation(Scan scan, const Options& o, double time) {
+    for (double& r : scan.ranges)
+        if (!samplemap::is_sample_range(r, o.range)) r = Scan::kNoReturn;
+    samplemap::mrpt_adapter::ObservationOptions options;
+    options.max_range = static_cast<float>(o.range.max_range);
+    auto obs = mrpt::obs::CObservation2DRangeScan::Create(
+        samplemap::mrpt_adapter::to_observation(scan, options));
+    obs->sensorLabel = "LASER";
+    obs->timestamp = mrpt::Clock::fromDouble(time);
+    return obs;
+}
+
+// The beams re-laid for COccupancyGridMap2D's insertion (see the file comment): same ranges,
+// aperture N·step, and the sensor turned so that its first ray keeps its bearing.
+void lay_out_for_grid(mrpt::obs::CObservation2DRangeScan& obs) {
+    const double n = static_cast<double>(obs.getScanSize());
+    const double step = obs.aperture / (n - 1.0);
+    const double sign = obs.rightToLeft ? 1.0 : -1.0;
+    const double first = obs.sensorPose.yaw() - sign * 0.5 * obs.aperture;
+    obs.aperture = static_cast<float>(n * step);
+    obs.sensorPose.setYawPitchRoll(first + sign * 0.5 * n * step, 0.0, 0.0);
+}
+
+std::size_t write_maps(const std::vector<const Scan*>& scans, const Options& o) {
+    mrpt::maps::CSimpleMap points, grid;
+    std::size_t samples = 0;
+    for (const Scan* scan : scans) {
+        const auto pose = mrpt::poses::CPose3DPDFGaussian::Create(to_pose3d(scan->robot_pose));
+        auto obs = observation(*scan, o, 0.0);
+        for (std::size_t i = 0; i < obs->getScanSize(); ++i)
+            samples += obs->getScanRangeValidity(i) ? 1 : 0;
+        auto frame = mrpt::obs::CSensoryFrame::Create();
+        frame->insert(obs);
+        points.insert(pose, frame);
+
+        auto grid_obs = mrpt::obs::CObservation2DRangeScan::Create(*obs);
+        lay_out_for_grid(*grid_obs);
+        auto grid_frame = mrpt::obs::CSensoryFrame::Create();
+        grid_frame->insert(grid_obs);
+        grid.insert(pose, grid_frame);
+    }
+    for (const auto& [map, name] :
+         {std::pair{&points, "map.simplemap"}, std::pair{&grid, "map-grid.simplemap"}}) {
+        mrpt::io::CFileGZOutputStream out((o.out_dir / name).string());
+        mrpt::serialization::archiveFrom(out) << *map;
+    }
+    return samples;
+}
+
+struct Track {
+    double path_length = 0.0;  // metres, of the true track
+    double final_odometry_error = 0.0;
+};
+
+Track write_localisation(const std::vector<const Scan*>& scans, const Options& o) {
+    mrpt::io::CFileOutputStream rawlog((o.out_dir / "localise.rawlog").string());
+    auto archive = mrpt::serialization::archiveFrom(rawlog);
+    std::FILE* truth = std::fopen((o.out_dir / "ground_truth.txt").c_str(), "w");
+    std::FILE* odometry = std::fopen((o.out_dir / "odometry.txt").c_str(), "w");
+    if (!truth || !odometry) throw std::runtime_error("cannot write to " + o.out_dir.string());
+
+    std::mt19937_64 random(o.seed);
+    const auto motion = filter_motion();
+    Track track;
+    Pose2 dead_reckoning = scans.front()->robot_pose;
+    for (std::size_t k = 0; k < scans.size(); ++k) {
+        const double time = kTime0 + kTimeStep * static_cast<double>(k);
+        const Pose2& pose = scans[k]->robot_pose;
+        Pose2 step;  // zero for the first entry
+        if (k > 0) {
+            const Pose2& previous = scans[k - 1]->robot_pose;
+            step = samplemap::bench::noisy_step(previous, pose, o.noise, random);
+            track.path_length += std::hypot(pose.x - previous.x, pose.y - previous.y);
+        }
+        dead_reckoning = samplemap::compose(dead_reckoning, step);
+        dead_reckoning.theta = samplemap::bench::wrap_angle(dead_reckoning.theta);
+
+        mrpt::obs::CActionRobotMovement2D action;
+        action.computeFromOdometry(mrpt::poses::CPose2D(step.x, step.y, step.theta), motion);
+        action.timestamp = mrpt::Clock::fromDouble(time);
+        mrpt::obs::CActionCollection actions;
+        actions.insert(action);
+        mrpt::obs::CSensoryFrame frame;
+        frame.insert(observation(*scans[k], o, time));
+        archive << actions << frame;
+
+        std::fprintf(truth, "%.4f %.6f %.6f %.6f\n", time, pose.x, pose.y,
+                     samplemap::bench::wrap_angle(pose.theta));
+        std::fprintf(odometry, "%.4f %.6f %.6f %.6f\n", time, dead_reckoning.x, dead_reckoning.y,
+                     dead_reckoning.theta);
+    }
+    track.final_odometry_error = std::hypot(dead_reckoning.x - scans.back()->robot_pose.x,
+                                            dead_reckoning.y - scans.back()->robot_pose.y);
+    std::fclose(truth);
+    std::fclose(odometry);
+    return track;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        const Options o = parse(argc, argv);
+        const auto log = samplemap::mrpt_adapter::read_log(o.log);
+        std::vector<const Scan*> map_scans, localise_scans;
+        for (std::size_t i = 0; i < log.scans.size(); ++i)
+            (i % 2 == 0 ? map_scans : localise_scans).push_back(&log.scans[i]);
+        if (localise_scans.size() < 2) throw std::runtime_error(o.log + ": too few scans");
+        std::filesystem::create_directories(o.out_dir);
+
+        const std::size_t map_samples = write_maps(map_scans, o);
+        const Track track = write_localisation(localise_scans, o);
+
+        const Pose2& start = localise_scans.front()->robot_pose;
+        std::FILE* summary = std::fopen((o.out_dir / "summary.txt").c_str(), "w");
+        if (!summary) throw std::runtime_error("cannot write to " + o.out_dir.string());
+        for (std::FILE* out : {stdout, summary}) {
+            std::fprintf(out, "source %s\nscans %zu\nmax_range %g\n", o.log.c_str(),
+                         log.scans.size(), o.range.max_range);
+            std::fprintf(out, "map_scans %zu\nmap_samples %zu\nsteps %zu\n", map_scans.size(),
+                         map_samples, localise_scans.size());
+            std::fprintf(out, "start %.6f %.6f %.6f\n", start.x, start.y,
+                         samplemap::bench::wrap_angle(start.theta));
+            std::fprintf(out, "seed %llu\nalpha %g %g %g %g\n", o.seed, o.noise.rot_per_rot,
+                         o.noise.rot_per_trans, o.noise.trans_per_trans, o.noise.trans_per_rot);
+            std::fprintf(out, "path_length %.2f\nfinal_odometry_error %.2f\n", track.path_length,
+                         track.final_odometry_error);
+        }
+        std::fclose(summary);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "localisation_data: %s\n", e.what());
+        std::fprintf(stderr,
+                     "usage: localisation_data LOG OUT_DIR [--seed N] [--alpha A1,A2,A3,A4] "
+                     "[--max-range M]\n");
+        return 1;
+    }
+    return 0;
+}
