@@ -50,3 +50,5 @@ install(EXPORT samplemapTargets NAMESPACE samplemap::
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/samplemapConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/samplemapConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/samplemap)
+# Example .ini files for MRPT's apps (pf-localization, CMultiMetricMap users).
+install(DIRECTORY share/samplemap DESTINATION ${CMAKE_INSTALL_DATADIR})

@@ -422,3 +422,19 @@ TEST_F(SampleMapFiles, WritesItsRepresentationAndDrawsItself) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CSampleBasedMapIni, TheSharedExampleLoadsWithItsComments) {
+    const std::string path =
+        std::string(SAMPLEMAP_SOURCE_DIR) + "/share/samplemap/sample-based-map.ini";
+    const auto maps = maps_from_ini(samplemap::test::slurp(path));
+    const auto map = maps.mapByClass<CSampleBasedMap>();
+    ASSERT_TRUE(map);
+    EXPECT_EQ(map->learningOptions.reducer, samplemap::ReduceMethod::IncrementalClustering);
+    EXPECT_EQ(map->learningOptions.size, "5%");
+    EXPECT_EQ(map->likelihoodOptions.mixture.sigma, 0.10);
+    EXPECT_EQ(map->likelihoodOptions.mixture.cutoff, 3.0);
+}
+
+}  // namespace
