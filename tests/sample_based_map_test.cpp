@@ -438,3 +438,32 @@ TEST(CSampleBasedMapIni, TheSharedExampleLoadsWithItsComments) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CSampleBasedMapLearning, CopiesAndClonesCarryTheDataNotTheCaches) {
+    SAMPLEMAP_REQUIRE_FILE(kMalaga);
+    const mrpt::maps::CSimpleMap simplemap = load_simplemap(kMalaga);
+    CSampleBasedMap map;
+    map.loadFromProbabilisticPosesAndObservations(simplemap);
+    const CSampleBasedMap pending = map;  // scans not learned yet: the copy learns them alike
+    const auto scan =
+        std::get<1>(simplemap.get(5))->getObservationByClass<mrpt::obs::CObservation2DRangeScan>();
+    const mrpt::poses::CPose3D pose = std::get<0>(simplemap.get(5))->getMeanVal();
+    const double value = map.computeObservationLikelihood(*scan, pose);  // learns, builds
+    EXPECT_EQ(pending.points(), map.points());
+
+    const std::unique_ptr<mrpt::rtti::CObject> clone(map.clone());
+    auto* copy = dynamic_cast<CSampleBasedMap*>(clone.get());
+    ASSERT_NE(copy, nullptr);
+    EXPECT_EQ(copy->points(), map.points());
+    EXPECT_EQ(copy->computeObservationLikelihood(*scan, pose), value);
+    copy->likelihoodOptions.mixture.sigma = 0.3;  // the copy rebuilds its own lattice
+    EXPECT_NE(copy->computeObservationLikelihood(*scan, pose), value);
+    EXPECT_EQ(map.computeObservationLikelihood(*scan, pose), value);
+    copy->clear();
+    EXPECT_TRUE(copy->isEmpty());
+    EXPECT_FALSE(map.isEmpty());
+}
+
+}  // namespace

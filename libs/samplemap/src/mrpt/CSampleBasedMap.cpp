@@ -17,31 +17,6 @@
 
 namespace samplemap::mrpt_adapter {
 
-CSampleBasedMap::CSampleBasedMap(const CSampleBasedMap& other)
-    : mrpt::maps::CMetricMap(other),
-      sigma(other.sigma),
-      learningOptions(other.learningOptions),
-      likelihoodOptions(other.likelihoodOptions) {
-    m_points = other.m_points;
-    m_input = other.m_input;
-    m_learnedScans = other.m_learnedScans;
-    m_scans = other.m_scans;
-}
-
-CSampleBasedMap& CSampleBasedMap::operator=(const CSampleBasedMap& other) {
-    if (this == &other) return *this;
-    mrpt::maps::CMetricMap::operator=(other);
-    sigma = other.sigma;
-    learningOptions = other.learningOptions;
-    likelihoodOptions = other.likelihoodOptions;
-    m_points = other.m_points;
-    m_input = other.m_input;
-    m_learnedScans = other.m_learnedScans;
-    m_scans = other.m_scans;
-    forgetDerived();
-    return *this;
-}
-
 void CSampleBasedMap::forgetDerived() const {
     std::lock_guard<std::mutex> lock(m_derived->mutex);
     forgetDerivedLocked();

@@ -107,8 +107,6 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     TLikelihoodOptions likelihoodOptions;
 
     CSampleBasedMap() = default;
-    CSampleBasedMap(const CSampleBasedMap& other);
-    CSampleBasedMap& operator=(const CSampleBasedMap& other);
 
     /// Runs the learning pipeline over every scan inserted since clear(), replacing the points.
     /// Throws std::invalid_argument when the options cannot work (e.g. fps without a size).
@@ -180,14 +178,27 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     mutable std::size_t m_learnedScans = 0;  ///< scans of m_scans the points were learned from
     ScanLog m_scans;
 
-    /// What is derived from the data on demand; a copy of the map starts with none.
+    /// What is derived from the data on demand, and the lock that guards deriving it.
     struct Derived {
         std::mutex mutex;
         std::optional<ScanLikelihood> likelihood;
         TLikelihoodOptions likelihoodFor;  ///< the options `likelihood` was built with
         std::optional<mrpt::maps::CSimplePointsMap> simplePoints;
     };
-    std::unique_ptr<Derived> m_derived = std::make_unique<Derived>();
+    /// Holds a Derived that a copied or assigned map starts afresh, so that the map's own
+    /// copy and assignment stay the compiler's (MRPT's clone() copies maps).
+    struct FreshOnCopy {
+        std::unique_ptr<Derived> value = std::make_unique<Derived>();
+        FreshOnCopy() = default;
+        FreshOnCopy(const FreshOnCopy&) : FreshOnCopy() {}
+        FreshOnCopy& operator=(const FreshOnCopy&) {
+            value = std::make_unique<Derived>();
+            return *this;
+        }
+        Derived* operator->() const { return value.get(); }
+        Derived& operator*() const { return *value; }
+    };
+    FreshOnCopy m_derived;
     void forgetDerived() const;
     void forgetDerivedLocked() const;
 };
