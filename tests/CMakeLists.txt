@@ -25,3 +25,19 @@ add_test(NAME InstalledPackage.ConsumerBuildsAndRuns
                  -DINPUT=/usr/share/mrpt/datasets/malaga-cs-fac-building.simplemap.gz
                  -DEXPECTED=18506 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(InstalledPackage.ConsumerBuildsAndRuns PROPERTIES TIMEOUT 600)
+
+# Stock pf-localization on MRPT's localization_demo (tests/pf_localization), on MRPT's points
+# map. The dataset has no ground truth; the expected pose is where MRPT's own demo configuration
+# (pf-localization/localization_demo.ini, on an occupancy grid) ends, 15.91 -10.01 4.9 in all
+# of 30 runs. The script skips (exit status 77) when pf-localization or the data are absent.
+find_program(SAMPLEMAP_PF_LOCALIZATION pf-localization)
+set(pf_dir ${CMAKE_CURRENT_SOURCE_DIR}/pf_localization)
+set(pf_options --expect "15.91 -10.01 4.9")
+if(SAMPLEMAP_PF_LOCALIZATION)
+  list(APPEND pf_options --pf-localization ${SAMPLEMAP_PF_LOCALIZATION})
+endif()
+add_test(NAME PfLocalization.PointsMapConverges
+         COMMAND ${pf_dir}/run_pf_localization.sh --map ${pf_dir}/points_map.ini
+                 --work-dir ${CMAKE_CURRENT_BINARY_DIR}/pf_localization/points_map ${pf_options})
+set_tests_properties(PfLocalization.PointsMapConverges PROPERTIES SKIP_RETURN_CODE 77
+                     TIMEOUT 600)
