@@ -41,3 +41,17 @@ add_test(NAME PfLocalization.PointsMapConverges
                  --work-dir ${CMAKE_CURRENT_BINARY_DIR}/pf_localization/points_map ${pf_options})
 set_tests_properties(PfLocalization.PointsMapConverges PROPERTIES SKIP_RETURN_CODE 77
                      TIMEOUT 600)
+
+# The same run on CSampleBasedMap, preloaded from the built plugin into pf-localization (which
+# has no plugin option): both must converge and end within 0.3 m and 5 degrees of each other.
+# Off until the library defines the map class (-DSAMPLEMAP_TEST_PF_LOCALIZATION_PLUGIN=ON).
+option(SAMPLEMAP_TEST_PF_LOCALIZATION_PLUGIN
+       "Also localise with CSampleBasedMap in stock pf-localization and compare" OFF)
+if(SAMPLEMAP_TEST_PF_LOCALIZATION_PLUGIN)
+  add_test(NAME PfLocalization.SampleBasedMapMatchesPointsMap
+           COMMAND ${pf_dir}/compare_maps.sh --preload $<TARGET_FILE:samplemap::samplemap>
+                   --work-dir ${CMAKE_CURRENT_BINARY_DIR}/pf_localization/comparison
+                   --tolerance "0.3 5" ${pf_options})
+  set_tests_properties(PfLocalization.SampleBasedMapMatchesPointsMap PROPERTIES
+                       SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()
