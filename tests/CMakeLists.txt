@@ -44,14 +44,25 @@ set_tests_properties(PfLocalization.PointsMapConverges PROPERTIES SKIP_RETURN_CO
 
 # The same run on CSampleBasedMap, preloaded from the built plugin into pf-localization (which
 # has no plugin option): both must converge and end within 0.3 m and 5 degrees of each other.
-# Off until the library defines the map class (-DSAMPLEMAP_TEST_PF_LOCALIZATION_PLUGIN=ON).
-option(SAMPLEMAP_TEST_PF_LOCALIZATION_PLUGIN
-       "Also localise with CSampleBasedMap in stock pf-localization and compare" OFF)
-if(SAMPLEMAP_TEST_PF_LOCALIZATION_PLUGIN)
-  add_test(NAME PfLocalization.SampleBasedMapMatchesPointsMap
-           COMMAND ${pf_dir}/compare_maps.sh --preload $<TARGET_FILE:samplemap::samplemap>
-                   --work-dir ${CMAKE_CURRENT_BINARY_DIR}/pf_localization/comparison
-                   --tolerance "0.3 5" ${pf_options})
-  set_tests_properties(PfLocalization.SampleBasedMapMatchesPointsMap PROPERTIES
-                       SKIP_RETURN_CODE 77 TIMEOUT 900)
-endif()
+add_test(NAME PfLocalization.SampleBasedMapMatchesPointsMap
+         COMMAND ${pf_dir}/compare_maps.sh --preload $<TARGET_FILE:samplemap::samplemap>
+                 --work-dir ${CMAKE_CURRENT_BINARY_DIR}/pf_localization/comparison
+                 --tolerance "0.3 5" ${pf_options})
+set_tests_properties(PfLocalization.SampleBasedMapMatchesPointsMap PROPERTIES
+                     SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+# The example configuration users are pointed to, as it is.
+add_test(NAME PfLocalization.SharedExampleConverges
+         COMMAND ${pf_dir}/run_pf_localization.sh
+                 --config ${PROJECT_SOURCE_DIR}/share/samplemap/pf-localization-demo.ini
+                 --preload $<TARGET_FILE:samplemap::samplemap>
+                 --work-dir ${CMAKE_CURRENT_BINARY_DIR}/pf_localization/shared_example ${pf_options})
+set_tests_properties(PfLocalization.SharedExampleConverges PROPERTIES SKIP_RETURN_CODE 77
+                     TIMEOUT 600)
+
+# rawlog-edit -p loads the plugin, which registers the class its .samplemap archives hold.
+add_test(NAME RawlogEdit.PluginReadsMaps
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rawlog_edit/plugin_reads_maps.sh
+                 $<TARGET_FILE:rawlog-reducer> $<TARGET_FILE:samplemap::samplemap>
+                 ${CMAKE_CURRENT_BINARY_DIR}/rawlog_edit)
+set_tests_properties(RawlogEdit.PluginReadsMaps PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

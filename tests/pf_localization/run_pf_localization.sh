@@ -2,12 +2,13 @@
 # Runs MRPT's stock pf-localization on MRPT's localization_demo dataset with one map block and
 # reports the final pose estimate and how tightly the particles gather around it.
 #
-#   run_pf_localization.sh --map BLOCK.ini --work-dir DIR [--preload LIB.so] [--data-dir DIR]
-#                          [--pf-localization EXE] [--max-spread-xy M] [--max-spread-phi DEG]
-#                          [--expect "X Y PHI_DEG" [--tolerance "M DEG"]]
+#   run_pf_localization.sh --map BLOCK.ini | --config FULL.ini  --work-dir DIR [--preload LIB.so]
+#                          [--data-dir DIR] [--pf-localization EXE] [--max-spread-xy M]
+#                          [--max-spread-phi DEG] [--expect "X Y PHI_DEG" [--tolerance "M DEG"]]
 #
 # BLOCK.ini holds the [MetricMap] sections (points_map.ini, sample_based_map.ini); it is appended
-# to localization_demo.ini, whose @...@ paths are filled in here. DIR is emptied first and then
+# to localization_demo.ini, whose @...@ paths are filled in here. FULL.ini is a complete
+# configuration used as it is (share/samplemap/pf-localization-demo.ini), run inside DIR. DIR is emptied first and then
 # holds config.ini, pf-localization.log and result.txt (one line: x y phi_deg spread_xy
 # spread_phi_deg particles seconds). LIB.so is loaded into pf-localization with LD_PRELOAD,
 # which has no plugin option of its own.
@@ -25,7 +26,7 @@
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
-map_block="" work_dir="" preload="" data_dir="${MRPT_DATASETS_DIR:-/usr/share/mrpt/datasets}"
+map_block="" full_config="" work_dir="" preload="" data_dir="${MRPT_DATASETS_DIR:-/usr/share/mrpt/datasets}"
 pf_exe="${PF_LOCALIZATION:-}" max_spread_xy=0.25 max_spread_phi=5 expect="" tolerance="0.3 5"
 
 usage() {
@@ -36,6 +37,7 @@ while (($#)); do
     (($# >= 2)) || usage
     case "$1" in
     --map) map_block=$2 ;;
+    --config) full_config=$2 ;;
     --work-dir) work_dir=$2 ;;
     --preload) preload=$2 ;;
     --data-dir) data_dir=$2 ;;
@@ -48,8 +50,10 @@ while (($#)); do
     esac
     shift 2
 done
-[[ -n $map_block && -n $work_dir ]] || usage
-[[ -f $map_block ]] || { echo "map block '$map_block' not found" >&2; exit 1; }
+[[ -n $work_dir && (-n $map_block || -n $full_config) ]] || usage
+[[ -z $map_block || -z $full_config ]] || usage
+input=${map_block:-$full_config}
+[[ -f $input ]] || { echo "configuration '$input' not found" >&2; exit 1; }
 
 skip() {
     echo "SKIPPED: $*"
@@ -83,17 +87,21 @@ work_dir=$(cd "$work_dir" && pwd)
 config="$work_dir/config.ini"
 log="$work_dir/pf-localization.log"
 
-# Literal substitution: the paths may hold characters that sed would read as syntax.
-awk -v map="$map_file" -v rawlog="$rawlog_file" -v prefix="$work_dir/LOG" '
-    function put(key, value) {
-        while ((i = index($0, key)) > 0) $0 = substr($0, 1, i - 1) value substr($0, i + length(key))
-    }
-    { put("@MAP_FILE@", map); put("@RAWLOG_FILE@", rawlog); put("@LOG_PREFIX@", prefix); print }
-' "$here/localization_demo.ini" >"$config"
-{
-    echo
-    cat "$map_block"
-} >>"$config"
+if [[ -n $full_config ]]; then
+    cp "$full_config" "$config"
+else
+    # Literal substitution: the paths may hold characters that sed would read as syntax.
+    awk -v map="$map_file" -v rawlog="$rawlog_file" -v prefix="$work_dir/LOG" '
+        function put(key, value) {
+            while ((i = index($0, key)) > 0) $0 = substr($0, 1, i - 1) value substr($0, i + length(key))
+        }
+        { put("@MAP_FILE@", map); put("@RAWLOG_FILE@", rawlog); put("@LOG_PREFIX@", prefix); print }
+    ' "$here/localization_demo.ini" >"$config"
+    {
+        echo
+        cat "$map_block"
+    } >>"$config"
+fi
 
 # stdin from /dev/null: on an error pf-localization waits for a key press.
 start=$(date +%s.%N)
@@ -112,7 +120,7 @@ fi
 # A map class that is not registered (plugin not loaded) is dropped without an error, and the
 # filter then runs on no map at all.
 maps=$(sed -n 's/.*Showing next the \([0-9]*\) internal maps.*/\1/p' "$log" | head -n 1)
-[[ ${maps:-0} -ge 1 ]] || fail "pf-localization built no metric map from $(basename "$map_block")\
+[[ ${maps:-0} -ge 1 ]] || fail "pf-localization built no metric map from $(basename "$input")\
  (is the map class registered? a plugin needs --preload) (log: $log)"
 
 # "PDF estimation: (x,y,phi deg), ESS (B.R.)= e tr(cov): t", once per step.
@@ -122,7 +130,7 @@ read -r x y phi < <(grep 'PDF estimation: (' "$log" | tail -n 1 |
     sed 's/.*PDF estimation: (\([^,]*\),\([^,]*\),\([^d]*\)deg).*/\1 \2 \3/')
 last=$(printf '%05d' $((steps - 1)))
 shopt -s nullglob
-found=("$work_dir"/LOG_000_*/particles/particles_"$last".txt)
+found=("$work_dir"/*_000_*/particles/particles_"$last".txt)
 particles=${found[0]:-}
 [[ -n $particles ]] || fail "no particles_$last.txt after the last step (3DSceneFrequency must\
  divide the number of steps, $steps)"
@@ -142,7 +150,7 @@ read -r count spread_xy spread_phi < <(awk -v mx="$x" -v my="$y" -v mphi="$phi" 
     }' "$particles")
 
 echo "$x $y $phi $spread_xy $spread_phi $count $seconds" >"$work_dir/result.txt"
-echo "$(basename "$map_block"): final pose x=$x y=$y phi=${phi} deg after $steps steps;" \
+echo "$(basename "$input"): final pose x=$x y=$y phi=${phi} deg after $steps steps;" \
     "spread ${spread_xy} m, ${spread_phi} deg over $count particles; ${seconds} s"
 awk -v a="$spread_xy" -v b="$spread_phi" -v ma="$max_spread_xy" -v mb="$max_spread_phi" \
     'BEGIN { exit !(a <= ma && b <= mb) }' ||
