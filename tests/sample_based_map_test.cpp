@@ -467,3 +467,39 @@ TEST(CSampleBasedMapLearning, CopiesAndClonesCarryTheDataNotTheCaches) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CSampleBasedMapIni, FileLoadsALearnedMapAndTheIniSetsItsLikelihood) {
+    CSampleBasedMap learned;
+    learned.sigma = 0.04;
+    learned.learningOptions.reducer = samplemap::ReduceMethod::FarthestPoint;
+    learned.learningOptions.size = "3";
+    learned.setPoints({{0.5, 1.5}, {2, -1}, {3.25, 0}}, {"toy.log", 30});
+    const std::string path = (samplemap::test::scratch_dir() / "learned.samplemap").string();
+    learned.saveToFile(path);
+
+    const auto maps = maps_from_ini(
+        "[MetricMap]\nCSampleBasedMap_count=1\n"
+        "[MetricMap_CSampleBasedMap_00_creationOpts]\nfile=" +
+        path +
+        "\n[MetricMap_CSampleBasedMap_00_likelihoodOpts]\n"
+        "sigma=0.15\n");
+    const auto map = maps.mapByClass<CSampleBasedMap>();
+    ASSERT_TRUE(map);
+    EXPECT_EQ(map->points(), learned.points());
+    EXPECT_EQ(map->sigma, 0.04);
+    EXPECT_EQ(map->learningOptions, learned.learningOptions);
+    EXPECT_EQ(map->input(), learned.input());
+    EXPECT_EQ(map->likelihoodOptions.mixture.sigma, 0.15);
+
+    const std::string missing = error_of([&] {
+        maps_from_ini(
+            "[MetricMap]\nCSampleBasedMap_count=1\n"
+            "[MetricMap_CSampleBasedMap_00_creationOpts]\nfile=" +
+            path + ".nope\n");
+    });
+    EXPECT_NE(missing.find(path + ".nope: no such file"), std::string::npos) << missing;
+}
+
+}  // namespace
