@@ -77,6 +77,14 @@ TEST(ScanLikelihood, TheLatticeStaysWithinAFifthOfANatOfTheExactValue) {
     EXPECT_LT(worst, 0.25);
     EXPECT_GT(worst, 0.0);  // it is an approximation, and the test can see it
     EXPECT_LT(sum / queries.size(), 0.01);
+    // Only the tiles near map points are stored: on this spread-out subset of intel, under
+    // nine tenths of the whole box's nodes.
+    const BoundingBox box = bounding_box(map);
+    const double reach = 3 * 0.2, step = 0.25 * 0.2;
+    const double dense = 4 * ((box.extent().x() + 2 * reach) / step + 2) *
+                         ((box.extent().y() + 2 * reach) / step + 2);
+    EXPECT_GT(lattice.lattice_bytes(), 0u);
+    EXPECT_LT(static_cast<double>(lattice.lattice_bytes()), 0.9 * dense);
     // Far outside the map the floor is exact.
     EXPECT_EQ(lattice.log_density({1e3, -1e3}), lattice.exact_log_density({1e3, -1e3}));
 }

@@ -1,5 +1,6 @@
 #include "samplemap/scan_likelihood.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -40,10 +41,11 @@ ScanLikelihood::ScanLikelihood(const std::vector<Eigen::Vector2d>& map_points,
         2 * M_PI * options.sigma * options.sigma * (1 - exp_cut_ * (1 + cut_ + cut_ * cut_ / 2));
     component_scale_ = (1 - options.outlier_weight) / (k * kernel_mass);
     outlier_density_ = options.outlier_weight / area_;
-    if (options.lattice_step > 0) build_lattice(lo, hi);
+    if (options.lattice_step > 0) build_lattice(map_points, lo, hi);
 }
 
-void ScanLikelihood::build_lattice(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+void ScanLikelihood::build_lattice(const std::vector<Eigen::Vector2d>& map_points,
+                                   const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
     double step = options_.lattice_step * options_.sigma;
     const auto nodes = [&](double extent) { return static_cast<std::size_t>(extent / step) + 2; };
     while (nodes(hi.x() - lo.x()) * nodes(hi.y() - lo.y()) > kMaxLatticeNodes)
@@ -52,24 +54,62 @@ void ScanLikelihood::build_lattice(const Eigen::Vector2d& lo, const Eigen::Vecto
     lattice_origin_ = lo;
     nx_ = static_cast<int>(nodes(hi.x() - lo.x()));
     ny_ = static_cast<int>(nodes(hi.y() - lo.y()));
-    lattice_.resize(static_cast<std::size_t>(nx_) * ny_);
+    tiles_x_ = (nx_ + kTile - 1) / kTile;
+    const int tiles_y = (ny_ + kTile - 1) / kTile;
+
+    // A tile is stored when a node of it may lie within the cutoff of a map point; every other
+    // node holds exactly the floor.
+    tile_offset_.assign(static_cast<std::size_t>(tiles_x_) * tiles_y, kFloorTile);
+    const double reach = options_.cutoff * options_.sigma;
+    for (const Eigen::Vector2d& p : map_points) {
+        const Eigen::Vector2d a = (p - lo).array() - reach, b = (p - lo).array() + reach;
+        const int i0 = std::max(0, static_cast<int>(std::floor(a.x() / step)) / kTile);
+        const int j0 = std::max(0, static_cast<int>(std::floor(a.y() / step)) / kTile);
+        const int i1 = std::min(tiles_x_ - 1, static_cast<int>(std::ceil(b.x() / step)) / kTile);
+        const int j1 = std::min(tiles_y - 1, static_cast<int>(std::ceil(b.y() / step)) / kTile);
+        for (int j = j0; j <= j1; ++j)
+            for (int i = i0; i <= i1; ++i)
+                tile_offset_[static_cast<std::size_t>(j) * tiles_x_ + i] = 0;
+    }
+    std::vector<std::size_t> stored;
+    for (std::size_t t = 0; t < tile_offset_.size(); ++t)
+        if (tile_offset_[t] != kFloorTile) {
+            tile_offset_[t] = static_cast<std::uint32_t>(stored.size());
+            stored.push_back(t);
+        }
+    lattice_.resize(stored.size() * kTile * kTile);
 #pragma omp parallel for schedule(dynamic) num_threads(thread_count(options_.threads))
-    for (int j = 0; j < ny_; ++j)
-        for (int i = 0; i < nx_; ++i)
-            lattice_[static_cast<std::size_t>(j) * nx_ + i] =
-                static_cast<float>(density(lo + step * Eigen::Vector2d(i, j)));
+    for (std::size_t n = 0; n < stored.size(); ++n) {
+        const int ti = static_cast<int>(stored[n] % tiles_x_) * kTile;
+        const int tj = static_cast<int>(stored[n] / tiles_x_) * kTile;
+        float* tile = &lattice_[n * kTile * kTile];
+        for (int j = 0; j < kTile; ++j)
+            for (int i = 0; i < kTile; ++i)
+                tile[j * kTile + i] =
+                    static_cast<float>(density(lo + step * Eigen::Vector2d(ti + i, tj + j)));
+    }
+}
+
+double ScanLikelihood::node(int i, int j) const {
+    const std::uint32_t t =
+        tile_offset_[static_cast<std::size_t>(j / kTile) * tiles_x_ + i / kTile];
+    if (t == kFloorTile) return outlier_density_;
+    return lattice_[static_cast<std::size_t>(t) * kTile * kTile + (j % kTile) * kTile + i % kTile];
 }
 
 double ScanLikelihood::log_density(const Eigen::Vector2d& x) const {
-    if (lattice_.empty()) return exact_log_density(x);
+    if (tile_offset_.empty()) return exact_log_density(x);
     const Eigen::Vector2d q = (x - lattice_origin_) / lattice_step_;
     if (!(q.x() >= 0 && q.y() >= 0 && q.x() < nx_ - 1 && q.y() < ny_ - 1))
         return std::log(outlier_density_);  // also NaN: no map point is near
     const int i = static_cast<int>(q.x()), j = static_cast<int>(q.y());
     const double u = q.x() - i, v = q.y() - j;
-    const float* row = &lattice_[static_cast<std::size_t>(j) * nx_ + i];
-    return std::log((1 - v) * ((1 - u) * row[0] + u * row[1]) +
-                    v * ((1 - u) * row[nx_] + u * row[nx_ + 1]));
+    return std::log((1 - v) * ((1 - u) * node(i, j) + u * node(i + 1, j)) +
+                    v * ((1 - u) * node(i, j + 1) + u * node(i + 1, j + 1)));
+}
+
+std::size_t ScanLikelihood::lattice_bytes() const {
+    return lattice_.size() * sizeof(float) + tile_offset_.size() * sizeof(std::uint32_t);
 }
 
 double ScanLikelihood::exact_log_density(const Eigen::Vector2d& x) const {

@@ -10,6 +10,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "samplemap/point_grid.h"
@@ -61,6 +63,8 @@ class ScanLikelihood {
 
     /// A: the map's bounding box grown by cutoff · σ on every side, m².
     double outlier_area() const { return area_; }
+    /// Memory held by the lattice (0 without one).
+    std::size_t lattice_bytes() const;
 
   private:
     ScanLikelihoodOptions options_;
@@ -73,13 +77,20 @@ class ScanLikelihood {
 
     double density(const Eigen::Vector2d& x) const;  ///< p(x), summed exactly
 
-    /// p at origin + step · (i, j), row-major, nx × ny nodes; empty without a lattice.
-    /// Outside it every component is beyond the cutoff, so ln p is exactly ln(w / A).
+    /// p at the nodes origin + step · (i, j), 0 <= i < nx, 0 <= j < ny, kept in tiles of
+    /// kTile × kTile nodes. Only tiles that reach within the cutoff of a map point are stored
+    /// (in lattice_, tile after tile, row-major inside); every other node, and everything
+    /// outside the lattice, is exactly the floor w / A. Both vectors are empty without a lattice.
+    static constexpr int kTile = 8;
+    static constexpr std::uint32_t kFloorTile = 0xffffffffu;
+    std::vector<std::uint32_t> tile_offset_;  ///< per tile: its index in lattice_, or kFloorTile
     std::vector<float> lattice_;
     Eigen::Vector2d lattice_origin_ = Eigen::Vector2d::Zero();
     double lattice_step_ = 0.0;
-    int nx_ = 0, ny_ = 0;
-    void build_lattice(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi);
+    int nx_ = 0, ny_ = 0, tiles_x_ = 0;
+    void build_lattice(const std::vector<Eigen::Vector2d>& map_points, const Eigen::Vector2d& lo,
+                       const Eigen::Vector2d& hi);
+    double node(int i, int j) const;
 };
 
 }  // namespace samplemap
