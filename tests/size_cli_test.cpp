@@ -16,14 +16,20 @@ TEST(SizeCli, ReportsOptimalSizesAndWritesTheCurve) {
     const std::string seattle = samplemap::test::carmen_log("seattle");
     SAMPLEMAP_REQUIRE_FILE(seattle);
     const auto csv = (scratch_dir() / "curve.csv").string();
-    const auto run = rawlog_reducer("size '" + seattle +
-                                    "' --alpha 50,200 --max-size 5000 --csv '" + csv + "' --json");
+    const auto png = (scratch_dir() / "curve.png").string();
+    const auto run =
+        rawlog_reducer("size '" + seattle + "' --alpha 50,200 --max-size 5000 --csv '" + csv +
+                       "' --png '" + png + "' --json");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     EXPECT_NE(run.out.find("\"max_size\": 5000"), std::string::npos) << run.out;
     EXPECT_NE(run.out.find("{\"alpha\": 50, \"size\": "), std::string::npos) << run.out;
     const std::string text = slurp(csv);
     EXPECT_EQ(text.rfind("k,squared_error_m2,bic_alpha_50,bic_alpha_200\n", 0), 0u);
     EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 5001);
+    const std::string picture = slurp(png);
+    ASSERT_GT(picture.size(), 24u);
+    EXPECT_EQ(picture.substr(0, 8), "\x89PNG\r\n\x1a\n");
+    EXPECT_EQ(picture.substr(16, 8), std::string("\0\0\x03\xc0\0\0\x02\x58", 8));  // 960 x 600
 }
 
 TEST(SizeCli, RefusesBadOptions) {

@@ -2,11 +2,14 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
+#include <utility>
 
 #include "command_line.h"
 #include "commands.h"
 #include "input_options.h"
 #include "json.h"
+#include "samplemap/line_chart.h"
 #include "samplemap/model_size.h"
 #include "samplemap/output_files.h"
 #include "samplemap/squared_error.h"
@@ -25,12 +28,44 @@ options:
   --max-size K | P%  largest model on the curve (default 50%)
   --seed N           seed of the random first sample (default 0)
   --csv FILE         write the curve: k, E, and BIC_E for each alpha
+  --png FILE         draw BIC_E(k) for each alpha, k* marked (as Fig. 2.7), around the minima
   --json             print a JSON summary instead of text
 )";
 
+/// Fig. 2.7: BIC_E(k) per alpha, shown from k = 1 to four times the largest k* and from just
+/// below the lowest minimum to 1.6 times the highest, where the curves' basins are.
+std::string bic_chart(const samplemap::ErrorCurve& curve, const std::vector<double>& alphas,
+                      const std::vector<std::size_t>& best, std::size_t n) {
+    std::vector<samplemap::ChartSeries> series;
+    double lowest = std::numeric_limits<double>::infinity(), highest = 0;
+    std::size_t largest_k = 1;
+    for (std::size_t a = 0; a < alphas.size(); ++a) {
+        samplemap::ChartSeries s;
+        s.label = "alpha " + round_trip_decimal(alphas[a]) + ": k* = " + std::to_string(best[a]);
+        for (std::size_t m = 0; m < curve.squared_error.size(); ++m)
+            s.points.emplace_back(static_cast<double>(m + 1),
+                                  samplemap::bic_e(curve.squared_error[m], m + 1, n, alphas[a]));
+        const double minimum = s.points[best[a] - 1].y();
+        s.marker = s.points[best[a] - 1];
+        lowest = std::min(lowest, minimum);
+        highest = std::max(highest, minimum);
+        largest_k = std::max(largest_k, best[a]);
+        series.push_back(std::move(s));
+    }
+    samplemap::ChartOptions options;
+    options.title = "BIC_E(k) = alpha E(k) + k ln n, n = " + std::to_string(n);
+    options.x_label = "k (map size)";
+    options.y_label = "BIC_E";
+    options.x_range = Eigen::Vector2d(
+        1, static_cast<double>(std::min(curve.squared_error.size(), 4 * largest_k)));
+    options.y_range = Eigen::Vector2d(0.95 * lowest, 1.6 * highest);
+    return samplemap::line_chart_png(series, options);
+}
+
 int run_size(const std::vector<std::string>& args) {
-    const CommandLine cli(args, with_input_options({{"--json", "--help", "-h"},
-                                                    {"--alpha", "--max-size", "--seed", "--csv"}}));
+    const CommandLine cli(
+        args, with_input_options({{"--json", "--help", "-h"},
+                                  {"--alpha", "--max-size", "--seed", "--csv", "--png"}}));
     if (cli.flag("--help") || cli.flag("-h")) {
         std::fputs(kSizeHelp, stdout);
         std::fputs(kInputOptionsHelp, stdout);
@@ -57,6 +92,7 @@ int run_size(const std::vector<std::string>& args) {
     for (double alpha : alphas)
         best.push_back(samplemap::bic_optimal_size(curve, alpha, n));
 
+    std::vector<std::pair<std::string, std::string>> files;
     if (const auto csv = cli.value("--csv")) {
         std::string text = "k,squared_error_m2";
         for (double alpha : alphas)
@@ -69,8 +105,11 @@ int run_size(const std::vector<std::string>& args) {
                                   samplemap::bic_e(curve.squared_error[m], m + 1, n, alpha));
             text += "\n";
         }
-        samplemap::write_files_atomically({{*csv, text}});
+        files.push_back({*csv, text});
     }
+    if (const auto png = cli.value("--png"))
+        files.push_back({*png, bic_chart(curve, alphas, best, n)});
+    samplemap::write_files_atomically(files);
     if (cli.flag("--json")) {
         std::cout << "{\"input\": " << json_string(cli.positional()[0]) << ", \"samples\": " << n
                   << ", \"max_size\": " << max_size << ", \"optimal_sizes\": [";
@@ -88,7 +127,8 @@ int run_size(const std::vector<std::string>& args) {
                         alphas[a], best[a],
                         100.0 * static_cast<double>(best[a]) / static_cast<double>(n),
                         curve.squared_error[best[a] - 1]);
-        if (const auto csv = cli.value("--csv")) std::printf("  wrote %s\n", csv->c_str());
+        for (const auto& file : files)
+            std::printf("  wrote %s\n", file.first.c_str());
     }
     return 0;
 }
