@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/io/CMemoryStream.h>
-#include <mrpt/io/zip.h>
 #include <mrpt/maps/CMultiMetricMap.h>
 #include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
@@ -19,6 +18,7 @@
 #include <functional>
 
 #include "cli_runner.h"
+#include "samplemap/gzip.h"
 #include "samplemap/input_error.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "samplemap/projection.h"
@@ -299,10 +299,7 @@ std::string version_0_archive(const std::vector<Eigen::Vector2d>& points) {
 }
 
 std::string gzipped(const std::string& raw) {
-    std::vector<std::uint8_t> gz;
-    EXPECT_TRUE(mrpt::io::zip::compress_gz_data_block(
-        std::vector<std::uint8_t>(raw.begin(), raw.end()), gz));
-    return std::string(gz.begin(), gz.end());
+    return samplemap::gzip_compress(raw);
 }
 
 TEST_F(SampleMapFiles, LoadsTheVersion0Layout) {

@@ -12,7 +12,6 @@
 // Every length is checked against what the data can hold before anything is allocated.
 #include <mrpt/core/initializer.h>
 #include <mrpt/io/CMemoryStream.h>
-#include <mrpt/io/zip.h>
 #include <mrpt/rtti/CObject.h>
 #include <mrpt/serialization/CArchive.h>
 
@@ -23,6 +22,7 @@
 #include <sstream>
 
 #include "samplemap/file_reader.h"
+#include "samplemap/gzip.h"
 #include "samplemap/input_error.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 #include "samplemap/output_files.h"
@@ -185,12 +185,10 @@ void CSampleBasedMap::serializeFrom(mrpt::serialization::CArchive& in, std::uint
 std::string CSampleBasedMap::toFileBytes() const {
     mrpt::io::CMemoryStream buffer;
     mrpt::serialization::archiveFrom(buffer) << *this;
-    const auto* data = static_cast<const std::uint8_t*>(buffer.getRawBufferData());
-    const std::vector<std::uint8_t> raw(data, data + buffer.getTotalBytesCount());
-    std::vector<std::uint8_t> gz;
-    if (!mrpt::io::zip::compress_gz_data_block(raw, gz, 6))
-        throw OutputError("CSampleBasedMap: gzip compression failed");
-    return std::string(gz.begin(), gz.end());
+    const auto* data = static_cast<const char*>(buffer.getRawBufferData());
+    // In memory: MRPT 2.5's compress_gz_data_block goes through a temporary file named by the
+    // second, which concurrent writers share.
+    return gzip_compress(std::string(data, data + buffer.getTotalBytesCount()));
 }
 
 void CSampleBasedMap::saveToFile(const std::string& path) const {
