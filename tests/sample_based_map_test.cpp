@@ -130,6 +130,18 @@ TEST(CSampleBasedMapIni, ReportsUnknownKeysAndBadValuesByName) {
                  "size: reducer fps needs a size");
     expect_error("[MetricMap_CSampleBasedMap_00_likelihoodOpts]\noutlier_weight=1.5\n",
                  "outlier_weight: must be > 0 and <= 1");
+    expect_error("[MetricMap_CSampleBasedMap_00_likelihoodOpts]\ncutoff=0.001\n",
+                 "key cutoff: must lie between 1 and 10");
+    expect_error("[MetricMap_CSampleBasedMap_00_likelihoodOpts]\nlattice_step=1e-9\n",
+                 "key lattice_step: must be 0 (exact) or lie between 0.01 and 2");
+    expect_error("[MetricMap_CSampleBasedMap_00_learningOpts]\nthreads=5000\n",
+                 "key threads: must lie between 0 and 4096");
+    expect_error("[MetricMap_CSampleBasedMap_00_learningOpts]\nseed=-1\n",
+                 "key seed: expected a whole number");
+    expect_error("[MetricMap_CSampleBasedMap_00_learningOpts]\nsize=1e30\n",
+                 "key size: expected a count or a percentage");
+    expect_error("[MetricMap_CSampleBasedMap_00_creationOpts]\nsigma=1e-300\n",
+                 "key sigma: must lie between");
     expect_error("[MetricMap_CSampleBasedMap_00_insertOpts]\nminDistBetweenLaserPoints=0.1\n",
                  "CSampleBasedMap has no such section");
     expect_error("[MetricMap_CSampleBasedMap_00_creationOpts]\nfile=x.samplemap\nsigma=0.1\n",
@@ -391,7 +403,19 @@ TEST_F(SampleMapFiles, TruncatedAndCorruptFilesAreOneLineErrorsAndLeaveTheMapAlo
     expect_error("text", "format samplemap-text 1\npoints 3\n1 2 0 0 0\n", "truncated: 1 of 3");
     expect_error("empty-ish", "hello\n", "not a .samplemap file");
 
-    // Every single-byte corruption of the options either loads or is an InputError.
+    // Values an .ini would refuse are refused in a file too (threads at 2e9 once made OpenMP
+    // abort on relearning); the threads field is the int32 before the input's name.
+    std::string threads = raw;
+    const std::size_t name_at = raw.find("intel-corrected.log.gz");
+    ASSERT_NE(name_at, std::string::npos);
+    const std::int32_t two_billion = 2'000'000'000;
+    std::memcpy(&threads[name_at - 4 - 4], &two_billion, sizeof two_billion);
+    expect_error("threads", gzipped(threads), "option threads: must lie between 0 and 4096");
+    expect_error("text-seed", "format samplemap-text 1\nseed 1e30\npoints 0\n",
+                 "expected a whole number, got '1e30'");
+
+    // Every single-byte corruption of the options either loads, with options that pass the
+    // .ini's checks, or is an InputError.
     for (std::size_t i = header + 8 + 16 * original.points().size(); i < raw.size(); ++i) {
         std::string flipped = raw;
         flipped[i] = static_cast<char>(flipped[i] ^ 0x5a);
@@ -399,6 +423,9 @@ TEST_F(SampleMapFiles, TruncatedAndCorruptFilesAreOneLineErrorsAndLeaveTheMapAlo
         CSampleBasedMap map;
         try {
             map.loadFromFile(path);
+            EXPECT_EQ(map.learningOptions.problem(), "") << "byte " << i;
+            EXPECT_EQ(map.likelihoodOptions.problem(), "") << "byte " << i;
+            EXPECT_EQ(CSampleBasedMap::map_sigma_problem(map.sigma), "") << "byte " << i;
         } catch (const samplemap::InputError&) {
         }
     }

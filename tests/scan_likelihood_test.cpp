@@ -6,6 +6,9 @@
 
 #include <cmath>
 #include <random>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "samplemap/bounding_box.h"
 #include "test_data.h"
@@ -117,16 +120,37 @@ TEST(ScanLikelihood, EmptyMapCarriesNoInformation) {
     EXPECT_EQ(likelihood.log_likelihood({{1, 2}, {3, 4}}, {}), 0.0);
 }
 
-TEST(ScanLikelihood, RejectsImpossibleOptions) {
-    ScanLikelihoodOptions options;
-    options.sigma = 0;
-    EXPECT_THROW(ScanLikelihood({}, options), std::invalid_argument);
-    options = {};
-    options.outlier_weight = 0;
-    EXPECT_THROW(ScanLikelihood({}, options), std::invalid_argument);
-    options = {};
-    options.cutoff = std::nan("");
-    EXPECT_THROW(ScanLikelihood({}, options), std::invalid_argument);
+TEST(ScanLikelihood, RejectsOptionsOutsideWhatItIsMadeFor) {
+    // Below a cutoff of 1 the normaliser cancels; above 10 an evaluation can take minutes.
+    for (const auto& [change, key] :
+         std::vector<std::pair<void (*)(ScanLikelihoodOptions&), std::string>>{
+             {[](ScanLikelihoodOptions& o) { o.sigma = 0; }, "sigma"},
+             {[](ScanLikelihoodOptions& o) { o.sigma = 1e-10; }, "sigma"},
+             {[](ScanLikelihoodOptions& o) { o.cutoff = 0.5; }, "cutoff"},
+             {[](ScanLikelihoodOptions& o) { o.cutoff = 1e6; }, "cutoff"},
+             {[](ScanLikelihoodOptions& o) { o.cutoff = std::nan(""); }, "cutoff"},
+             {[](ScanLikelihoodOptions& o) { o.outlier_weight = 0; }, "outlier_weight"},
+             {[](ScanLikelihoodOptions& o) { o.lattice_step = 1e-9; }, "lattice_step"},
+             {[](ScanLikelihoodOptions& o) { o.lattice_step = -1; }, "lattice_step"}}) {
+        ScanLikelihoodOptions options;
+        change(options);
+        EXPECT_EQ(options.problem().rfind(key + ":", 0), 0u) << options.problem();
+        EXPECT_THROW(ScanLikelihood({}, options), std::invalid_argument) << key;
+    }
+    EXPECT_EQ(ScanLikelihoodOptions().problem(), "");
+}
+
+TEST(ScanLikelihood, AStrayFarPointMeansExactEvaluationNotACoarseLattice) {
+    std::mt19937 rng(9);
+    std::vector<Eigen::Vector2d> map = test::uniform_points(rng, 2000, 0, 20);
+    const ScanLikelihood normal(map, {});
+    EXPECT_TRUE(normal.has_lattice());
+    map.emplace_back(10000, 10000);  // 10 km away: the box would need 10^11 nodes
+    const ScanLikelihood stray(map, {});
+    EXPECT_FALSE(stray.has_lattice());
+    EXPECT_EQ(stray.lattice_bytes(), 0u);
+    for (const Eigen::Vector2d& x : test::uniform_points(rng, 50, 0, 20))
+        EXPECT_EQ(stray.log_density(x), stray.exact_log_density(x));
 }
 
 }  // namespace

@@ -12,6 +12,15 @@ namespace {
 
 using samplemap::ReduceMethod;
 
+TEST(MapSizeText, CountsAndPercentagesAndNothingElse) {
+    EXPECT_EQ(samplemap::parse_map_size("7000", 155648), 7000u);
+    EXPECT_EQ(samplemap::parse_map_size("5%", 155648), 7782u);
+    EXPECT_EQ(samplemap::parse_map_size("0.0001%", 10), 1u);  // at least one sample
+    for (const char* bad : {"", "0", "-3", "2.5", "1e30", "18446744073709551615", "101%", "0%", "%",
+                            "5 %", "x", "nan", "inf"})
+        EXPECT_FALSE(samplemap::parse_map_size(bad, 1000)) << bad;
+}
+
 TEST(SizeSearch, FindsAnExactSizeOfAStepFunction) {
     // size(p) = floor(1000 / p): 40 is reached by p in (24.39, 25].
     const auto size_of = [](double p) { return static_cast<std::size_t>(1000.0 / p); };

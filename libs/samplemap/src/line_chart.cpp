@@ -89,7 +89,8 @@ std::vector<double> nice_ticks(double lo, double hi, int count) {
         }
     // By index, with a little slack, so that -0.3 / 0.1 = -2.9999999999999996 still ticks -0.3.
     const double first = std::ceil(lo / step - 1e-9), last = std::floor(hi / step + 1e-9);
-    for (double i = first; i <= last; ++i) ticks.push_back(i * step);
+    for (double i = first; i <= last; ++i)
+        ticks.push_back(i * step);
     return ticks;
 }
 

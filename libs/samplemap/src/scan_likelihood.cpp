@@ -12,18 +12,22 @@ namespace samplemap {
 namespace {
 
 const ScanLikelihoodOptions& checked(const ScanLikelihoodOptions& options) {
-    if (!(options.sigma > 0) || !std::isfinite(options.sigma))
-        throw std::invalid_argument("scan likelihood: sigma must be positive");
-    if (!(options.cutoff > 0) || !std::isfinite(options.cutoff))
-        throw std::invalid_argument("scan likelihood: cutoff must be positive");
-    if (!(options.outlier_weight > 0 && options.outlier_weight <= 1))
-        throw std::invalid_argument("scan likelihood: outlier_weight must lie in (0, 1]");
-    if (!(options.lattice_step >= 0) || !std::isfinite(options.lattice_step))
-        throw std::invalid_argument("scan likelihood: lattice_step must not be negative");
+    const std::string problem = options.problem();
+    if (!problem.empty()) throw std::invalid_argument("scan likelihood: " + problem);
     return options;
 }
 
 }  // namespace
+
+std::string ScanLikelihoodOptions::problem() const {
+    const auto between = [](double v, double lo, double hi) { return v >= lo && v <= hi; };
+    if (!between(sigma, kMinSigma, kMaxSigma)) return "sigma: must lie between 0.0001 and 1000 m";
+    if (!between(cutoff, kMinCutoff, kMaxCutoff)) return "cutoff: must lie between 1 and 10";
+    if (!(outlier_weight > 0 && outlier_weight <= 1)) return "outlier_weight: must be > 0 and <= 1";
+    if (lattice_step != 0 && !between(lattice_step, kMinLatticeStep, kMaxLatticeStep))
+        return "lattice_step: must be 0 (exact) or lie between 0.01 and 2";
+    return "";
+}
 
 ScanLikelihood::ScanLikelihood(const std::vector<Eigen::Vector2d>& map_points,
                                const ScanLikelihoodOptions& options)
@@ -46,14 +50,15 @@ ScanLikelihood::ScanLikelihood(const std::vector<Eigen::Vector2d>& map_points,
 
 void ScanLikelihood::build_lattice(const std::vector<Eigen::Vector2d>& map_points,
                                    const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
-    double step = options_.lattice_step * options_.sigma;
-    const auto nodes = [&](double extent) { return static_cast<std::size_t>(extent / step) + 2; };
-    while (nodes(hi.x() - lo.x()) * nodes(hi.y() - lo.y()) > kMaxLatticeNodes)
-        step *= 1.25;
+    const double step = options_.lattice_step * options_.sigma;
+    const double nodes_x = std::floor((hi.x() - lo.x()) / step) + 2;  // in double: no overflow
+    const double nodes_y = std::floor((hi.y() - lo.y()) / step) + 2;
+    const double tiles = std::ceil(nodes_x / kTile) * std::ceil(nodes_y / kTile);
+    if (!(tiles <= static_cast<double>(kMaxLatticeTiles))) return;  // evaluate exactly
     lattice_step_ = step;
     lattice_origin_ = lo;
-    nx_ = static_cast<int>(nodes(hi.x() - lo.x()));
-    ny_ = static_cast<int>(nodes(hi.y() - lo.y()));
+    nx_ = static_cast<int>(nodes_x);
+    ny_ = static_cast<int>(nodes_y);
     tiles_x_ = (nx_ + kTile - 1) / kTile;
     const int tiles_y = (ny_ + kTile - 1) / kTile;
 
@@ -77,6 +82,10 @@ void ScanLikelihood::build_lattice(const std::vector<Eigen::Vector2d>& map_point
             tile_offset_[t] = static_cast<std::uint32_t>(stored.size());
             stored.push_back(t);
         }
+    if (stored.size() * kTile * kTile > kMaxLatticeNodes) {  // evaluate exactly
+        tile_offset_.clear();
+        return;
+    }
     lattice_.resize(stored.size() * kTile * kTile);
 #pragma omp parallel for schedule(dynamic) num_threads(thread_count(options_.threads))
     for (std::size_t n = 0; n < stored.size(); ++n) {
@@ -98,7 +107,7 @@ double ScanLikelihood::node(int i, int j) const {
 }
 
 double ScanLikelihood::log_density(const Eigen::Vector2d& x) const {
-    if (tile_offset_.empty()) return exact_log_density(x);
+    if (!has_lattice()) return exact_log_density(x);
     const Eigen::Vector2d q = (x - lattice_origin_) / lattice_step_;
     if (!(q.x() >= 0 && q.y() >= 0 && q.x() < nx_ - 1 && q.y() < ny_ - 1))
         return std::log(outlier_density_);  // also NaN: no map point is near

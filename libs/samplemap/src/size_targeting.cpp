@@ -54,7 +54,9 @@ std::optional<std::size_t> parse_map_size(const std::string& text, std::size_t n
     char* end = nullptr;
     const double v = std::strtod(number.c_str(), &end);
     if (number.empty() || *end != '\0' || !std::isfinite(v)) return std::nullopt;
-    if (percent ? !(v > 0 && v <= 100) : !(v >= 1 && v == std::floor(v))) return std::nullopt;
+    // Counts beyond 2^53 are not exact in a double (nor any real map size).
+    if (percent ? !(v > 0 && v <= 100) : !(v >= 1 && v == std::floor(v) && v <= 9007199254740992.0))
+        return std::nullopt;
     return percent ? std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(v / 100 * n)))
                    : static_cast<std::size_t>(v);
 }

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "samplemap/point_grid.h"
@@ -27,7 +28,8 @@ struct ScanLikelihoodOptions {
     /// e^(-cutoff²/2) of its peak (1.1 % at the default 3).
     double cutoff = 3.0;
     /// w in p(z) = (1 - w) · mixture(z) + w / A: the share of end-points explained by no map
-    /// point (people, clutter, a changed door), uniform over the map's area A. It bounds
+    /// point (people, clutter, a changed door), at the density of a uniform spread over the
+    /// map's area A (the floor applies everywhere; inside A, p integrates to one). It bounds
     /// what one stray beam can cost, so a single outlier cannot veto the right pose.
     double outlier_weight = 0.05;
     /// Spacing of a precomputed lattice of p, in units of σ, read by bilinear interpolation:
@@ -38,16 +40,27 @@ struct ScanLikelihoodOptions {
     /// end-point exactly.
     double lattice_step = 0.25;
     int threads = 0;  ///< building the lattice; 0 = all; the values do not depend on it
+
+    // What the evaluation is made for: below a cutoff of 1 the kernel's normaliser cancels
+    // numerically, above 10 every end-point visits thousands of components.
+    static constexpr double kMinSigma = 1e-4, kMaxSigma = 1e3;
+    static constexpr double kMinCutoff = 1, kMaxCutoff = 10;
+    static constexpr double kMinLatticeStep = 0.01, kMaxLatticeStep = 2;
+
+    /// Empty when the options are usable, else the first problem as "key: what is wrong".
+    std::string problem() const;
 };
 
 /// Precomputes a bucket grid over the map points; evaluations are const and thread-safe.
 class ScanLikelihood {
   public:
     static constexpr std::size_t kMaxLatticeNodes = std::size_t{1} << 25;  // 128 MB of floats
+    static constexpr std::size_t kMaxLatticeTiles = std::size_t{1} << 22;  // 16 MB of index
 
-    /// Throws std::invalid_argument for a non-positive σ or cutoff, a weight outside (0, 1] or
-    /// a negative lattice step. The lattice never exceeds kMaxLatticeNodes nodes: for a huge
-    /// map its step grows until it fits.
+    /// Throws std::invalid_argument when options.problem() is not empty. A lattice that would
+    /// need more than kMaxLatticeTiles tiles over the bounding box (a stray point kilometres
+    /// away) or more than kMaxLatticeNodes stored nodes is not built: such a map is evaluated
+    /// exactly instead, never on a coarser lattice.
     ScanLikelihood(const std::vector<Eigen::Vector2d>& map_points,
                    const ScanLikelihoodOptions& options);
 
@@ -65,6 +78,7 @@ class ScanLikelihood {
     double outlier_area() const { return area_; }
     /// Memory held by the lattice (0 without one).
     std::size_t lattice_bytes() const;
+    bool has_lattice() const { return !tile_offset_.empty(); }
 
   private:
     ScanLikelihoodOptions options_;

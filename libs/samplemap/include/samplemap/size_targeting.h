@@ -35,8 +35,8 @@ SizeSearchResult search_parameter_for_size(const std::function<std::size_t(doubl
                                            std::size_t target,
                                            const SizeSearchOptions& options = {});
 
-/// A map size written as "K" (a whole count >= 1) or "P%" (0 < P <= 100, of the n samples,
-/// rounded, at least 1); nullopt when the text is neither.
+/// A map size written as "K" (a whole count from 1 to 2^53) or "P%" (0 < P <= 100, of the n
+/// samples, rounded, at least 1); nullopt when the text is neither.
 std::optional<std::size_t> parse_map_size(const std::string& text, std::size_t n);
 
 }  // namespace samplemap

@@ -50,7 +50,16 @@ bool CSampleBasedMap::internal_insertObservation(
     return true;
 }
 
+std::string CSampleBasedMap::map_sigma_problem(double sigma) {
+    return sigma >= 1e-4 && sigma <= 1e3 ? "" : "sigma: must lie between 0.0001 and 1000 m";
+}
+
 bool CSampleBasedMap::hasPendingScans() const {
+    std::lock_guard<std::mutex> lock(m_derived->mutex);
+    return pendingLocked();
+}
+
+bool CSampleBasedMap::pendingLocked() const {
     return m_scans.scans.size() != m_learnedScans;
 }
 
@@ -108,7 +117,7 @@ void CSampleBasedMap::learnLocked() const {
 
 void CSampleBasedMap::learnIfPending() const {
     std::lock_guard<std::mutex> lock(m_derived->mutex);
-    if (hasPendingScans()) learnLocked();
+    if (pendingLocked()) learnLocked();
 }
 
 const std::vector<Eigen::Vector2d>& CSampleBasedMap::points() const {
@@ -132,6 +141,7 @@ const CSampleBasedMap::TInputFingerprint& CSampleBasedMap::input() const {
 }
 
 bool CSampleBasedMap::isEmpty() const {
+    std::lock_guard<std::mutex> lock(m_derived->mutex);  // a lazy learning may be writing
     return m_points.empty() && m_scans.scans.empty();
 }
 

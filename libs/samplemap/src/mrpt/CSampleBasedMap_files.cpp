@@ -9,7 +9,9 @@
 //              input: string name, uint64 samples
 //   version 1: version 0, then likelihood: double σ, cutoff, outlier_weight; uint32 decimation;
 //              double lattice_step
-// Every length is checked against what the data can hold before anything is allocated.
+// Nothing is allocated on a length's word: strings are capped at 64 KiB and points are read
+// as they arrive, so a count the data cannot back ends in "truncated". Option values get the
+// same checks as in an .ini.
 #include <mrpt/core/initializer.h>
 #include <mrpt/io/CMemoryStream.h>
 #include <mrpt/rtti/CObject.h>
@@ -17,7 +19,9 @@
 
 #include <zlib.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
 
@@ -132,7 +136,6 @@ void CSampleBasedMap::serializeFrom(mrpt::serialization::CArchive& in, std::uint
         points.emplace_back(x, y);
     }
     const double s = r.finite("sigma");
-    if (!(s > 0)) throw CorruptArchive("sigma is not positive");
     TLearningOptions l;
     const std::string reducer = r.text("reducer");
     if (reducer == "none") {
@@ -147,8 +150,6 @@ void CSampleBasedMap::serializeFrom(mrpt::serialization::CArchive& in, std::uint
     l.radius = r.finite("radius");
     l.threshold = r.finite("threshold");
     l.size = r.text("size");
-    if (!l.size.empty() && !parse_map_size(l.size, 1))
-        throw CorruptArchive("bad size '" + l.size + "'");
     const auto m = r.value<std::uint32_t>();
     if (m > 64) throw CorruptArchive("claims " + std::to_string(m) + " optimisers");
     for (std::uint32_t i = 0; i < m; ++i) {
@@ -171,11 +172,10 @@ void CSampleBasedMap::serializeFrom(mrpt::serialization::CArchive& in, std::uint
         likelihood.mixture.outlier_weight = r.finite("outlier weight");
         likelihood.decimation = r.value<std::uint32_t>();
         likelihood.mixture.lattice_step = r.finite("lattice step");
-        if (!(likelihood.mixture.sigma > 0 && likelihood.mixture.cutoff > 0 &&
-              likelihood.mixture.outlier_weight > 0 && likelihood.mixture.outlier_weight <= 1 &&
-              likelihood.decimation >= 1 && likelihood.mixture.lattice_step >= 0))
-            throw CorruptArchive("likelihood options out of range");
     }
+    // The same checks as the .ini's: a file must not smuggle in what a user could not set.
+    for (const std::string& problem : {map_sigma_problem(s), l.problem(), likelihood.problem()})
+        if (!problem.empty()) throw CorruptArchive("option " + problem);
     setPoints(std::move(points), std::move(input));
     sigma = s;
     learningOptions = l;
@@ -213,6 +213,14 @@ CSampleBasedMap read_text_layout(const std::string& path, const std::string& tex
     std::uint64_t expected = 0;
     bool in_points = false, has_format = false;
     const auto fail = [&](const std::string& what) { throw InputError::at(path, number, what); };
+    const auto whole = [&](const std::string& value) {
+        const bool digits =
+            !value.empty() && value.find_first_not_of("0123456789") == std::string::npos;
+        errno = 0;
+        const unsigned long long v = digits ? std::strtoull(value.c_str(), nullptr, 10) : 0;
+        if (!digits || errno == ERANGE) fail("expected a whole number, got '" + value + "'");
+        return static_cast<std::uint64_t>(v);
+    };
     const auto real = [&](const std::string& value) {
         char* end = nullptr;
         const double v = std::strtod(value.c_str(), &end);
@@ -244,7 +252,7 @@ CSampleBasedMap read_text_layout(const std::string& path, const std::string& tex
         } else if (key == "source") {
             input.name = value;
         } else if (key == "source_samples") {
-            input.samples = static_cast<std::uint64_t>(real(value));
+            input.samples = whole(value);
         } else if (key == "method") {
             l.reducer = parse_reduce_method(value);
             if (!l.reducer) fail("unknown method '" + value + "'");
@@ -261,7 +269,7 @@ CSampleBasedMap read_text_layout(const std::string& path, const std::string& tex
         } else if (key == "sigma") {
             map.sigma = real(value);
         } else if (key == "seed") {
-            l.seed = static_cast<std::uint64_t>(real(value));
+            l.seed = whole(value);
         } else if (key == "target_size") {
             l.size = value;
         } else if (key == "origin") {
@@ -275,8 +283,8 @@ CSampleBasedMap read_text_layout(const std::string& path, const std::string& tex
                 l.optimisers.push_back(*o);
             }
         } else if (key == "points") {
-            expected = static_cast<std::uint64_t>(real(value));
-            if (expected * 10 > text.size())  // a point line holds "x y s b i\n" at least
+            expected = whole(value);
+            if (expected > text.size() / 10)  // a point line holds "x y s b i\n" at least
                 fail("claims more points than the file holds");
             in_points = true;
         } else {
@@ -287,6 +295,8 @@ CSampleBasedMap read_text_layout(const std::string& path, const std::string& tex
     if (points.size() != expected)
         throw InputError::at(path, "truncated: " + std::to_string(points.size()) + " of " +
                                        std::to_string(expected) + " points");
+    for (const std::string& problem : {CSampleBasedMap::map_sigma_problem(map.sigma), l.problem()})
+        if (!problem.empty()) throw InputError::at(path, "option " + problem);
     map.setPoints(std::move(points), input);
     return map;
 }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -61,17 +62,22 @@ class Section {
         return v;
     }
 
-    double positive(const std::string& key, double fallback) const {
-        const double v = number(key, fallback);
-        if (!(v > 0)) fail(key, "must be positive");
+    std::uint64_t whole(const std::string& key, std::uint64_t fallback) const {
+        const auto value = text(key);
+        if (!value) return fallback;
+        const bool digits =
+            !value->empty() &&
+            std::all_of(value->begin(), value->end(), [](char c) { return c >= '0' && c <= '9'; });
+        errno = 0;
+        const unsigned long long v = digits ? std::strtoull(value->c_str(), nullptr, 10) : 0;
+        if (!digits || errno == ERANGE)
+            fail(key, "expected a whole number from 0 to 2^64 - 1, got '" + *value + "'");
         return v;
     }
 
-    std::uint64_t whole(const std::string& key, std::uint64_t fallback) const {
-        const double v = number(key, static_cast<double>(fallback));
-        if (!(v >= 0 && v == std::floor(v) && v < 1.8e19))
-            fail(key, "expected a whole number >= 0");
-        return static_cast<std::uint64_t>(v);
+    /// Throws for `problem` ("key: what"), as the options' own checks report it.
+    void check(const std::string& problem) const {
+        if (!problem.empty()) throw std::invalid_argument("section " + name_ + ", key " + problem);
     }
 
     [[noreturn]] void fail(const std::string& key, const std::string& what) const {
@@ -110,7 +116,7 @@ void CSampleBasedMap::TLearningOptions::loadFromConfigFile(
                 s.fail("reducer", "expected none, gbs, ogs, ic or fps, got '" + *text + "'");
         }
     }
-    resolution = s.positive("resolution", resolution);
+    resolution = s.number("resolution", resolution);
     if (const auto text = s.text("origin")) {
         const std::vector<std::string> xy = words(*text);
         if (xy.size() != 2) s.fail("origin", "expected two numbers 'x y'");
@@ -120,14 +126,9 @@ void CSampleBasedMap::TLearningOptions::loadFromConfigFile(
         if (*end_x != '\0' || *end_y != '\0' || !origin.allFinite())
             s.fail("origin", "expected two numbers 'x y', got '" + *text + "'");
     }
-    radius = s.positive("radius", radius);
+    radius = s.number("radius", radius);
     threshold = s.number("threshold", threshold);
-    if (!(threshold >= 0 && threshold <= 1)) s.fail("threshold", "must lie between 0 and 1");
-    if (const auto text = s.text("size")) {
-        if (!text->empty() && !parse_map_size(*text, 1))
-            s.fail("size", "expected a count or a percentage such as 5%, got '" + *text + "'");
-        size = *text;
-    }
+    if (const auto text = s.text("size")) size = *text;
     if (const auto text = s.text("optimisers")) {
         optimisers.clear();
         for (const std::string& word : words(*text)) {
@@ -138,12 +139,27 @@ void CSampleBasedMap::TLearningOptions::loadFromConfigFile(
         }
     }
     epsilon = s.number("epsilon", epsilon);
-    if (!(epsilon >= 0)) s.fail("epsilon", "must not be negative");
     seed = s.whole("seed", seed);
-    max_range = s.positive("max_range", max_range);
-    threads = static_cast<int>(std::min<std::uint64_t>(s.whole("threads", 0), 4096));
+    max_range = s.number("max_range", max_range);
+    threads = static_cast<int>(std::min<std::uint64_t>(s.whole("threads", threads), 1u << 30));
+    s.check(problem());
+}
+
+std::string CSampleBasedMap::TLearningOptions::problem() const {
+    const auto between = [](double v, double lo, double hi) { return v >= lo && v <= hi; };
+    if (!between(resolution, 1e-4, 1e4)) return "resolution: must lie between 0.0001 and 10000 m";
+    if (!origin.allFinite()) return "origin: must be finite";
+    if (!between(radius, 1e-4, 1e4)) return "radius: must lie between 0.0001 and 10000 m";
+    if (!between(threshold, 0, 1)) return "threshold: must lie between 0 and 1";
+    if (!size.empty() && !parse_map_size(size, 1))
+        return "size: expected a count or a percentage such as 5%, got '" + size + "'";
     if (reducer == ReduceMethod::FarthestPoint && size.empty())
-        s.fail("size", "reducer fps needs a size");
+        return "size: reducer fps needs a size";
+    if (optimisers.size() > 64) return "optimisers: more than 64";
+    if (!between(epsilon, 0, 1e3)) return "epsilon: must lie between 0 and 1000 m";
+    if (!between(max_range, 1e-3, 1e4)) return "max_range: must lie between 0.001 and 10000 m";
+    if (!(threads >= 0 && threads <= 4096)) return "threads: must lie between 0 and 4096";
+    return "";
 }
 
 void CSampleBasedMap::TLearningOptions::saveToConfigFile(mrpt::config::CConfigFileBase& target,
@@ -198,16 +214,18 @@ void CSampleBasedMap::TLikelihoodOptions::loadFromConfigFile(
     const mrpt::config::CConfigFileBase& source, const std::string& name) {
     const Section s(source, name,
                     {"sigma", "cutoff", "outlier_weight", "decimation", "lattice_step"});
-    mixture.sigma = s.positive("sigma", mixture.sigma);
-    mixture.cutoff = s.positive("cutoff", mixture.cutoff);
+    mixture.sigma = s.number("sigma", mixture.sigma);
+    mixture.cutoff = s.number("cutoff", mixture.cutoff);
     mixture.outlier_weight = s.number("outlier_weight", mixture.outlier_weight);
-    if (!(mixture.outlier_weight > 0 && mixture.outlier_weight <= 1))
-        s.fail("outlier_weight", "must be > 0 and <= 1");
-    const std::uint64_t d = s.whole("decimation", decimation);
-    if (d < 1 || d > 100000) s.fail("decimation", "must lie between 1 and 100000");
-    decimation = static_cast<unsigned>(d);
+    decimation =
+        static_cast<unsigned>(std::min<std::uint64_t>(s.whole("decimation", decimation), 1u << 30));
     mixture.lattice_step = s.number("lattice_step", mixture.lattice_step);
-    if (!(mixture.lattice_step >= 0)) s.fail("lattice_step", "must not be negative (0: exact)");
+    s.check(problem());
+}
+
+std::string CSampleBasedMap::TLikelihoodOptions::problem() const {
+    if (decimation < 1 || decimation > 100000) return "decimation: must lie between 1 and 100000";
+    return mixture.problem();
 }
 
 void CSampleBasedMap::TLikelihoodOptions::saveToConfigFile(mrpt::config::CConfigFileBase& target,
@@ -238,7 +256,8 @@ void CSampleBasedMap::TMapDefinition::loadFromConfigFile_map_specific(
     const Section creation(source, prefix + "_creationOpts",
                            {"sigma", "file", "enableSaveAs3DObject", "enableObservationLikelihood",
                             "enableObservationInsertion"});
-    sigma = creation.positive("sigma", sigma);
+    sigma = creation.number("sigma", sigma);
+    creation.check(map_sigma_problem(sigma));
     file = creation.text("file").value_or("");
     learningOpts.loadFromConfigFile(source, prefix + "_learningOpts");
     likelihoodOpts.loadFromConfigFile(source, prefix + "_likelihoodOpts");

@@ -76,6 +76,9 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
                               const std::string& section) const override;
         /// One line, e.g. "ic radius=0.05 size=5% seed=0 > fuzzy epsilon=0.01".
         std::string describe() const;
+        /// Empty when the options can run, else the first problem as "key: what is wrong";
+        /// the .ini and the archive reader both check with it.
+        std::string problem() const;
         bool operator==(const TLearningOptions& other) const;
     };
 
@@ -88,6 +91,7 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
                                 const std::string& section) override;
         void saveToConfigFile(mrpt::config::CConfigFileBase& target,
                               const std::string& section) const override;
+        std::string problem() const;  ///< as TLearningOptions::problem()
         bool operator==(const TLikelihoodOptions& other) const;
     };
 
@@ -101,8 +105,9 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     };
 
     /// σ of the mixture the map was learned for (Eq. 2.7), metres: fuzzy k-means' and
-    /// simulated annealing's model.
+    /// simulated annealing's model; map_sigma_problem() says whether a value can be used.
     double sigma = 0.05;
+    static std::string map_sigma_problem(double sigma);
     TLearningOptions learningOptions;
     TLikelihoodOptions likelihoodOptions;
 
@@ -169,6 +174,7 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     /// Learning is the one step that changes a const map's data: it computes the points the
     /// inserted scans already determine. The caller holds m_derived->mutex.
     void learnLocked() const;
+    bool pendingLocked() const;
     void learnIfPending() const;
     const ScanLikelihood& likelihoodModel() const;
 
