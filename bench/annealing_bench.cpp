@@ -22,9 +22,9 @@
 #include <string>
 
 #include "bench_data.h"
-#include "samplemap/likelihood.h"
-#include "samplemap/optimise.h"
-#include "samplemap/simulated_annealing.h"
+#include "samplemap/evaluation/likelihood.h"
+#include "samplemap/optimisers/optimise.h"
+#include "samplemap/optimisers/simulated_annealing.h"
 
 namespace {
 

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/projection.h"
-#include "samplemap/reduce.h"
-#include "samplemap/snapping.h"
+#include "samplemap/geometry/projection.h"
+#include "samplemap/reducers/reduce.h"
+#include "samplemap/optimisers/snapping.h"
 
 namespace {
 

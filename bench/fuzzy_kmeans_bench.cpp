@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "bench_data.h"
-#include "samplemap/fuzzy_kmeans.h"
-#include "samplemap/likelihood.h"
-#include "samplemap/snapping.h"
+#include "samplemap/optimisers/fuzzy_kmeans.h"
+#include "samplemap/evaluation/likelihood.h"
+#include "samplemap/optimisers/snapping.h"
 
 namespace {
 

@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "bench_data.h"
-#include "samplemap/likelihood.h"
+#include "samplemap/evaluation/likelihood.h"
 
 namespace {
 

@@ -57,7 +57,7 @@
 #include "odometry_noise.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "samplemap/mrpt/scan_conversion.h"
-#include "samplemap/projection.h"
+#include "samplemap/geometry/projection.h"
 
 namespace {
 

@@ -13,10 +13,10 @@
 #include <sstream>
 
 #include "bench_data.h"
-#include "samplemap/dataset_stats.h"
-#include "samplemap/file_reader.h"
+#include "samplemap/evaluation/dataset_stats.h"
+#include "samplemap/io/file_reader.h"
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/projection.h"
+#include "samplemap/geometry/projection.h"
 
 namespace {
 

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/optimise.h"
-#include "samplemap/reduce.h"
+#include "samplemap/optimisers/optimise.h"
+#include "samplemap/reducers/reduce.h"
 
 namespace {
 

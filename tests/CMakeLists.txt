@@ -8,7 +8,8 @@ set(SAMPLEMAP_TEST_DATA_DIR "${default_data_dir}" CACHE PATH "Folder holding car
 
 file(GLOB test_sources CONFIGURE_DEPENDS *_test.cpp)
 add_executable(samplemap_tests ${test_sources})
-target_link_libraries(samplemap_tests PRIVATE samplemap::samplemap ZLIB::ZLIB GTest::gtest_main)
+target_link_libraries(samplemap_tests PRIVATE samplemap::samplemap samplemap::output ZLIB::ZLIB
+  GTest::gtest_main)
 target_compile_definitions(samplemap_tests PRIVATE
   SAMPLEMAP_TEST_DATA_DIR="${SAMPLEMAP_TEST_DATA_DIR}"
   RAWLOG_REDUCER_EXE="$<TARGET_FILE:rawlog-reducer>"

@@ -8,7 +8,7 @@
 #include <mrpt/serialization/CArchive.h>
 
 #include "cli_runner.h"
-#include "samplemap/file_reader.h"
+#include "samplemap/io/file_reader.h"
 #include "test_data.h"
 
 namespace {

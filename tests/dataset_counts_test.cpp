@@ -1,9 +1,9 @@
 // The sample counts of the thesis (Appendix A) on the real logs, pinned.
 #include <gtest/gtest.h>
 
-#include "samplemap/dataset_stats.h"
+#include "samplemap/evaluation/dataset_stats.h"
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/projection.h"
+#include "samplemap/geometry/projection.h"
 #include "test_data.h"
 
 namespace {

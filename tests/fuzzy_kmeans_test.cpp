@@ -1,6 +1,6 @@
 // Fuzzy k-means (Alg. 4.2, Eq. 4.20-4.21): hand examples, exact EM on subsets of real logs,
 // EM's monotone log-likelihood, independence of the thread count, and the stopping rule.
-#include "samplemap/fuzzy_kmeans.h"
+#include "samplemap/optimisers/fuzzy_kmeans.h"
 
 #include <gtest/gtest.h>
 
@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "samplemap/carmen_reader.h"
-#include "samplemap/likelihood.h"
-#include "samplemap/projection.h"
+#include "samplemap/io/carmen_reader.h"
+#include "samplemap/evaluation/likelihood.h"
+#include "samplemap/geometry/projection.h"
 #include "test_data.h"
 
 namespace {

@@ -5,9 +5,9 @@
 #include <map>
 #include <random>
 
-#include "samplemap/grid_sampling.h"
+#include "samplemap/reducers/grid_sampling.h"
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/projection.h"
+#include "samplemap/geometry/projection.h"
 #include "test_data.h"
 
 namespace {

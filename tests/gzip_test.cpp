@@ -1,13 +1,13 @@
 // gzip compression: what the readers inflate again, the same bytes for the same input.
-#include "samplemap/gzip.h"
+#include "samplemap/io/gzip.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "cli_runner.h"
-#include "samplemap/file_reader.h"
-#include "samplemap/input_error.h"
+#include "samplemap/io/file_reader.h"
+#include "samplemap/io/input_error.h"
 
 namespace {
 

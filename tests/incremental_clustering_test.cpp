@@ -3,9 +3,9 @@
 
 #include <random>
 
-#include "samplemap/incremental_clustering.h"
+#include "samplemap/reducers/incremental_clustering.h"
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/projection.h"
+#include "samplemap/geometry/projection.h"
 #include "test_data.h"
 
 namespace {

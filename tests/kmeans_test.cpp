@@ -4,12 +4,12 @@
 #include <random>
 #include <set>
 
-#include "samplemap/kmeans.h"
-#include "samplemap/likelihood.h"
+#include "samplemap/optimisers/kmeans.h"
+#include "samplemap/evaluation/likelihood.h"
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/projection.h"
-#include "samplemap/snapping.h"
-#include "samplemap/squared_error.h"
+#include "samplemap/geometry/projection.h"
+#include "samplemap/optimisers/snapping.h"
+#include "samplemap/evaluation/squared_error.h"
 #include "test_data.h"
 
 namespace {

@@ -1,7 +1,7 @@
 // The log-likelihood (Eq. 2.7 with the 2-D normaliser): hand-computed cases, the closed form
 // for one component, finiteness far from the model, and the fast evaluation against the exact
 // one on subsets of real logs.
-#include "samplemap/likelihood.h"
+#include "samplemap/evaluation/likelihood.h"
 
 #include <gtest/gtest.h>
 
@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "samplemap/carmen_reader.h"
-#include "samplemap/projection.h"
+#include "samplemap/io/carmen_reader.h"
+#include "samplemap/geometry/projection.h"
 #include "test_data.h"
 
 namespace {

@@ -1,5 +1,5 @@
 // Line charts: tick choice, and what the picture holds, decoded from the PNG again.
-#include "samplemap/line_chart.h"
+#include "samplemap/output/line_chart.h"
 
 #include <gtest/gtest.h>
 #include <zlib.h>

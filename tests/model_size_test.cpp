@@ -2,11 +2,11 @@
 // against E computed from scratch, and the minimiser against brute force.
 #include <gtest/gtest.h>
 
-#include "samplemap/model_size.h"
+#include "samplemap/evaluation/model_size.h"
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/projection.h"
-#include "samplemap/snapping.h"
-#include "samplemap/squared_error.h"
+#include "samplemap/geometry/projection.h"
+#include "samplemap/optimisers/snapping.h"
+#include "samplemap/evaluation/squared_error.h"
 #include "test_data.h"
 
 namespace {

@@ -15,9 +15,9 @@
 #include <filesystem>
 #include <functional>
 
-#include "samplemap/input_error.h"
+#include "samplemap/io/input_error.h"
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/projection.h"
+#include "samplemap/geometry/projection.h"
 #include "test_data.h"
 
 namespace {

@@ -9,10 +9,10 @@
 #include <random>
 #include <set>
 
-#include "samplemap/grid_sampling.h"
+#include "samplemap/reducers/grid_sampling.h"
 #include "samplemap/mrpt/scan_conversion.h"
-#include "samplemap/occupancy_grid_sampling.h"
-#include "samplemap/ray_casting.h"
+#include "samplemap/reducers/occupancy_grid_sampling.h"
+#include "samplemap/geometry/ray_casting.h"
 
 namespace {
 

@@ -7,7 +7,7 @@
 
 #include "cli_runner.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
-#include "samplemap/output_files.h"
+#include "samplemap/io/output_files.h"
 #include "test_data.h"
 
 namespace {

@@ -18,11 +18,11 @@
 #include <functional>
 
 #include "cli_runner.h"
-#include "samplemap/gzip.h"
-#include "samplemap/input_error.h"
+#include "samplemap/io/gzip.h"
+#include "samplemap/io/input_error.h"
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/projection.h"
-#include "samplemap/reduce.h"
+#include "samplemap/geometry/projection.h"
+#include "samplemap/reducers/reduce.h"
 #include "test_data.h"
 
 namespace {

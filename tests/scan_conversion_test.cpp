@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "samplemap/mrpt/scan_conversion.h"
-#include "samplemap/projection.h"
+#include "samplemap/geometry/projection.h"
 
 namespace {
 

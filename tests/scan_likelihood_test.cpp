@@ -1,6 +1,6 @@
 // The scan likelihood against the obvious evaluation: every map point visited, the mixture of
 // Eq. 2.4 summed term by term.
-#include "samplemap/scan_likelihood.h"
+#include "samplemap/localisation/scan_likelihood.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "samplemap/bounding_box.h"
+#include "samplemap/geometry/bounding_box.h"
 #include "test_data.h"
 
 namespace samplemap {

@@ -5,7 +5,7 @@
 #include <set>
 
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/reduce.h"
+#include "samplemap/reducers/reduce.h"
 #include "test_data.h"
 
 namespace {

@@ -1,5 +1,5 @@
 // Sum of squared error (Eq. 2.8) against brute force, and BIC_E (Sec. 2.2).
-#include "samplemap/squared_error.h"
+#include "samplemap/evaluation/squared_error.h"
 
 #include <gtest/gtest.h>
 

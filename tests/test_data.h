@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "samplemap/carmen_reader.h"
-#include "samplemap/projection.h"
+#include "samplemap/io/carmen_reader.h"
+#include "samplemap/geometry/projection.h"
 
 namespace samplemap::test {
 

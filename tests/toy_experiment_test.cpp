@@ -18,8 +18,8 @@
 #include <limits>
 #include <vector>
 
-#include "samplemap/likelihood.h"
-#include "samplemap/squared_error.h"
+#include "samplemap/evaluation/likelihood.h"
+#include "samplemap/evaluation/squared_error.h"
 
 namespace {
 

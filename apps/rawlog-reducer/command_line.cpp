@@ -6,7 +6,7 @@
 #include <optional>
 #include <sstream>
 
-#include "samplemap/size_targeting.h"
+#include "samplemap/reducers/size_targeting.h"
 
 namespace rawlog_reducer {
 

@@ -6,8 +6,8 @@
 #include "commands.h"
 #include "input_options.h"
 #include "json.h"
-#include "samplemap/bounding_box.h"
-#include "samplemap/dataset_stats.h"
+#include "samplemap/geometry/bounding_box.h"
+#include "samplemap/evaluation/dataset_stats.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 
 namespace rawlog_reducer {

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "command_line.h"
-#include "samplemap/projection.h"
+#include "samplemap/geometry/projection.h"
 #include "samplemap/types.h"
 
 namespace rawlog_reducer {

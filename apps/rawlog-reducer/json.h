@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "samplemap/number_text.h"
+#include "samplemap/io/number_text.h"
 
 namespace rawlog_reducer {
 

@@ -7,8 +7,8 @@
 
 #include "command_line.h"
 #include "commands.h"
-#include "samplemap/input_error.h"
-#include "samplemap/output_files.h"
+#include "samplemap/io/input_error.h"
+#include "samplemap/io/output_files.h"
 
 namespace {
 

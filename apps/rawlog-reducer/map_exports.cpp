@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "samplemap/map_picture.h"
+#include "samplemap/output/map_picture.h"
 
 namespace rawlog_reducer {
 namespace {

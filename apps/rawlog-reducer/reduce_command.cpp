@@ -13,9 +13,9 @@
 #include "json.h"
 #include "map_exports.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
-#include "samplemap/optimise.h"
-#include "samplemap/output_files.h"
-#include "samplemap/reduce.h"
+#include "samplemap/optimisers/optimise.h"
+#include "samplemap/io/output_files.h"
+#include "samplemap/reducers/reduce.h"
 
 namespace rawlog_reducer {
 namespace {

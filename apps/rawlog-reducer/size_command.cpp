@@ -9,10 +9,10 @@
 #include "commands.h"
 #include "input_options.h"
 #include "json.h"
-#include "samplemap/line_chart.h"
-#include "samplemap/model_size.h"
-#include "samplemap/output_files.h"
-#include "samplemap/squared_error.h"
+#include "samplemap/output/line_chart.h"
+#include "samplemap/evaluation/model_size.h"
+#include "samplemap/io/output_files.h"
+#include "samplemap/evaluation/squared_error.h"
 
 namespace rawlog_reducer {
 namespace {

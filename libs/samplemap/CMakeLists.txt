@@ -1,27 +1,78 @@
-# samplemap::core — the algorithms, MRPT-free (Eigen, zlib).
-# samplemap::samplemap — the MRPT side (readers of MRPT files, metric map); a shared library
-# because MRPT's class registration runs when the library is loaded.
-file(GLOB core_sources CONFIGURE_DEPENDS src/*.cpp)
+# samplemap::core — the algorithms, MRPT-free (Eigen, zlib), grouped by concern as the thesis
+#   is: io, geometry, evaluation (Ch. 2), reducers (Ch. 3), optimisers (Ch. 4), learning (the
+#   one pipeline and its options), localisation.
+# samplemap::output — pictures and charts of maps (drawing library).
+# samplemap::samplemap — the MRPT side (readers of MRPT files, the metric map); a shared library
+#   because MRPT's class registration runs when the library is loaded.
+set(core_sources
+  src/io/carmen_reader.cpp
+  src/io/file_reader.cpp
+  src/io/gzip.cpp
+  src/io/log_format.cpp
+  src/io/output_files.cpp
+  src/geometry/cell_groups.cpp
+  src/geometry/point_grid.cpp
+  src/geometry/projection.cpp
+  src/evaluation/dataset_stats.cpp
+  src/evaluation/likelihood.cpp
+  src/evaluation/mixture_neighbourhood.cpp
+  src/evaluation/model_size.cpp
+  src/evaluation/squared_error.cpp
+  src/reducers/farthest_point_sampling.cpp
+  src/reducers/grid_sampling.cpp
+  src/reducers/incremental_clustering.cpp
+  src/reducers/occupancy_grid_sampling.cpp
+  src/reducers/reduce.cpp
+  src/reducers/size_targeting.cpp
+  src/optimisers/fuzzy_kmeans.cpp
+  src/optimisers/kmeans.cpp
+  src/optimisers/optimise.cpp
+  src/optimisers/simulated_annealing.cpp
+  src/optimisers/snapping.cpp
+  src/localisation/scan_likelihood.cpp)
 add_library(samplemap_core SHARED ${core_sources})
 add_library(samplemap::core ALIAS samplemap_core)
 set_target_properties(samplemap_core PROPERTIES OUTPUT_NAME samplemap-core EXPORT_NAME core
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_include_directories(samplemap_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_features(samplemap_core PUBLIC cxx_std_17)
 target_link_libraries(samplemap_core PUBLIC Eigen3::Eigen PRIVATE ZLIB::ZLIB OpenMP::OpenMP_CXX)
 samplemap_warnings(samplemap_core)
 
-file(GLOB mrpt_sources CONFIGURE_DEPENDS src/mrpt/*.cpp)
+set(output_sources
+  src/output/bitmap_font.cpp
+  src/output/line_chart.cpp
+  src/output/map_picture.cpp
+  src/output/png_writer.cpp)
+add_library(samplemap_output SHARED ${output_sources})
+add_library(samplemap::output ALIAS samplemap_output)
+set_target_properties(samplemap_output PROPERTIES OUTPUT_NAME samplemap-output EXPORT_NAME output
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+target_include_directories(samplemap_output PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(samplemap_output PUBLIC samplemap_core PRIVATE ZLIB::ZLIB)
+samplemap_warnings(samplemap_output)
+
+set(mrpt_sources
+  src/mrpt/CSampleBasedMap.cpp
+  src/mrpt/CSampleBasedMap_files.cpp
+  src/mrpt/CSampleBasedMap_options.cpp
+  src/mrpt/log_reader.cpp
+  src/mrpt/scan_conversion.cpp)
 add_library(samplemap_mrpt SHARED ${mrpt_sources})
 add_library(samplemap::samplemap ALIAS samplemap_mrpt)
 set_target_properties(samplemap_mrpt PROPERTIES OUTPUT_NAME samplemap EXPORT_NAME samplemap
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
-target_link_libraries(samplemap_mrpt PUBLIC samplemap_core mrpt::obs mrpt::maps PRIVATE ZLIB::ZLIB)
+target_link_libraries(samplemap_mrpt PUBLIC samplemap_core mrpt::obs mrpt::maps
+  PRIVATE samplemap_output ZLIB::ZLIB)
 samplemap_warnings(samplemap_mrpt)
 
-install(TARGETS samplemap_core samplemap_mrpt EXPORT samplemapTargets
+install(TARGETS samplemap_core samplemap_output samplemap_mrpt EXPORT samplemapTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/samplemap DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# Only the public API: the headers under include/ (src/ keeps the private ones).
+install(DIRECTORY include/samplemap DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  FILES_MATCHING PATTERN "*.h")

@@ -2,7 +2,7 @@
 #include <cstdio>
 
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/projection.h"
+#include "samplemap/geometry/projection.h"
 
 int main(int argc, char** argv) {
     if (argc != 2) return 2;

@@ -8,12 +8,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "samplemap/bounding_box.h"
-#include "samplemap/map_picture.h"
+#include "samplemap/geometry/bounding_box.h"
+#include "samplemap/output/map_picture.h"
 #include "samplemap/mrpt/scan_conversion.h"
-#include "samplemap/output_files.h"
-#include "samplemap/projection.h"
-#include "samplemap/size_targeting.h"
+#include "samplemap/io/output_files.h"
+#include "samplemap/geometry/projection.h"
+#include "samplemap/reducers/size_targeting.h"
 
 namespace samplemap::mrpt_adapter {
 

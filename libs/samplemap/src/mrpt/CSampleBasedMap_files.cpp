@@ -25,12 +25,12 @@
 #include <cstring>
 #include <sstream>
 
-#include "samplemap/file_reader.h"
-#include "samplemap/gzip.h"
-#include "samplemap/input_error.h"
+#include "samplemap/io/file_reader.h"
+#include "samplemap/io/gzip.h"
+#include "samplemap/io/input_error.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
-#include "samplemap/output_files.h"
-#include "samplemap/size_targeting.h"
+#include "samplemap/io/output_files.h"
+#include "samplemap/reducers/size_targeting.h"
 
 IMPLEMENTS_SERIALIZABLE(CSampleBasedMap, CMetricMap, samplemap::mrpt_adapter)
 

@@ -12,8 +12,8 @@
 #include <stdexcept>
 
 #include "samplemap/mrpt/CSampleBasedMap.h"
-#include "samplemap/number_text.h"
-#include "samplemap/size_targeting.h"
+#include "samplemap/io/number_text.h"
+#include "samplemap/reducers/size_targeting.h"
 
 namespace samplemap::mrpt_adapter {
 

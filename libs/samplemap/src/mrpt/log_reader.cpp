@@ -11,9 +11,9 @@
 
 #include <new>
 
-#include "samplemap/file_reader.h"
-#include "samplemap/input_error.h"
-#include "samplemap/log_format.h"
+#include "samplemap/io/file_reader.h"
+#include "samplemap/io/input_error.h"
+#include "samplemap/io/log_format.h"
 #include "samplemap/mrpt/scan_conversion.h"
 
 namespace samplemap::mrpt_adapter {

@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "samplemap/optimise.h"
-#include "samplemap/reduce.h"
-#include "samplemap/scan_likelihood.h"
+#include "samplemap/optimisers/optimise.h"
+#include "samplemap/reducers/reduce.h"
+#include "samplemap/localisation/scan_likelihood.h"
 #include "samplemap/types.h"
 
 namespace samplemap::mrpt_adapter {

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "samplemap/carmen_reader.h"
+#include "samplemap/io/carmen_reader.h"
 #include "samplemap/types.h"
 
 namespace samplemap::mrpt_adapter {

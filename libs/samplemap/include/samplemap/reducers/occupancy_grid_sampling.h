@@ -1,0 +1,37 @@
+// Occupancy grid sampling with the counting model (thesis Sec. 3.1.1, Alg. 3.2, Eq. 3.2).
+#pragma once
+
+#include <vector>
+
+#include "samplemap/geometry/cell_groups.h"
+#include "samplemap/geometry/projection.h"
+#include "samplemap/types.h"
+
+namespace samplemap {
+
+struct OccupancyGridSamplingOptions {
+    GridFrame frame;
+    double threshold = 0.5;    ///< ψ: cells with p = hits / (hits + misses) >= ψ are kept
+    ProjectionOptions ranges;  ///< the range filter the samples were projected with
+};
+
+/// Counting-model tallies for a set of cells.
+struct CellCounts {
+    std::vector<std::uint32_t> hits, misses;
+};
+
+/// Casts every beam of the log from its sensor's position: each cell it traverses gets a miss,
+/// the cell of its end-point a hit. A beam longer than ranges.max_range, or with no return,
+/// adds misses along its first max_range metres and no hit; beams of at most min_range add
+/// nothing. Only the given cells are tallied (in the given order), which keeps memory at
+/// O(cells) plus one bit per cell of their bounding box, whatever the resolution.
+CellCounts count_hits_and_misses(const ScanLog& log, const std::vector<Eigen::Vector2i>& cells,
+                                 const GridFrame& frame, const ProjectionOptions& ranges);
+
+/// Alg. 3.2: among the cells holding samples, those whose occupancy p (Eq. 3.2) reaches the
+/// threshold give their sample nearest the centre of mass, as in grid sampling. `samples`
+/// must be project(log, options.ranges). Returns sample indices in ascending order.
+Model occupancy_grid_sampling(const ScanLog& log, const SampleSet& samples,
+                              const OccupancyGridSamplingOptions& options);
+
+}  // namespace samplemap

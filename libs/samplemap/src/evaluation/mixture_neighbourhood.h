@@ -1,0 +1,170 @@
+// The truncated mixture sum behind the fast log-likelihood (likelihood.cpp) and the E-step of
+// fuzzy k-means (fuzzy_kmeans.cpp), internal to the library. Both evaluate, per sample x, the
+// sum over the model points μ_j of e^(−|x − μ_j|²/2σ²) (Eq. 2.7, Eq. 4.20) from the points
+// within √(d*² + (cσ)²) of x only, d* the distance to the nearest, anchored at the nearest term;
+// sharing one implementation gives both the same terms and so the same error bound.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include "samplemap/geometry/point_grid.h"
+
+namespace samplemap::detail {
+
+/// e^t for t <= 0, within 2 ulp of std::exp and measured 30% faster than it here: half of
+/// the fast evaluation's time goes to these. t = (j + f)·ln 2 / 256 with integer j and
+/// |f| <= 1/2; e^t = 2^(j / 256) · e^(f·ln 2 / 256), the first factor a table entry scaled by
+/// a power of two, the second a Taylor polynomial of degree 4 (truncation below 1e-16 for
+/// |f·ln 2 / 256| <= 0.00136). Arguments below −700 are taken as −700: such a term, at most
+/// e^−700 ≈ 1e-304, cannot change a sum that is >= 1.
+class ExpOfNonPositive {
+  public:
+    ExpOfNonPositive() {
+        for (int i = 0; i < kSize; ++i) {
+            const double entry = std::exp2(static_cast<double>(i) / kSize);
+            std::memcpy(&table_[i], &entry, sizeof entry);
+        }
+    }
+
+    double operator()(double t) const {
+        t = std::max(t, -700.0);
+        // Adding 1.5·2^52 rounds t·256/ln 2 to the integer j and leaves j in the low bits.
+        constexpr double kRound = 0x1.8p52;
+        const double shifted = t * (kSize / kLn2) + kRound;
+        const double j = shifted - kRound;
+        // ln 2 / 256 in two parts (Cody-Waite) so that j·kLn2Hi is exact for |j| < 2^21.
+        const double r = (t - j * (kLn2Hi / kSize)) - j * (kLn2Lo / kSize);
+        std::uint64_t bits, round_bits;
+        std::memcpy(&bits, &shifted, sizeof bits);
+        std::memcpy(&round_bits, &kRound, sizeof round_bits);
+        const std::uint64_t jj = bits - round_bits;  // j, two's complement
+        const std::uint64_t i = jj & (kSize - 1);
+        // 2^(j/256) = 2^(i/256) · 2^((j − i)/256): add (j − i)/256 to the entry's exponent.
+        const std::uint64_t scale_bits = table_[i] + ((jj - i) << (52 - kLogSize));
+        double scale;
+        std::memcpy(&scale, &scale_bits, sizeof scale);
+        const double r2 = r * r;
+        return scale * ((1.0 + r) + r2 * ((1.0 / 2 + r * (1.0 / 6)) + r2 * (1.0 / 24)));
+    }
+
+  private:
+    static constexpr int kLogSize = 8;
+    static constexpr int kSize = 1 << kLogSize;
+    static constexpr double kLn2 = 0.69314718055994530942;
+    static constexpr double kLn2Hi = 6.93147180369123816490e-01;  // 32 significant bits
+    static constexpr double kLn2Lo = 1.90821492927058770002e-10;
+    std::array<std::uint64_t, kSize> table_;  ///< bit patterns of 2^(i/256)
+};
+
+/// The least of values[0, count), +inf if none. Four running minima instead of one, which
+/// would wait on each comparison in turn (measured: 4% of the fast evaluation).
+inline double minimum(const double* values, std::size_t count) {
+    double lane[4];
+    std::fill(lane, lane + 4, std::numeric_limits<double>::infinity());
+    std::size_t i = 0;
+    for (; i + 4 <= count; i += 4)
+        for (int l = 0; l < 4; ++l)
+            lane[l] = std::min(lane[l], values[i + l]);
+    for (; i < count; ++i)
+        lane[0] = std::min(lane[0], values[i]);
+    return std::min(std::min(lane[0], lane[1]), std::min(lane[2], lane[3]));
+}
+
+/// 1/(2σ²), after checking σ. `who` prefixes the message of the std::invalid_argument thrown.
+double inverse_two_variance(double sigma, const char* who);
+
+/// Throws std::invalid_argument (message prefixed by `who`) for an empty model or a point of
+/// either set that is not finite.
+void check_points(const std::vector<Eigen::Vector2d>& data,
+                  const std::vector<Eigen::Vector2d>& model, const char* who);
+
+/// c for a k-point model: `cutoff` itself if positive, and for 0 the smallest c with
+/// ln(1 + k·e^(−c²/2)) <= 1e-12 nats per sample. Throws std::invalid_argument for a negative or
+/// non-finite cutoff.
+double resolve_cutoff(double cutoff, std::size_t k, const char* who);
+
+/// ln[1/(2πσ² k)], the normaliser of every sample's mixture density.
+double log_normaliser(double sigma, std::size_t k);
+
+/// The terms of one sample's truncated sum, filled by MixtureNeighbourhood::log_sum(): model
+/// point index[t] contributes weight[t] = e^(−(d_t² − d*²)/2σ²) <= 1 for t < count, and
+/// sum = Σ_t weight[t] >= 1 (the nearest point's term is 1). Sized for the whole model, which
+/// bounds the count.
+struct MixtureTerms {
+    explicit MixtureTerms(std::size_t k) : index(k), weight(k) {}
+
+    std::size_t count = 0;
+    double sum = 0.0;
+    std::vector<std::uint32_t> index;
+    std::vector<double> weight;  ///< squared distances while gathering, then the weights
+};
+
+/// A grid over the model with the geometry of the truncation: which model points enter the
+/// sum of a sample. Queries are const and may run concurrently (each with its own terms).
+class MixtureNeighbourhood {
+  public:
+    /// model non-empty and finite, σ > 0, c > 0 (as checked and resolved by the functions above).
+    MixtureNeighbourhood(const std::vector<Eigen::Vector2d>& model, double sigma, double cutoff);
+
+    /// ln Σ_j e^(−|x − μ_j|²/2σ²) over the model points within √(d*² + (cσ)²) of x (and maybe a
+    /// few more, which only make it more exact), computed as −d*²/2σ² + ln(terms.sum). Finite
+    /// for any finite x. Sets terms.count and terms.sum; their indices and weights only if
+    /// kKeepTerms (storing them costs the log-likelihood, which needs neither, 5%).
+    template <bool kKeepTerms>
+    double log_sum(const Eigen::Vector2d& x, MixtureTerms& terms) const {
+        // Candidates: the model points in the cells around x, a superset of those within the
+        // radius asked for. All of them enter the sum: the extra terms only make it more exact,
+        // and picking out the ones within the cutoff costs as much as it saves (measured).
+        std::uint32_t* const index = terms.index.data();
+        double* const near = terms.weight.data();
+        std::size_t count = 0;
+        const auto keep = [&](std::size_t j, double d2) {
+            if constexpr (kKeepTerms) index[count] = static_cast<std::uint32_t>(j);
+            near[count++] = d2;
+        };
+        grid_.for_each_candidate(x, first_look_, keep);
+        double nearest = minimum(near, count);
+        // The candidates include every model point within first_look, so if the nearest of
+        // them lies that close it is d*² itself, and if the cutoff disc fits too, all is here.
+        // Else look again around x; far from the model that look spans the whole grid, so only
+        // the points within the cutoff are kept (the test also always keeps the nearest, which
+        // a radius test on √(d*² + (cσ)²)² might drop by rounding when d* ≫ cσ).
+        if (!(nearest + reach2_ <= first_look2_)) {
+            if (!(nearest <= first_look2_)) nearest = grid_.nearest(x).squared_distance;
+            count = 0;
+            grid_.for_each_candidate(x, std::sqrt(nearest + reach2_),
+                                     [&](std::size_t j, double d2) {
+                                         if (d2 - nearest <= reach2_) keep(j, d2);
+                                     });
+        }
+        // Anchored at the nearest point, whose term is e^0 = 1: the sum is >= 1.
+        double sum = 0.0;
+        for (std::size_t t = 0; t < count; ++t) {
+            const double w = exp_of_((nearest - near[t]) * inv_two_variance_);
+            if constexpr (kKeepTerms) near[t] = w;
+            sum += w;
+        }
+        terms.count = count;
+        terms.sum = sum;
+        return std::log(sum) - nearest * inv_two_variance_;
+    }
+
+  private:
+    double reach_;             ///< cσ
+    double reach2_;            ///< (cσ)²
+    double first_look_;        ///< radius of the first grid query
+    double first_look2_;       ///< its square
+    double inv_two_variance_;  ///< 1/(2σ²)
+    PointGrid grid_;
+    ExpOfNonPositive exp_of_;
+};
+
+}  // namespace samplemap::detail

@@ -1,0 +1,221 @@
+#include "samplemap/io/carmen_reader.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <vector>
+
+#include "samplemap/io/file_reader.h"
+#include "samplemap/io/input_error.h"
+
+namespace samplemap {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr std::size_t kMaxBeams = 1 << 16;  // far above any real scanner; guards garbage counts
+
+// Which laser a line belongs to: the no-return threshold is tracked per laser.
+enum Laser { kFront = 0, kRear = 1, kLaserCount = 2 };
+
+class LineParser {
+  public:
+    LineParser(std::string_view line, const std::string& source, std::size_t line_number)
+        : line_(line), source_(source), line_number_(line_number) {}
+
+    std::string_view word() {
+        skip_blanks();
+        const std::size_t start = pos_;
+        while (pos_ < line_.size() && !is_blank(line_[pos_]))
+            ++pos_;
+        return line_.substr(start, pos_ - start);
+    }
+
+    bool at_end() {
+        skip_blanks();
+        return pos_ >= line_.size();
+    }
+
+    /// The next field as a finite number; `what` names it in the error.
+    double number(const char* what) {
+        const std::string_view w = last_ = word();
+        if (w.empty()) fail(std::string("too few numbers: missing ") + what);
+        double value = 0.0;
+        const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), value);
+        if (ec != std::errc() || end != w.data() + w.size())
+            fail(std::string("bad ") + what + " '" + std::string(w) + "'");
+        if (!std::isfinite(value))
+            fail(std::string("non-finite ") + what + " '" + std::string(w) + "'");
+        return value;
+    }
+
+    std::size_t count(const char* what) {
+        const double value = number(what);
+        if (value < 0 || value != std::floor(value) || value > kMaxBeams)
+            fail(std::string("bad ") + what + " '" + std::string(last_) + "'");
+        return static_cast<std::size_t>(value);
+    }
+
+    double range() {
+        const double r = number("range");
+        if (r < 0) fail("negative range '" + std::string(last_) + "'");
+        return r;
+    }
+
+    [[noreturn]] void fail(const std::string& what) const {
+        throw InputError::at(source_, line_number_, what);
+    }
+
+  private:
+    static bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+    void skip_blanks() {
+        while (pos_ < line_.size() && is_blank(line_[pos_]))
+            ++pos_;
+    }
+
+    std::string_view line_;
+    const std::string& source_;
+    std::size_t line_number_;
+    std::size_t pos_ = 0;
+    std::string_view last_;  // the field read last, quoted in errors
+};
+
+Pose2 read_pose(LineParser& p) {
+    Pose2 pose;
+    pose.x = p.number("x");
+    pose.y = p.number("y");
+    pose.theta = p.number("theta");
+    return pose;
+}
+
+// FLASER/RLASER carry no angles: the field of view is 180°, first beam at −90°. Even beam
+// counts (180, 360) split it into n steps, odd ones (181, 361) cover both ends with n−1 steps.
+std::vector<double> old_laser_angles(std::size_t n) {
+    const double step = kPi / static_cast<double>(n % 2 == 0 ? n : std::max<std::size_t>(n - 1, 1));
+    std::vector<double> angles(n);
+    for (std::size_t i = 0; i < n; ++i)
+        angles[i] = -kPi / 2 + step * static_cast<double>(i);
+    return angles;
+}
+
+// FLASER n r1..rn x y θ odom_x odom_y odom_θ [timestamp host logger_timestamp].
+// The first pose is the laser's own (corrected) pose, so the sensor offset is the identity.
+Scan parse_old_laser(LineParser& p) {
+    Scan scan;
+    const std::size_t n = p.count("number of readings");
+    scan.ranges.resize(n);
+    for (double& r : scan.ranges)
+        r = p.range();
+    scan.robot_pose = read_pose(p);
+    read_pose(p);  // raw odometry: not used, but required by the format
+    scan.angles = old_laser_angles(n);
+    return scan;
+}
+
+// ROBOTLASER1 type start_angle fov resolution max_range accuracy remission_mode
+//             n r1..rn m rem1..remm laser_x laser_y laser_θ robot_x robot_y robot_θ …
+Scan parse_robot_laser(LineParser& p) {
+    Scan scan;
+    p.number("laser type");
+    const double start_angle = p.number("start angle");
+    p.number("field of view");
+    const double resolution = p.number("angular resolution");
+    const double max_range = p.number("maximum range");
+    p.number("accuracy");
+    p.number("remission mode");
+    const std::size_t n = p.count("number of readings");
+    scan.ranges.resize(n);
+    scan.angles.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double r = p.range();
+        scan.ranges[i] = (max_range > 0 && r >= max_range) ? Scan::kNoReturn : r;
+        scan.angles[i] = start_angle + resolution * static_cast<double>(i);
+    }
+    const std::size_t remissions = p.count("number of remissions");
+    for (std::size_t i = 0; i < remissions; ++i)
+        p.number("remission");
+    const Pose2 laser = read_pose(p);
+    scan.robot_pose = read_pose(p);
+    scan.sensor_pose = compose(inverse(scan.robot_pose), laser);
+    return scan;
+}
+
+// Without a PARAM, a log's "no return" is a repeated maximal reading (81.83, 50.0 m …);
+// near-equal values within `tolerance` of it are the same sentinel written with other digits.
+void mark_sentinel(std::vector<Scan>& scans, const std::vector<Laser>& lasers, Laser laser,
+                   double tolerance) {
+    double maximum = -1.0;
+    std::size_t times = 0;
+    for (std::size_t s = 0; s < scans.size(); ++s) {
+        if (lasers[s] != laser) continue;
+        for (double r : scans[s].ranges) {
+            if (is_no_return(r)) continue;
+            if (r > maximum) {
+                maximum = r;
+                times = 1;
+            } else if (r == maximum) {
+                ++times;
+            }
+        }
+    }
+    if (times < 2) return;
+    const double threshold = maximum * (1.0 - tolerance);
+    for (std::size_t s = 0; s < scans.size(); ++s)
+        if (lasers[s] == laser)
+            for (double& r : scans[s].ranges)
+                if (r >= threshold) r = Scan::kNoReturn;
+}
+
+}  // namespace
+
+ScanLog parse_carmen(std::string_view text, const std::string& source,
+                     const CarmenOptions& options) {
+    ScanLog log;
+    log.source = source;
+    log.format = "carmen";
+    std::vector<Laser> lasers;                     // which laser each scan came from
+    double max_reading[kLaserCount] = {0.0, 0.0};  // from PARAM; 0 = not given
+
+    std::size_t line_number = 0;
+    std::size_t pos = 0;
+    while (pos < text.size()) {
+        std::size_t end = text.find('\n', pos);
+        if (end == std::string_view::npos) end = text.size();
+        const std::string_view line = text.substr(pos, end - pos);
+        pos = end + 1;
+        ++line_number;
+
+        LineParser p(line, source, line_number);
+        const std::string_view message = p.word();
+        if (message == "FLASER" || message == "RLASER") {
+            log.scans.push_back(parse_old_laser(p));
+            lasers.push_back(message == "FLASER" ? kFront : kRear);
+        } else if (message == "ROBOTLASER1") {
+            log.scans.push_back(parse_robot_laser(p));
+            lasers.push_back(kLaserCount);  // carries its own maximum range
+        } else if (message == "PARAM") {
+            const std::string_view name = p.word();
+            if (name == "robot_front_laser_max") max_reading[kFront] = p.number("parameter value");
+            if (name == "robot_rear_laser_max") max_reading[kRear] = p.number("parameter value");
+        }
+    }
+    if (log.scans.empty())
+        throw InputError::at(source, "no laser scans (no FLASER, RLASER or ROBOTLASER1 line)");
+
+    for (Laser laser : {kFront, kRear}) {
+        if (max_reading[laser] > 0) {
+            for (std::size_t s = 0; s < log.scans.size(); ++s)
+                if (lasers[s] == laser)
+                    for (double& r : log.scans[s].ranges)
+                        if (r >= max_reading[laser]) r = Scan::kNoReturn;
+        } else {
+            mark_sentinel(log.scans, lasers, laser, options.sentinel_tolerance);
+        }
+    }
+    return log;
+}
+
+ScanLog read_carmen(const std::string& path, const CarmenOptions& options) {
+    return parse_carmen(read_input_file(path), path, options);
+}
+
+}  // namespace samplemap

@@ -1,0 +1,108 @@
+#include "samplemap/reducers/occupancy_grid_sampling.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "samplemap/reducers/grid_sampling.h"
+#include "samplemap/geometry/ray_casting.h"
+
+namespace samplemap {
+namespace {
+
+// Which cells are tallied: a bitmap over their bounding box rejects the (many) free cells a
+// beam crosses at the cost of one bit each; a sorted key list finds a tallied cell's slot.
+class CellIndex {
+  public:
+    explicit CellIndex(const std::vector<Eigen::Vector2i>& cells) {
+        if (cells.empty()) return;
+        lo_ = hi_ = cells.front();
+        for (const auto& c : cells) {
+            lo_ = lo_.cwiseMin(c);
+            hi_ = hi_.cwiseMax(c);
+        }
+        width_ = static_cast<std::uint64_t>(hi_.x() - lo_.x()) + 1;
+        const std::uint64_t height = static_cast<std::uint64_t>(hi_.y() - lo_.y()) + 1;
+        if (width_ * height > (std::uint64_t{1} << 36))
+            throw std::invalid_argument("occupancy grid: resolution too fine for the map's extent");
+        bits_.assign((width_ * height + 63) / 64, 0);
+        keys_.reserve(cells.size());
+        for (std::size_t i = 0; i < cells.size(); ++i) {
+            const std::uint64_t k = key(cells[i]);
+            bits_[k / 64] |= std::uint64_t{1} << (k % 64);
+            keys_.push_back({k, i});
+        }
+        std::sort(keys_.begin(), keys_.end());
+    }
+
+    /// Slot of the cell in the constructor's list, or -1 when it is not tallied.
+    std::int64_t find(const Eigen::Vector2i& c) const {
+        if (keys_.empty() || (c.array() < lo_.array()).any() || (c.array() > hi_.array()).any())
+            return -1;
+        const std::uint64_t k = key(c);
+        if (!(bits_[k / 64] >> (k % 64) & 1)) return -1;
+        const auto it =
+            std::lower_bound(keys_.begin(), keys_.end(), std::make_pair(k, std::size_t{0}));
+        return static_cast<std::int64_t>(it->second);
+    }
+
+  private:
+    std::uint64_t key(const Eigen::Vector2i& c) const {
+        return static_cast<std::uint64_t>(c.y() - lo_.y()) * width_ +
+               static_cast<std::uint64_t>(c.x() - lo_.x());
+    }
+
+    Eigen::Vector2i lo_, hi_;
+    std::uint64_t width_ = 0;
+    std::vector<std::uint64_t> bits_;
+    std::vector<std::pair<std::uint64_t, std::size_t>> keys_;
+};
+
+}  // namespace
+
+CellCounts count_hits_and_misses(const ScanLog& log, const std::vector<Eigen::Vector2i>& cells,
+                                 const GridFrame& frame, const ProjectionOptions& ranges) {
+    if (!(frame.resolution > 0)) throw std::invalid_argument("grid resolution must be positive");
+    const CellIndex index(cells);
+    CellCounts counts;
+    counts.hits.assign(cells.size(), 0);
+    counts.misses.assign(cells.size(), 0);
+    const auto miss = [&](const Eigen::Vector2i& c) {
+        const std::int64_t slot = index.find(c);
+        if (slot >= 0) ++counts.misses[static_cast<std::size_t>(slot)];
+    };
+    for (const Scan& scan : log.scans) {
+        const Pose2 sensor = scan.sensor_in_world();
+        const Eigen::Vector2d origin(sensor.x, sensor.y);
+        for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
+            const double d = scan.ranges[b];
+            if (is_sample_range(d, ranges)) {
+                const Eigen::Vector2d end = beam_end(sensor, scan.angles[b], d);
+                const Eigen::Vector2i end_cell = frame.cell_of(end);
+                for_each_cell_on_segment(frame, origin, end, [&](const Eigen::Vector2i& c) {
+                    if (c != end_cell) miss(c);
+                });
+                const std::int64_t slot = index.find(end_cell);
+                if (slot >= 0) ++counts.hits[static_cast<std::size_t>(slot)];
+            } else if (is_no_return(d) || d > ranges.max_range) {
+                const Eigen::Vector2d end = beam_end(sensor, scan.angles[b], ranges.max_range);
+                for_each_cell_on_segment(frame, origin, end, miss);
+            }
+        }
+    }
+    return counts;
+}
+
+Model occupancy_grid_sampling(const ScanLog& log, const SampleSet& samples,
+                              const OccupancyGridSamplingOptions& options) {
+    const CellGroups groups = group_by_cell(samples.points, options.frame);
+    const CellCounts counts =
+        count_hits_and_misses(log, groups.cells, options.frame, options.ranges);
+    std::vector<std::size_t> occupied;
+    for (std::size_t c = 0; c < groups.size(); ++c) {
+        const double hits = counts.hits[c], misses = counts.misses[c];
+        if (hits > 0 && hits / (hits + misses) >= options.threshold) occupied.push_back(c);
+    }
+    return cell_representatives(samples.points, groups, occupied);
+}
+
+}  // namespace samplemap
