@@ -18,10 +18,10 @@
 #include <functional>
 
 #include "cli_runner.h"
+#include "samplemap/geometry/projection.h"
 #include "samplemap/io/gzip.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/geometry/projection.h"
 #include "samplemap/reducers/reduce.h"
 #include "test_data.h"
 
@@ -62,9 +62,9 @@ TEST(CSampleBasedMapIni, CreatesTheMapWithTheConfiguredOptions) {
 [MetricMap]
 CSampleBasedMap_count=1
 [MetricMap_CSampleBasedMap_00_creationOpts]
-sigma=0.07
 enableSaveAs3DObject=false
 [MetricMap_CSampleBasedMap_00_learningOpts]
+sigma=0.07
 reducer=ic
 radius=0.08
 size=5%
@@ -82,7 +82,7 @@ lattice_step=0
     ASSERT_EQ(maps.maps.size(), 1u);
     const auto map = maps.mapByClass<CSampleBasedMap>();
     ASSERT_TRUE(map);
-    EXPECT_EQ(map->sigma, 0.07);
+    EXPECT_EQ(map->learningOptions.sigma, 0.07);
     EXPECT_FALSE(map->genericMapParams.enableSaveAs3DObject);
     const CSampleBasedMap::TLearningOptions& l = map->learningOptions;
     EXPECT_EQ(l.reducer, samplemap::ReduceMethod::IncrementalClustering);
@@ -99,7 +99,8 @@ lattice_step=0
     EXPECT_EQ(m.mixture.outlier_weight, 0.2);
     EXPECT_EQ(m.decimation, 5u);
     EXPECT_EQ(m.mixture.lattice_step, 0.0);
-    EXPECT_EQ(l.describe(), "ic size=5% seed=42 max_range=8 > kmeans > fuzzy epsilon=0.002");
+    EXPECT_EQ(samplemap::describe(l),
+              "ic size=5% seed=42 max_range=8 > kmeans > fuzzy epsilon=0.002");
 }
 
 TEST(CSampleBasedMapIni, DefaultsWithoutOptionSections) {
@@ -120,8 +121,10 @@ TEST(CSampleBasedMapIni, ReportsUnknownKeysAndBadValuesByName) {
     };
     expect_error("[MetricMap_CSampleBasedMap_00_learningOpts]\nradiuss=0.1\n",
                  "section MetricMap_CSampleBasedMap_00_learningOpts, key radiuss: unknown key");
-    expect_error("[MetricMap_CSampleBasedMap_00_creationOpts]\nsigma=0.o5\n",
-                 "sigma: expected a number, got '0.o5'");
+    expect_error("[MetricMap_CSampleBasedMap_00_learningOpts]\nsigma=0.o5\n",
+                 "key sigma: expected a number, got '0.o5'");
+    expect_error("[MetricMap_CSampleBasedMap_00_creationOpts]\nsigma=0.05\n",
+                 "section MetricMap_CSampleBasedMap_00_creationOpts, key sigma: unknown key");
     expect_error("[MetricMap_CSampleBasedMap_00_learningOpts]\nreducer=kmeans\n",
                  "reducer: expected none, gbs, ogs, ic or fps");
     expect_error("[MetricMap_CSampleBasedMap_00_learningOpts]\noptimisers=fuzzy,em\n",
@@ -135,17 +138,19 @@ TEST(CSampleBasedMapIni, ReportsUnknownKeysAndBadValuesByName) {
     expect_error("[MetricMap_CSampleBasedMap_00_likelihoodOpts]\nlattice_step=1e-9\n",
                  "key lattice_step: must be 0 (exact) or lie between 0.01 and 2");
     expect_error("[MetricMap_CSampleBasedMap_00_learningOpts]\nthreads=5000\n",
-                 "key threads: must lie between 0 and 4096");
+                 "key threads: must lie from 0 to 1024");
     expect_error("[MetricMap_CSampleBasedMap_00_learningOpts]\nseed=-1\n",
                  "key seed: expected a whole number");
     expect_error("[MetricMap_CSampleBasedMap_00_learningOpts]\nsize=1e30\n",
-                 "key size: expected a count or a percentage");
-    expect_error("[MetricMap_CSampleBasedMap_00_creationOpts]\nsigma=1e-300\n",
-                 "key sigma: must lie between");
+                 "key size: expected a count from 1 to 2^53 or a percentage");
+    expect_error("[MetricMap_CSampleBasedMap_00_learningOpts]\nsigma=1e-300\n",
+                 "key sigma: must lie from 0.0001 to 1000 m");
     expect_error("[MetricMap_CSampleBasedMap_00_insertOpts]\nminDistBetweenLaserPoints=0.1\n",
                  "CSampleBasedMap has no such section");
-    expect_error("[MetricMap_CSampleBasedMap_00_creationOpts]\nfile=x.samplemap\nsigma=0.1\n",
-                 "a learned map brings its own sigma");
+    expect_error(
+        "[MetricMap_CSampleBasedMap_00_creationOpts]\nfile=x.samplemap\n"
+        "[MetricMap_CSampleBasedMap_00_learningOpts]\nsigma=0.1\n",
+        "a learned map brings its own learning pipeline");
 }
 
 /// Malaga's scans inserted by MRPT itself, as pf-localization does with map_file=*.simplemap.
@@ -240,7 +245,7 @@ CSampleBasedMap intel_map() {
     const auto& samples = samplemap::test::carmen_samples("intel");
     map.setPoints(samplemap::test::every_nth(samples, 20),
                   {"intel-corrected.log.gz", samples.size()});
-    map.sigma = 0.06;
+    map.learningOptions.sigma = 0.06;
     map.learningOptions.reducer = samplemap::ReduceMethod::IncrementalClustering;
     map.learningOptions.size = "5%";
     map.learningOptions.optimisers = {samplemap::Optimiser::Fuzzy};
@@ -253,7 +258,7 @@ CSampleBasedMap intel_map() {
 
 void expect_same_map(const CSampleBasedMap& a, const CSampleBasedMap& b) {
     EXPECT_EQ(a.points(), b.points());  // bit for bit: doubles are stored as they are
-    EXPECT_EQ(a.sigma, b.sigma);
+    EXPECT_EQ(a.learningOptions.sigma, b.learningOptions.sigma);
     EXPECT_EQ(a.learningOptions, b.learningOptions);
     EXPECT_EQ(a.likelihoodOptions, b.likelihoodOptions);
     EXPECT_EQ(a.input(), b.input());
@@ -327,32 +332,6 @@ TEST_F(SampleMapFiles, LoadsTheVersion0Layout) {
     EXPECT_EQ(map.likelihoodOptions, CSampleBasedMap::TLikelihoodOptions());
 }
 
-TEST_F(SampleMapFiles, LoadsTheTextLayoutOfEarlierRawlogReducers) {
-    const std::string path = write_file("text.samplemap",
-                                        "# samplemap: a sample-based map\n"
-                                        "format samplemap-text 1\n"
-                                        "source intel-corrected.log.gz\n"
-                                        "source_samples 155648\n"
-                                        "method ic\n"
-                                        "max_range 10\n"
-                                        "radius 0.0874983\n"
-                                        "seed 0\n"
-                                        "target_size 7782\n"
-                                        "optimise kmeans,fuzzy\n"
-                                        "sigma 0.05\n"
-                                        "epsilon 0.01\n"
-                                        "points 2\n"
-                                        "# x y scan beam sample\n"
-                                        "1.25 -3.5 0 1 1\n"
-                                        "0.125 7 4 9 903\n");
-    CSampleBasedMap map;
-    map.loadFromFile(path);
-    EXPECT_EQ(map.points(), (std::vector<Eigen::Vector2d>{{1.25, -3.5}, {0.125, 7}}));
-    EXPECT_EQ(map.learningOptions.reducer, samplemap::ReduceMethod::IncrementalClustering);
-    EXPECT_EQ(map.learningOptions.size, "7782");
-    EXPECT_EQ(map.input(), (CSampleBasedMap::TInputFingerprint{"intel-corrected.log.gz", 155648}));
-}
-
 TEST_F(SampleMapFiles, TruncatedAndCorruptFilesAreOneLineErrorsAndLeaveTheMapAlone) {
     SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log("intel"));
     const CSampleBasedMap original = intel_map();
@@ -400,19 +379,17 @@ TEST_F(SampleMapFiles, TruncatedAndCorruptFilesAreOneLineErrorsAndLeaveTheMapAlo
     std::string other_class = raw;
     other_class[5] = 'X';
     expect_error("other", gzipped(other_class), "not a .samplemap file");
-    expect_error("text", "format samplemap-text 1\npoints 3\n1 2 0 0 0\n", "truncated: 1 of 3");
+    expect_error("text", "format samplemap-text 1\npoints 3\n1 2 0 0 0\n", "not a .samplemap file");
     expect_error("empty-ish", "hello\n", "not a .samplemap file");
 
-    // Values an .ini would refuse are refused in a file too (threads at 2e9 once made OpenMP
-    // abort on relearning); the threads field is the int32 before the input's name.
-    std::string threads = raw;
-    const std::size_t name_at = raw.find("intel-corrected.log.gz");
-    ASSERT_NE(name_at, std::string::npos);
-    const std::int32_t two_billion = 2'000'000'000;
-    std::memcpy(&threads[name_at - 4 - 4], &two_billion, sizeof two_billion);
-    expect_error("threads", gzipped(threads), "option threads: must lie between 0 and 4096");
-    expect_error("text-seed", "format samplemap-text 1\nseed 1e30\npoints 0\n",
-                 "expected a whole number, got '1e30'");
+    // Values an .ini would refuse are refused in a file too: the options are (key, value)
+    // strings, and sigma's "0.06" becomes "6000".
+    const std::string sigma_entry = std::string("\x05\0\0\0sigma\x04\0\0\0", 13) + "0.06";
+    const std::size_t sigma_at = raw.find(sigma_entry);
+    ASSERT_NE(sigma_at, std::string::npos);
+    std::string wide = raw;
+    wide.replace(sigma_at + 13, 4, "6000");
+    expect_error("sigma", gzipped(wide), "option sigma: must lie from 0.0001 to 1000 m");
 
     // Every single-byte corruption of the options either loads, with options that pass the
     // .ini's checks, or is an InputError.
@@ -423,9 +400,8 @@ TEST_F(SampleMapFiles, TruncatedAndCorruptFilesAreOneLineErrorsAndLeaveTheMapAlo
         CSampleBasedMap map;
         try {
             map.loadFromFile(path);
-            EXPECT_EQ(map.learningOptions.problem(), "") << "byte " << i;
+            EXPECT_NO_THROW(samplemap::validate(map.learningOptions)) << "byte " << i;
             EXPECT_EQ(map.likelihoodOptions.problem(), "") << "byte " << i;
-            EXPECT_EQ(CSampleBasedMap::map_sigma_problem(map.sigma), "") << "byte " << i;
         } catch (const samplemap::InputError&) {
         }
     }
@@ -496,7 +472,7 @@ namespace {
 
 TEST(CSampleBasedMapIni, FileLoadsALearnedMapAndTheIniSetsItsLikelihood) {
     CSampleBasedMap learned;
-    learned.sigma = 0.04;
+    learned.learningOptions.sigma = 0.04;
     learned.learningOptions.reducer = samplemap::ReduceMethod::FarthestPoint;
     learned.learningOptions.size = "3";
     learned.setPoints({{0.5, 1.5}, {2, -1}, {3.25, 0}}, {"toy.log", 30});
@@ -512,7 +488,7 @@ TEST(CSampleBasedMapIni, FileLoadsALearnedMapAndTheIniSetsItsLikelihood) {
     const auto map = maps.mapByClass<CSampleBasedMap>();
     ASSERT_TRUE(map);
     EXPECT_EQ(map->points(), learned.points());
-    EXPECT_EQ(map->sigma, 0.04);
+    EXPECT_EQ(map->learningOptions.sigma, 0.04);
     EXPECT_EQ(map->learningOptions, learned.learningOptions);
     EXPECT_EQ(map->input(), learned.input());
     EXPECT_EQ(map->likelihoodOptions.mixture.sigma, 0.15);

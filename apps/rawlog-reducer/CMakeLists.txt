@@ -1,5 +1,9 @@
-add_executable(rawlog-reducer main.cpp command_line.cpp input_options.cpp info_command.cpp
-               reduce_command.cpp size_command.cpp map_exports.cpp)
-target_link_libraries(rawlog-reducer PRIVATE samplemap::samplemap samplemap::output)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(rawlog-reducer main.cpp app_options.cpp info_command.cpp reduce_command.cpp
+               size_command.cpp map_exports.cpp)
+target_link_libraries(rawlog-reducer PRIVATE samplemap::samplemap samplemap::output CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(rawlog-reducer PRIVATE SAMPLEMAP_VERSION="${PROJECT_VERSION}")
 samplemap_warnings(rawlog-reducer)
 install(TARGETS rawlog-reducer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

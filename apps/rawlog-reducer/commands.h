@@ -1,20 +1,13 @@
-// The sub-commands of rawlog-reducer. Each takes the arguments after its name and returns the
-// process exit code; bad input surfaces as samplemap::InputError, bad usage as UsageError.
+// The sub-commands of rawlog-reducer, each added to the application with its flags and a
+// callback that runs it. Bad input surfaces as samplemap::InputError, bad usage as UsageError.
 #pragma once
 
-#include <string>
-#include <vector>
+#include <CLI/CLI.hpp>
 
 namespace rawlog_reducer {
 
-struct Command {
-    const char* name;
-    const char* summary;
-    int (*run)(const std::vector<std::string>& args);
-};
-
-extern const Command kInfoCommand;
-extern const Command kReduceCommand;
-extern const Command kSizeCommand;
+void add_info_command(CLI::App& app);
+void add_reduce_command(CLI::App& app);
+void add_size_command(CLI::App& app);
 
 }  // namespace rawlog_reducer

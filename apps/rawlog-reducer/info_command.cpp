@@ -1,38 +1,51 @@
-// rawlog-reducer info: the thesis's Appendix A description of any input log.
+// rawlog-reducer info: the thesis's Appendix A description of any input log, or what a
+// .samplemap holds.
 #include <cstdio>
-#include <iostream>
 
-#include "command_line.h"
+#include "app_options.h"
 #include "commands.h"
-#include "input_options.h"
-#include "json.h"
-#include "samplemap/geometry/bounding_box.h"
 #include "samplemap/evaluation/dataset_stats.h"
+#include "samplemap/geometry/bounding_box.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 
 namespace rawlog_reducer {
 namespace {
 
-const char* const kInfoHelp = R"(usage: rawlog-reducer info INPUT [options]
+const char* const kInfoDescription =
+    R"(Describes a log the way the thesis's Appendix A does: scans, beams per scan, samples
+(end-points with 0 < d <= max range), environment size, sample density (samples per square
+metre of the bounding box; the thesis's figures are this divided by 100) and the area occupied
+on a grid of cells anchored at the world origin. For a .samplemap (a map `reduce` wrote), info
+describes the map instead: its points, extent, the options it was learned with, what the size
+search found and what each optimiser did.)";
 
-Describes a log the way the thesis's Appendix A does: scans, beams per scan, samples
-(end-points with 0 < d <= max range), environment size, sample density and the area
-occupied on a grid of 5 cm cells anchored at the world origin.
+struct InfoFlags {
+    InputFlags input;
+    LearningFlags learning;  // --max-range
+    double cell_size = 0.05;
+    bool json = false;
+};
 
-INPUT is a CARMEN log (.log, .clf), an MRPT .rawlog or an MRPT .simplemap, gzipped or not;
-the format is recognised from the content. For a .samplemap (a map `reduce` wrote), info
-describes the map instead: its points, extent, sigma, what it was learned from and how.
-
-The density is samples per square metre of the bounding box (the thesis's Appendix A
-figures are this divided by 100).
-
-options:
-  --cell-size R       cell size of the occupied-area grid, metres (default 0.05)
-  --json              print one JSON object instead of text
-  -h, --help          this help
-)";
-
-void print_text(const samplemap::ScanLog& log, const samplemap::DatasetStats& s, double max_range) {
+void print_log(const samplemap::ScanLog& log, const samplemap::DatasetStats& s, double max_range,
+               bool json) {
+    if (json) {
+        print_json({{"input", log.source},
+                    {"format", log.format},
+                    {"scans", s.scans},
+                    {"beams_per_scan", s.beams_per_scan},
+                    {"beams_per_scan_min", s.min_beams},
+                    {"beams_per_scan_max", s.max_beams},
+                    {"samples", s.samples},
+                    {"max_range_m", max_range},
+                    {"environment_size_m", {s.width(), s.height()}},
+                    {"bounding_box_m",
+                     {s.min_corner.x(), s.min_corner.y(), s.max_corner.x(), s.max_corner.y()}},
+                    {"sample_density_per_m2", s.sample_density()},
+                    {"occupied_cells", s.occupied_cells},
+                    {"cell_size_m", s.cell_size},
+                    {"occupied_area_m2", s.occupied_area()}});
+        return;
+    }
     std::printf("%s (%s)\n", log.source.c_str(), log.format.c_str());
     std::printf("  scans            %zu\n", s.scans);
     if (s.min_beams == s.max_beams)
@@ -47,79 +60,90 @@ void print_text(const samplemap::ScanLog& log, const samplemap::DatasetStats& s,
                 s.occupied_cells, s.cell_size * 100);
 }
 
-void print_json(const samplemap::ScanLog& log, const samplemap::DatasetStats& s, double max_range) {
-    std::cout << "{\"input\": " << json_string(log.source)
-              << ", \"format\": " << json_string(log.format) << ", \"scans\": " << s.scans
-              << ", \"beams_per_scan\": " << s.beams_per_scan
-              << ", \"beams_per_scan_min\": " << s.min_beams
-              << ", \"beams_per_scan_max\": " << s.max_beams << ", \"samples\": " << s.samples
-              << ", \"max_range_m\": " << json_number(max_range) << ", \"environment_size_m\": ["
-              << json_number(s.width()) << ", " << json_number(s.height()) << "]"
-              << ", \"bounding_box_m\": [" << json_number(s.min_corner.x()) << ", "
-              << json_number(s.min_corner.y()) << ", " << json_number(s.max_corner.x()) << ", "
-              << json_number(s.max_corner.y()) << "]"
-              << ", \"sample_density_per_m2\": " << json_number(s.sample_density())
-              << ", \"occupied_cells\": " << s.occupied_cells
-              << ", \"cell_size_m\": " << json_number(s.cell_size)
-              << ", \"occupied_area_m2\": " << json_number(s.occupied_area()) << "}\n";
-}
-
-int print_map(const std::string& path, bool json) {
+void print_map(const std::string& path, bool json) {
     samplemap::mrpt_adapter::CSampleBasedMap map;
     map.loadFromFile(path);
     const std::vector<Eigen::Vector2d>& points = map.points();
     const samplemap::BoundingBox box = samplemap::bounding_box(points);
     const std::size_t bytes = points.size() * sizeof(Eigen::Vector2d);
+    const samplemap::LearningOptions& options = map.learningOptions;
+    const samplemap::LearningReport& report = map.learningReport();
+    const char* parameter = samplemap::size_parameter_name(options.reducer);
     if (json) {
-        std::cout << "{\"input\": " << json_string(path) << ", \"format\": \"samplemap\""
-                  << ", \"points\": " << points.size() << ", \"bounding_box_m\": ["
-                  << json_number(box.lo.x()) << ", " << json_number(box.lo.y()) << ", "
-                  << json_number(box.hi.x()) << ", " << json_number(box.hi.y()) << "]"
-                  << ", \"sigma_m\": " << json_number(map.sigma)
-                  << ", \"learned_from\": " << json_string(map.input().name)
-                  << ", \"learned_from_samples\": " << map.input().samples
-                  << ", \"pipeline\": " << json_string(map.learningOptions.describe())
-                  << ", \"point_bytes\": " << bytes << "}\n";
-        return 0;
+        Json recorded = Json::object();
+        for (const auto& [key, text] : samplemap::recorded_learning_options(options))
+            recorded[key] = text;
+        Json stages = Json::array();
+        for (const samplemap::OptimiserStage& stage : report.stages)
+            stages.push_back({{"name", samplemap::optimiser_name(stage.optimiser)},
+                              {"iterations", stage.iterations},
+                              {"log_likelihood_before", stage.log_likelihood_before},
+                              {"log_likelihood_after", stage.log_likelihood_after}});
+        Json out = {{"input", path},
+                    {"format", "samplemap"},
+                    {"points", points.size()},
+                    {"bounding_box_m", {box.lo.x(), box.lo.y(), box.hi.x(), box.hi.y()}},
+                    {"sigma_m", options.sigma},
+                    {"learned_from", map.input().name},
+                    {"learned_from_samples", map.input().samples},
+                    {"pipeline", samplemap::describe(options)},
+                    {"options", recorded}};
+        if (parameter) out[std::string(parameter) + "_m"] = report.parameter;
+        out["reducer_runs"] = report.reducer_runs;
+        out["optimisers"] = stages;
+        out["log_likelihood"] = report.log_likelihood;
+        out["squared_error_m2"] = report.squared_error;
+        out["point_bytes"] = bytes;
+        print_json(out);
+        return;
     }
     std::printf("%s (samplemap)\n", path.c_str());
     std::printf("  points           %zu\n", points.size());
     std::printf("  extent           %.1f m x %.1f m\n", box.extent().x(), box.extent().y());
-    std::printf("  sigma            %g m\n", map.sigma);
+    std::printf("  sigma            %g m\n", options.sigma);
     std::printf("  learned from     %s (%llu samples)\n", map.input().name.c_str(),
                 static_cast<unsigned long long>(map.input().samples));
-    std::printf("  pipeline         %s\n", map.learningOptions.describe().c_str());
+    std::printf("  pipeline         %s\n", samplemap::describe(options).c_str());
+    if (parameter && report.reducer_runs > 0)
+        std::printf("  %-16s %.17g m (%d reducer runs)\n", parameter, report.parameter,
+                    report.reducer_runs);
+    for (const samplemap::OptimiserStage& stage : report.stages)
+        std::printf("  %-16s %d iterations, log-likelihood %.1f -> %.1f\n",
+                    samplemap::optimiser_name(stage.optimiser), stage.iterations,
+                    stage.log_likelihood_before, stage.log_likelihood_after);
+    if (report.reducer_runs > 0)
+        std::printf("  fit              log-likelihood %.1f, squared error %.4g m^2\n",
+                    report.log_likelihood, report.squared_error);
     std::printf("  memory           %zu bytes (2 doubles per point)\n", bytes);
-    return 0;
 }
 
-int run_info(const std::vector<std::string>& args) {
-    const CommandLine cli(args, with_input_options({{"--json", "--help", "-h"}, {"--cell-size"}}));
-    if (cli.flag("--help") || cli.flag("-h")) {
-        std::fputs(kInfoHelp, stdout);
-        std::fputs(kInputOptionsHelp, stdout);
-        return 0;
+void run_info(const InfoFlags& flags) {
+    const samplemap::LearningOptions options = flags.learning.options();
+    if (samplemap::mrpt_adapter::CSampleBasedMap::isSampleMapFile(flags.input.path)) {
+        print_map(flags.input.path, flags.json);
+        return;
     }
-    if (cli.positional().size() != 1) throw UsageError("info needs exactly one INPUT");
+    const LoadedInput input = load_input(flags.input, options.max_range);
     samplemap::DatasetStatsOptions stats_options;
-    stats_options.cell_size = cli.number("--cell-size", stats_options.cell_size);
-    if (!(stats_options.cell_size > 0)) throw UsageError("--cell-size must be positive");
-
-    if (samplemap::mrpt_adapter::CSampleBasedMap::isSampleMapFile(cli.positional()[0]))
-        return print_map(cli.positional()[0], cli.flag("--json"));
-    const LoadedInput input = load_input(cli.positional()[0], cli);
+    stats_options.cell_size = flags.cell_size;
     const samplemap::DatasetStats stats =
         samplemap::dataset_stats(input.log, input.samples, stats_options);
-    if (cli.flag("--json"))
-        print_json(input.log, stats, input.ranges.max_range);
-    else
-        print_text(input.log, stats, input.ranges.max_range);
-    return 0;
+    print_log(input.log, stats, options.max_range, flags.json);
 }
 
 }  // namespace
 
-const Command kInfoCommand{"info", "describe a log (Appendix A: scans, samples, size, area)",
-                           run_info};
+void add_info_command(CLI::App& app) {
+    auto flags = std::make_shared<InfoFlags>();
+    CLI::App* command = app.add_subcommand(
+        "info", "describe a log (Appendix A: scans, samples, size, area) or a map");
+    command->footer(kInfoDescription);
+    flags->input.add_to(*command);
+    flags->learning.add_to(*command, {"max_range"});
+    add_real(*command, "--cell-size", flags->cell_size, 1e-3, 1e3,
+             "cell size of the occupied-area grid, metres");
+    command->add_flag("--json", flags->json, "print one JSON object instead of text");
+    command->callback([flags] { run_info(*flags); });
+}
 
 }  // namespace rawlog_reducer

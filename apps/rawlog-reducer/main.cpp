@@ -1,66 +1,61 @@
 // rawlog-reducer: learns sample-based maps from aligned 2-D laser logs.
+//
+// Exit status: 0 done, 1 bad input or output (one line naming the file), 2 bad usage (one line
+// naming the flag), 3 an internal error.
 #include <cstdio>
-#include <cstring>
 #include <exception>
 #include <string>
-#include <vector>
 
-#include "command_line.h"
+#include "app_options.h"
 #include "commands.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/io/output_files.h"
 
 namespace {
 
-using rawlog_reducer::Command;
-
-const Command* const kCommands[] = {&rawlog_reducer::kInfoCommand, &rawlog_reducer::kReduceCommand,
-                                    &rawlog_reducer::kSizeCommand};
-
-void print_usage(std::FILE* out) {
-    std::fputs(
-        "usage: rawlog-reducer COMMAND [options]\n\n"
-        "Learns sample-based maps (subsets of a robot's laser end-points) from aligned 2-D\n"
-        "laser logs: CARMEN .log/.clf, MRPT .rawlog and .simplemap, gzipped or not.\n\n"
-        "commands:\n",
-        out);
-    for (const Command* c : kCommands)
-        std::fprintf(out, "  %-10s %s\n", c->name, c->summary);
-    std::fputs("\nrawlog-reducer COMMAND --help shows a command's options.\n", out);
+int usage_error(const CLI::App& app, const std::string& what) {
+    std::string command = "rawlog-reducer";
+    for (const CLI::App* sub : app.get_subcommands())
+        command += " " + sub->get_name();
+    std::fprintf(stderr, "%s: %s (see %s --help)\n", command.c_str(), what.c_str(),
+                 command.c_str());
+    return 2;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    if (argc < 2) {
-        print_usage(stderr);
-        return 2;
-    }
-    const std::string name = argv[1];
-    if (name == "-h" || name == "--help" || name == "help") {
-        print_usage(stdout);
+    CLI::App app(
+        "Learns sample-based maps (subsets of a robot's laser end-points) from aligned 2-D laser "
+        "logs: CARMEN .log/.clf, MRPT .rawlog and .simplemap, gzipped or not.",
+        "rawlog-reducer");
+    app.set_version_flag("--version", std::string("rawlog-reducer ") + SAMPLEMAP_VERSION);
+    app.require_subcommand(1);
+    app.footer("rawlog-reducer COMMAND --help shows a command's options.");
+    rawlog_reducer::add_info_command(app);
+    rawlog_reducer::add_reduce_command(app);
+    rawlog_reducer::add_size_command(app);
+    try {
+        app.parse(argc, argv);  // runs the chosen command's callback
         return 0;
-    }
-    for (const Command* command : kCommands) {
-        if (name != command->name) continue;
-        try {
-            return command->run(std::vector<std::string>(argv + 2, argv + argc));
-        } catch (const rawlog_reducer::UsageError& e) {
-            std::fprintf(stderr, "rawlog-reducer %s: %s (see rawlog-reducer %s --help)\n",
-                         command->name, e.what(), command->name);
+    } catch (const CLI::Success& e) {  // --help, --version
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        if (argc < 2) {
+            std::fputs(app.help().c_str(), stderr);
             return 2;
-        } catch (const samplemap::InputError& e) {
-            std::fprintf(stderr, "rawlog-reducer: error: %s\n", e.what());
-            return 1;
-        } catch (const samplemap::OutputError& e) {
-            std::fprintf(stderr, "rawlog-reducer: error: %s\n", e.what());
-            return 1;
-        } catch (const std::exception& e) {
-            std::fprintf(stderr, "rawlog-reducer: internal error: %s\n", e.what());
-            return 3;
         }
+        return usage_error(app, e.what());
+    } catch (const rawlog_reducer::UsageError& e) {
+        return usage_error(app, e.what());
+    } catch (const samplemap::InputError& e) {
+        std::fprintf(stderr, "rawlog-reducer: error: %s\n", e.what());
+        return 1;
+    } catch (const samplemap::OutputError& e) {
+        std::fprintf(stderr, "rawlog-reducer: error: %s\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "rawlog-reducer: internal error: %s\n", e.what());
+        return 3;
     }
-    std::fprintf(stderr, "rawlog-reducer: unknown command '%s' (see rawlog-reducer --help)\n",
-                 name.c_str());
-    return 2;
 }

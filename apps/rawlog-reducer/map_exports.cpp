@@ -5,6 +5,7 @@
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
+#include <stdexcept>
 
 #include "samplemap/output/map_picture.h"
 
@@ -57,11 +58,26 @@ std::string xy_text(const samplemap::SampleSet& samples, const samplemap::Model&
 
 std::string map_png(const samplemap::SampleSet& samples, const samplemap::Model& model,
                     int max_side) {
-    std::vector<Eigen::Vector2d> map;
-    map.reserve(model.size());
-    for (samplemap::SampleIndex i : model)
-        map.push_back(samples.points[i]);
-    return samplemap::map_picture_png(samples.points, map, max_side);
+    return samplemap::map_picture_png(samples.points,
+                                      samplemap::model_points(samples.points, model), max_side);
+}
+
+const std::vector<std::string>& export_format_list() {
+    static const std::vector<std::string> formats = {"ply", "txt", "png"};
+    return formats;
+}
+
+std::string export_formats() {
+    return "ply (binary; x, y, z, scan, beam, sample), txt (x y) and png (the map over all "
+           "samples)";
+}
+
+std::string export_bytes(const std::string& format, const samplemap::SampleSet& samples,
+                         const samplemap::Model& model) {
+    if (format == "ply") return ply_bytes(samples, model);
+    if (format == "txt") return xy_text(samples, model);
+    if (format == "png") return map_png(samples, model);
+    throw std::invalid_argument("unknown export format " + format);
 }
 
 }  // namespace rawlog_reducer

@@ -20,4 +20,12 @@ std::string xy_text(const samplemap::SampleSet& samples, const samplemap::Model&
 std::string map_png(const samplemap::SampleSet& samples, const samplemap::Model& model,
                     int max_side = 2048);
 
+/// The formats --export knows ("ply", "txt", "png").
+const std::vector<std::string>& export_format_list();
+/// The same as one phrase for help texts.
+std::string export_formats();
+/// The bytes of the map in `format`, one of export_format_list().
+std::string export_bytes(const std::string& format, const samplemap::SampleSet& samples,
+                         const samplemap::Model& model);
+
 }  // namespace rawlog_reducer

@@ -1,36 +1,34 @@
 // rawlog-reducer size: how many samples a map should have (thesis Sec. 2.2, Fig. 2.7).
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 #include <limits>
 #include <utility>
 
-#include "command_line.h"
+#include "app_options.h"
 #include "commands.h"
-#include "input_options.h"
-#include "json.h"
-#include "samplemap/output/line_chart.h"
 #include "samplemap/evaluation/model_size.h"
-#include "samplemap/io/output_files.h"
 #include "samplemap/evaluation/squared_error.h"
+#include "samplemap/io/number_text.h"
+#include "samplemap/io/output_files.h"
+#include "samplemap/output/line_chart.h"
+#include "samplemap/reducers/size_targeting.h"
 
 namespace rawlog_reducer {
 namespace {
 
-const char* const kSizeHelp = R"(usage: rawlog-reducer size INPUT [options]
+const char* const kSizeDescription =
+    R"(Estimates the size of the model (thesis Sec. 2.2, Fig. 2.7): one farthest-point run gives
+the squared error E(k) (Eq. 2.8, m^2) of the incremental models for every k up to --max-size,
+and for each alpha the k* minimising BIC_E(k) = alpha E(k) + k ln n.)";
 
-Estimates the size of the model (thesis Sec. 2.2, Fig. 2.7): one farthest-point run gives
-the squared error E(k) (Eq. 2.8, m^2) of the incremental models for every k up to
---max-size, and for each alpha the k* minimising BIC_E(k) = alpha E(k) + k ln n.
-
-options:
-  --alpha LIST       scaling factors of E (default 50,100,200, the thesis's)
-  --max-size K | P%  largest model on the curve (default 50%)
-  --seed N           seed of the random first sample (default 0)
-  --csv FILE         write the curve: k, E, and BIC_E for each alpha
-  --png FILE         draw BIC_E(k) for each alpha, k* marked (as Fig. 2.7), around the minima
-  --json             print a JSON summary instead of text
-)";
+struct SizeFlags {
+    InputFlags input;
+    LearningFlags learning;  // --max-range, --seed
+    std::vector<double> alphas = {50, 100, 200};
+    std::string max_size = "50%";
+    std::string csv, png;
+    bool json = false;
+};
 
 /// Fig. 2.7: BIC_E(k) per alpha, shown from k = 1 to four times the largest k* and from just
 /// below the lowest minimum to 1.6 times the highest, where the curves' basins are.
@@ -41,7 +39,8 @@ std::string bic_chart(const samplemap::ErrorCurve& curve, const std::vector<doub
     std::size_t largest_k = 1;
     for (std::size_t a = 0; a < alphas.size(); ++a) {
         samplemap::ChartSeries s;
-        s.label = "alpha " + round_trip_decimal(alphas[a]) + ": k* = " + std::to_string(best[a]);
+        s.label = "alpha " + samplemap::round_trip_decimal(alphas[a]) +
+                  ": k* = " + std::to_string(best[a]);
         for (std::size_t m = 0; m < curve.squared_error.size(); ++m)
             s.points.emplace_back(static_cast<double>(m + 1),
                                   samplemap::bic_e(curve.squared_error[m], m + 1, n, alphas[a]));
@@ -62,79 +61,95 @@ std::string bic_chart(const samplemap::ErrorCurve& curve, const std::vector<doub
     return samplemap::line_chart_png(series, options);
 }
 
-int run_size(const std::vector<std::string>& args) {
-    const CommandLine cli(
-        args, with_input_options({{"--json", "--help", "-h"},
-                                  {"--alpha", "--max-size", "--seed", "--csv", "--png"}}));
-    if (cli.flag("--help") || cli.flag("-h")) {
-        std::fputs(kSizeHelp, stdout);
-        std::fputs(kInputOptionsHelp, stdout);
-        return 0;
-    }
-    if (cli.positional().size() != 1) throw UsageError("size needs exactly one INPUT");
-    std::vector<double> alphas;
-    for (const std::string& a : split(cli.value("--alpha").value_or("50,100,200"), ',')) {
-        alphas.push_back(parse_number(a, "--alpha"));
-        if (!(alphas.back() > 0)) throw UsageError("--alpha values must be positive");
-    }
-    const double seed = cli.number("--seed", 0);
-    if (seed < 0 || seed != std::floor(seed) || seed > 1.8e19)
-        throw UsageError("--seed must be a non-negative integer");
+void run_size(const SizeFlags& flags) {
+    const samplemap::LearningOptions options = flags.learning.options();
+    std::vector<std::string> outputs;
+    for (const std::string* path : {&flags.csv, &flags.png})
+        if (!path->empty()) outputs.push_back(*path);
+    check_outputs(flags.input.path, outputs);
 
-    const LoadedInput input = load_input(cli.positional()[0], cli);
+    const LoadedInput input = load_input(flags.input, options.max_range);
     const std::size_t n = input.samples.size();
-    const std::size_t max_size =
-        parse_size(cli.value("--max-size").value_or("50%"), n, "--max-size");
-    if (max_size > n) throw UsageError("--max-size exceeds the " + std::to_string(n) + " samples");
-    const samplemap::ErrorCurve curve = samplemap::farthest_point_error_curve(
-        input.samples.points, max_size, static_cast<std::uint64_t>(seed));
+    const auto max_size = samplemap::parse_map_size(flags.max_size, n);
+    if (!max_size)
+        throw UsageError(
+            "--max-size: expected a count from 1 to 2^53 or a percentage in (0, 100], "
+            "got '" +
+            flags.max_size + "'");
+    if (*max_size > n)
+        throw UsageError("--max-size: asks for " + std::to_string(*max_size) +
+                         " samples but the data has only " + std::to_string(n));
+    const samplemap::ErrorCurve curve =
+        samplemap::farthest_point_error_curve(input.samples.points, *max_size, options.seed);
     std::vector<std::size_t> best;
-    for (double alpha : alphas)
+    for (const double alpha : flags.alphas)
         best.push_back(samplemap::bic_optimal_size(curve, alpha, n));
 
     std::vector<std::pair<std::string, std::string>> files;
-    if (const auto csv = cli.value("--csv")) {
+    if (!flags.csv.empty()) {
         std::string text = "k,squared_error_m2";
-        for (double alpha : alphas)
-            text += ",bic_alpha_" + round_trip_decimal(alpha);
+        for (const double alpha : flags.alphas)
+            text += ",bic_alpha_" + samplemap::round_trip_decimal(alpha);
         text += "\n";
         for (std::size_t m = 0; m < curve.squared_error.size(); ++m) {
-            text += std::to_string(m + 1) + "," + round_trip_decimal(curve.squared_error[m]);
-            for (double alpha : alphas)
-                text += "," + round_trip_decimal(
+            text +=
+                std::to_string(m + 1) + "," + samplemap::round_trip_decimal(curve.squared_error[m]);
+            for (const double alpha : flags.alphas)
+                text += "," + samplemap::round_trip_decimal(
                                   samplemap::bic_e(curve.squared_error[m], m + 1, n, alpha));
             text += "\n";
         }
-        files.push_back({*csv, text});
+        files.push_back({flags.csv, text});
     }
-    if (const auto png = cli.value("--png"))
-        files.push_back({*png, bic_chart(curve, alphas, best, n)});
+    if (!flags.png.empty()) files.push_back({flags.png, bic_chart(curve, flags.alphas, best, n)});
     samplemap::write_files_atomically(files);
-    if (cli.flag("--json")) {
-        std::cout << "{\"input\": " << json_string(cli.positional()[0]) << ", \"samples\": " << n
-                  << ", \"max_size\": " << max_size << ", \"optimal_sizes\": [";
-        for (std::size_t a = 0; a < alphas.size(); ++a)
-            std::cout << (a ? ", " : "") << "{\"alpha\": " << json_number(alphas[a])
-                      << ", \"size\": " << best[a]
-                      << ", \"squared_error_m2\": " << json_number(curve.squared_error[best[a] - 1])
-                      << "}";
-        std::cout << "]}\n";
-    } else {
-        std::printf("%s: %zu samples, farthest-point curve up to k = %zu\n",
-                    cli.positional()[0].c_str(), n, max_size);
-        for (std::size_t a = 0; a < alphas.size(); ++a)
-            std::printf("  alpha %-8g k* = %-7zu (%.2f %% of the samples, E = %.4g m^2)\n",
-                        alphas[a], best[a],
-                        100.0 * static_cast<double>(best[a]) / static_cast<double>(n),
-                        curve.squared_error[best[a] - 1]);
-        for (const auto& file : files)
-            std::printf("  wrote %s\n", file.first.c_str());
+    if (flags.json) {
+        Json sizes = Json::array();
+        for (std::size_t a = 0; a < flags.alphas.size(); ++a)
+            sizes.push_back({{"alpha", flags.alphas[a]},
+                             {"size", best[a]},
+                             {"squared_error_m2", curve.squared_error[best[a] - 1]}});
+        print_json({{"input", flags.input.path},
+                    {"samples", n},
+                    {"max_size", *max_size},
+                    {"optimal_sizes", sizes},
+                    {"outputs", outputs}});
+        return;
     }
-    return 0;
+    std::printf("%s: %zu samples, farthest-point curve up to k = %zu\n", flags.input.path.c_str(),
+                n, *max_size);
+    for (std::size_t a = 0; a < flags.alphas.size(); ++a)
+        std::printf("  alpha %-8g k* = %-7zu (%.2f %% of the samples, E = %.4g m^2)\n",
+                    flags.alphas[a], best[a],
+                    100.0 * static_cast<double>(best[a]) / static_cast<double>(n),
+                    curve.squared_error[best[a] - 1]);
+    for (const std::string& path : outputs)
+        std::printf("  wrote %s\n", path.c_str());
 }
 
 }  // namespace
 
-const Command kSizeCommand{"size", "how many samples a map should have (BIC, Sec. 2.2)", run_size};
+void add_size_command(CLI::App& app) {
+    auto flags = std::make_shared<SizeFlags>();
+    CLI::App* command =
+        app.add_subcommand("size", "how many samples a map should have (BIC, Sec. 2.2)");
+    command->footer(kSizeDescription);
+    flags->input.add_to(*command);
+    flags->learning.add_to(*command, {"max_range", "seed"});
+    add_reals(*command, "--alpha", flags->alphas, 1e-6, 1e9, "scaling factors of E, 1/m^2");
+    command
+        ->add_option("--max-size", flags->max_size,
+                     "largest model on the curve, a count or a percentage of the samples "
+                     "(default 50%)")
+        ->type_name("K|P%");
+    command->add_option("--csv", flags->csv, "write the curve: k, E, and BIC_E for each alpha")
+        ->type_name("FILE");
+    command
+        ->add_option("--png", flags->png,
+                     "draw BIC_E(k) for each alpha, k* marked (as Fig. 2.7), around the minima")
+        ->type_name("FILE");
+    command->add_flag("--json", flags->json, "print a JSON summary instead of text");
+    command->callback([flags] { run_size(*flags); });
+}
 
 }  // namespace rawlog_reducer

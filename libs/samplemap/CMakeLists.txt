@@ -9,6 +9,7 @@ set(core_sources
   src/io/file_reader.cpp
   src/io/gzip.cpp
   src/io/log_format.cpp
+  src/io/number_text.cpp
   src/io/output_files.cpp
   src/geometry/cell_groups.cpp
   src/geometry/point_grid.cpp
@@ -29,6 +30,8 @@ set(core_sources
   src/optimisers/optimise.cpp
   src/optimisers/simulated_annealing.cpp
   src/optimisers/snapping.cpp
+  src/learning/learn.cpp
+  src/learning/learning_options.cpp
   src/localisation/scan_likelihood.cpp)
 add_library(samplemap_core SHARED ${core_sources})
 add_library(samplemap::core ALIAS samplemap_core)

@@ -54,6 +54,16 @@ using SampleIndex = std::uint32_t;
 /// point is a real measurement by construction.
 using Model = std::vector<SampleIndex>;
 
+/// The positions of a model's samples, in model order.
+inline std::vector<Eigen::Vector2d> model_points(const std::vector<Eigen::Vector2d>& samples,
+                                                 const Model& model) {
+    std::vector<Eigen::Vector2d> points;
+    points.reserve(model.size());
+    for (const SampleIndex i : model)
+        points.push_back(samples[i]);
+    return points;
+}
+
 /// A sequence of aligned scans read from one log, in the order of the log.
 struct ScanLog {
     std::string source;  ///< file the scans came from

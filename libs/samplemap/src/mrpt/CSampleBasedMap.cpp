@@ -4,16 +4,14 @@
 #include <mrpt/opengl/CPointCloud.h>
 #include <mrpt/opengl/CSetOfObjects.h>
 
-#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
 #include "samplemap/geometry/bounding_box.h"
-#include "samplemap/output/map_picture.h"
-#include "samplemap/mrpt/scan_conversion.h"
-#include "samplemap/io/output_files.h"
 #include "samplemap/geometry/projection.h"
-#include "samplemap/reducers/size_targeting.h"
+#include "samplemap/io/output_files.h"
+#include "samplemap/mrpt/scan_conversion.h"
+#include "samplemap/output/map_picture.h"
 
 namespace samplemap::mrpt_adapter {
 
@@ -32,6 +30,7 @@ void CSampleBasedMap::forgetDerivedLocked() const {
 void CSampleBasedMap::internal_clear() {
     m_points.clear();
     m_input = {};
+    m_report = {};
     m_learnedScans = 0;
     m_scans = {};
     forgetDerived();
@@ -50,10 +49,6 @@ bool CSampleBasedMap::internal_insertObservation(
     return true;
 }
 
-std::string CSampleBasedMap::map_sigma_problem(double sigma) {
-    return sigma >= 1e-4 && sigma <= 1e3 ? "" : "sigma: must lie between 0.0001 and 1000 m";
-}
-
 bool CSampleBasedMap::hasPendingScans() const {
     std::lock_guard<std::mutex> lock(m_derived->mutex);
     return pendingLocked();
@@ -69,48 +64,10 @@ void CSampleBasedMap::learn() {
 }
 
 void CSampleBasedMap::learnLocked() const {
-    const ProjectionOptions ranges{0.0, learningOptions.max_range};
-    const SampleSet samples = project(m_scans, ranges);
-    Model model;
-    if (!learningOptions.reducer) {
-        model.resize(samples.size());
-        std::iota(model.begin(), model.end(), SampleIndex{0});
-    } else if (!samples.empty()) {
-        ReduceOptions options;
-        options.method = *learningOptions.reducer;
-        options.frame.resolution = learningOptions.resolution;
-        options.frame.origin = learningOptions.origin;
-        options.radius = learningOptions.radius;
-        options.threshold = learningOptions.threshold;
-        options.seed = learningOptions.seed;
-        options.ranges = ranges;
-        if (!learningOptions.size.empty()) {
-            options.size = parse_map_size(learningOptions.size, samples.size());
-            if (!options.size)
-                throw std::invalid_argument("CSampleBasedMap: bad size '" + learningOptions.size +
-                                            "'");
-            options.size = std::min(*options.size, samples.size());
-        } else if (options.method == ReduceMethod::FarthestPoint) {
-            throw std::invalid_argument("CSampleBasedMap: reducer fps needs a size");
-        }
-        model = reduce(m_scans, samples, options).model;
-    }
-    OptimiseOptions optimise_options;
-    optimise_options.sigma = sigma;
-    optimise_options.epsilon = learningOptions.epsilon;
-    optimise_options.threads = learningOptions.threads;
-    optimise_options.annealing.seed = learningOptions.seed;
-    for (const Optimiser optimiser : learningOptions.optimisers) {
-        if (model.empty()) break;
-        OptimiseReport report;
-        model = optimise(samples.points, model, optimiser, optimise_options, report);
-    }
-    std::vector<Eigen::Vector2d> points;
-    points.reserve(model.size());
-    for (const SampleIndex i : model)
-        points.push_back(samples.points[i]);
-    m_points = std::move(points);
-    m_input = {m_scans.source, samples.size()};
+    LearnedMap learned = samplemap::learn(m_scans, learningOptions);
+    m_points = learned.points();
+    m_input = {m_scans.source, learned.samples.size()};
+    m_report = std::move(learned.report);
     m_learnedScans = m_scans.scans.size();
     forgetDerivedLocked();
 }
@@ -130,9 +87,22 @@ void CSampleBasedMap::setPoints(std::vector<Eigen::Vector2d> points, TInputFinge
         if (!p.allFinite()) throw std::invalid_argument("CSampleBasedMap: a point is not finite");
     m_points = std::move(points);
     m_input = std::move(input);
+    m_report = {};
     m_scans = {};
     m_learnedScans = 0;
     forgetDerived();
+}
+
+void CSampleBasedMap::setLearnedMap(const LearnedMap& learned, const LearningOptions& options,
+                                    const std::string& input_name) {
+    setPoints(learned.points(), {input_name, learned.samples.size()});
+    learningOptions = options;
+    m_report = learned.report;
+}
+
+const LearningReport& CSampleBasedMap::learningReport() const {
+    learnIfPending();
+    return m_report;
 }
 
 const CSampleBasedMap::TInputFingerprint& CSampleBasedMap::input() const {
@@ -196,8 +166,8 @@ std::string CSampleBasedMap::asString() const {
         out << " in [" << box.lo.x() << ", " << box.hi.x() << "] x [" << box.lo.y() << ", "
             << box.hi.y() << "] m";
     }
-    out << ", sigma " << sigma << " m, learned from " << m_input.samples << " samples of '"
-        << m_input.name << "' by " << learningOptions.describe();
+    out << ", sigma " << learningOptions.sigma << " m, learned from " << m_input.samples
+        << " samples of '" << m_input.name << "' by " << describe(learningOptions);
     return out.str();
 }
 

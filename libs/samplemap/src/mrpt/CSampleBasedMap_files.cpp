@@ -1,17 +1,24 @@
 // CSampleBasedMap's serialization and its .samplemap files: a gzipped MRPT archive of one
-// CSampleBasedMap, or (read only) the text layout earlier rawlog-reducer versions wrote.
+// CSampleBasedMap.
 //
 // Archive layout, little-endian, strings as uint32 length + bytes:
-//   version 0: uint64 k, k × (double x, double y); double σ;
-//              learning: string reducer ("none", "gbs", …), double resolution, origin x, origin y,
-//              radius, threshold; string size; uint32 m, m × string optimiser; double epsilon;
-//              uint64 seed; double max_range; int32 threads;
-//              input: string name, uint64 samples
-//   version 1: version 0, then likelihood: double σ, cutoff, outlier_weight; uint32 decimation;
-//              double lattice_step
+//   version 2: uint64 k, k × (double x, double y);
+//              learning options: uint32 m, m × (string key, string value), the recorded keys of
+//              samplemap::learning_option_keys() in their text form;
+//              input: string name, uint64 samples;
+//              likelihood: double σ, cutoff, outlier_weight; uint32 decimation; double
+//              lattice_step;
+//              report: double parameter, int32 reducer runs, uint32 s, s × (string optimiser,
+//              int32 iterations, double log-likelihood before, after); double log-likelihood,
+//              squared error. No timings and no thread count, so the same map is the same file.
+//   version 0 and 1 (read only): k points; double σ; learning: string reducer, double
+//              resolution, origin x, origin y, radius, threshold; string size; uint32 m,
+//              m × string optimiser; double epsilon; uint64 seed; double max_range; int32
+//              threads; input: string name, uint64 samples; version 1 then the likelihood as
+//              in version 2.
 // Nothing is allocated on a length's word: strings are capped at 64 KiB and points are read
-// as they arrive, so a count the data cannot back ends in "truncated". Option values get the
-// same checks as in an .ini.
+// as they arrive, so a count the data cannot back ends in "truncated". Option values pass the
+// same parser and limits as rawlog-reducer's flags and the .ini's keys.
 #include <mrpt/core/initializer.h>
 #include <mrpt/io/CMemoryStream.h>
 #include <mrpt/rtti/CObject.h>
@@ -19,18 +26,14 @@
 
 #include <zlib.h>
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
-#include <sstream>
 
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/gzip.h"
 #include "samplemap/io/input_error.h"
-#include "samplemap/mrpt/CSampleBasedMap.h"
 #include "samplemap/io/output_files.h"
-#include "samplemap/reducers/size_targeting.h"
+#include "samplemap/mrpt/CSampleBasedMap.h"
 
 IMPLEMENTS_SERIALIZABLE(CSampleBasedMap, CMetricMap, samplemap::mrpt_adapter)
 
@@ -43,9 +46,10 @@ namespace samplemap::mrpt_adapter {
 
 namespace {
 
-constexpr std::uint8_t kArchiveVersion = 1;
+constexpr std::uint8_t kArchiveVersion = 2;
 constexpr std::uint32_t kMaxTextBytes = 1u << 16;  // names, paths, option values
 constexpr std::uint64_t kMaxPoints = std::uint64_t{1} << 32;
+constexpr std::uint32_t kMaxListEntries = 256;  // options, optimiser stages
 
 /// A defect in the archive's content. Derived from CExceptionEOF because MRPT's object reader
 /// passes that type through unchanged, so the one-line message survives to loadFromFile().
@@ -106,37 +110,30 @@ void CSampleBasedMap::serializeTo(mrpt::serialization::CArchive& out) const {
     out << static_cast<std::uint64_t>(p.size());
     for (const Eigen::Vector2d& x : p)
         out << x.x() << x.y();
-    out << sigma;
-    const TLearningOptions& l = learningOptions;
-    out << std::string(l.reducer ? reduce_method_name(*l.reducer) : "none") << l.resolution
-        << l.origin.x() << l.origin.y() << l.radius << l.threshold << l.size
-        << static_cast<std::uint32_t>(l.optimisers.size());
-    for (const Optimiser o : l.optimisers)
-        out << std::string(optimiser_name(o));
-    out << l.epsilon << l.seed << l.max_range << static_cast<std::int32_t>(l.threads);
+    const auto options = recorded_learning_options(learningOptions);
+    out << static_cast<std::uint32_t>(options.size());
+    for (const auto& [key, text] : options)
+        out << key << text;
     out << m_input.name << m_input.samples;
     const TLikelihoodOptions& m = likelihoodOptions;
     out << m.mixture.sigma << m.mixture.cutoff << m.mixture.outlier_weight
         << static_cast<std::uint32_t>(m.decimation) << m.mixture.lattice_step;
+    const LearningReport& r = m_report;
+    out << r.parameter << static_cast<std::int32_t>(r.reducer_runs)
+        << static_cast<std::uint32_t>(r.stages.size());
+    for (const OptimiserStage& stage : r.stages)
+        out << std::string(optimiser_name(stage.optimiser))
+            << static_cast<std::int32_t>(stage.iterations) << stage.log_likelihood_before
+            << stage.log_likelihood_after;
+    out << r.log_likelihood << r.squared_error;
 }
 
-void CSampleBasedMap::serializeFrom(mrpt::serialization::CArchive& in, std::uint8_t version) {
-    if (version > kArchiveVersion)
-        throw CorruptArchive("archive version " + std::to_string(version) +
-                             " is newer than this library reads (" +
-                             std::to_string(kArchiveVersion) + ")");
-    Reader r(in);
-    const auto k = r.value<std::uint64_t>();
-    if (k >= kMaxPoints) throw CorruptArchive("claims " + std::to_string(k) + " points");
-    // Grow as the data arrives, so a count the file cannot back is an error, not a huge
-    // allocation.
-    std::vector<Eigen::Vector2d> points;
-    for (std::uint64_t i = 0; i < k; ++i) {
-        const double x = r.finite("a point"), y = r.finite("a point");
-        points.emplace_back(x, y);
-    }
-    const double s = r.finite("sigma");
-    TLearningOptions l;
+namespace {
+
+/// Versions 0 and 1 wrote the learning options as fixed binary fields.
+LearningOptions read_binary_learning_options(Reader& r) {
+    LearningOptions l;
+    l.sigma = r.finite("sigma");
     const std::string reducer = r.text("reducer");
     if (reducer == "none") {
         l.reducer.reset();
@@ -161,25 +158,98 @@ void CSampleBasedMap::serializeFrom(mrpt::serialization::CArchive& in, std::uint
     l.epsilon = r.finite("epsilon");
     l.seed = r.value<std::uint64_t>();
     l.max_range = r.finite("max_range");
-    l.threads = r.value<std::int32_t>();
+    r.value<std::int32_t>();  // threads: results never depended on it
+    return l;
+}
+
+LearningOptions read_learning_options(Reader& r) {
+    LearningOptions l;
+    const auto m = r.value<std::uint32_t>();
+    if (m > kMaxListEntries) throw CorruptArchive("claims " + std::to_string(m) + " options");
+    for (std::uint32_t i = 0; i < m; ++i) {
+        const std::string key = r.text("option key");
+        const std::string text = r.text("option value");
+        try {
+            set_learning_option(l, key, text);
+        } catch (const OptionError& e) {
+            throw CorruptArchive(std::string("option ") + e.what());
+        }
+    }
+    return l;
+}
+
+CSampleBasedMap::TLikelihoodOptions read_likelihood_options(Reader& r) {
+    CSampleBasedMap::TLikelihoodOptions likelihood;
+    likelihood.mixture.sigma = r.finite("likelihood sigma");
+    likelihood.mixture.cutoff = r.finite("likelihood cutoff");
+    likelihood.mixture.outlier_weight = r.finite("outlier weight");
+    likelihood.decimation = r.value<std::uint32_t>();
+    likelihood.mixture.lattice_step = r.finite("lattice step");
+    return likelihood;
+}
+
+LearningReport read_report(Reader& r, std::uint64_t samples) {
+    LearningReport report;
+    report.samples = samples;
+    report.parameter = r.finite("report parameter");
+    report.reducer_runs = r.value<std::int32_t>();
+    const auto stages = r.value<std::uint32_t>();
+    if (stages > kMaxListEntries)
+        throw CorruptArchive("claims " + std::to_string(stages) + " optimiser stages");
+    for (std::uint32_t i = 0; i < stages; ++i) {
+        OptimiserStage stage;
+        const std::string name = r.text("optimiser");
+        const auto o = parse_optimiser(name);
+        if (!o) throw CorruptArchive("unknown optimiser '" + name + "'");
+        stage.optimiser = *o;
+        stage.iterations = r.value<std::int32_t>();
+        stage.log_likelihood_before = r.finite("a log-likelihood");
+        stage.log_likelihood_after = r.finite("a log-likelihood");
+        report.stages.push_back(stage);
+    }
+    report.log_likelihood = r.finite("the log-likelihood");
+    report.squared_error = r.finite("the squared error");
+    return report;
+}
+
+}  // namespace
+
+void CSampleBasedMap::serializeFrom(mrpt::serialization::CArchive& in, std::uint8_t version) {
+    if (version > kArchiveVersion)
+        throw CorruptArchive("archive version " + std::to_string(version) +
+                             " is newer than this library reads (" +
+                             std::to_string(kArchiveVersion) + ")");
+    Reader r(in);
+    const auto k = r.value<std::uint64_t>();
+    if (k >= kMaxPoints) throw CorruptArchive("claims " + std::to_string(k) + " points");
+    // Grow as the data arrives, so a count the file cannot back is an error, not a huge
+    // allocation.
+    std::vector<Eigen::Vector2d> points;
+    for (std::uint64_t i = 0; i < k; ++i) {
+        const double x = r.finite("a point"), y = r.finite("a point");
+        points.emplace_back(x, y);
+    }
+    const LearningOptions l =
+        version >= 2 ? read_learning_options(r) : read_binary_learning_options(r);
     TInputFingerprint input;
     input.name = r.text("input name");
     input.samples = r.value<std::uint64_t>();
-    TLikelihoodOptions likelihood;  // version 0 maps get today's defaults
-    if (version >= 1) {
-        likelihood.mixture.sigma = r.finite("likelihood sigma");
-        likelihood.mixture.cutoff = r.finite("likelihood cutoff");
-        likelihood.mixture.outlier_weight = r.finite("outlier weight");
-        likelihood.decimation = r.value<std::uint32_t>();
-        likelihood.mixture.lattice_step = r.finite("lattice step");
-    }
+    // Version 0 maps get today's likelihood defaults.
+    const TLikelihoodOptions likelihood =
+        version >= 1 ? read_likelihood_options(r) : TLikelihoodOptions();
+    const LearningReport report = version >= 2 ? read_report(r, input.samples) : LearningReport();
     // The same checks as the .ini's: a file must not smuggle in what a user could not set.
-    for (const std::string& problem : {map_sigma_problem(s), l.problem(), likelihood.problem()})
-        if (!problem.empty()) throw CorruptArchive("option " + problem);
+    try {
+        validate(l);
+    } catch (const OptionError& e) {
+        throw CorruptArchive(std::string("option ") + e.what());
+    }
+    if (const std::string problem = likelihood.problem(); !problem.empty())
+        throw CorruptArchive("option " + problem);
     setPoints(std::move(points), std::move(input));
-    sigma = s;
     learningOptions = l;
     likelihoodOptions = likelihood;
+    m_report = report;
 }
 
 std::string CSampleBasedMap::toFileBytes() const {
@@ -196,110 +266,6 @@ void CSampleBasedMap::saveToFile(const std::string& path) const {
 }
 
 namespace {
-
-bool starts_with(const std::string& text, const std::string& prefix) {
-    return text.compare(0, prefix.size(), prefix) == 0;
-}
-
-/// The text .samplemap of earlier rawlog-reducer versions ("format samplemap-text 1").
-CSampleBasedMap read_text_layout(const std::string& path, const std::string& text) {
-    CSampleBasedMap map;
-    CSampleBasedMap::TLearningOptions& l = map.learningOptions;
-    CSampleBasedMap::TInputFingerprint input;
-    std::vector<Eigen::Vector2d> points;
-    std::istringstream lines(text);
-    std::string line;
-    std::size_t number = 0;
-    std::uint64_t expected = 0;
-    bool in_points = false, has_format = false;
-    const auto fail = [&](const std::string& what) { throw InputError::at(path, number, what); };
-    const auto whole = [&](const std::string& value) {
-        const bool digits =
-            !value.empty() && value.find_first_not_of("0123456789") == std::string::npos;
-        errno = 0;
-        const unsigned long long v = digits ? std::strtoull(value.c_str(), nullptr, 10) : 0;
-        if (!digits || errno == ERANGE) fail("expected a whole number, got '" + value + "'");
-        return static_cast<std::uint64_t>(v);
-    };
-    const auto real = [&](const std::string& value) {
-        char* end = nullptr;
-        const double v = std::strtod(value.c_str(), &end);
-        if (value.empty() || *end != '\0' || !std::isfinite(v))
-            fail("expected a number, got '" + value + "'");
-        return v;
-    };
-    while (std::getline(lines, line)) {
-        ++number;
-        if (line.empty() || line[0] == '#') continue;
-        std::istringstream fields(line);
-        if (in_points) {
-            double x = 0, y = 0;
-            if (!(fields >> x >> y) || !std::isfinite(x) || !std::isfinite(y))
-                fail("expected a point 'x y scan beam sample'");
-            if (points.size() == expected)
-                fail("more points than the header's " + std::to_string(expected));
-            points.emplace_back(x, y);
-            continue;
-        }
-        std::string key, value;
-        fields >> key;
-        std::getline(fields >> std::ws, value);
-        if (key == "format") {
-            if (value != "samplemap-text 1") fail("unknown format '" + value + "'");
-            has_format = true;
-        } else if (!has_format) {
-            fail("not a .samplemap file (no 'format' line first)");
-        } else if (key == "source") {
-            input.name = value;
-        } else if (key == "source_samples") {
-            input.samples = whole(value);
-        } else if (key == "method") {
-            l.reducer = parse_reduce_method(value);
-            if (!l.reducer) fail("unknown method '" + value + "'");
-        } else if (key == "max_range") {
-            l.max_range = real(value);
-        } else if (key == "resolution") {
-            l.resolution = real(value);
-        } else if (key == "radius") {
-            l.radius = real(value);
-        } else if (key == "threshold") {
-            l.threshold = real(value);
-        } else if (key == "epsilon") {
-            l.epsilon = real(value);
-        } else if (key == "sigma") {
-            map.sigma = real(value);
-        } else if (key == "seed") {
-            l.seed = whole(value);
-        } else if (key == "target_size") {
-            l.size = value;
-        } else if (key == "origin") {
-            std::istringstream xy(value);
-            if (!(xy >> l.origin.x() >> l.origin.y())) fail("expected 'origin x y'");
-        } else if (key == "optimise") {
-            std::istringstream chain(value);
-            for (std::string name; std::getline(chain, name, ',');) {
-                const auto o = parse_optimiser(name);
-                if (!o) fail("unknown optimiser '" + name + "'");
-                l.optimisers.push_back(*o);
-            }
-        } else if (key == "points") {
-            expected = whole(value);
-            if (expected > text.size() / 10)  // a point line holds "x y s b i\n" at least
-                fail("claims more points than the file holds");
-            in_points = true;
-        } else {
-            fail("unknown header line '" + key + "'");
-        }
-    }
-    if (!in_points) throw InputError::at(path, "no 'points' line: truncated or not a .samplemap");
-    if (points.size() != expected)
-        throw InputError::at(path, "truncated: " + std::to_string(points.size()) + " of " +
-                                       std::to_string(expected) + " points");
-    for (const std::string& problem : {CSampleBasedMap::map_sigma_problem(map.sigma), l.problem()})
-        if (!problem.empty()) throw InputError::at(path, "option " + problem);
-    map.setPoints(std::move(points), input);
-    return map;
-}
 
 CSampleBasedMap read_archive(const std::string& path, const std::string& bytes) {
     const std::string name = CSampleBasedMap::className;
@@ -335,22 +301,19 @@ bool CSampleBasedMap::isSampleMapFile(const std::string& path) {
     if (n <= 0) return false;
     const std::string bytes(head, static_cast<std::size_t>(n));
     const std::string name = CSampleBasedMap::className;
-    return starts_with(bytes, "format samplemap-text") || starts_with(bytes, "# samplemap") ||
-           (bytes.size() > name.size() &&
-            static_cast<unsigned char>(bytes[0]) == (0x80 | name.size()) &&
-            bytes.compare(1, name.size(), name) == 0);
+    return bytes.size() > name.size() &&
+           static_cast<unsigned char>(bytes[0]) == (0x80 | name.size()) &&
+           bytes.compare(1, name.size(), name) == 0;
 }
 
 void CSampleBasedMap::loadFromFile(const std::string& path) {
     const std::string bytes = read_input_file(path);  // gunzipped; InputError on failure
-    const CSampleBasedMap map = starts_with(bytes, "#") || starts_with(bytes, "format ")
-                                    ? read_text_layout(path, bytes)
-                                    : read_archive(path, bytes);
+    const CSampleBasedMap map = read_archive(path, bytes);
     // The content only: how MRPT uses the map (genericMapParams) stays as configured.
-    sigma = map.sigma;
+    setPoints(map.m_points, map.m_input);
     learningOptions = map.learningOptions;
     likelihoodOptions = map.likelihoodOptions;
-    setPoints(map.m_points, map.m_input);
+    m_report = map.m_report;
 }
 
 }  // namespace samplemap::mrpt_adapter

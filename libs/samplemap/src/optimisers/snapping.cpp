@@ -38,13 +38,4 @@ Model snap_to_distinct_samples(const std::vector<Eigen::Vector2d>& samples,
     return model;
 }
 
-std::vector<Eigen::Vector2d> model_points(const std::vector<Eigen::Vector2d>& samples,
-                                          const Model& model) {
-    std::vector<Eigen::Vector2d> points;
-    points.reserve(model.size());
-    for (SampleIndex i : model)
-        points.push_back(samples[i]);
-    return points;
-}
-
 }  // namespace samplemap

@@ -1,19 +1,22 @@
-// Numbers as text that reads back to the same double: for files, JSON and option echoes.
+// Numbers as text: the one place where text from outside (flags, .ini values, file headers)
+// becomes a number, and where numbers become text that reads back to the same value.
 #pragma once
 
-#include <cstdio>
-#include <cstdlib>
+#include <cstdint>
+#include <optional>
 #include <string>
 
 namespace samplemap {
 
 /// The shorter of %.15g and %.17g that parses back to exactly `value` (0.1 stays "0.1").
-inline std::string round_trip_decimal(double value) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof(buffer), "%.15g", value);
-    if (std::strtod(buffer, nullptr) != value)
-        std::snprintf(buffer, sizeof(buffer), "%.17g", value);
-    return buffer;
-}
+std::string round_trip_decimal(double value);
+
+/// A finite decimal number, the whole text and nothing else ("0.o5", "", "1e999" and "nan"
+/// are not); nullopt otherwise.
+std::optional<double> parse_real(const std::string& text);
+
+/// A whole number from 0 to 2^64 − 1 written in decimal digits only (no sign, point or
+/// exponent), parsed as an integer so that every value is exact; nullopt otherwise.
+std::optional<std::uint64_t> parse_whole(const std::string& text);
 
 }  // namespace samplemap

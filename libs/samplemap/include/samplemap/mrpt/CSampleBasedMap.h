@@ -16,8 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "samplemap/optimisers/optimise.h"
-#include "samplemap/reducers/reduce.h"
+#include "samplemap/learning/learn.h"
 #include "samplemap/localisation/scan_likelihood.h"
 #include "samplemap/types.h"
 
@@ -40,11 +39,11 @@ namespace samplemap::mrpt_adapter {
 /// The scans stay until clear(), so a later learning step sees all the data.
 ///
 /// In an .ini (`[MetricMap] CSampleBasedMap_count=1`), with prefix MetricMap_CSampleBasedMap_00:
-///   _creationOpts:   sigma, file (a learned .samplemap to start from), and MRPT's generic
+///   _creationOpts:   file (a learned .samplemap to start from), and MRPT's generic
 ///                    enableSaveAs3DObject, enableObservationLikelihood, enableObservationInsertion
-///   _learningOpts:   reducer, resolution, origin, radius, threshold, size, optimisers, epsilon,
-///   seed,
-///                    max_range, threads (see TLearningOptions)
+///   _learningOpts:   the keys of samplemap::learning_option_keys() (sigma, reducer, resolution,
+///                    origin, radius, threshold, size, optimisers, epsilon, sa_*, seed,
+///                    max_range, threads)
 ///   _likelihoodOpts: sigma, cutoff, outlier_weight, decimation, lattice_step (see
 ///                    TLikelihoodOptions)
 /// A key these sections do not know is an error, not silently ignored.
@@ -52,34 +51,22 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     DEFINE_SERIALIZABLE(CSampleBasedMap, samplemap::mrpt_adapter)
 
   public:
-    /// The learning pipeline: a reducer (Ch. 3), then optimisers in order (Ch. 4).
-    struct TLearningOptions : public mrpt::config::CLoadableOptions {
-        /// gbs, ogs, ic, fps; nullopt ("none") keeps every sample.
-        std::optional<ReduceMethod> reducer = ReduceMethod::GridSampling;
-        double resolution = 0.05;                          ///< gbs, ogs: cell size, metres
-        Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< gbs, ogs: a cell corner
-        double radius = 0.05;                              ///< ic: r_max, metres
-        double threshold = 0.5;                            ///< ogs: occupancy threshold ψ
-        /// Wanted map size, "K" or "P%" of the samples; empty: the reducer's own parameter
-        /// decides. fps needs it.
-        std::string size;
-        std::vector<Optimiser> optimisers;  ///< kmeans, fuzzy, sa, applied in order
-        double epsilon = 0.01;              ///< fuzzy: stop when no mean moves this far, metres
-        std::uint64_t seed = 0;             ///< ic, fps, sa
-        double max_range = 10.0;            ///< readings 0 < d <= max_range become samples
-        int threads = 0;                    ///< optimisers; 0 = all; results do not depend on it
-
-        /// Throws std::invalid_argument naming the key for an unknown key or a bad value.
+    /// The learning pipeline (samplemap::LearningOptions: σ, reducer, size, optimisers, seed …)
+    /// as MRPT loadable options: the .ini section holds the same keys, checked by the same
+    /// rules, as rawlog-reducer's flags.
+    struct TLearningOptions : public mrpt::config::CLoadableOptions, public LearningOptions {
+        TLearningOptions() = default;
+        TLearningOptions(const LearningOptions& options) : LearningOptions(options) {}
+        /// Throws std::invalid_argument naming section and key for an unknown key or a bad
+        /// value.
         void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
                                 const std::string& section) override;
         void saveToConfigFile(mrpt::config::CConfigFileBase& target,
                               const std::string& section) const override;
-        /// One line, e.g. "ic radius=0.05 size=5% seed=0 > fuzzy epsilon=0.01".
-        std::string describe() const;
-        /// Empty when the options can run, else the first problem as "key: what is wrong";
-        /// the .ini and the archive reader both check with it.
-        std::string problem() const;
-        bool operator==(const TLearningOptions& other) const;
+        /// Equal in every key a map file records.
+        bool operator==(const TLearningOptions& other) const {
+            return same_recorded_options(*this, other);
+        }
     };
 
     /// The observation model for localisation (see ScanLikelihoodOptions).
@@ -91,7 +78,8 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
                                 const std::string& section) override;
         void saveToConfigFile(mrpt::config::CConfigFileBase& target,
                               const std::string& section) const override;
-        std::string problem() const;  ///< as TLearningOptions::problem()
+        /// Empty when the options can be used, else the first problem as "key: what is wrong".
+        std::string problem() const;
         bool operator==(const TLikelihoodOptions& other) const;
     };
 
@@ -104,10 +92,7 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
         }
     };
 
-    /// σ of the mixture the map was learned for (Eq. 2.7), metres: fuzzy k-means' and
-    /// simulated annealing's model; map_sigma_problem() says whether a value can be used.
-    double sigma = 0.05;
-    static std::string map_sigma_problem(double sigma);
+    /// How the points are learned; learningOptions.sigma is the mixture's σ (Eq. 2.7).
     TLearningOptions learningOptions;
     TLikelihoodOptions likelihoodOptions;
 
@@ -123,20 +108,27 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
 
     /// The map's points; learns first if scans are waiting.
     const std::vector<Eigen::Vector2d>& points() const;
-    /// Sets the points directly (e.g. from rawlog-reducer's pipeline) and forgets any scans.
+    /// Sets the points directly and forgets any scans and learning report.
     void setPoints(std::vector<Eigen::Vector2d> points, TInputFingerprint input);
+    /// Takes a map learned by samplemap::learn() with `options` (rawlog-reducer's way), from the
+    /// log named `input_name`, with its report; forgets any scans.
+    void setLearnedMap(const LearnedMap& learned, const LearningOptions& options,
+                       const std::string& input_name);
     const TInputFingerprint& input() const;
+    /// What the last learning did (the size search's result, each optimiser's iterations and
+    /// log-likelihoods, the final log-likelihood and squared error); recorded in .samplemap
+    /// files without the timings. Empty stages and zeros for a map given by setPoints().
+    const LearningReport& learningReport() const;
 
     /// The .samplemap file: this map as a gzipped MRPT archive.
     std::string toFileBytes() const;
     /// Writes toFileBytes() to a temporary file beside `path`, then renames it into place.
     /// Throws OutputError naming the file.
     void saveToFile(const std::string& path) const;
-    /// Reads a .samplemap: the archive, or the text layout of earlier rawlog-reducer
-    /// versions. Throws InputError (one line, naming the file) for anything unreadable; the
-    /// map is left unchanged then.
+    /// Reads a .samplemap archive. Throws InputError (one line, naming the file) for anything
+    /// unreadable, including options outside their limits; the map is left unchanged then.
     void loadFromFile(const std::string& path);
-    /// True when `path` starts like a .samplemap (either layout, gzipped or not); reads only
+    /// True when `path` starts like a .samplemap (gzipped or not); reads only
     /// the first bytes, so a caller can tell maps from logs cheaply.
     static bool isSampleMapFile(const std::string& path);
 
@@ -155,7 +147,6 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     const mrpt::maps::CSimplePointsMap* getAsSimplePointsMap() const override;
 
     MAP_DEFINITION_START(CSampleBasedMap)
-    double sigma = 0.05;
     std::string file;  ///< a learned .samplemap the map starts from; empty: start empty
     TLearningOptions learningOpts;
     TLikelihoodOptions likelihoodOpts;
@@ -181,6 +172,7 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     // The map's data. Mutable because the first use of a map with waiting scans learns.
     mutable std::vector<Eigen::Vector2d> m_points;
     mutable TInputFingerprint m_input;
+    mutable LearningReport m_report;
     mutable std::size_t m_learnedScans = 0;  ///< scans of m_scans the points were learned from
     ScanLog m_scans;
 

@@ -17,8 +17,4 @@ namespace samplemap {
 Model snap_to_distinct_samples(const std::vector<Eigen::Vector2d>& samples,
                                const std::vector<Eigen::Vector2d>& means);
 
-/// The positions of a model's samples.
-std::vector<Eigen::Vector2d> model_points(const std::vector<Eigen::Vector2d>& samples,
-                                          const Model& model);
-
 }  // namespace samplemap

@@ -1,0 +1,143 @@
+#include "app_options.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+
+#include "samplemap/geometry/projection.h"
+#include "samplemap/io/input_error.h"
+#include "samplemap/io/number_text.h"
+#include "samplemap/mrpt/log_reader.h"
+
+namespace rawlog_reducer {
+
+void print_json(const Json& value) {
+    // Non-finite numbers become null, as JSON has none; bytes that are not UTF-8 (a file name)
+    // are replaced rather than refused.
+    std::cout << value.dump(-1, ' ', false, Json::error_handler_t::replace) << '\n';
+}
+
+std::string flag_of(const std::string& key) {
+    std::string flag = "--" + key;
+    for (char& c : flag)
+        if (c == '_') c = '-';
+    return flag;
+}
+
+void LearningFlags::add_to(CLI::App& command, const std::vector<std::string>& keys) {
+    for (const samplemap::LearningOptionKey& k : samplemap::learning_option_keys()) {
+        if (!keys.empty() && std::find(keys.begin(), keys.end(), k.key) == keys.end()) continue;
+        std::string names = flag_of(k.key);
+        if (!k.alias.empty()) names += "," + flag_of(k.alias);
+        flag_[k.key] = command.add_option(names, text_[k.key], k.help)->type_name(k.value);
+    }
+}
+
+bool LearningFlags::given(const std::string& key) const {
+    const auto it = flag_.find(key);
+    return it != flag_.end() && it->second->count() > 0;
+}
+
+samplemap::LearningOptions LearningFlags::options() const {
+    samplemap::LearningOptions options;
+    try {
+        for (const auto& [key, text] : text_)
+            if (given(key)) samplemap::set_learning_option(options, key, text);
+        samplemap::validate(options);
+    } catch (const samplemap::OptionError& e) {
+        throw UsageError(flag_of(e.key()) + ": " + e.problem());
+    }
+    return options;
+}
+
+namespace {
+
+double checked_real(const std::string& name, const std::string& text, double lo, double hi) {
+    const auto v = samplemap::parse_real(text);
+    if (!v) throw CLI::ValidationError(name, "expected a number, got '" + text + "'");
+    if (!(*v >= lo && *v <= hi))
+        throw CLI::ValidationError(name, "must lie from " + samplemap::round_trip_decimal(lo) +
+                                             " to " + samplemap::round_trip_decimal(hi));
+    return *v;
+}
+
+}  // namespace
+
+void add_real(CLI::App& command, const std::string& name, double& value, double lo, double hi,
+              const std::string& help) {
+    command
+        .add_option_function<std::string>(
+            name,
+            [&value, name, lo, hi](const std::string& text) {
+                value = checked_real(name, text, lo, hi);
+            },
+            help + " (default " + samplemap::round_trip_decimal(value) + "; from " +
+                samplemap::round_trip_decimal(lo) + " to " + samplemap::round_trip_decimal(hi) +
+                ")")
+        ->type_name("X");
+}
+
+void add_reals(CLI::App& command, const std::string& name, std::vector<double>& values, double lo,
+               double hi, const std::string& help) {
+    std::string defaults;
+    for (const double v : values)
+        defaults += (defaults.empty() ? "" : ",") + samplemap::round_trip_decimal(v);
+    command
+        .add_option_function<std::vector<std::string>>(
+            name,
+            [&values, name, lo, hi](const std::vector<std::string>& texts) {
+                values.clear();
+                for (const std::string& text : texts)
+                    values.push_back(checked_real(name, text, lo, hi));
+            },
+            help + " (default " + defaults + "; each from " + samplemap::round_trip_decimal(lo) +
+                " to " + samplemap::round_trip_decimal(hi) + ")")
+        ->delimiter(',')
+        ->type_name("LIST");
+}
+
+void InputFlags::add_to(CLI::App& command) {
+    command
+        .add_option("INPUT", path, "CARMEN .log/.clf, MRPT .rawlog or .simplemap (gzipped or not)")
+        ->required();
+    command.add_flag("--accept-odometry", accept_odometry,
+                     "accept an MRPT rawlog whose poses are raw odometry (not aligned)");
+}
+
+LoadedInput load_input(const InputFlags& input, double max_range) {
+    LoadedInput loaded;
+    samplemap::mrpt_adapter::ReadOptions read_options;
+    read_options.accept_odometry = input.accept_odometry;
+    loaded.log = samplemap::mrpt_adapter::read_log(input.path, read_options);
+    loaded.samples = samplemap::project(loaded.log, {0.0, max_range});
+    if (loaded.samples.empty())
+        throw samplemap::InputError::at(input.path, "no samples: no reading with 0 < d <= " +
+                                                        samplemap::round_trip_decimal(max_range) +
+                                                        " m");
+    return loaded;
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+    std::error_code ec;
+    if (std::filesystem::equivalent(a, b, ec)) return true;
+    return std::filesystem::weakly_canonical(a, ec) == std::filesystem::weakly_canonical(b, ec);
+}
+
+void check_outputs(const std::string& input, const std::vector<std::string>& outputs) {
+    for (std::size_t i = 0; i < outputs.size(); ++i) {
+        if (same_file(outputs[i], input))
+            throw UsageError("output " + outputs[i] + " would overwrite the input");
+        for (std::size_t j = 0; j < i; ++j)
+            if (same_file(outputs[i], outputs[j]))
+                throw UsageError("outputs " + outputs[j] + " and " + outputs[i] +
+                                 " are the same file");
+    }
+}
+
+bool show_progress(bool quiet) {
+    return !quiet && isatty(STDERR_FILENO);
+}
+
+}  // namespace rawlog_reducer

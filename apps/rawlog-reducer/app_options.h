@@ -1,0 +1,84 @@
+// What the sub-commands share: usage errors, the input options, the learning pipeline's flags
+// (generated from the library's one option table) and JSON printing.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "samplemap/learning/learning_options.h"
+#include "samplemap/types.h"
+
+namespace rawlog_reducer {
+
+/// A mistake in how the program was called; main prints it with a hint to --help.
+class UsageError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+/// Key order as written, so that JSON reads like the text output.
+using Json = nlohmann::ordered_json;
+
+/// Prints `value` as one line of JSON on stdout.
+void print_json(const Json& value);
+
+/// The flag of a learning option key: "max_range" -> "--max-range".
+std::string flag_of(const std::string& key);
+
+/// Flags for learning option keys, parsed by the library's set_learning_option and
+/// validate(), so that a flag is accepted or refused as the same key in an .ini or a
+/// .samplemap file is.
+class LearningFlags {
+  public:
+    /// Adds a flag for each of `keys` (every key when empty) to `command`.
+    void add_to(CLI::App& command, const std::vector<std::string>& keys = {});
+    /// The defaults with every flag given applied, validated; UsageError naming the flag.
+    samplemap::LearningOptions options() const;
+    /// Whether the flag of `key` was given.
+    bool given(const std::string& key) const;
+
+  private:
+    std::map<std::string, std::string> text_;  // key -> the flag's value
+    std::map<std::string, CLI::Option*> flag_;
+};
+
+/// Adds a flag whose value is a number from `lo` to `hi`, parsed by the library's one number
+/// parser; `value` holds the default and receives the flag's value.
+void add_real(CLI::App& command, const std::string& name, double& value, double lo, double hi,
+              const std::string& help);
+
+/// The same for a list of such numbers, "a,b,c".
+void add_reals(CLI::App& command, const std::string& name, std::vector<double>& values, double lo,
+               double hi, const std::string& help);
+
+/// The input: which log, and whether raw odometry is accepted.
+struct InputFlags {
+    std::string path;
+    bool accept_odometry = false;
+    /// Adds INPUT and --accept-odometry to `command`.
+    void add_to(CLI::App& command);
+};
+
+struct LoadedInput {
+    samplemap::ScanLog log;
+    samplemap::SampleSet samples;
+};
+
+/// Reads the log and projects it (Eq. 2.1) with `max_range`. Throws InputError for bad input
+/// and for data without a single sample.
+LoadedInput load_input(const InputFlags& input, double max_range);
+
+/// True when paths `a` and `b` name the same file (or would, once created).
+bool same_file(const std::string& a, const std::string& b);
+
+/// Refuses (UsageError) outputs that would overwrite the input or each other.
+void check_outputs(const std::string& input, const std::vector<std::string>& outputs);
+
+/// Installs progress on stderr when it is a terminal and `quiet` is off; else empty.
+bool show_progress(bool quiet);
+
+}  // namespace rawlog_reducer

@@ -1,0 +1,130 @@
+#include "samplemap/learning/learn.h"
+
+#include <chrono>
+#include <cstdio>
+#include <numeric>
+
+#include "samplemap/evaluation/likelihood.h"
+#include "samplemap/evaluation/squared_error.h"
+#include "samplemap/geometry/projection.h"
+#include "samplemap/reducers/size_targeting.h"
+
+namespace samplemap {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+ReduceOptions reduce_options(const LearningOptions& o, const ProjectionOptions& ranges) {
+    ReduceOptions r;
+    r.method = *o.reducer;
+    r.frame.resolution = o.resolution;
+    r.frame.origin = o.origin;
+    r.radius = o.radius;
+    r.threshold = o.threshold;
+    r.seed = o.seed;
+    r.ranges = ranges;
+    return r;
+}
+
+OptimiseOptions optimise_options(const LearningOptions& o) {
+    OptimiseOptions r;
+    r.sigma = o.sigma;
+    r.epsilon = o.epsilon;
+    r.threads = o.threads;
+    AnnealingOptions& a = r.annealing;
+    a.cooling = o.sa_cooling;
+    a.steps_per_temperature = o.sa_steps;
+    a.final_temperature = o.sa_final_temperature;
+    a.initial_acceptance = o.sa_acceptance;
+    a.proposal = o.sa_proposal;
+    a.max_iterations = o.sa_iterations;
+    a.max_seconds = o.sa_seconds;
+    a.seed = o.seed;
+    return r;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> LearnedMap::points() const {
+    return model_points(samples.points, model);
+}
+
+const char* size_parameter_name(const std::optional<ReduceMethod>& reducer) {
+    if (reducer == ReduceMethod::GridSampling || reducer == ReduceMethod::OccupancyGridSampling)
+        return "resolution";
+    if (reducer == ReduceMethod::IncrementalClustering) return "radius";
+    return nullptr;
+}
+
+LearnedMap learn(const ScanLog& log, const LearningOptions& options,
+                 const ProgressCallback& progress) {
+    validate(options);
+    const auto start = std::chrono::steady_clock::now();
+    const ProjectionOptions ranges{0.0, options.max_range};
+    LearnedMap out;
+    out.samples = project(log, ranges);
+    LearningReport& report = out.report;
+    const std::size_t n = out.samples.size();
+    report.samples = n;
+    if (n == 0) return out;
+
+    if (!options.size.empty()) {
+        report.target_size = parse_map_size(options.size, n);
+        if (*report.target_size > n)
+            throw OptionError("size", "asks for " + std::to_string(*report.target_size) +
+                                          " samples but the data has only " + std::to_string(n));
+    }
+    if (!options.reducer) {
+        out.model.resize(n);
+        std::iota(out.model.begin(), out.model.end(), SampleIndex{0});
+    } else {
+        ReduceOptions r = reduce_options(options, ranges);
+        r.size = report.target_size;
+        const char* stage = reduce_method_name(*options.reducer);
+        if (progress && r.size)
+            r.progress = [&](int run, double parameter, std::size_t size) {
+                char status[128];
+                std::snprintf(status, sizeof status,
+                              "searching %s for %zu samples: run %d, %.6g m -> %zu",
+                              size_parameter_name(options.reducer), *r.size, run, parameter, size);
+                progress({stage, status, false});
+            };
+        Reduction reduction = reduce(log, out.samples, r);
+        out.model = std::move(reduction.model);
+        report.parameter = reduction.parameter;
+        report.reducer_runs = reduction.evaluations;
+        if (progress) progress({stage, "", true});
+    }
+    report.reduce_seconds = seconds_since(start);
+
+    OptimiseOptions o = optimise_options(options);
+    for (const Optimiser optimiser : options.optimisers) {
+        if (out.model.empty()) break;
+        const char* stage = optimiser_name(optimiser);
+        if (progress)
+            o.progress = [&](int iteration, const std::string& status) {
+                progress({stage, "iteration " + std::to_string(iteration) + ", " + status, false});
+            };
+        const auto stage_start = std::chrono::steady_clock::now();
+        OptimiseReport r;
+        out.model = optimise(out.samples.points, out.model, optimiser, o, r);
+        report.stages.push_back({optimiser, r.iterations, r.log_likelihood_before,
+                                 r.log_likelihood_after, seconds_since(stage_start)});
+        if (progress) progress({stage, "", true});
+    }
+
+    if (!out.model.empty()) {
+        const std::vector<Eigen::Vector2d> points = out.points();
+        LikelihoodOptions l;
+        l.sigma = options.sigma;
+        l.threads = options.threads;
+        report.log_likelihood = log_likelihood(out.samples.points, points, l).value;
+        report.squared_error = squared_error(out.samples.points, points);
+    }
+    report.seconds = seconds_since(start);
+    return out;
+}
+
+}  // namespace samplemap

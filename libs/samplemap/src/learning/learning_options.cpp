@@ -1,0 +1,366 @@
+#include "samplemap/learning/learning_options.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <functional>
+#include <sstream>
+#include <type_traits>
+
+#include "samplemap/io/number_text.h"
+#include "samplemap/reducers/size_targeting.h"
+
+namespace samplemap {
+namespace {
+
+/// At most 40 characters of `text`, bytes outside printable ASCII written as \xNN, so an error
+/// line stays one short line whatever it echoes.
+std::string printable(const std::string& text) {
+    std::string out;
+    for (std::size_t i = 0; i < text.size() && i < 40; ++i) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        if (c >= 0x20 && c < 0x7f) {
+            out += static_cast<char>(c);
+        } else {
+            char hex[8];
+            std::snprintf(hex, sizeof hex, "\\x%02x", c);
+            out += hex;
+        }
+    }
+    return out + (text.size() > 40 ? "..." : "");
+}
+
+std::string excerpt(const std::string& text) {
+    return "'" + printable(text) + "'";
+}
+
+std::vector<std::string> words(const std::string& text) {
+    std::string spaced = text;
+    std::replace(spaced.begin(), spaced.end(), ',', ' ');
+    std::istringstream stream(spaced);
+    std::vector<std::string> out;
+    for (std::string word; stream >> word;)
+        out.push_back(word);
+    return out;
+}
+
+/// An interval of allowed values; open ends exclude the bound itself.
+struct Limits {
+    double lo, hi;
+    bool lo_open = false, hi_open = false;
+    const char* unit = "";
+
+    bool contain(double v) const {
+        return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+    }
+    std::string text() const {
+        const std::string u = *unit ? std::string(" ") + unit : "";
+        if (!lo_open && !hi_open)
+            return "from " + round_trip_decimal(lo) + " to " + round_trip_decimal(hi) + u;
+        return std::string(lo_open ? "(" : "[") + round_trip_decimal(lo) + ", " +
+               round_trip_decimal(hi) + (hi_open ? ")" : "]") + u;
+    }
+};
+
+struct Entry {
+    LearningOptionKey info;
+    std::function<void(LearningOptions&, const std::string&)> parse;  // throws the problem text
+    std::function<std::string(const LearningOptions&)> format;
+    std::function<std::string(const LearningOptions&)> problem;  // "" when within limits
+};
+
+/// Thrown by the parsers below; set_learning_option adds the key.
+struct BadText {
+    std::string what;
+};
+
+template <class Member>
+Entry real(const char* key, Member member, Limits limits, const char* help, double fallback) {
+    Entry e;
+    e.info = {key, "", "X",
+              std::string(help) + " (default " + round_trip_decimal(fallback) + "; " +
+                  limits.text() + ")",
+              true};
+    e.parse = [member](LearningOptions& o, const std::string& text) {
+        const auto v = parse_real(text);
+        if (!v) throw BadText{"expected a number, got " + excerpt(text)};
+        o.*member = *v;
+    };
+    e.format = [member](const LearningOptions& o) { return round_trip_decimal(o.*member); };
+    e.problem = [member, limits](const LearningOptions& o) {
+        return limits.contain(o.*member) ? std::string() : "must lie " + limits.text();
+    };
+    return e;
+}
+
+template <class T>
+Entry whole(const char* key, T LearningOptions::*member, std::uint64_t hi, const char* help,
+            std::uint64_t fallback) {
+    Entry e;
+    e.info = {key, "", "N",
+              std::string(help) + " (default " + std::to_string(fallback) + "; from 0 to " +
+                  std::to_string(hi) + ")",
+              true};
+    e.parse = [member, hi](LearningOptions& o, const std::string& text) {
+        const auto v = parse_whole(text);
+        if (!v) throw BadText{"expected a whole number, got " + excerpt(text)};
+        // Range is checked here as well as in problem(): a value must fit its type to be kept.
+        if (*v > hi) throw BadText{"must lie from 0 to " + std::to_string(hi)};
+        o.*member = static_cast<T>(*v);
+    };
+    e.format = [member](const LearningOptions& o) {
+        return std::to_string(static_cast<std::uint64_t>(o.*member));
+    };
+    e.problem = [member, hi](const LearningOptions& o) {
+        const auto v = o.*member;
+        bool negative = false;
+        if constexpr (std::is_signed_v<T>) negative = v < 0;
+        return !negative && static_cast<std::uint64_t>(v) <= hi
+                   ? std::string()
+                   : "must lie from 0 to " + std::to_string(hi);
+    };
+    return e;
+}
+
+const std::vector<Entry>& entries() {
+    static const std::vector<Entry> table = [] {
+        const LearningOptions d;
+        std::vector<Entry> t;
+        t.push_back(real("sigma", &LearningOptions::sigma, {1e-4, 1e3, false, false, "m"},
+                         "sigma of the mixture (Eq. 2.7): fuzzy k-means' and annealing's model, "
+                         "and the log-likelihood reported",
+                         d.sigma));
+        t.push_back(real("max_range", &LearningOptions::max_range, {1e-3, 1e4, false, false, "m"},
+                         "longest range that becomes a sample", d.max_range));
+        {
+            Entry e;
+            e.info = {"reducer", "method", "M",
+                      "gbs, ogs, ic, fps (Ch. 3), or none to keep every sample (default gbs)",
+                      true};
+            e.parse = [](LearningOptions& o, const std::string& text) {
+                if (text == "none") {
+                    o.reducer.reset();
+                    return;
+                }
+                const auto method = parse_reduce_method(text);
+                if (!method)
+                    throw BadText{"expected none, gbs, ogs, ic or fps, got " + excerpt(text)};
+                o.reducer = method;
+            };
+            e.format = [](const LearningOptions& o) -> std::string {
+                return o.reducer ? reduce_method_name(*o.reducer) : "none";
+            };
+            e.problem = [](const LearningOptions&) { return std::string(); };
+            t.push_back(e);
+        }
+        t.push_back(real("resolution", &LearningOptions::resolution, {1e-4, 1e4, false, false, "m"},
+                         "gbs, ogs: cell size", d.resolution));
+        {
+            Entry e;
+            e.info = {"origin", "", "X,Y",
+                      "gbs, ogs: a cell corner, metres (default 0,0: cells at multiples of the "
+                      "resolution; within 1e9 m)",
+                      true};
+            e.parse = [](LearningOptions& o, const std::string& text) {
+                const std::vector<std::string> xy = words(text);
+                const auto x = xy.size() == 2 ? parse_real(xy[0]) : std::nullopt;
+                const auto y = xy.size() == 2 ? parse_real(xy[1]) : std::nullopt;
+                if (!x || !y) throw BadText{"expected two numbers X,Y, got " + excerpt(text)};
+                o.origin = {*x, *y};
+            };
+            e.format = [](const LearningOptions& o) {
+                return round_trip_decimal(o.origin.x()) + "," + round_trip_decimal(o.origin.y());
+            };
+            e.problem = [](const LearningOptions& o) {
+                return o.origin.allFinite() && o.origin.cwiseAbs().maxCoeff() <= 1e9
+                           ? std::string()
+                           : "must be finite and within 1e9 m";
+            };
+            t.push_back(e);
+        }
+        t.push_back(real("radius", &LearningOptions::radius, {1e-4, 1e4, false, false, "m"},
+                         "ic: r_max, the cluster radius", d.radius));
+        t.push_back(real("threshold", &LearningOptions::threshold, {0, 1},
+                         "ogs: occupancy threshold psi on hits / (hits + misses)", d.threshold));
+        {
+            Entry e;
+            e.info = {"size", "", "K|P%",
+                      "wanted map size, a count or a percentage of the samples; fps needs it, "
+                      "gbs, ogs and ic search their resolution or radius for it",
+                      true};
+            e.parse = [](LearningOptions& o, const std::string& text) {
+                if (!text.empty() && !parse_map_size(text, 1))
+                    throw BadText{
+                        "expected a count from 1 to 2^53 or a percentage in (0, 100], "
+                        "got " +
+                        excerpt(text)};
+                o.size = text;
+            };
+            e.format = [](const LearningOptions& o) { return o.size; };
+            e.problem = [](const LearningOptions& o) {
+                if (!o.size.empty() && !parse_map_size(o.size, 1))
+                    return "expected a count from 1 to 2^53 or a percentage in (0, 100], got " +
+                           excerpt(o.size);
+                if (o.size.empty() && o.reducer == ReduceMethod::FarthestPoint)
+                    return std::string("reducer fps needs a size");
+                if (!o.size.empty() && !o.reducer)
+                    return std::string("reducer none keeps every sample; it takes no size");
+                return std::string();
+            };
+            t.push_back(e);
+        }
+        {
+            Entry e;
+            e.info = {"optimisers", "optimise", "LIST",
+                      "kmeans, fuzzy, sa (Ch. 4), applied in order, e.g. kmeans,fuzzy (default "
+                      "none; at most 64)",
+                      true};
+            e.parse = [](LearningOptions& o, const std::string& text) {
+                std::vector<Optimiser> chain;
+                for (const std::string& word : words(text)) {
+                    if (word == "none" && words(text).size() == 1) break;
+                    const auto optimiser = parse_optimiser(word);
+                    if (!optimiser)
+                        throw BadText{"unknown optimiser " + excerpt(word) +
+                                      " (kmeans, fuzzy, sa)"};
+                    chain.push_back(*optimiser);
+                }
+                o.optimisers = std::move(chain);
+            };
+            e.format = [](const LearningOptions& o) {
+                std::string chain;
+                for (const Optimiser optimiser : o.optimisers)
+                    chain += (chain.empty() ? "" : ",") + std::string(optimiser_name(optimiser));
+                return chain;
+            };
+            e.problem = [](const LearningOptions& o) {
+                return o.optimisers.size() <= 64 ? std::string() : "more than 64 optimisers";
+            };
+            t.push_back(e);
+        }
+        t.push_back(real("epsilon", &LearningOptions::epsilon, {1e-9, 1e3, false, false, "m"},
+                         "fuzzy: stop when no mean moves this far", d.epsilon));
+        t.push_back(real("sa_cooling", &LearningOptions::sa_cooling, {0, 1, true, true},
+                         "sa: alpha, t <- alpha t every sa_steps moves", d.sa_cooling));
+        t.push_back(whole("sa_steps", &LearningOptions::sa_steps, 1000000000,
+                          "sa: m, moves per temperature; 0 = the map size", d.sa_steps));
+        t.push_back(real("sa_final_temperature", &LearningOptions::sa_final_temperature,
+                         {0, 1e6, true, false, "nats"}, "sa: t_f, where the schedule ends",
+                         d.sa_final_temperature));
+        t.push_back(real("sa_acceptance", &LearningOptions::sa_acceptance, {0, 1, true, true},
+                         "sa: p0, t0 accepts a mean worse trial move with this probability",
+                         d.sa_acceptance));
+        {
+            Entry e;
+            e.info = {"sa_proposal", "", "P",
+                      "sa: uniform (the thesis) or local (a sample near the one replaced) "
+                      "(default uniform)",
+                      true};
+            e.parse = [](LearningOptions& o, const std::string& text) {
+                if (text == "uniform")
+                    o.sa_proposal = AnnealingProposal::Uniform;
+                else if (text == "local")
+                    o.sa_proposal = AnnealingProposal::Local;
+                else
+                    throw BadText{"expected uniform or local, got " + excerpt(text)};
+            };
+            e.format = [](const LearningOptions& o) -> std::string {
+                return o.sa_proposal == AnnealingProposal::Local ? "local" : "uniform";
+            };
+            e.problem = [](const LearningOptions&) { return std::string(); };
+            t.push_back(e);
+        }
+        t.push_back(
+            whole("sa_iterations", &LearningOptions::sa_iterations, std::uint64_t{1000000000000000},
+                  "sa: stop after this many moves; 0 = the schedule's length", d.sa_iterations));
+        t.push_back(real("sa_seconds", &LearningOptions::sa_seconds, {0, 1e6, false, false, "s"},
+                         "sa: wall-time budget, 0 = none (a budget makes the map depend on the "
+                         "machine's speed)",
+                         d.sa_seconds));
+        t.push_back(whole("seed", &LearningOptions::seed, ~std::uint64_t{0},
+                          "seed of ic's and fps's first sample and of annealing", d.seed));
+        Entry threads = whole("threads", &LearningOptions::threads, 1024,
+                              "threads; 0 = all; results do not depend on it", 0);
+        threads.info.recorded = false;
+        t.push_back(threads);
+        return t;
+    }();
+    return table;
+}
+
+const Entry& entry(const std::string& key) {
+    for (const Entry& e : entries())
+        if (e.info.key == key) return e;
+    std::string known;
+    for (const Entry& e : entries())
+        known += (known.empty() ? "" : ", ") + e.info.key;
+    throw OptionError(printable(key), "unknown option (known: " + known + ")");
+}
+
+}  // namespace
+
+const std::vector<LearningOptionKey>& learning_option_keys() {
+    static const std::vector<LearningOptionKey> keys = [] {
+        std::vector<LearningOptionKey> out;
+        for (const Entry& e : entries())
+            out.push_back(e.info);
+        return out;
+    }();
+    return keys;
+}
+
+void set_learning_option(LearningOptions& options, const std::string& key,
+                         const std::string& text) {
+    const Entry& e = entry(key);
+    try {
+        e.parse(options, text);
+    } catch (const BadText& bad) {
+        throw OptionError(key, bad.what);
+    }
+}
+
+std::string learning_option_text(const LearningOptions& options, const std::string& key) {
+    return entry(key).format(options);
+}
+
+std::vector<std::pair<std::string, std::string>> recorded_learning_options(
+    const LearningOptions& options) {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const Entry& e : entries())
+        if (e.info.recorded) out.emplace_back(e.info.key, e.format(options));
+    return out;
+}
+
+void validate(const LearningOptions& options) {
+    for (const Entry& e : entries()) {
+        const std::string problem = e.problem(options);
+        if (!problem.empty()) throw OptionError(e.info.key, problem);
+    }
+}
+
+bool same_recorded_options(const LearningOptions& a, const LearningOptions& b) {
+    return recorded_learning_options(a) == recorded_learning_options(b);
+}
+
+std::string describe(const LearningOptions& o) {
+    const auto text = [&](const char* key) { return learning_option_text(o, key); };
+    std::string out = text("reducer");
+    const bool gridded =
+        o.reducer == ReduceMethod::GridSampling || o.reducer == ReduceMethod::OccupancyGridSampling;
+    if (gridded && o.size.empty()) out += " resolution=" + text("resolution");
+    if (gridded && !o.origin.isZero()) out += " origin=" + text("origin");
+    if (o.reducer == ReduceMethod::OccupancyGridSampling) out += " threshold=" + text("threshold");
+    if (o.reducer == ReduceMethod::IncrementalClustering && o.size.empty())
+        out += " radius=" + text("radius");
+    if (o.reducer && !o.size.empty()) out += " size=" + o.size;
+    if (o.reducer && !gridded) out += " seed=" + text("seed");
+    out += " max_range=" + text("max_range");
+    for (const Optimiser optimiser : o.optimisers) {
+        out += std::string(" > ") + optimiser_name(optimiser);
+        if (optimiser == Optimiser::Fuzzy) out += " epsilon=" + text("epsilon");
+        if (optimiser == Optimiser::Annealing) out += " seed=" + text("seed");
+    }
+    return out;
+}
+
+}  // namespace samplemap
