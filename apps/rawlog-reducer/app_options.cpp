@@ -19,6 +19,26 @@ void print_json(const Json& value) {
     std::cout << value.dump(-1, ' ', false, Json::error_handler_t::replace) << '\n';
 }
 
+Json options_json(const samplemap::LearningOptions& options) {
+    Json json = Json::object();
+    for (const auto& [key, text] : samplemap::recorded_learning_options(options))
+        json[key] = text;
+    return json;
+}
+
+Json stages_json(const std::vector<samplemap::OptimiserStage>& stages, bool seconds) {
+    Json json = Json::array();
+    for (const samplemap::OptimiserStage& stage : stages) {
+        Json entry = {{"name", samplemap::optimiser_name(stage.optimiser)},
+                      {"iterations", stage.iterations},
+                      {"log_likelihood_before", stage.log_likelihood_before},
+                      {"log_likelihood_after", stage.log_likelihood_after}};
+        if (seconds) entry["seconds"] = stage.seconds;
+        json.push_back(entry);
+    }
+    return json;
+}
+
 std::string flag_of(const std::string& key) {
     std::string flag = "--" + key;
     for (char& c : flag)

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "samplemap/learning/learning_options.h"
+#include "samplemap/learning/learn.h"
 #include "samplemap/types.h"
 
 namespace rawlog_reducer {
@@ -25,6 +25,12 @@ using Json = nlohmann::ordered_json;
 
 /// Prints `value` as one line of JSON on stdout.
 void print_json(const Json& value);
+
+/// The recorded learning options as an object of key: text.
+Json options_json(const samplemap::LearningOptions& options);
+
+/// Each optimiser stage of a learning report; with `seconds`, their timings too.
+Json stages_json(const std::vector<samplemap::OptimiserStage>& stages, bool seconds);
 
 /// The flag of a learning option key: "max_range" -> "--max-range".
 std::string flag_of(const std::string& key);

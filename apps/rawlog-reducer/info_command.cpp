@@ -70,15 +70,6 @@ void print_map(const std::string& path, bool json) {
     const samplemap::LearningReport& report = map.learningReport();
     const char* parameter = samplemap::size_parameter_name(options.reducer);
     if (json) {
-        Json recorded = Json::object();
-        for (const auto& [key, text] : samplemap::recorded_learning_options(options))
-            recorded[key] = text;
-        Json stages = Json::array();
-        for (const samplemap::OptimiserStage& stage : report.stages)
-            stages.push_back({{"name", samplemap::optimiser_name(stage.optimiser)},
-                              {"iterations", stage.iterations},
-                              {"log_likelihood_before", stage.log_likelihood_before},
-                              {"log_likelihood_after", stage.log_likelihood_after}});
         Json out = {{"input", path},
                     {"format", "samplemap"},
                     {"points", points.size()},
@@ -87,10 +78,10 @@ void print_map(const std::string& path, bool json) {
                     {"learned_from", map.input().name},
                     {"learned_from_samples", map.input().samples},
                     {"pipeline", samplemap::describe(options)},
-                    {"options", recorded}};
+                    {"options", options_json(options)}};
         if (parameter) out[std::string(parameter) + "_m"] = report.parameter;
         out["reducer_runs"] = report.reducer_runs;
-        out["optimisers"] = stages;
+        out["optimisers"] = stages_json(report.stages, false);
         out["log_likelihood"] = report.log_likelihood;
         out["squared_error_m2"] = report.squared_error;
         out["point_bytes"] = bytes;

@@ -43,8 +43,8 @@ int main(int argc, char** argv) {
     } catch (const CLI::ExtrasError& e) {
         // CLI11 says "The following argument was not expected: X".
         const std::string what = e.what();
-        return usage_error(app, "unknown option or extra argument: " +
-                                    what.substr(what.find(": ") + 2));
+        return usage_error(app,
+                           "unknown option or extra argument: " + what.substr(what.find(": ") + 2));
     } catch (const CLI::ParseError& e) {
         if (argc < 2) {
             std::fputs(app.help().c_str(), stderr);

@@ -1,5 +1,6 @@
 // rawlog-reducer reduce: a sample-based map from a log, by the library's learning pipeline
 // (a reducer of Chapter 3, then the optimisers of Chapter 4).
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 
@@ -65,21 +66,11 @@ Json report_json(const ReduceFlags& flags, const samplemap::LearningOptions& opt
         json[std::string(name) + "_m"] = r.parameter;
     json["reducer_runs"] = r.reducer_runs;
     json["reducer_seconds"] = r.reduce_seconds;
-    Json stages = Json::array();
-    for (const samplemap::OptimiserStage& stage : r.stages)
-        stages.push_back({{"name", samplemap::optimiser_name(stage.optimiser)},
-                          {"iterations", stage.iterations},
-                          {"log_likelihood_before", stage.log_likelihood_before},
-                          {"log_likelihood_after", stage.log_likelihood_after},
-                          {"seconds", stage.seconds}});
-    json["optimisers"] = stages;
+    json["optimisers"] = stages_json(r.stages, true);
     json["sigma_m"] = options.sigma;
     json["log_likelihood"] = r.log_likelihood;
     json["squared_error_m2"] = r.squared_error;
-    Json recorded = Json::object();
-    for (const auto& [key, text] : samplemap::recorded_learning_options(options))
-        recorded[key] = text;
-    json["options"] = recorded;
+    json["options"] = options_json(options);
     json["seconds"] = seconds;
     json["outputs"] = outputs;
     return json;

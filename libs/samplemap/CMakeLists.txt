@@ -4,6 +4,17 @@
 # samplemap::output — pictures and charts of maps (drawing library).
 # samplemap::samplemap — the MRPT side (readers of MRPT files, the metric map); a shared library
 #   because MRPT's class registration runs when the library is loaded.
+# A shared library of the project: samplemap::<export_name>, installed and exported.
+function(samplemap_library target export_name output_name)
+  add_library(${target} SHARED ${ARGN})
+  add_library(samplemap::${export_name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME ${output_name} EXPORT_NAME ${export_name}
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_features(${target} PUBLIC cxx_std_17)
+  samplemap_warnings(${target})
+endfunction()
+
 set(core_sources
   src/io/carmen_reader.cpp
   src/io/file_reader.cpp
@@ -33,30 +44,19 @@ set(core_sources
   src/learning/learn.cpp
   src/learning/learning_options.cpp
   src/localisation/scan_likelihood.cpp)
-add_library(samplemap_core SHARED ${core_sources})
-add_library(samplemap::core ALIAS samplemap_core)
-set_target_properties(samplemap_core PROPERTIES OUTPUT_NAME samplemap-core EXPORT_NAME core
-  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+samplemap_library(samplemap_core core samplemap-core ${core_sources})
 target_include_directories(samplemap_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_features(samplemap_core PUBLIC cxx_std_17)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(samplemap_core PUBLIC Eigen3::Eigen PRIVATE ZLIB::ZLIB OpenMP::OpenMP_CXX)
-samplemap_warnings(samplemap_core)
 
 set(output_sources
   src/output/bitmap_font.cpp
   src/output/line_chart.cpp
   src/output/map_picture.cpp
   src/output/png_writer.cpp)
-add_library(samplemap_output SHARED ${output_sources})
-add_library(samplemap::output ALIAS samplemap_output)
-set_target_properties(samplemap_output PROPERTIES OUTPUT_NAME samplemap-output EXPORT_NAME output
-  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
-target_include_directories(samplemap_output PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+samplemap_library(samplemap_output output samplemap-output ${output_sources})
 target_link_libraries(samplemap_output PUBLIC samplemap_core PRIVATE ZLIB::ZLIB)
-samplemap_warnings(samplemap_output)
 
 set(mrpt_sources
   src/mrpt/CSampleBasedMap.cpp
@@ -64,13 +64,9 @@ set(mrpt_sources
   src/mrpt/CSampleBasedMap_options.cpp
   src/mrpt/log_reader.cpp
   src/mrpt/scan_conversion.cpp)
-add_library(samplemap_mrpt SHARED ${mrpt_sources})
-add_library(samplemap::samplemap ALIAS samplemap_mrpt)
-set_target_properties(samplemap_mrpt PROPERTIES OUTPUT_NAME samplemap EXPORT_NAME samplemap
-  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+samplemap_library(samplemap_mrpt samplemap samplemap ${mrpt_sources})
 target_link_libraries(samplemap_mrpt PUBLIC samplemap_core mrpt::obs mrpt::maps
   PRIVATE samplemap_output ZLIB::ZLIB)
-samplemap_warnings(samplemap_mrpt)
 
 install(TARGETS samplemap_core samplemap_output samplemap_mrpt EXPORT samplemapTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

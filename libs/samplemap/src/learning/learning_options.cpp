@@ -7,6 +7,7 @@
 #include <sstream>
 #include <type_traits>
 
+#include "enum_names.h"
 #include "samplemap/io/number_text.h"
 #include "samplemap/reducers/size_targeting.h"
 
@@ -43,6 +44,9 @@ std::vector<std::string> words(const std::string& text) {
         out.push_back(word);
     return out;
 }
+
+constexpr detail::EnumName<AnnealingProposal> kProposalNames[] = {
+    {AnnealingProposal::Uniform, "uniform"}, {AnnealingProposal::Local, "local"}};
 
 /// An interval of allowed values; open ends exclude the bound itself.
 struct Limits {
@@ -122,6 +126,10 @@ Entry whole(const char* key, T LearningOptions::*member, std::uint64_t hi, const
     return e;
 }
 
+std::string no_problem(const LearningOptions&) {
+    return {};
+}
+
 const std::vector<Entry>& entries() {
     static const std::vector<Entry> table = [] {
         const LearningOptions d;
@@ -132,116 +140,103 @@ const std::vector<Entry>& entries() {
                          d.sigma));
         t.push_back(real("max_range", &LearningOptions::max_range, {1e-3, 1e4, false, false, "m"},
                          "longest range that becomes a sample", d.max_range));
-        {
-            Entry e;
-            e.info = {"reducer", "method", "M",
-                      "gbs, ogs, ic, fps (Ch. 3), or none to keep every sample (default gbs)",
-                      true};
-            e.parse = [](LearningOptions& o, const std::string& text) {
-                if (text == "none") {
-                    o.reducer.reset();
-                    return;
-                }
-                const auto method = parse_reduce_method(text);
-                if (!method)
-                    throw BadText{"expected none, gbs, ogs, ic or fps, got " + excerpt(text)};
-                o.reducer = method;
-            };
-            e.format = [](const LearningOptions& o) -> std::string {
-                return o.reducer ? reduce_method_name(*o.reducer) : "none";
-            };
-            e.problem = [](const LearningOptions&) { return std::string(); };
-            t.push_back(e);
-        }
+        t.push_back(
+            {{"reducer", "method", "M",
+              "gbs, ogs, ic, fps (Ch. 3), or none to keep every sample (default gbs)", true},
+             [](LearningOptions& o, const std::string& text) {
+                 if (text == "none") {
+                     o.reducer.reset();
+                     return;
+                 }
+                 const auto method = parse_reduce_method(text);
+                 if (!method)
+                     throw BadText{"expected none, gbs, ogs, ic or fps, got " + excerpt(text)};
+                 o.reducer = method;
+             },
+             [](const LearningOptions& o) -> std::string {
+                 return o.reducer ? reduce_method_name(*o.reducer) : "none";
+             },
+             no_problem});
         t.push_back(real("resolution", &LearningOptions::resolution, {1e-4, 1e4, false, false, "m"},
                          "gbs, ogs: cell size", d.resolution));
-        {
-            Entry e;
-            e.info = {"origin", "", "X,Y",
+        t.push_back({{"origin", "", "X,Y",
                       "gbs, ogs: a cell corner, metres (default 0,0: cells at multiples of the "
                       "resolution; within 1e9 m)",
-                      true};
-            e.parse = [](LearningOptions& o, const std::string& text) {
-                const std::vector<std::string> xy = words(text);
-                const auto x = xy.size() == 2 ? parse_real(xy[0]) : std::nullopt;
-                const auto y = xy.size() == 2 ? parse_real(xy[1]) : std::nullopt;
-                if (!x || !y) throw BadText{"expected two numbers X,Y, got " + excerpt(text)};
-                o.origin = {*x, *y};
-            };
-            e.format = [](const LearningOptions& o) {
-                return round_trip_decimal(o.origin.x()) + "," + round_trip_decimal(o.origin.y());
-            };
-            e.problem = [](const LearningOptions& o) {
-                return o.origin.allFinite() && o.origin.cwiseAbs().maxCoeff() <= 1e9
-                           ? std::string()
-                           : "must be finite and within 1e9 m";
-            };
-            t.push_back(e);
-        }
+                      true},
+                     [](LearningOptions& o, const std::string& text) {
+                         const std::vector<std::string> xy = words(text);
+                         const auto x = xy.size() == 2 ? parse_real(xy[0]) : std::nullopt;
+                         const auto y = xy.size() == 2 ? parse_real(xy[1]) : std::nullopt;
+                         if (!x || !y)
+                             throw BadText{"expected two numbers X,Y, got " + excerpt(text)};
+                         o.origin = {*x, *y};
+                     },
+                     [](const LearningOptions& o) {
+                         return round_trip_decimal(o.origin.x()) + "," +
+                                round_trip_decimal(o.origin.y());
+                     },
+                     [](const LearningOptions& o) {
+                         return o.origin.allFinite() && o.origin.cwiseAbs().maxCoeff() <= 1e9
+                                    ? std::string()
+                                    : "must be finite and within 1e9 m";
+                     }});
         t.push_back(real("radius", &LearningOptions::radius, {1e-4, 1e4, false, false, "m"},
                          "ic: r_max, the cluster radius", d.radius));
         t.push_back(real("threshold", &LearningOptions::threshold, {0, 1},
                          "ogs: occupancy threshold psi on hits / (hits + misses)", d.threshold));
-        {
-            Entry e;
-            e.info = {"size", "", "K|P%",
-                      "wanted map size, a count or a percentage of the samples; fps needs it, "
-                      "gbs, ogs and ic search their resolution or radius for it",
-                      true};
-            e.parse = [](LearningOptions& o, const std::string& text) {
-                if (!text.empty() && !parse_map_size(text, 1))
-                    throw BadText{
-                        "expected a count from 1 to 2^53 or a percentage in (0, 100], "
-                        "got " +
-                        excerpt(text)};
-                o.size = text;
-            };
-            e.format = [](const LearningOptions& o) { return o.size; };
-            e.problem = [](const LearningOptions& o) {
-                if (!o.size.empty() && !parse_map_size(o.size, 1))
-                    return "expected a count from 1 to 2^53 or a percentage in (0, 100], got " +
-                           excerpt(o.size);
-                if (o.size.empty() && o.reducer == ReduceMethod::FarthestPoint)
-                    return std::string("reducer fps needs a size");
-                if (!o.size.empty() && !o.reducer)
-                    return std::string("reducer none keeps every sample; it takes no size");
-                return std::string();
-            };
-            t.push_back(e);
-        }
-        {
-            Entry e;
-            e.info = {"optimisers", "optimise", "LIST",
-                      "kmeans, fuzzy, sa (Ch. 4), applied in order, e.g. kmeans,fuzzy (default "
-                      "none; at most 64)",
-                      true};
-            e.parse = [](LearningOptions& o, const std::string& text) {
-                std::vector<Optimiser> chain;
-                for (const std::string& word : words(text)) {
-                    if (word == "none" && words(text).size() == 1) break;
-                    const auto optimiser = parse_optimiser(word);
-                    if (!optimiser)
-                        throw BadText{"unknown optimiser " + excerpt(word) +
-                                      " (kmeans, fuzzy, sa)"};
-                    chain.push_back(*optimiser);
-                }
-                o.optimisers = std::move(chain);
-            };
-            e.format = [](const LearningOptions& o) {
-                std::string chain;
-                for (const Optimiser optimiser : o.optimisers)
-                    chain += (chain.empty() ? "" : ",") + std::string(optimiser_name(optimiser));
-                return chain;
-            };
-            e.problem = [](const LearningOptions& o) {
-                return o.optimisers.size() <= 64 ? std::string() : "more than 64 optimisers";
-            };
-            t.push_back(e);
-        }
+        const std::string size_syntax =
+            "expected a count from 1 to 2^53 or a percentage in (0, 100], got ";
+        t.push_back(
+            {{"size", "", "K|P%",
+              "wanted map size, a count or a percentage of the samples; fps needs it, gbs, ogs "
+              "and ic search their resolution or radius for it",
+              true},
+             [size_syntax](LearningOptions& o, const std::string& text) {
+                 if (!text.empty() && !parse_map_size(text, 1))
+                     throw BadText{size_syntax + excerpt(text)};
+                 o.size = text;
+             },
+             [](const LearningOptions& o) { return o.size; },
+             [size_syntax](const LearningOptions& o) {
+                 if (!o.size.empty() && !parse_map_size(o.size, 1))
+                     return size_syntax + excerpt(o.size);
+                 if (o.size.empty() && o.reducer == ReduceMethod::FarthestPoint)
+                     return std::string("reducer fps needs a size");
+                 if (!o.size.empty() && !o.reducer)
+                     return std::string("reducer none keeps every sample; it takes no size");
+                 return std::string();
+             }});
+        t.push_back(
+            {{"optimisers", "optimise", "LIST",
+              "kmeans, fuzzy, sa (Ch. 4), applied in order, e.g. kmeans,fuzzy (default none; "
+              "at most 64)",
+              true},
+             [](LearningOptions& o, const std::string& text) {
+                 std::vector<Optimiser> chain;
+                 const std::vector<std::string> names = words(text);
+                 for (const std::string& name : names) {
+                     if (name == "none" && names.size() == 1) break;
+                     const auto optimiser = parse_optimiser(name);
+                     if (!optimiser)
+                         throw BadText{"unknown optimiser " + excerpt(name) +
+                                       " (kmeans, fuzzy, sa)"};
+                     chain.push_back(*optimiser);
+                 }
+                 o.optimisers = std::move(chain);
+             },
+             [](const LearningOptions& o) {
+                 std::string chain;
+                 for (const Optimiser optimiser : o.optimisers)
+                     chain += (chain.empty() ? "" : ",") + std::string(optimiser_name(optimiser));
+                 return chain;
+             },
+             [](const LearningOptions& o) {
+                 return o.optimisers.size() <= 64 ? std::string() : "more than 64 optimisers";
+             }});
         t.push_back(real("epsilon", &LearningOptions::epsilon, {1e-9, 1e3, false, false, "m"},
                          "fuzzy: stop when no mean moves this far", d.epsilon));
         t.push_back(real("sa_cooling", &LearningOptions::sa_cooling, {0, 1, true, true},
-                         "sa: alpha, t <- alpha t every sa_steps moves", d.sa_cooling));
+                         "sa: alpha, the temperature's factor after every m moves", d.sa_cooling));
         t.push_back(whole("sa_steps", &LearningOptions::sa_steps, 1000000000,
                           "sa: m, moves per temperature; 0 = the map size", d.sa_steps));
         t.push_back(real("sa_final_temperature", &LearningOptions::sa_final_temperature,
@@ -250,26 +245,20 @@ const std::vector<Entry>& entries() {
         t.push_back(real("sa_acceptance", &LearningOptions::sa_acceptance, {0, 1, true, true},
                          "sa: p0, t0 accepts a mean worse trial move with this probability",
                          d.sa_acceptance));
-        {
-            Entry e;
-            e.info = {"sa_proposal", "", "P",
-                      "sa: uniform (the thesis) or local (a sample near the one replaced) "
-                      "(default uniform)",
-                      true};
-            e.parse = [](LearningOptions& o, const std::string& text) {
-                if (text == "uniform")
-                    o.sa_proposal = AnnealingProposal::Uniform;
-                else if (text == "local")
-                    o.sa_proposal = AnnealingProposal::Local;
-                else
-                    throw BadText{"expected uniform or local, got " + excerpt(text)};
-            };
-            e.format = [](const LearningOptions& o) -> std::string {
-                return o.sa_proposal == AnnealingProposal::Local ? "local" : "uniform";
-            };
-            e.problem = [](const LearningOptions&) { return std::string(); };
-            t.push_back(e);
-        }
+        t.push_back({{"sa_proposal", "", "P",
+                      "sa: uniform (the thesis) or local (a sample near the one replaced) (default "
+                      "uniform)",
+                      true},
+                     [](LearningOptions& o, const std::string& text) {
+                         const auto proposal = detail::enum_from_name(kProposalNames, text);
+                         if (!proposal)
+                             throw BadText{"expected uniform or local, got " + excerpt(text)};
+                         o.sa_proposal = *proposal;
+                     },
+                     [](const LearningOptions& o) -> std::string {
+                         return detail::name_of(kProposalNames, o.sa_proposal);
+                     },
+                     no_problem});
         t.push_back(
             whole("sa_iterations", &LearningOptions::sa_iterations, std::uint64_t{1000000000000000},
                   "sa: stop after this many moves; 0 = the schedule's length", d.sa_iterations));

@@ -5,19 +5,16 @@
 #include <cmath>
 #include <cstdio>
 
+#include "enum_names.h"
+#include "samplemap/evaluation/likelihood.h"
 #include "samplemap/optimisers/fuzzy_kmeans.h"
 #include "samplemap/optimisers/kmeans.h"
-#include "samplemap/evaluation/likelihood.h"
 #include "samplemap/optimisers/snapping.h"
 
 namespace samplemap {
 namespace {
 
-struct OptimiserName {
-    Optimiser optimiser;
-    const char* name;
-};
-constexpr OptimiserName kOptimiserNames[] = {
+constexpr detail::EnumName<Optimiser> kOptimiserNames[] = {
     {Optimiser::KMeans, "kmeans"}, {Optimiser::Fuzzy, "fuzzy"}, {Optimiser::Annealing, "sa"}};
 
 double model_log_likelihood(const std::vector<Eigen::Vector2d>& samples, const Model& model,
@@ -31,15 +28,11 @@ double model_log_likelihood(const std::vector<Eigen::Vector2d>& samples, const M
 }  // namespace
 
 std::optional<Optimiser> parse_optimiser(const std::string& name) {
-    for (const OptimiserName& o : kOptimiserNames)
-        if (name == o.name) return o.optimiser;
-    return std::nullopt;
+    return detail::enum_from_name(kOptimiserNames, name);
 }
 
 const char* optimiser_name(Optimiser optimiser) {
-    for (const OptimiserName& o : kOptimiserNames)
-        if (optimiser == o.optimiser) return o.name;
-    return "?";
+    return detail::name_of(kOptimiserNames, optimiser);
 }
 
 Model optimise(const std::vector<Eigen::Vector2d>& samples, const Model& model, Optimiser optimiser,

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "enum_names.h"
 #include "samplemap/reducers/farthest_point_sampling.h"
 #include "samplemap/reducers/grid_sampling.h"
 #include "samplemap/reducers/incremental_clustering.h"
@@ -10,14 +11,11 @@
 namespace samplemap {
 namespace {
 
-struct MethodName {
-    ReduceMethod method;
-    const char* name;
-};
-constexpr MethodName kMethodNames[] = {{ReduceMethod::GridSampling, "gbs"},
-                                       {ReduceMethod::OccupancyGridSampling, "ogs"},
-                                       {ReduceMethod::IncrementalClustering, "ic"},
-                                       {ReduceMethod::FarthestPoint, "fps"}};
+constexpr detail::EnumName<ReduceMethod> kMethodNames[] = {
+    {ReduceMethod::GridSampling, "gbs"},
+    {ReduceMethod::OccupancyGridSampling, "ogs"},
+    {ReduceMethod::IncrementalClustering, "ic"},
+    {ReduceMethod::FarthestPoint, "fps"}};
 
 // The reducer as a function of its one size-controlling parameter.
 Model run_with_parameter(const ScanLog& log, const SampleSet& samples, const ReduceOptions& o,
@@ -51,15 +49,11 @@ Model run_with_parameter(const ScanLog& log, const SampleSet& samples, const Red
 }  // namespace
 
 std::optional<ReduceMethod> parse_reduce_method(const std::string& name) {
-    for (const MethodName& m : kMethodNames)
-        if (name == m.name) return m.method;
-    return std::nullopt;
+    return detail::enum_from_name(kMethodNames, name);
 }
 
 const char* reduce_method_name(ReduceMethod method) {
-    for (const MethodName& m : kMethodNames)
-        if (method == m.method) return m.name;
-    return "?";
+    return detail::name_of(kMethodNames, method);
 }
 
 Reduction reduce(const ScanLog& log, const SampleSet& samples, const ReduceOptions& options) {
