@@ -22,6 +22,8 @@ find_package(ZLIB REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(mrpt-obs REQUIRED)
 find_package(mrpt-maps REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 # Warnings apply to the project's own targets only, not to the dependencies' headers.
 function(samplemap_warnings target)

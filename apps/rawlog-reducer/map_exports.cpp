@@ -55,13 +55,15 @@ std::string xy_text(const samplemap::SampleSet& samples, const samplemap::Model&
     return out;
 }
 
-std::string map_png(const samplemap::SampleSet& samples, const samplemap::Model& model,
-                    int max_side) {
+std::string map_figure(const samplemap::SampleSet& samples, const samplemap::Model& model,
+                       samplemap::FigureFormat format) {
     std::vector<Eigen::Vector2d> map;
     map.reserve(model.size());
     for (samplemap::SampleIndex i : model)
         map.push_back(samples.points[i]);
-    return samplemap::map_picture_png(samples.points, map, max_side);
+    samplemap::MapPictureOptions options;
+    options.format = format;
+    return samplemap::map_picture(samples.points, map, options);
 }
 
 }  // namespace rawlog_reducer

@@ -1,10 +1,11 @@
-// The exports `reduce` writes beside the map: PLY, text and a PNG picture.
+// The exports `reduce` writes beside the map: PLY, text and a picture (PNG, SVG or PDF).
 #pragma once
 
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "samplemap/output/figure.h"
 #include "samplemap/types.h"
 
 namespace rawlog_reducer {
@@ -15,9 +16,9 @@ std::string ply_bytes(const samplemap::SampleSet& samples, const samplemap::Mode
 /// "x y" per line.
 std::string xy_text(const samplemap::SampleSet& samples, const samplemap::Model& model);
 
-/// A top-down picture: every sample in light grey, the map's samples as dark dots, north up;
-/// at most `max_side` pixels along the longer side.
-std::string map_png(const samplemap::SampleSet& samples, const samplemap::Model& model,
-                    int max_side = 2048);
+/// A top-down picture in `format`: every sample in light grey, the map's samples as dark dots,
+/// north up, with axes in metres and a scale bar (samplemap::map_picture).
+std::string map_figure(const samplemap::SampleSet& samples, const samplemap::Model& model,
+                       samplemap::FigureFormat format);
 
 }  // namespace rawlog_reducer

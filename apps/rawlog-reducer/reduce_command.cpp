@@ -60,7 +60,8 @@ options:
   --sa-iterations N   sa: at most N moves (default: the whole schedule)
   --sa-seconds S      sa: at most S seconds (then the result depends on the machine)
   --threads N         threads for the optimisers (default: all); results do not depend on it
-  --export LIST       also write OUT.ply, OUT.txt and/or OUT.png, e.g. --export ply,png
+  --export LIST       also write OUT.ply, OUT.txt and/or a picture of the map with axes in
+                      metres and a scale bar, OUT.png, OUT.svg, OUT.pdf, e.g. --export ply,svg
   --json              print a JSON summary instead of text
   --quiet             no progress on stderr
 )";
@@ -138,8 +139,8 @@ int run_reduce(const std::vector<std::string>& args) {
     std::vector<std::string> exports;
     if (const auto list = cli.value("--export"))
         for (const std::string& e : split(*list, ',')) {
-            if (e != "ply" && e != "txt" && e != "png")
-                throw UsageError("--export takes ply, txt and png, not '" + e + "'");
+            if (e != "ply" && e != "txt" && !samplemap::parse_figure_format(e))
+                throw UsageError("--export takes ply, txt, png, svg and pdf, not '" + e + "'");
             exports.push_back(e);
         }
     std::vector<samplemap::Optimiser> optimisers;
@@ -269,7 +270,8 @@ int run_reduce(const std::vector<std::string>& args) {
         const std::string& path = outputs[e + 1];
         if (exports[e] == "ply") files.push_back({path, ply_bytes(input.samples, reduction.model)});
         if (exports[e] == "txt") files.push_back({path, xy_text(input.samples, reduction.model)});
-        if (exports[e] == "png") files.push_back({path, map_png(input.samples, reduction.model)});
+        if (const auto format = samplemap::parse_figure_format(exports[e]))
+            files.push_back({path, map_figure(input.samples, reduction.model, *format)});
     }
     samplemap::write_files_atomically(files);
     const double seconds =

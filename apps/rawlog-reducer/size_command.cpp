@@ -9,10 +9,10 @@
 #include "commands.h"
 #include "input_options.h"
 #include "json.h"
-#include "samplemap/output/line_chart.h"
 #include "samplemap/evaluation/model_size.h"
-#include "samplemap/io/output_files.h"
 #include "samplemap/evaluation/squared_error.h"
+#include "samplemap/io/output_files.h"
+#include "samplemap/output/line_chart.h"
 
 namespace rawlog_reducer {
 namespace {
@@ -29,19 +29,23 @@ options:
   --seed N           seed of the random first sample (default 0)
   --csv FILE         write the curve: k, E, and BIC_E for each alpha
   --png FILE         draw BIC_E(k) for each alpha, k* marked (as Fig. 2.7), around the minima
+  --svg FILE         the same chart as SVG
+  --pdf FILE         the same chart as PDF
   --json             print a JSON summary instead of text
 )";
 
 /// Fig. 2.7: BIC_E(k) per alpha, shown from k = 1 to four times the largest k* and from just
 /// below the lowest minimum to 1.6 times the highest, where the curves' basins are.
 std::string bic_chart(const samplemap::ErrorCurve& curve, const std::vector<double>& alphas,
-                      const std::vector<std::size_t>& best, std::size_t n) {
+                      const std::vector<std::size_t>& best, std::size_t n,
+                      samplemap::FigureFormat format) {
     std::vector<samplemap::ChartSeries> series;
     double lowest = std::numeric_limits<double>::infinity(), highest = 0;
     std::size_t largest_k = 1;
     for (std::size_t a = 0; a < alphas.size(); ++a) {
         samplemap::ChartSeries s;
-        s.label = "alpha " + round_trip_decimal(alphas[a]) + ": k* = " + std::to_string(best[a]);
+        s.label = "α = " + round_trip_decimal(alphas[a]);
+        s.marker_label = "k* = " + std::to_string(best[a]);
         for (std::size_t m = 0; m < curve.squared_error.size(); ++m)
             s.points.emplace_back(static_cast<double>(m + 1),
                                   samplemap::bic_e(curve.squared_error[m], m + 1, n, alphas[a]));
@@ -53,19 +57,20 @@ std::string bic_chart(const samplemap::ErrorCurve& curve, const std::vector<doub
         series.push_back(std::move(s));
     }
     samplemap::ChartOptions options;
-    options.title = "BIC_E(k) = alpha E(k) + k ln n, n = " + std::to_string(n);
+    options.format = format;
+    options.title = "BIC_E(k) = α E(k) + k ln n, n = " + std::to_string(n);
     options.x_label = "k (map size)";
     options.y_label = "BIC_E";
     options.x_range = Eigen::Vector2d(
         1, static_cast<double>(std::min(curve.squared_error.size(), 4 * largest_k)));
     options.y_range = Eigen::Vector2d(0.95 * lowest, 1.6 * highest);
-    return samplemap::line_chart_png(series, options);
+    return samplemap::line_chart(series, options);
 }
 
 int run_size(const std::vector<std::string>& args) {
-    const CommandLine cli(
-        args, with_input_options({{"--json", "--help", "-h"},
-                                  {"--alpha", "--max-size", "--seed", "--csv", "--png"}}));
+    const CommandLine cli(args, with_input_options({{"--json", "--help", "-h"},
+                                                    {"--alpha", "--max-size", "--seed", "--csv",
+                                                     "--png", "--svg", "--pdf"}}));
     if (cli.flag("--help") || cli.flag("-h")) {
         std::fputs(kSizeHelp, stdout);
         std::fputs(kInputOptionsHelp, stdout);
@@ -107,8 +112,10 @@ int run_size(const std::vector<std::string>& args) {
         }
         files.push_back({*csv, text});
     }
-    if (const auto png = cli.value("--png"))
-        files.push_back({*png, bic_chart(curve, alphas, best, n)});
+    for (const samplemap::FigureFormat format :
+         {samplemap::FigureFormat::Png, samplemap::FigureFormat::Svg, samplemap::FigureFormat::Pdf})
+        if (const auto path = cli.value(std::string("--") + samplemap::figure_format_name(format)))
+            files.push_back({*path, bic_chart(curve, alphas, best, n, format)});
     samplemap::write_files_atomically(files);
     if (cli.flag("--json")) {
         std::cout << "{\"input\": " << json_string(cli.positional()[0]) << ", \"samples\": " << n

@@ -1,7 +1,8 @@
 # samplemap::core — the algorithms, MRPT-free (Eigen, zlib), grouped by concern as the thesis
 #   is: io, geometry, evaluation (Ch. 2), reducers (Ch. 3), optimisers (Ch. 4), learning (the
 #   one pipeline and its options), localisation.
-# samplemap::output — pictures and charts of maps (drawing library).
+# samplemap::output — pictures and charts of maps, drawn with cairo (PNG, SVG, PDF); cairo
+#   stays out of its headers, so users do not need it to build.
 # samplemap::samplemap — the MRPT side (readers of MRPT files, the metric map); a shared library
 #   because MRPT's class registration runs when the library is loaded.
 set(core_sources
@@ -43,16 +44,15 @@ target_link_libraries(samplemap_core PUBLIC Eigen3::Eigen PRIVATE ZLIB::ZLIB Ope
 samplemap_warnings(samplemap_core)
 
 set(output_sources
-  src/output/bitmap_font.cpp
+  src/output/canvas.cpp
   src/output/line_chart.cpp
-  src/output/map_picture.cpp
-  src/output/png_writer.cpp)
+  src/output/map_picture.cpp)
 add_library(samplemap_output SHARED ${output_sources})
 add_library(samplemap::output ALIAS samplemap_output)
 set_target_properties(samplemap_output PROPERTIES OUTPUT_NAME samplemap-output EXPORT_NAME output
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_include_directories(samplemap_output PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(samplemap_output PUBLIC samplemap_core PRIVATE ZLIB::ZLIB)
+target_link_libraries(samplemap_output PUBLIC samplemap_core PRIVATE PkgConfig::CAIRO)
 samplemap_warnings(samplemap_output)
 
 set(mrpt_sources

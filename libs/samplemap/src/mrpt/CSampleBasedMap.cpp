@@ -208,7 +208,7 @@ void CSampleBasedMap::saveMetricMapRepresentationToFile(const std::string& prefi
     for (const Eigen::Vector2d& x : p)
         text << x.x() << ' ' << x.y() << '\n';
     write_files_atomically(
-        {{prefix + "_points.txt", text.str()}, {prefix + ".png", map_picture_png({}, p)}});
+        {{prefix + "_points.txt", text.str()}, {prefix + ".png", map_picture({}, p)}});
 }
 
 void CSampleBasedMap::getVisualizationInto(mrpt::opengl::CSetOfObjects& outObj) const {
