@@ -6,8 +6,10 @@
 #include <filesystem>
 
 #include "cli_runner.h"
-#include "samplemap/mrpt/CSampleBasedMap.h"
+#include "figure_files.h"
 #include "samplemap/io/output_files.h"
+#include "samplemap/mrpt/CSampleBasedMap.h"
+#include "samplemap/output/map_picture.h"
 #include "test_data.h"
 
 namespace {
@@ -65,6 +67,32 @@ TEST(ReduceCli, WritesTheMapAndItsExports) {
     EXPECT_EQ(static_cast<std::size_t>(std::count(txt.begin(), txt.end(), '\n')), points);
     for (const auto& entry : fs::directory_iterator(scratch_dir()))
         EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos) << entry.path();
+}
+
+TEST(ReduceCli, ExportsThePictureAsSvgAndPdf) {
+    const auto input = write_file("corner.log", corner_log()).string();
+    const auto out = (scratch_dir() / "corner.samplemap").string();
+    const auto run = rawlog_reducer("reduce '" + input + "' --method ic --radius 0.2 -o '" + out +
+                                    "' --export svg,pdf --json");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const std::size_t at = run.out.find("\"size\": ");
+    ASSERT_NE(at, std::string::npos) << run.out;
+    const int size = std::stoi(run.out.substr(at + 8));
+    EXPECT_GT(size, 10);
+    const auto svg = samplemap::test::read_svg(slurp(scratch_dir() / "corner.svg"));
+    ASSERT_TRUE(svg.parsed);
+    EXPECT_EQ(svg.root, "svg");
+    EXPECT_EQ(svg.paths_filled_with(samplemap::kMapPointColour), size);
+    EXPECT_EQ(slurp(scratch_dir() / "corner.pdf").substr(0, 5), "%PDF-");
+    EXPECT_NE(run.out.find("corner.svg"), std::string::npos) << run.out;
+
+    // An input named as the SVG export would be is refused, untouched.
+    const auto svg_input = write_file("m.svg", corner_log()).string();
+    const auto refused =
+        rawlog_reducer("reduce '" + svg_input + "' --method gbs -o '" +
+                       (scratch_dir() / "m.samplemap").string() + "' --export svg");
+    EXPECT_EQ(refused.exit_code, 2) << refused.err;
+    EXPECT_EQ(slurp(svg_input), corner_log());
 }
 
 TEST(ReduceCli, SizeTargetingReportsWhatItFound) {
@@ -184,8 +212,8 @@ TEST(ReduceCli, RefusesBadOptions) {
              " --method fps" + out, " --method xyz" + out, " --method gbs",
              " --method gbs --size 0" + out, " --method gbs --size 101%" + out,
              " --method gbs --resolution -1" + out, " --method ogs --threshold 2" + out,
-             " --method gbs --export jpg" + out, " --method gbs --origin 1" + out,
-             " --method ic --size 999999" + out}) {
+             " --method gbs --export jpg" + out, " --method gbs --export SVG" + out,
+             " --method gbs --origin 1" + out, " --method ic --size 999999" + out}) {
         const auto run = rawlog_reducer(base + bad);
         EXPECT_EQ(run.exit_code, 2) << bad << "\n" << run.err;
         EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;

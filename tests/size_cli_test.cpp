@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "cli_runner.h"
+#include "figure_files.h"
 #include "test_data.h"
 
 namespace {
@@ -17,9 +18,11 @@ TEST(SizeCli, ReportsOptimalSizesAndWritesTheCurve) {
     SAMPLEMAP_REQUIRE_FILE(seattle);
     const auto csv = (scratch_dir() / "curve.csv").string();
     const auto png = (scratch_dir() / "curve.png").string();
+    const auto svg = (scratch_dir() / "curve.svg").string();
+    const auto pdf = (scratch_dir() / "curve.pdf").string();
     const auto run =
         rawlog_reducer("size '" + seattle + "' --alpha 50,200 --max-size 5000 --csv '" + csv +
-                       "' --png '" + png + "' --json");
+                       "' --png '" + png + "' --svg '" + svg + "' --pdf '" + pdf + "' --json");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     EXPECT_NE(run.out.find("\"max_size\": 5000"), std::string::npos) << run.out;
     EXPECT_NE(run.out.find("{\"alpha\": 50, \"size\": "), std::string::npos) << run.out;
@@ -29,7 +32,11 @@ TEST(SizeCli, ReportsOptimalSizesAndWritesTheCurve) {
     const std::string picture = slurp(png);
     ASSERT_GT(picture.size(), 24u);
     EXPECT_EQ(picture.substr(0, 8), "\x89PNG\r\n\x1a\n");
-    EXPECT_EQ(picture.substr(16, 8), std::string("\0\0\x03\xc0\0\0\x02\x58", 8));  // 960 x 600
+    const samplemap::test::Pixels pixels = samplemap::test::decode_png(picture);
+    EXPECT_EQ(pixels.width, 960);
+    EXPECT_EQ(pixels.height, 600);
+    EXPECT_TRUE(samplemap::test::read_svg(slurp(svg)).parsed);
+    EXPECT_EQ(slurp(pdf).substr(0, 5), "%PDF-");
 }
 
 TEST(SizeCli, RefusesBadOptions) {
