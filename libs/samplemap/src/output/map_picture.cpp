@@ -29,6 +29,12 @@ void append_finite(const std::vector<Eigen::Vector2d>& from, std::vector<Eigen::
     }
 }
 
+/// Round ticks, at least two of them, so that a short axis still shows its scale.
+std::vector<double> at_least_two_ticks(double lo, double hi, int count) {
+    std::vector<double> ticks = nice_ticks(lo, hi, count);
+    return ticks.size() >= 2 ? ticks : nice_ticks(lo, hi, count + 2);
+}
+
 std::string length_label(double metres) {
     if (metres >= 1000) return number_label(metres / 1000) + " km";
     if (metres >= 1) return number_label(metres) + " m";
@@ -80,11 +86,15 @@ std::string map_picture(const std::vector<Eigen::Vector2d>& background,
     const double f = std::max(8.0, 0.011 * long_side);  // the font size sets other lengths
     const double tick = 0.45 * f, gap = 0.35 * f, pad = 0.8 * f;
     const int long_ticks = 6;
-    const int short_ticks = std::max(
-        2, static_cast<int>(std::lround(long_ticks * extent.minCoeff() / extent.maxCoeff())));
+    // Proportionally fewer on the short side, but not so few that it shows one step only.
+    const int short_ticks = std::min(
+        long_ticks,
+        static_cast<int>(std::lround(long_ticks * extent.minCoeff() / extent.maxCoeff())) + 2);
     const bool wide = extent.x() >= extent.y();
-    const std::vector<double> x_ticks = nice_ticks(lo.x(), hi.x(), wide ? long_ticks : short_ticks);
-    const std::vector<double> y_ticks = nice_ticks(lo.y(), hi.y(), wide ? short_ticks : long_ticks);
+    const std::vector<double> x_ticks =
+        at_least_two_ticks(lo.x(), hi.x(), wide ? long_ticks : short_ticks);
+    const std::vector<double> y_ticks =
+        at_least_two_ticks(lo.y(), hi.y(), wide ? short_ticks : long_ticks);
 
     // Margins from the labels' sizes, measured before the page is made.
     double y_label_width = 0, last_x_label = 0;
