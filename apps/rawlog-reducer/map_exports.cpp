@@ -56,27 +56,30 @@ std::string xy_text(const samplemap::SampleSet& samples, const samplemap::Model&
     return out;
 }
 
-std::string map_png(const samplemap::SampleSet& samples, const samplemap::Model& model,
-                    int max_side) {
-    return samplemap::map_picture_png(samples.points,
-                                      samplemap::model_points(samples.points, model), max_side);
+std::string map_figure(const samplemap::SampleSet& samples, const samplemap::Model& model,
+                       samplemap::FigureFormat format) {
+    samplemap::MapPictureOptions options;
+    options.format = format;
+    return samplemap::map_picture(samples.points, samplemap::model_points(samples.points, model),
+                                  options);
 }
 
 const std::vector<std::string>& export_format_list() {
-    static const std::vector<std::string> formats = {"ply", "txt", "png"};
+    static const std::vector<std::string> formats = {"ply", "txt", "png", "svg", "pdf"};
     return formats;
 }
 
 std::string export_formats() {
-    return "ply (binary; x, y, z, scan, beam, sample), txt (x y) and png (the map over all "
-           "samples)";
+    return "ply (binary; x, y, z, scan, beam, sample), txt (x y), and png, svg or pdf (the map "
+           "over all samples, with axes in metres and a scale bar)";
 }
 
 std::string export_bytes(const std::string& format, const samplemap::SampleSet& samples,
                          const samplemap::Model& model) {
     if (format == "ply") return ply_bytes(samples, model);
     if (format == "txt") return xy_text(samples, model);
-    if (format == "png") return map_png(samples, model);
+    if (const auto figure = samplemap::parse_figure_format(format))
+        return map_figure(samples, model, *figure);
     throw std::invalid_argument("unknown export format " + format);
 }
 

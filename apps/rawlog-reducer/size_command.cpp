@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <utility>
 
 #include "app_options.h"
@@ -10,6 +11,7 @@
 #include "samplemap/evaluation/squared_error.h"
 #include "samplemap/io/number_text.h"
 #include "samplemap/io/output_files.h"
+#include "samplemap/output/figure.h"
 #include "samplemap/output/line_chart.h"
 #include "samplemap/reducers/size_targeting.h"
 
@@ -26,21 +28,23 @@ struct SizeFlags {
     LearningFlags learning;  // --max-range, --seed
     std::vector<double> alphas = {50, 100, 200};
     std::string max_size = "50%";
-    std::string csv, png;
+    std::string csv;
+    std::map<samplemap::FigureFormat, std::string> charts;  // format -> file
     bool json = false;
 };
 
 /// Fig. 2.7: BIC_E(k) per alpha, shown from k = 1 to four times the largest k* and from just
 /// below the lowest minimum to 1.6 times the highest, where the curves' basins are.
 std::string bic_chart(const samplemap::ErrorCurve& curve, const std::vector<double>& alphas,
-                      const std::vector<std::size_t>& best, std::size_t n) {
+                      const std::vector<std::size_t>& best, std::size_t n,
+                      samplemap::FigureFormat format) {
     std::vector<samplemap::ChartSeries> series;
     double lowest = std::numeric_limits<double>::infinity(), highest = 0;
     std::size_t largest_k = 1;
     for (std::size_t a = 0; a < alphas.size(); ++a) {
         samplemap::ChartSeries s;
-        s.label = "alpha " + samplemap::round_trip_decimal(alphas[a]) +
-                  ": k* = " + std::to_string(best[a]);
+        s.label = "α = " + samplemap::round_trip_decimal(alphas[a]);
+        s.marker_label = "k* = " + std::to_string(best[a]);
         for (std::size_t m = 0; m < curve.squared_error.size(); ++m)
             s.points.emplace_back(static_cast<double>(m + 1),
                                   samplemap::bic_e(curve.squared_error[m], m + 1, n, alphas[a]));
@@ -52,20 +56,22 @@ std::string bic_chart(const samplemap::ErrorCurve& curve, const std::vector<doub
         series.push_back(std::move(s));
     }
     samplemap::ChartOptions options;
-    options.title = "BIC_E(k) = alpha E(k) + k ln n, n = " + std::to_string(n);
+    options.format = format;
+    options.title = "BIC_E(k) = α E(k) + k ln n, n = " + std::to_string(n);
     options.x_label = "k (map size)";
     options.y_label = "BIC_E";
     options.x_range = Eigen::Vector2d(
         1, static_cast<double>(std::min(curve.squared_error.size(), 4 * largest_k)));
     options.y_range = Eigen::Vector2d(0.95 * lowest, 1.6 * highest);
-    return samplemap::line_chart_png(series, options);
+    return samplemap::line_chart(series, options);
 }
 
 void run_size(const SizeFlags& flags) {
     const samplemap::LearningOptions options = flags.learning.options();
     std::vector<std::string> outputs;
-    for (const std::string* path : {&flags.csv, &flags.png})
-        if (!path->empty()) outputs.push_back(*path);
+    if (!flags.csv.empty()) outputs.push_back(flags.csv);
+    for (const auto& [format, path] : flags.charts)
+        if (!path.empty()) outputs.push_back(path);
     check_outputs(flags.input.path, outputs);
 
     const LoadedInput input = load_input(flags.input, options.max_range);
@@ -101,7 +107,8 @@ void run_size(const SizeFlags& flags) {
         }
         files.push_back({flags.csv, text});
     }
-    if (!flags.png.empty()) files.push_back({flags.png, bic_chart(curve, flags.alphas, best, n)});
+    for (const auto& [format, path] : flags.charts)
+        if (!path.empty()) files.push_back({path, bic_chart(curve, flags.alphas, best, n, format)});
     samplemap::write_files_atomically(files);
     if (flags.json) {
         Json sizes = Json::array();
@@ -144,10 +151,13 @@ void add_size_command(CLI::App& app) {
         ->type_name("K|P%");
     command->add_option("--csv", flags->csv, "write the curve: k, E, and BIC_E for each alpha")
         ->type_name("FILE");
-    command
-        ->add_option("--png", flags->png,
-                     "draw BIC_E(k) for each alpha, k* marked (as Fig. 2.7), around the minima")
-        ->type_name("FILE");
+    for (const samplemap::FigureFormat format :
+         {samplemap::FigureFormat::Png, samplemap::FigureFormat::Svg, samplemap::FigureFormat::Pdf})
+        command
+            ->add_option(std::string("--") + samplemap::figure_format_name(format),
+                         flags->charts[format],
+                         "draw BIC_E(k) for each alpha, k* marked (as Fig. 2.7), around the minima")
+            ->type_name("FILE");
     command->add_flag("--json", flags->json, "print a JSON summary instead of text");
     command->callback([flags] { run_size(*flags); });
 }

@@ -1,7 +1,8 @@
 # samplemap::core — the algorithms, MRPT-free (Eigen, zlib), grouped by concern as the thesis
 #   is: io, geometry, evaluation (Ch. 2), reducers (Ch. 3), optimisers (Ch. 4), learning (the
 #   one pipeline and its options), localisation.
-# samplemap::output — pictures and charts of maps (drawing library).
+# samplemap::output — pictures and charts of maps, drawn with cairo (PNG, SVG, PDF); cairo
+#   stays out of its headers, so users do not need it to build.
 # samplemap::samplemap — the MRPT side (readers of MRPT files, the metric map); a shared library
 #   because MRPT's class registration runs when the library is loaded.
 # A shared library of the project: samplemap::<export_name>, installed and exported.
@@ -51,12 +52,11 @@ target_include_directories(samplemap_core PUBLIC
 target_link_libraries(samplemap_core PUBLIC Eigen3::Eigen PRIVATE ZLIB::ZLIB OpenMP::OpenMP_CXX)
 
 set(output_sources
-  src/output/bitmap_font.cpp
+  src/output/canvas.cpp
   src/output/line_chart.cpp
-  src/output/map_picture.cpp
-  src/output/png_writer.cpp)
+  src/output/map_picture.cpp)
 samplemap_library(samplemap_output output samplemap-output ${output_sources})
-target_link_libraries(samplemap_output PUBLIC samplemap_core PRIVATE ZLIB::ZLIB)
+target_link_libraries(samplemap_output PUBLIC samplemap_core PRIVATE PkgConfig::CAIRO)
 
 set(mrpt_sources
   src/mrpt/CSampleBasedMap.cpp
