@@ -1,7 +1,8 @@
 #include "samplemap/io/carmen_reader.h"
 
+#include "samplemap/io/number_text.h"
+
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <vector>
 
@@ -39,13 +40,11 @@ class LineParser {
     double number(const char* what) {
         const std::string_view w = last_ = word();
         if (w.empty()) fail(std::string("too few numbers: missing ") + what);
-        double value = 0.0;
-        const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), value);
-        if (ec != std::errc() || end != w.data() + w.size())
-            fail(std::string("bad ") + what + " '" + std::string(w) + "'");
-        if (!std::isfinite(value))
+        const auto value = parse_number(w);
+        if (!value) fail(std::string("bad ") + what + " '" + std::string(w) + "'");
+        if (!std::isfinite(*value))
             fail(std::string("non-finite ") + what + " '" + std::string(w) + "'");
-        return value;
+        return *value;
     }
 
     std::size_t count(const char* what) {

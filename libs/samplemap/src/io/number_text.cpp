@@ -1,6 +1,6 @@
 #include "samplemap/io/number_text.h"
 
-#include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -15,24 +15,28 @@ std::string round_trip_decimal(double value) {
     return buffer;
 }
 
-std::optional<double> parse_real(const std::string& text) {
-    // strtod skips leading blanks and reads "inf", "nan" and hexadecimal: none of them is a
-    // number a user writes for a length or a count.
-    if (text.empty() || std::isspace(static_cast<unsigned char>(text.front()))) return std::nullopt;
-    if (text.find_first_not_of("0123456789+-.eE") != std::string::npos) return std::nullopt;
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (*end != '\0' || !std::isfinite(v)) return std::nullopt;
-    return v;
+std::optional<double> parse_number(std::string_view text) {
+    if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+    double value = 0.0;
+    const char* end = text.data() + text.size();
+    const auto [stop, error] = std::from_chars(text.data(), end, value);
+    if (text.empty() || error != std::errc() || stop != end) return std::nullopt;
+    return value;
 }
 
-std::optional<std::uint64_t> parse_whole(const std::string& text) {
-    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+std::optional<double> parse_real(std::string_view text) {
+    const auto value = parse_number(text);
+    if (!value || !std::isfinite(*value)) return std::nullopt;
+    return value;
+}
+
+std::optional<std::uint64_t> parse_whole(std::string_view text) {
+    std::uint64_t value = 0;
+    const char* end = text.data() + text.size();
+    const auto [stop, error] = std::from_chars(text.data(), end, value);
+    if (text.empty() || text.front() == '+' || error != std::errc() || stop != end)
         return std::nullopt;
-    errno = 0;
-    const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
-    if (errno == ERANGE) return std::nullopt;
-    return static_cast<std::uint64_t>(v);
+    return value;
 }
 
 }  // namespace samplemap
