@@ -1,6 +1,7 @@
 #include "samplemap/io/carmen_reader.h"
 
 #include "samplemap/io/number_text.h"
+#include "samplemap/io/scan_checks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -177,20 +178,23 @@ ScanLog parse_carmen(std::string_view text, const std::string& source,
     std::size_t line_number = 0;
     std::size_t pos = 0;
     while (pos < text.size()) {
-        std::size_t end = text.find('\n', pos);
+        // Lines end in LF, CR LF or (old Mac files) CR alone.
+        std::size_t end = text.find_first_of("\r\n", pos);
         if (end == std::string_view::npos) end = text.size();
         const std::string_view line = text.substr(pos, end - pos);
         pos = end + 1;
+        if (end < text.size() && text[end] == '\r' && pos < text.size() && text[pos] == '\n') ++pos;
         ++line_number;
 
         LineParser p(line, source, line_number);
         const std::string_view message = p.word();
-        if (message == "FLASER" || message == "RLASER") {
-            log.scans.push_back(parse_old_laser(p));
-            lasers.push_back(message == "FLASER" ? kFront : kRear);
-        } else if (message == "ROBOTLASER1") {
-            log.scans.push_back(parse_robot_laser(p));
-            lasers.push_back(kLaserCount);  // carries its own maximum range
+        if (message == "FLASER" || message == "RLASER" || message == "ROBOTLASER1") {
+            const bool old_style = message != "ROBOTLASER1";
+            log.scans.push_back(old_style ? parse_old_laser(p) : parse_robot_laser(p));
+            // ROBOTLASER1 carries its own maximum range.
+            lasers.push_back(!old_style ? kLaserCount : message == "FLASER" ? kFront : kRear);
+            if (const std::string problem = scan_problem(log.scans.back()); !problem.empty())
+                p.fail(problem);
         } else if (message == "PARAM") {
             const std::string_view name = p.word();
             if (name == "robot_front_laser_max") max_reading[kFront] = p.number("parameter value");

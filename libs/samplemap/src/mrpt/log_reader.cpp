@@ -14,6 +14,7 @@
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/io/log_format.h"
+#include "samplemap/io/scan_checks.h"
 #include "samplemap/mrpt/scan_conversion.h"
 
 namespace samplemap::mrpt_adapter {
@@ -142,6 +143,7 @@ ScanLog read_mrpt(const std::string& bytes, const std::string& qualified_class,
     if (log.scans.empty())
         throw InputError::at(path,
                              "no 2-D laser scans (CObservation2DRangeScan) in this " + log.format);
+    check_scans(log);
     if (!simplemap && !options.accept_odometry)
         throw InputError::at(path,
                              "rawlog poses come from odometry only, so its scans are not "

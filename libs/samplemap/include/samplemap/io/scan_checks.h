@@ -1,0 +1,24 @@
+// What a reader accepts as a scan: finite poses and bearings of sane magnitude, ranges that are
+// non-negative or "no return". Every reader checks its scans here, so no NaN or absurd
+// coordinate reaches the reducers' grids (a pose at 1e9 m would make a grid of 10^20 cells).
+#pragma once
+
+#include <string>
+
+#include "samplemap/types.h"
+
+namespace samplemap {
+
+/// Poses lie within this distance of the origin, metres (a building, a campus, a city).
+constexpr double kMaxCoordinate = 1e6;
+/// Headings and bearings lie within ± this, radians (unwrapped headings grow slowly).
+constexpr double kMaxAngle = 1e4;
+
+/// Empty when `scan` can be used, else what is wrong with it, e.g. "robot pose is not finite".
+std::string scan_problem(const Scan& scan);
+
+/// Throws InputError naming log.source and the scan (1-based, in log order) for the first scan
+/// with a problem.
+void check_scans(const ScanLog& log);
+
+}  // namespace samplemap

@@ -1,0 +1,41 @@
+#include "samplemap/io/scan_checks.h"
+
+#include <cmath>
+
+#include "samplemap/io/input_error.h"
+
+namespace samplemap {
+namespace {
+
+std::string pose_problem(const Pose2& pose, const char* which) {
+    if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta))
+        return std::string(which) + " pose is not finite";
+    if (std::abs(pose.x) > kMaxCoordinate || std::abs(pose.y) > kMaxCoordinate)
+        return std::string(which) + " pose lies more than 1e6 m from the origin";
+    if (std::abs(pose.theta) > kMaxAngle) return std::string(which) + " heading exceeds 1e4 rad";
+    return {};
+}
+
+}  // namespace
+
+std::string scan_problem(const Scan& scan) {
+    for (const auto& [pose, which] :
+         {std::pair{scan.robot_pose, "robot"}, std::pair{scan.sensor_pose, "sensor"}})
+        if (std::string problem = pose_problem(pose, which); !problem.empty()) return problem;
+    if (scan.angles.size() != scan.ranges.size()) return "bearings and ranges differ in number";
+    for (std::size_t i = 0; i < scan.angles.size(); ++i) {
+        if (!std::isfinite(scan.angles[i]) || std::abs(scan.angles[i]) > kMaxAngle)
+            return "bearing of beam " + std::to_string(i + 1) + " is not a finite angle";
+        if (!(scan.ranges[i] >= 0.0))
+            return "range of beam " + std::to_string(i + 1) + " is negative or not a number";
+    }
+    return {};
+}
+
+void check_scans(const ScanLog& log) {
+    for (std::size_t s = 0; s < log.scans.size(); ++s)
+        if (const std::string problem = scan_problem(log.scans[s]); !problem.empty())
+            throw InputError::at(log.source, "scan " + std::to_string(s + 1) + ": " + problem);
+}
+
+}  // namespace samplemap
