@@ -4,12 +4,14 @@
 #include <mrpt/opengl/CPointCloud.h>
 #include <mrpt/opengl/CSetOfObjects.h>
 
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
 #include "samplemap/geometry/bounding_box.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/output_files.h"
+#include "samplemap/io/scan_checks.h"
 #include "samplemap/mrpt/scan_conversion.h"
 #include "samplemap/output/map_picture.h"
 
@@ -31,6 +33,7 @@ void CSampleBasedMap::internal_clear() {
     m_points.clear();
     m_input = {};
     m_report = {};
+    m_learningError.clear();
     m_learnedScans = 0;
     m_scans = {};
     forgetDerived();
@@ -41,11 +44,17 @@ bool CSampleBasedMap::internal_insertObservation(
     const std::optional<const mrpt::poses::CPose3D>& robotPose) {
     const auto* scan = dynamic_cast<const mrpt::obs::CObservation2DRangeScan*>(&obs);
     if (!scan) return false;
+    Scan converted = to_scan(*scan, to_pose2(robotPose.value_or(mrpt::poses::CPose3D())));
+    // Refused here, where the caller fills the map and can report it, rather than as NaN
+    // samples that would break learning later in whatever thread first uses the map.
+    if (const std::string problem = scan_problem(converted); !problem.empty())
+        throw std::invalid_argument("CSampleBasedMap: cannot insert scan " +
+                                    std::to_string(m_scans.scans.size() + 1) + ": " + problem);
     if (m_scans.scans.empty()) {
         m_scans.source = "inserted observations";
         m_scans.format = "mrpt-observations";
     }
-    m_scans.scans.push_back(to_scan(*scan, to_pose2(robotPose.value_or(mrpt::poses::CPose3D()))));
+    m_scans.scans.push_back(std::move(converted));
     return true;
 }
 
@@ -61,6 +70,7 @@ bool CSampleBasedMap::pendingLocked() const {
 void CSampleBasedMap::learn() {
     std::lock_guard<std::mutex> lock(m_derived->mutex);
     learnLocked();
+    m_learningError.clear();
 }
 
 void CSampleBasedMap::learnLocked() const {
@@ -74,7 +84,26 @@ void CSampleBasedMap::learnLocked() const {
 
 void CSampleBasedMap::learnIfPending() const {
     std::lock_guard<std::mutex> lock(m_derived->mutex);
-    if (pendingLocked()) learnLocked();
+    if (!pendingLocked()) return;
+    // A first use may come from any of MRPT's threads (pf-localization draws the map in its
+    // viewer's), where an exception ends the program: the map stays empty and says why, once.
+    try {
+        learnLocked();
+        m_learningError.clear();
+    } catch (const std::exception& e) {
+        m_points.clear();
+        m_report = {};
+        m_learnedScans = m_scans.scans.size();
+        m_learningError = e.what();
+        forgetDerivedLocked();
+        std::fprintf(stderr, "CSampleBasedMap: cannot learn the map, it stays empty: %s\n",
+                     m_learningError.c_str());
+    }
+}
+
+const std::string& CSampleBasedMap::learningError() const {
+    learnIfPending();
+    return m_learningError;
 }
 
 const std::vector<Eigen::Vector2d>& CSampleBasedMap::points() const {

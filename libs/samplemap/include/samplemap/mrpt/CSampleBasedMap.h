@@ -32,11 +32,14 @@ namespace samplemap::mrpt_adapter {
 /// optimisers, and scores scans by the thesis's mixture. What a points map offers (ICP,
 /// rendering) stays available through getAsSimplePointsMap().
 ///
-/// Life cycle: insertObservation() stores 2-D scans; learn() runs the pipeline of
+/// Life cycle: insertObservation() stores 2-D scans (and throws std::invalid_argument for a
+/// scan with a non-finite or absurd pose or bearing); learn() runs the pipeline of
 /// learningOptions over every scan inserted since clear() and replaces the points. Any use of
 /// the points (likelihood, saving, drawing) learns first when scans are waiting, so a map
 /// MRPT fills by itself (pf-localization's map_file=*.simplemap) is learned when first used.
-/// The scans stay until clear(), so a later learning step sees all the data.
+/// The scans stay until clear(), so a later learning step sees all the data. Learning on
+/// first use never throws (MRPT may first use the map in any thread): if it fails, the map
+/// stays empty and says why once on stderr and in learningError().
 ///
 /// In an .ini (`[MetricMap] CSampleBasedMap_count=1`), with prefix MetricMap_CSampleBasedMap_00:
 ///   _creationOpts:   file (a learned .samplemap to start from), and MRPT's generic
@@ -99,8 +102,12 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     CSampleBasedMap() = default;
 
     /// Runs the learning pipeline over every scan inserted since clear(), replacing the points.
-    /// Throws std::invalid_argument when the options cannot work (e.g. fps without a size).
+    /// Throws OptionError or std::invalid_argument when the options cannot work on the data
+    /// (a size larger than the data).
     void learn();
+    /// Why the last learning on first use failed (the map then stays empty), or empty. A first
+    /// use never throws: it may come from any of MRPT's threads.
+    const std::string& learningError() const;
     /// Scans inserted but not learned yet.
     bool hasPendingScans() const;
     /// The scans inserted since clear().
@@ -173,6 +180,7 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     mutable std::vector<Eigen::Vector2d> m_points;
     mutable TInputFingerprint m_input;
     mutable LearningReport m_report;
+    mutable std::string m_learningError;
     mutable std::size_t m_learnedScans = 0;  ///< scans of m_scans the points were learned from
     ScanLog m_scans;
 
