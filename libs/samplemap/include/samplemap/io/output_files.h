@@ -15,8 +15,10 @@ class OutputError : public std::runtime_error {
 };
 
 /// Writes every (path, bytes) pair to a temporary file beside its destination, then renames
-/// them all into place. If any write fails, the temporaries are removed, no destination is
-/// touched, and OutputError is thrown.
+/// them all into place. A symbolic link is written through: its target is replaced, the link
+/// kept. A directory, device, pipe or socket is refused, and so are two pairs naming one file.
+/// If anything fails, the temporaries are removed, no destination is touched, and OutputError
+/// is thrown naming the file.
 void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files);
 
 }  // namespace samplemap
