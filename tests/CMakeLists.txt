@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(EXPAT REQUIRED)  # reads back the SVG figures
 include(GoogleTest)
 
@@ -10,7 +11,7 @@ set(SAMPLEMAP_TEST_DATA_DIR "${default_data_dir}" CACHE PATH "Folder holding car
 file(GLOB test_sources CONFIGURE_DEPENDS *_test.cpp)
 add_executable(samplemap_tests ${test_sources})
 target_link_libraries(samplemap_tests PRIVATE samplemap::samplemap samplemap::output ZLIB::ZLIB
-  PkgConfig::CAIRO EXPAT::EXPAT GTest::gtest_main)
+  PkgConfig::CAIRO EXPAT::EXPAT nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(samplemap_tests PRIVATE
   SAMPLEMAP_TEST_DATA_DIR="${SAMPLEMAP_TEST_DATA_DIR}"
   RAWLOG_REDUCER_EXE="$<TARGET_FILE:rawlog-reducer>"

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "samplemap/geometry/projection.h"
+#include "samplemap/io/file_reader.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/io/number_text.h"
 #include "samplemap/mrpt/log_reader.h"
@@ -124,13 +125,23 @@ void InputFlags::add_to(CLI::App& command) {
         ->required();
     command.add_flag("--accept-odometry", accept_odometry,
                      "accept an MRPT rawlog whose poses are raw odometry (not aligned)");
+    add_real(command, "--max-input-mb", max_input_mb, 1, 1 << 20,
+             "the most MiB the input may hold, before and after gunzip");
+}
+
+std::string InputFlags::read() const {
+    return samplemap::read_input_file(path, static_cast<std::size_t>(max_input_mb * (1 << 20)));
 }
 
 LoadedInput load_input(const InputFlags& input, double max_range) {
+    return load_input(input, input.read(), max_range);
+}
+
+LoadedInput load_input(const InputFlags& input, const std::string& bytes, double max_range) {
     LoadedInput loaded;
     samplemap::mrpt_adapter::ReadOptions read_options;
     read_options.accept_odometry = input.accept_odometry;
-    loaded.log = samplemap::mrpt_adapter::read_log(input.path, read_options);
+    loaded.log = samplemap::mrpt_adapter::parse_log(bytes, input.path, read_options);
     loaded.samples = samplemap::project(loaded.log, {0.0, max_range});
     if (loaded.samples.empty())
         throw samplemap::InputError::at(input.path, "no samples: no reading with 0 < d <= " +

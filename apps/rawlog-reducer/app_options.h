@@ -65,8 +65,11 @@ void add_reals(CLI::App& command, const std::string& name, std::vector<double>& 
 struct InputFlags {
     std::string path;
     bool accept_odometry = false;
-    /// Adds INPUT and --accept-odometry to `command`.
+    double max_input_mb = 2048;
+    /// Adds INPUT, --accept-odometry and --max-input-mb to `command`.
     void add_to(CLI::App& command);
+    /// The input's bytes, gunzipped, read once (so a pipe works); InputError when unreadable.
+    std::string read() const;
 };
 
 struct LoadedInput {
@@ -77,6 +80,8 @@ struct LoadedInput {
 /// Reads the log and projects it (Eq. 2.1) with `max_range`. Throws InputError for bad input
 /// and for data without a single sample.
 LoadedInput load_input(const InputFlags& input, double max_range);
+/// The same from the input's bytes, already read.
+LoadedInput load_input(const InputFlags& input, const std::string& bytes, double max_range);
 
 /// True when paths `a` and `b` name the same file (or would, once created).
 bool same_file(const std::string& a, const std::string& b);

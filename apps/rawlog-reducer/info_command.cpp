@@ -60,9 +60,9 @@ void print_log(const samplemap::ScanLog& log, const samplemap::DatasetStats& s, 
                 s.occupied_cells, s.cell_size * 100);
 }
 
-void print_map(const std::string& path, bool json) {
+void print_map(const std::string& path, const std::string& file_bytes, bool json) {
     samplemap::mrpt_adapter::CSampleBasedMap map;
-    map.loadFromFile(path);
+    map.loadFromData(file_bytes, path);
     const std::vector<Eigen::Vector2d>& points = map.points();
     const samplemap::BoundingBox box = samplemap::bounding_box(points);
     const std::size_t bytes = points.size() * sizeof(Eigen::Vector2d);
@@ -110,11 +110,12 @@ void print_map(const std::string& path, bool json) {
 
 void run_info(const InfoFlags& flags) {
     const samplemap::LearningOptions options = flags.learning.options();
-    if (samplemap::mrpt_adapter::CSampleBasedMap::isSampleMapFile(flags.input.path)) {
-        print_map(flags.input.path, flags.json);
+    const std::string bytes = flags.input.read();
+    if (samplemap::mrpt_adapter::CSampleBasedMap::isSampleMapData(bytes)) {
+        print_map(flags.input.path, bytes, flags.json);
         return;
     }
-    const LoadedInput input = load_input(flags.input, options.max_range);
+    const LoadedInput input = load_input(flags.input, bytes, options.max_range);
     samplemap::DatasetStatsOptions stats_options;
     stats_options.cell_size = flags.cell_size;
     const samplemap::DatasetStats stats =

@@ -4,7 +4,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <system_error>
 
 #include "samplemap/io/input_error.h"
@@ -18,7 +17,11 @@ bool has_gzip_magic(const std::string& bytes) {
 }
 
 // Inflates every gzip member in turn (concatenated .gz files are valid gzip).
-std::string gunzip(const std::string& compressed, const std::string& path) {
+std::string too_large(std::size_t max_bytes) {
+    return "larger than the input limit of " + std::to_string(max_bytes >> 20) + " MiB";
+}
+
+std::string gunzip(const std::string& compressed, const std::string& path, std::size_t max_bytes) {
     std::string out;
     z_stream zs{};
     if (inflateInit2(&zs, 15 + 16) != Z_OK) throw InputError::at(path, "cannot start gunzip");
@@ -31,6 +34,10 @@ std::string gunzip(const std::string& compressed, const std::string& path) {
         zs.avail_out = sizeof(buffer);
         status = inflate(&zs, Z_NO_FLUSH);
         out.append(buffer, sizeof(buffer) - zs.avail_out);
+        if (out.size() > max_bytes) {
+            inflateEnd(&zs);
+            throw InputError::at(path, "decompresses to " + too_large(max_bytes));
+        }
         if (status == Z_STREAM_END) {
             if (zs.avail_in == 0) break;
             inflateReset(&zs);  // another member follows
@@ -48,7 +55,7 @@ std::string gunzip(const std::string& compressed, const std::string& path) {
 
 }  // namespace
 
-std::string read_input_file(const std::string& path) {
+std::string read_input_file(const std::string& path, std::size_t max_bytes) {
     namespace fs = std::filesystem;
     std::error_code ec;
     const auto status = fs::status(path, ec);
@@ -56,11 +63,16 @@ std::string read_input_file(const std::string& path) {
     if (fs::is_directory(status)) throw InputError::at(path, "is a directory, not a log file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError::at(path, "cannot open for reading");
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::string bytes;
+    char chunk[1 << 16];
+    while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+        bytes.append(chunk, static_cast<std::size_t>(in.gcount()));
+        if (bytes.size() > max_bytes) throw InputError::at(path, too_large(max_bytes));
+    }
     if (in.bad()) throw InputError::at(path, "read error");
     if (bytes.empty()) throw InputError::at(path, "empty file");
     if (!has_gzip_magic(bytes)) return bytes;
-    std::string text = gunzip(bytes, path);
+    std::string text = gunzip(bytes, path, max_bytes);
     if (text.empty()) throw InputError::at(path, "empty file (after gunzip)");
     return text;
 }

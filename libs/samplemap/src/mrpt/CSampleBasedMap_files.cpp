@@ -24,8 +24,6 @@
 #include <mrpt/rtti/CObject.h>
 #include <mrpt/serialization/CArchive.h>
 
-#include <zlib.h>
-
 #include <cmath>
 #include <cstring>
 
@@ -268,10 +266,7 @@ void CSampleBasedMap::saveToFile(const std::string& path) const {
 namespace {
 
 CSampleBasedMap read_archive(const std::string& path, const std::string& bytes) {
-    const std::string name = CSampleBasedMap::className;
-    if (bytes.size() < 1 + name.size() ||
-        static_cast<unsigned char>(bytes[0]) != (0x80 | name.size()) ||
-        bytes.compare(1, name.size(), name) != 0)
+    if (!CSampleBasedMap::isSampleMapData(bytes))
         throw InputError::at(path, "not a .samplemap file (no CSampleBasedMap archive)");
     CSampleBasedMap map;
     try {
@@ -292,28 +287,24 @@ CSampleBasedMap read_archive(const std::string& path, const std::string& bytes) 
 
 }  // namespace
 
-bool CSampleBasedMap::isSampleMapFile(const std::string& path) {
-    gzFile file = gzopen(path.c_str(), "rb");  // reads plain files too
-    if (!file) return false;
-    char head[128];
-    const int n = gzread(file, head, sizeof head);
-    gzclose(file);
-    if (n <= 0) return false;
-    const std::string bytes(head, static_cast<std::size_t>(n));
+bool CSampleBasedMap::isSampleMapData(const std::string& bytes) {
     const std::string name = CSampleBasedMap::className;
     return bytes.size() > name.size() &&
            static_cast<unsigned char>(bytes[0]) == (0x80 | name.size()) &&
            bytes.compare(1, name.size(), name) == 0;
 }
 
-void CSampleBasedMap::loadFromFile(const std::string& path) {
-    const std::string bytes = read_input_file(path);  // gunzipped; InputError on failure
+void CSampleBasedMap::loadFromData(const std::string& bytes, const std::string& path) {
     const CSampleBasedMap map = read_archive(path, bytes);
     // The content only: how MRPT uses the map (genericMapParams) stays as configured.
     setPoints(map.m_points, map.m_input);
     learningOptions = map.learningOptions;
     likelihoodOptions = map.likelihoodOptions;
     m_report = map.m_report;
+}
+
+void CSampleBasedMap::loadFromFile(const std::string& path) {
+    loadFromData(read_input_file(path), path);  // gunzipped; InputError on failure
 }
 
 }  // namespace samplemap::mrpt_adapter

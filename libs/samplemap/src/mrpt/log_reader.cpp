@@ -155,7 +155,10 @@ ScanLog read_mrpt(const std::string& bytes, const std::string& qualified_class,
 }  // namespace
 
 ScanLog read_log(const std::string& path, const ReadOptions& options) {
-    const std::string bytes = read_input_file(path);
+    return parse_log(read_input_file(path, options.max_input_bytes), path, options);
+}
+
+ScanLog parse_log(const std::string& bytes, const std::string& path, const ReadOptions& options) {
     const DetectedFormat detected = detect_format(bytes);
     switch (detected.format) {
         case LogFormat::Carmen:

@@ -135,9 +135,12 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     /// Reads a .samplemap archive. Throws InputError (one line, naming the file) for anything
     /// unreadable, including options outside their limits; the map is left unchanged then.
     void loadFromFile(const std::string& path);
-    /// True when `path` starts like a .samplemap (gzipped or not); reads only
-    /// the first bytes, so a caller can tell maps from logs cheaply.
-    static bool isSampleMapFile(const std::string& path);
+    /// loadFromFile() from a file's bytes (gunzipped), read by the caller; `path` names it in
+    /// errors.
+    void loadFromData(const std::string& bytes, const std::string& path);
+    /// True when `bytes` (gunzipped) start like a .samplemap archive, so a caller that has read
+    /// a file once can tell maps from logs.
+    static bool isSampleMapData(const std::string& bytes);
 
     /// ln p(scan | pose): Σ over every decimation-th valid beam of ln p(end-point), the
     /// mixture of Eq. 2.4 over the map points with an outlier floor.
