@@ -1,4 +1,6 @@
 find_package(GTest REQUIRED)
+# Tests parse the JSON the app prints rather than search it as text.
+find_package(nlohmann_json 3 REQUIRED)
 include(GoogleTest)
 
 # Real data is read in place, never copied: the shared datasets beside the checkout, or
@@ -9,7 +11,7 @@ set(SAMPLEMAP_TEST_DATA_DIR "${default_data_dir}" CACHE PATH "Folder holding car
 file(GLOB test_sources CONFIGURE_DEPENDS *_test.cpp)
 add_executable(samplemap_tests ${test_sources})
 target_link_libraries(samplemap_tests PRIVATE samplemap::samplemap samplemap::output ZLIB::ZLIB
-  GTest::gtest_main)
+  nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(samplemap_tests PRIVATE
   SAMPLEMAP_TEST_DATA_DIR="${SAMPLEMAP_TEST_DATA_DIR}"
   RAWLOG_REDUCER_EXE="$<TARGET_FILE:rawlog-reducer>"

@@ -147,7 +147,10 @@ TEST(BadInput, CorruptedSimplemap) {
 TEST(BadUsage, UnknownOptionAndMissingInput) {
     const CliResult unknown = rawlog_reducer("info --frobnicate x.log");
     EXPECT_EQ(unknown.exit_code, 2);
-    EXPECT_NE(unknown.err.find("unknown option --frobnicate"), std::string::npos) << unknown.err;
+    EXPECT_EQ(unknown.err,
+              "rawlog-reducer info: unknown option or extra argument: --frobnicate (see "
+              "rawlog-reducer info --help)\n");
+    EXPECT_TRUE(unknown.out.empty()) << unknown.out;
     EXPECT_EQ(rawlog_reducer("info").exit_code, 2);
     EXPECT_EQ(rawlog_reducer("info a.log --max-range abc").exit_code, 2);
     EXPECT_EQ(rawlog_reducer("info a.log --max-range -1").exit_code, 2);

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -50,6 +51,14 @@ inline CliResult rawlog_reducer(const std::string& arguments) {
     run.out = slurp(dir / "stdout");
     run.err = slurp(dir / "stderr");
     return run;
+}
+
+/// The standard output of a --json run, parsed: one JSON document on one line. Anything else
+/// fails the test (nlohmann::json::parse throws on text that is not exactly one document).
+inline nlohmann::json parse_json(const std::string& out) {
+    EXPECT_FALSE(out.empty()) << "no JSON on stdout";
+    EXPECT_EQ(out.find('\n'), out.size() - 1) << "not one line of JSON:\n" << out;
+    return nlohmann::json::parse(out);
 }
 
 inline fs::path write_file(const std::string& name, const std::string& bytes) {

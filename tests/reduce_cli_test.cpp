@@ -6,13 +6,14 @@
 #include <filesystem>
 
 #include "cli_runner.h"
-#include "samplemap/mrpt/CSampleBasedMap.h"
 #include "samplemap/io/output_files.h"
+#include "samplemap/mrpt/CSampleBasedMap.h"
 #include "test_data.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using samplemap::test::parse_json;
 using samplemap::test::rawlog_reducer;
 using samplemap::test::scratch_dir;
 using samplemap::test::slurp;
@@ -50,10 +51,16 @@ TEST(ReduceCli, WritesTheMapAndItsExports) {
     EXPECT_EQ(map.input().name, "corner.log");
     const std::size_t points = map.points().size();
     EXPECT_GT(points, 10u);
-    EXPECT_NE(run.out.find("\"samples\": " + std::to_string(map.input().samples) + ","),
-              std::string::npos)
-        << run.out;
-    EXPECT_NE(run.out.find("\"size\": " + std::to_string(points)), std::string::npos) << run.out;
+    const auto json = parse_json(run.out);
+    EXPECT_EQ(json.at("samples"), map.input().samples) << run.out;
+    EXPECT_EQ(json.at("size"), points) << run.out;
+    EXPECT_EQ(json.at("reducer"), "gbs");
+    EXPECT_EQ(json.at("resolution_m"), 0.1);
+    EXPECT_EQ(json.at("options").at("resolution"), "0.1");
+    EXPECT_EQ(json.at("outputs"),
+              (std::vector<std::string>{out, (scratch_dir() / "corner.ply").string(),
+                                        (scratch_dir() / "corner.txt").string(),
+                                        (scratch_dir() / "corner.png").string()}));
 
     const std::string ply = slurp(scratch_dir() / "corner.ply");
     EXPECT_EQ(ply.rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
@@ -73,9 +80,17 @@ TEST(ReduceCli, SizeTargetingReportsWhatItFound) {
     const auto run =
         rawlog_reducer("reduce '" + input + "' --method ic --size 50 -o '" + out + "' --json");
     ASSERT_EQ(run.exit_code, 0) << run.err;
-    EXPECT_NE(run.out.find("\"target_size\": 50"), std::string::npos) << run.out;
-    EXPECT_NE(run.out.find("\"radius_m\": "), std::string::npos) << run.out;
-    EXPECT_NE(run.out.find("\"size\": 50,"), std::string::npos) << run.out;
+    const auto json = parse_json(run.out);
+    EXPECT_EQ(json.at("target_size"), 50) << run.out;
+    EXPECT_EQ(json.at("size"), 50) << run.out;
+    EXPECT_GE(json.at("reducer_runs"), 1) << run.out;
+    // The radius found is what the map file records, to the bit.
+    samplemap::mrpt_adapter::CSampleBasedMap map;
+    map.loadFromFile(out);
+    ASSERT_TRUE(json.at("radius_m").is_number_float()) << run.out;
+    EXPECT_GT(json.at("radius_m").get<double>(), 0.0);
+    EXPECT_EQ(json.at("radius_m").get<double>(), map.learningReport().parameter);
+    EXPECT_EQ(map.points().size(), 50u);
 }
 
 TEST(ReduceCli, OptimisersRaiseTheLikelihoodAndKeepTheSize) {
@@ -85,15 +100,20 @@ TEST(ReduceCli, OptimisersRaiseTheLikelihoodAndKeepTheSize) {
                                     "' --method fps --size 60 --optimise kmeans,fuzzy -o '" + out +
                                     "' --json --threads 1");
     ASSERT_EQ(run.exit_code, 0) << run.err;
-    EXPECT_NE(run.out.find("\"size\": 60,"), std::string::npos) << run.out;
-    const auto number_after = [&](const std::string& key) {
-        const std::size_t at = run.out.find("\"" + key + "\": ");
-        EXPECT_NE(at, std::string::npos) << key;
-        return std::stod(run.out.substr(at + key.size() + 4));
-    };
-    // The first stage's numbers: k-means from the farthest-point start.
-    EXPECT_GT(number_after("log_likelihood_after"), number_after("log_likelihood_before"));
-    EXPECT_NE(run.out.find("{\"name\": \"fuzzy\""), std::string::npos) << run.out;
+    const auto json = parse_json(run.out);
+    EXPECT_EQ(json.at("size"), 60) << run.out;
+    const auto& stages = json.at("optimisers");
+    ASSERT_EQ(stages.size(), 2u) << run.out;
+    EXPECT_EQ(stages[0].at("name"), "kmeans");
+    EXPECT_EQ(stages[1].at("name"), "fuzzy");
+    // k-means from the farthest-point start, then fuzzy k-means from k-means' end; each ends
+    // by snapping to samples, so fuzzy may lose a little of what its means gained.
+    EXPECT_GT(stages[0].at("log_likelihood_after").get<double>(),
+              stages[0].at("log_likelihood_before").get<double>());
+    EXPECT_EQ(stages[1].at("log_likelihood_before").get<double>(),
+              stages[0].at("log_likelihood_after").get<double>());
+    EXPECT_GE(stages[0].at("iterations"), 1);
+    EXPECT_GE(stages[1].at("iterations"), 1);
     samplemap::mrpt_adapter::CSampleBasedMap map;
     map.loadFromFile(out);
     EXPECT_EQ(map.learningOptions.optimisers,
@@ -109,7 +129,7 @@ TEST(ReduceCli, AnnealingIsSeededAndRaisesTheLikelihood) {
     const auto input = write_file("corner.log", corner_log()).string();
     const auto a = (scratch_dir() / "a.samplemap").string(),
                b = (scratch_dir() / "b.samplemap").string();
-    std::string json;
+    nlohmann::json json;
     for (const auto& out : {a, b}) {
         const auto run =
             rawlog_reducer("reduce '" + input +
@@ -117,14 +137,18 @@ TEST(ReduceCli, AnnealingIsSeededAndRaisesTheLikelihood) {
                            "--seed 4 --json -o '" +
                            out + "'");
         ASSERT_EQ(run.exit_code, 0) << run.err;
-        json = run.out;
+        json = parse_json(run.out);
     }
     EXPECT_EQ(slurp(a), slurp(b));
-    EXPECT_NE(json.find("\"name\": \"sa\", \"iterations\": 3000"), std::string::npos) << json;
-    const auto number_after = [&](const std::string& key) {
-        return std::stod(json.substr(json.find("\"" + key + "\": ") + key.size() + 4));
-    };
-    EXPECT_GE(number_after("log_likelihood_after"), number_after("log_likelihood_before"));
+    ASSERT_EQ(json.at("optimisers").size(), 1u) << json;
+    const auto& sa = json.at("optimisers")[0];
+    EXPECT_EQ(sa.at("name"), "sa");
+    EXPECT_EQ(sa.at("iterations"), 3000);
+    // Annealing returns the best map it saw, the start included.
+    EXPECT_GE(sa.at("log_likelihood_after").get<double>(),
+              sa.at("log_likelihood_before").get<double>());
+    EXPECT_EQ(json.at("options").at("seed"), "4");
+    EXPECT_EQ(json.at("options").at("sa_iterations"), "3000");
     for (const std::string bad : {" --sa-cooling 1", " --sa-proposal far", " --sa-acceptance 0"})
         EXPECT_EQ(rawlog_reducer("reduce '" + input + "' --method fps --size 40 --optimise sa" +
                                  bad + " -o '" + a + "'")
@@ -199,7 +223,7 @@ TEST(ReduceCli, IntelAtTheThesisResolution) {
     const auto out = (scratch_dir() / "intel.samplemap").string();
     const auto run = rawlog_reducer("reduce '" + intel + "' --method ogs -o '" + out + "' --json");
     ASSERT_EQ(run.exit_code, 0) << run.err;
-    EXPECT_NE(run.out.find("\"samples\": 155648"), std::string::npos) << run.out;
+    EXPECT_EQ(parse_json(run.out).at("samples"), 155648) << run.out;
 }
 
 TEST(OutputFiles, AFailedWriteTouchesNoDestination) {
@@ -226,12 +250,16 @@ TEST(ReduceCli, InfoDescribesTheMapAndRefusesADamagedOne) {
     map.loadFromFile(out);
     const auto info = rawlog_reducer("info '" + out + "' --json");
     ASSERT_EQ(info.exit_code, 0) << info.err;
-    EXPECT_NE(info.out.find("\"points\": " + std::to_string(map.points().size()) + ","),
-              std::string::npos)
-        << info.out;
-    EXPECT_NE(info.out.find("\"pipeline\": \"ic radius=0.2 seed=4 max_range=10\""),
-              std::string::npos)
-        << info.out;
+    const auto json = parse_json(info.out);
+    EXPECT_EQ(json.at("format"), "samplemap");
+    EXPECT_EQ(json.at("points"), map.points().size()) << info.out;
+    EXPECT_EQ(json.at("pipeline"), "ic radius=0.2 seed=4 max_range=10") << info.out;
+    EXPECT_EQ(json.at("learned_from"), "corner.log");
+    EXPECT_EQ(json.at("learned_from_samples"), map.input().samples);
+    EXPECT_EQ(json.at("radius_m"), 0.2);
+    EXPECT_EQ(json.at("options").at("reducer"), "ic");
+    EXPECT_EQ(json.at("options").at("radius"), "0.2");
+    EXPECT_EQ(json.at("options").at("seed"), "4");
 
     const std::string bytes = slurp(out);
     const auto cut = write_file("cut.samplemap", bytes.substr(0, bytes.size() / 2)).string();

@@ -2,12 +2,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "cli_runner.h"
 #include "test_data.h"
 
 namespace {
 
+using samplemap::test::parse_json;
 using samplemap::test::rawlog_reducer;
 using samplemap::test::scratch_dir;
 using samplemap::test::slurp;
@@ -21,11 +25,41 @@ TEST(SizeCli, ReportsOptimalSizesAndWritesTheCurve) {
         rawlog_reducer("size '" + seattle + "' --alpha 50,200 --max-size 5000 --csv '" + csv +
                        "' --png '" + png + "' --json");
     ASSERT_EQ(run.exit_code, 0) << run.err;
-    EXPECT_NE(run.out.find("\"max_size\": 5000"), std::string::npos) << run.out;
-    EXPECT_NE(run.out.find("{\"alpha\": 50, \"size\": "), std::string::npos) << run.out;
+    const auto json = parse_json(run.out);
+    EXPECT_EQ(json.at("max_size"), 5000) << run.out;
+    EXPECT_EQ(json.at("outputs"), (std::vector<std::string>{csv, png}));
     const std::string text = slurp(csv);
     EXPECT_EQ(text.rfind("k,squared_error_m2,bic_alpha_50,bic_alpha_200\n", 0), 0u);
     EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 5001);
+
+    // Each alpha's k* is where its BIC_E column of the curve is lowest, and E(k*) is the curve's
+    // value there, exactly (both are written to round trip).
+    std::vector<std::vector<double>> rows;  // k, E, BIC_E(50), BIC_E(200)
+    std::istringstream lines(text.substr(text.find('\n') + 1));
+    for (std::string line; std::getline(lines, line);) {
+        std::vector<double> row;
+        std::istringstream cells(line);
+        for (std::string cell; std::getline(cells, cell, ',');)
+            row.push_back(std::stod(cell));
+        ASSERT_EQ(row.size(), 4u) << line;
+        rows.push_back(row);
+    }
+    const auto& sizes = json.at("optimal_sizes");
+    ASSERT_EQ(sizes.size(), 2u) << run.out;
+    const double alphas[] = {50, 200};
+    for (std::size_t a = 0; a < 2; ++a) {
+        EXPECT_EQ(sizes[a].at("alpha"), alphas[a]);
+        ASSERT_TRUE(sizes[a].at("size").is_number_unsigned()) << run.out;
+        const auto k = sizes[a].at("size").get<std::size_t>();
+        ASSERT_GE(k, 1u);
+        ASSERT_LE(k, 5000u);
+        const auto lowest = std::min_element(rows.begin(), rows.end(),
+                                             [&](auto& x, auto& y) { return x[2 + a] < y[2 + a]; });
+        EXPECT_EQ(k, static_cast<std::size_t>((*lowest)[0])) << "alpha " << alphas[a];
+        EXPECT_EQ(sizes[a].at("squared_error_m2").get<double>(), rows[k - 1][1]);
+    }
+    EXPECT_GT(sizes[0].at("size"), 1);
+    EXPECT_LT(sizes[0].at("size"), sizes[1].at("size"));  // a larger alpha weighs E more
     const std::string picture = slurp(png);
     ASSERT_GT(picture.size(), 24u);
     EXPECT_EQ(picture.substr(0, 8), "\x89PNG\r\n\x1a\n");
