@@ -42,9 +42,11 @@ bool LearningFlags::given(const std::string& key) const {
 
 samplemap::LearningOptions LearningFlags::options() const {
     samplemap::LearningOptions options;
+    std::vector<std::pair<std::string, std::string>> texts;
+    for (const auto& [key, text] : text_)
+        if (given(key)) texts.emplace_back(key, text);
     try {
-        for (const auto& [key, text] : text_)
-            if (given(key)) samplemap::set_learning_option(options, key, text);
+        samplemap::set_learning_options(options, texts);
         samplemap::validate(options);
     } catch (const samplemap::OptionError& e) {
         throw UsageError(flag_of(e.key()) + ": " + e.problem());

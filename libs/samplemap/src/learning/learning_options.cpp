@@ -319,6 +319,15 @@ void set_learning_option(LearningOptions& options, const std::string& key,
     }
 }
 
+void set_learning_options(LearningOptions& options,
+                          const std::vector<std::pair<std::string, std::string>>& texts) {
+    for (const auto& [key, text] : texts)
+        entry(key);  // throws for an unknown key before any value is looked at
+    for (const Entry& e : entries())
+        for (const auto& [key, text] : texts)
+            if (key == e.info.key) set_learning_option(options, key, text);
+}
+
 std::string learning_option_text(const LearningOptions& options, const std::string& key) {
     return entry(key).format(options);
 }

@@ -166,14 +166,15 @@ LearningOptions read_learning_options(Reader& r) {
     LearningOptions l;
     const auto m = r.value<std::uint32_t>();
     if (m > kMaxListEntries) throw CorruptArchive("claims " + std::to_string(m) + " options");
+    std::vector<std::pair<std::string, std::string>> texts;
     for (std::uint32_t i = 0; i < m; ++i) {
-        const std::string key = r.text("option key");
-        const std::string text = r.text("option value");
-        try {
-            set_learning_option(l, key, text);
-        } catch (const OptionError& e) {
-            throw CorruptArchive(std::string("option ") + e.what());
-        }
+        std::string key = r.text("option key");
+        texts.emplace_back(std::move(key), r.text("option value"));
+    }
+    try {
+        set_learning_options(l, texts);
+    } catch (const OptionError& e) {
+        throw CorruptArchive(std::string("option ") + e.what());
     }
     return l;
 }

@@ -94,9 +94,11 @@ void CSampleBasedMap::TLearningOptions::loadFromConfigFile(
         known.push_back(k.key);
     const Section s(source, name, known);
     // The same parser and limits as rawlog-reducer's flags and the .samplemap loader.
+    std::vector<std::pair<std::string, std::string>> texts;
+    for (const std::string& key : s.keys())
+        texts.emplace_back(lower(key), *s.text(key));
     try {
-        for (const std::string& key : s.keys())
-            set_learning_option(*this, lower(key), *s.text(key));
+        set_learning_options(*this, texts);
         validate(*this);
     } catch (const OptionError& e) {
         s.fail(e.key(), e.problem());
