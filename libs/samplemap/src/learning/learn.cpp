@@ -91,7 +91,20 @@ LearnedMap learn(const ScanLog& log, const LearningOptions& options,
                               size_parameter_name(options.reducer), *r.size, run, parameter, size);
                 progress({stage, status, false});
             };
-        Reduction reduction = reduce(log, out.samples, r);
+        Reduction reduction;
+        try {
+            reduction = reduce(log, out.samples, r);
+        } catch (const std::invalid_argument& e) {
+            // gbs and ogs number their cells from the origin in 32-bit integers: an origin far
+            // from the data, or a fine resolution, runs out of them. That is the options' fault
+            // for this data, not an internal error, and the key to change is named.
+            if (!size_parameter_name(options.reducer) ||
+                options.reducer == ReduceMethod::IncrementalClustering)
+                throw;
+            throw OptionError(options.origin.isZero() ? "resolution" : "origin",
+                              std::string(e.what()) + " (cells are counted from the origin, " +
+                                  "at most 2^30 of them each way)");
+        }
         out.model = std::move(reduction.model);
         report.parameter = reduction.parameter;
         report.reducer_runs = reduction.evaluations;
