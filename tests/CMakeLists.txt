@@ -15,7 +15,8 @@ target_link_libraries(samplemap_tests PRIVATE samplemap::samplemap samplemap::ou
 target_compile_definitions(samplemap_tests PRIVATE
   SAMPLEMAP_TEST_DATA_DIR="${SAMPLEMAP_TEST_DATA_DIR}"
   RAWLOG_REDUCER_EXE="$<TARGET_FILE:rawlog-reducer>"
-  SAMPLEMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  SAMPLEMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SAMPLEMAP_VERSION="${PROJECT_VERSION}")
 add_dependencies(samplemap_tests rawlog-reducer)
 samplemap_warnings(samplemap_tests)
 gtest_discover_tests(samplemap_tests DISCOVERY_TIMEOUT 60)
