@@ -151,6 +151,12 @@ TEST(BadUsage, UnknownOptionAndMissingInput) {
               "rawlog-reducer info: unknown option or extra argument: --frobnicate (see "
               "rawlog-reducer info --help)\n");
     EXPECT_TRUE(unknown.out.empty()) << unknown.out;
+    // Extras are named in the order given (CLI11 2.1's own message reverses them).
+    const CliResult misspelt = rawlog_reducer("reduce a.log -o b.samplemap --radiuss 0.1 --qq");
+    EXPECT_EQ(misspelt.exit_code, 2);
+    EXPECT_EQ(misspelt.err,
+              "rawlog-reducer reduce: unknown option or extra argument: --radiuss 0.1 --qq (see "
+              "rawlog-reducer reduce --help)\n");
     EXPECT_EQ(rawlog_reducer("info").exit_code, 2);
     EXPECT_EQ(rawlog_reducer("info a.log --max-range abc").exit_code, 2);
     EXPECT_EQ(rawlog_reducer("info a.log --max-range -1").exit_code, 2);

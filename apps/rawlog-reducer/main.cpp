@@ -41,10 +41,16 @@ int main(int argc, char** argv) {
     } catch (const CLI::Success& e) {  // --help, --version
         return app.exit(e);
     } catch (const CLI::ExtrasError& e) {
-        // CLI11 says "The following argument was not expected: X".
-        const std::string what = e.what();
-        return usage_error(app, "unknown option or extra argument: " +
-                                    what.substr(what.find(": ") + 2));
+        // CLI11 says "The following arguments were not expected: X Y", but 2.1 lists them in
+        // reverse ("0.1 --radiuss" for --radiuss 0.1): name them as they were given.
+        std::string extras;
+        for (const std::string& arg : app.remaining(true))
+            extras += (extras.empty() ? "" : " ") + arg;
+        if (extras.empty()) {
+            const std::string what = e.what();
+            extras = what.substr(what.find(": ") + 2);
+        }
+        return usage_error(app, "unknown option or extra argument: " + extras);
     } catch (const CLI::ParseError& e) {
         if (argc < 2) {
             std::fputs(app.help().c_str(), stderr);
