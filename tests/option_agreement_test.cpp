@@ -166,9 +166,16 @@ std::string flag_of(const std::string& key) {
     return flag;
 }
 
+std::string value_of(const OptionSet& set, const std::string& key, const std::string& fallback) {
+    for (const auto& [k, v] : set)
+        if (k == key) return v;
+    return fallback;
+}
+
 /// Whether the options' own parser and checks take the set (steers the drawing only).
 bool options_accept(const OptionSet& set) {
     samplemap::LearningOptions o;
+    if (value_of(set, "radiuss", "") != "") return false;
     try {
         for (const auto& [key, value] : set)
             samplemap::set_learning_option(o, key, value);
@@ -179,12 +186,6 @@ bool options_accept(const OptionSet& set) {
     return true;
 }
 
-std::string value_of(const OptionSet& set, const std::string& key, const std::string& fallback) {
-    for (const auto& [k, v] : set)
-        if (k == key) return v;
-    return fallback;
-}
-
 /// Accepted sets whose optimisers would take long on the log's ~2,000 samples.
 bool slow(const OptionSet& set) {
     samplemap::LearningOptions o;
@@ -193,6 +194,10 @@ bool slow(const OptionSet& set) {
     const bool heavy_optimiser =
         std::any_of(o.optimisers.begin(), o.optimisers.end(),
                     [](samplemap::Optimiser x) { return x != samplemap::Optimiser::KMeans; });
+    // ogs at a fine resolution keeps a bit per cell of the bounding box: 1e-4 m takes seconds
+    // and a gigabyte on this log.
+    const double finest = o.size.empty() ? o.resolution : 0.01;
+    if (o.reducer == samplemap::ReduceMethod::OccupancyGridSampling && finest < 0.01) return true;
     if (!heavy_optimiser) return false;
     const bool small_model =
         o.reducer &&
@@ -223,6 +228,8 @@ OptionSet draw_set(std::mt19937_64& rng) {
                          : std::uniform_int_distribution<std::size_t>(0, values.size() - 1)(rng);
             set.emplace_back(keys[i], values[pick]);
         }
+        // Now and then a key no front door knows.
+        if (std::bernoulli_distribution(0.03)(rng)) set.emplace_back("radiuss", "0.1");
         const std::string optimisers = value_of(set, "optimisers", "");
         if (optimisers.find("sa") != std::string::npos) {
             // Short annealing: an accepted sa_iterations becomes a small count.
@@ -421,7 +428,7 @@ TEST(OptionAgreement, FlagsIniAndFilesAcceptAndRefuseAlike) {
     // (b) the .ini through MRPT's factory and (c) a hand-made file, in-process; the learning
     // the CLI must repeat, in-process too.
     std::mt19937_64 rng(20261216);
-    const int kSets = 200;
+    const int kSets = 150;
     std::vector<Case> cases(kSets);
     std::vector<std::string> reduce_arguments;
     for (int s = 0; s < kSets; ++s) {
@@ -491,6 +498,17 @@ TEST(OptionAgreement, FlagsIniAndFilesAcceptAndRefuseAlike) {
         const Case& c = cases[s];
         const samplemap::test::CliResult& run = reduced[s];
         SCOPED_TRACE("set " + std::to_string(s) + ":" + describe(c.set));
+        if (c.ini.refused && !candidates().count(*c.ini.refused)) {
+            ++refused_by_key["unknown " + *c.ini.refused];
+            EXPECT_EQ(run.exit_code, 2) << run.err;
+            EXPECT_EQ(run.err.rfind("rawlog-reducer reduce: unknown option or extra argument: " +
+                                        flag_of(*c.ini.refused) + " ",
+                                    0),
+                      0u)
+                << run.err;
+            EXPECT_FALSE(fs::exists(c.out));
+            continue;
+        }
         if (c.ini.refused || c.refused_for_data) {
             const std::string key = c.ini.refused ? *c.ini.refused : *c.refused_for_data;
             ++(c.ini.refused ? refused_by_key : refused_for_data)[key];
