@@ -7,10 +7,12 @@
 //
 // What is compared, and why:
 //  - the .ini and the file take options without data; the CLI also learns, so it may refuse an
-//    accepted set for the data's sake: a size larger than the log's samples (learn() throws an
-//    OptionError for "size", the CLI exits 2 naming --size) or a max_range that leaves no
+//    accepted set for the data's sake: a size larger than the log's samples or a grid too
+//    fine for how far the data lie from its origin (learn() throws an OptionError for "size",
+//    "resolution" or "origin"; the CLI exits 2 naming that flag), or a max_range that leaves no
 //    sample (exit 1, "no samples"). Those outcomes are predicted by running learn() (and the
 //    projection) in-process with the options the .ini gave, and the CLI must match them.
+//  - now and then a set holds a key none of them knows (radiuss), which each names first.
 //  - threads is not recorded in files, so the file is compared with the .ini loaded without
 //    threads.
 //  - values hold no blanks and none of the characters an .ini treats specially (; # $ @ //),
@@ -18,7 +20,10 @@
 //  - for sets that run simulated annealing, an sa_iterations the options would accept is
 //    replaced by a small count (and sa_seconds never holds a tiny positive budget), so that
 //    runs are short and reproducible; refused sa_iterations values are kept as drawn. Accepted
-//    sets that would be slow (a large model under fuzzy k-means or annealing) are redrawn.
+//    sets that would be slow (a large model under fuzzy k-means or annealing, ogs finer than
+//    1 cm) are redrawn.
+//  - a key's value drawn is one of its first three (ordinary) candidates 60 % of the time, so
+//    that about a third of the sets is accepted.
 #include <gtest/gtest.h>
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/io/CMemoryStream.h>
