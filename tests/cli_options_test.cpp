@@ -223,6 +223,7 @@ TEST(CliOptions, RefusesValuesBeyondTheLimitsAndWritesNothing) {
     const std::string input = intel_head(12);
     REQUIRE_INTEL(input);
     const std::string out = (scratch_dir() / "never.samplemap").string();
+    fs::remove(out);  // from an earlier run: this run must write nothing
     const std::vector<std::pair<std::string, std::string>> cases = {
         {" --sigma 5000", "--sigma: must lie from 0.0001 to 1000 m"},
         {" --resolution 0.00005", "--resolution: must lie from 0.0001 to 10000 m"},
@@ -249,6 +250,7 @@ TEST(CliOptions, AGridTooFineForTheDataNamesItsFlag) {
     const std::string input = intel_head(12);
     REQUIRE_INTEL(input);
     const std::string out = (scratch_dir() / "never.samplemap").string();
+    fs::remove(out);  // from an earlier run: this run must write nothing
     const std::vector<std::pair<std::string, std::string>> cases = {
         {" --origin 1e9,-1e9", "--origin"},
         {" --method ogs --origin=-1e9,0", "--origin"},
@@ -263,8 +265,9 @@ TEST(CliOptions, AGridTooFineForTheDataNamesItsFlag) {
         EXPECT_FALSE(fs::exists(out)) << flags;
     }
     // The same origin at a coarse enough resolution is a map.
+    const std::string coarse = (scratch_dir() / "coarse.samplemap").string();
     EXPECT_EQ(rawlog_reducer("reduce " + quoted(input) + " --origin 1e9,-1e9 --resolution 10 -o " +
-                             quoted(out) + " --quiet")
+                             quoted(coarse) + " --quiet")
                   .exit_code,
               0);
 }

@@ -585,6 +585,7 @@ TEST(OptionAgreement, OfSeveralBadValuesTheFirstKeyIsNamedInAnyOrder) {
     const std::string input =
         write_file("tiny.log", "FLASER 3 1.0 2.0 3.0 0 0 0 0 0 0 1.0 h 1.0\n").string();
     const std::string out = (scratch_dir() / "never.samplemap").string();
+    fs::remove(out);  // from an earlier run: this run must write nothing
     // Values are parsed in the option table's order (sigma before seed before threads), then
     // checked against their limits in that order: a value that is no number is named first.
     const std::vector<std::pair<OptionSet, std::string>> cases = {
