@@ -1,6 +1,7 @@
 #include "samplemap/geometry/cell_groups.h"
 
 #include "samplemap/geometry/bounding_box.h"
+#include "samplemap/geometry/cell_bucketing.h"
 
 #include <algorithm>
 #include <limits>
@@ -30,27 +31,17 @@ CellGroups group_by_cell(const std::vector<Eigen::Vector2d>& points, const GridF
     if (lo_cell.cwiseAbs().maxCoeff() > kIntLimit || hi_cell.cwiseAbs().maxCoeff() > kIntLimit)
         throw std::invalid_argument("grid resolution too fine for the extent of the data");
 
-    const Eigen::Vector2i base = lo_cell.cast<int>();
-    const double width = hi_cell.x() - lo_cell.x() + 1, height = hi_cell.y() - lo_cell.y() + 1;
+    const CellRange range = CellRange::spanning(lo_cell.cast<int>(), hi_cell.cast<int>());
     const std::size_t n = points.size();
-    std::vector<std::uint64_t> keys(n);  // row-major linear cell index relative to `base`
-    for (std::size_t i = 0; i < n; ++i) {
-        const Eigen::Vector2i c = frame.cell_of(points[i]) - base;
-        keys[i] = static_cast<std::uint64_t>(c.y()) * static_cast<std::uint64_t>(width) +
-                  static_cast<std::uint64_t>(c.x());
-    }
+    std::vector<std::uint64_t> keys(n);
+    for (std::size_t i = 0; i < n; ++i)
+        keys[i] = range.key(frame.cell_of(points[i]));
 
-    groups.members.resize(n);
-    const double cell_count = width * height;
+    const double cell_count = static_cast<double>(range.size());
     if (cell_count <= std::max(kDenseCellsFloor, kDenseCellsPerSample * static_cast<double>(n))) {
-        std::vector<std::uint32_t> start(static_cast<std::size_t>(cell_count) + 1, 0);
-        for (std::uint64_t k : keys)
-            ++start[k + 1];
-        std::partial_sum(start.begin(), start.end(), start.begin());
-        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-        for (std::size_t i = 0; i < n; ++i)
-            groups.members[fill[keys[i]]++] = static_cast<SampleIndex>(i);
+        groups.members = BucketTable::by_key(keys, range.size()).items;
     } else {
+        groups.members.resize(n);
         std::iota(groups.members.begin(), groups.members.end(), 0);
         std::sort(groups.members.begin(), groups.members.end(), [&](SampleIndex a, SampleIndex b) {
             return keys[a] != keys[b] ? keys[a] < keys[b] : a < b;
@@ -61,9 +52,7 @@ CellGroups group_by_cell(const std::vector<Eigen::Vector2d>& points, const GridF
         const std::uint64_t key = keys[groups.members[m]];
         if (m == 0 || key != keys[groups.members[m - 1]]) {
             if (m > 0) groups.offsets.push_back(static_cast<std::uint32_t>(m));
-            const auto w = static_cast<std::uint64_t>(width);
-            groups.cells.push_back(
-                base + Eigen::Vector2i(static_cast<int>(key % w), static_cast<int>(key / w)));
+            groups.cells.push_back(range.cell(key));
         }
     }
     groups.offsets.push_back(static_cast<std::uint32_t>(n));

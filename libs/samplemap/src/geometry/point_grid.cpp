@@ -11,23 +11,6 @@ namespace {
 /// arithmetic and the distance computation can lose, far below anything geometric.
 constexpr double kRelativeSlack = 1e-12;
 
-/// Cells needed to cover an extent starting at a cell boundary.
-double cells_along(double extent, double cell_size) {
-    return std::floor(extent / cell_size) + 1.0;
-}
-
-/// The cell of coordinate u (in cells from the origin), clamped to [0, n); NaN maps to 0.
-int clamp_cell(double u, int n) {
-    if (!(u >= 0.0)) return 0;
-    if (u >= n - 1) return n - 1;
-    return static_cast<int>(u);
-}
-
-/// Axis distance from c to the interval [lo, hi]; zero inside.
-double gap(double c, double lo, double hi) {
-    return std::max({0.0, lo - c, c - hi});
-}
-
 }  // namespace
 
 PointGrid::PointGrid(const std::vector<Eigen::Vector2d>& points, double cell_size) {
@@ -51,38 +34,24 @@ PointGrid::PointGrid(const std::vector<Eigen::Vector2d>& points, double cell_siz
     const double cap = static_cast<double>(std::max(kMinCellCap, kCellsPerPoint * points.size()));
     double s = std::max(cell_size, extent.maxCoeff() / cap);
     for (;;) {
-        const double cells = cells_along(extent.x(), s) * cells_along(extent.y(), s);
+        const double cells =
+            CellGrid::cells_along(extent.x(), s) * CellGrid::cells_along(extent.y(), s);
         if (cells <= cap) break;
         s *= std::max(1.01, std::sqrt(cells / cap));
     }
-    cell_size_ = s;
-    inv_cell_size_ = 1.0 / s;
-    origin_ = lo;
+    cells_ = CellGrid(lo, s, static_cast<int>(CellGrid::cells_along(extent.x(), s)),
+                      static_cast<int>(CellGrid::cells_along(extent.y(), s)));
     scale_ = lo.cwiseAbs().maxCoeff() + hi.cwiseAbs().maxCoeff() + s;
-    nx_ = static_cast<int>(cells_along(extent.x(), s));
-    ny_ = static_cast<int>(cells_along(extent.y(), s));
 
-    // Counting sort by cell; stable, so each cell lists its points by increasing index.
-    std::vector<std::uint32_t> cell_of(points.size());
-    cell_start_.assign(cell_count() + 1, 0);
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        const Eigen::Vector2d u = (points[i] - origin_) * inv_cell_size_;
-        const std::size_t c =
-            static_cast<std::size_t>(clamp_cell(u.y(), ny_)) * nx_ + clamp_cell(u.x(), nx_);
-        cell_of[i] = static_cast<std::uint32_t>(c);
-        ++cell_start_[c + 1];
-    }
-    for (std::size_t c = 0; c < cell_count(); ++c)
-        cell_start_[c + 1] += cell_start_[c];
-    std::vector<std::uint32_t> next(cell_start_.begin(), cell_start_.end() - 1);
+    // Stable, so each cell lists its points by increasing index.
+    BucketTable table = BucketTable::of_points(cells_, points);
+    cell_start_ = std::move(table.start);
+    index_ = std::move(table.items);
     xs_.resize(points.size());
     ys_.resize(points.size());
-    index_.resize(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        const std::uint32_t k = next[cell_of[i]]++;
-        xs_[k] = points[i].x();
-        ys_[k] = points[i].y();
-        index_[k] = static_cast<std::uint32_t>(i);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        xs_[k] = points[index_[k]].x();
+        ys_[k] = points[index_[k]].y();
     }
 }
 
@@ -90,19 +59,9 @@ double PointGrid::slack(const Eigen::Vector2d& q, double reach) const {
     return kRelativeSlack * (scale_ + std::abs(q.x()) + std::abs(q.y()) + reach);
 }
 
-PointGrid::CellBox PointGrid::cells_within(const Eigen::Vector2d& q, double radius) const {
-    constexpr CellBox kNoCells{0, -1, 0, -1};
-    if (!(radius >= 0.0)) return kNoCells;
-    const double reach = radius + slack(q, radius);
-    // Floors in double first: q may be far enough away that the cell numbers overflow an int.
-    const Eigen::Vector2d lo = ((q.array() - reach).matrix() - origin_) * inv_cell_size_;
-    const Eigen::Vector2d hi = ((q.array() + reach).matrix() - origin_) * inv_cell_size_;
-    const double x0 = std::floor(lo.x()), x1 = std::floor(hi.x());
-    const double y0 = std::floor(lo.y()), y1 = std::floor(hi.y());
-    // Written so that NaN lands in the empty case.
-    if (!(x0 <= nx_ - 1 && x1 >= 0.0 && y0 <= ny_ - 1 && y1 >= 0.0)) return kNoCells;
-    return {x0 < 0.0 ? 0 : static_cast<int>(x0), x1 > nx_ - 1 ? nx_ - 1 : static_cast<int>(x1),
-            y0 < 0.0 ? 0 : static_cast<int>(y0), y1 > ny_ - 1 ? ny_ - 1 : static_cast<int>(y1)};
+CellBox PointGrid::cells_within(const Eigen::Vector2d& q, double radius) const {
+    if (!(radius >= 0.0)) return {0, -1, 0, -1};
+    return cells_.cells_within(q, radius + slack(q, radius));
 }
 
 namespace {
@@ -140,9 +99,8 @@ struct BestTwo {
 
 template <class Best>
 void PointGrid::scan_row(const Eigen::Vector2d& q, int y, int x0, int x1, Best& best) const {
-    const std::size_t row = static_cast<std::size_t>(y) * nx_;
-    const std::uint32_t end = cell_start_[row + x1 + 1];
-    for (std::uint32_t k = cell_start_[row + x0]; k < end; ++k) {
+    const std::uint32_t end = cell_start_[cells_.key(x1, y) + 1];
+    for (std::uint32_t k = cell_start_[cells_.key(x0, y)]; k < end; ++k) {
         const double dx = xs_[k] - q.x(), dy = ys_[k] - q.y();
         const double d2 = dx * dx + dy * dy;
         if (d2 <= best.worst()) best.offer({index_[k], d2});
@@ -164,41 +122,16 @@ std::pair<PointGrid::Neighbour, PointGrid::Neighbour> PointGrid::nearest_two(
 
 template <class Best>
 void PointGrid::search_rings(const Eigen::Vector2d& q, Best& best) const {
-    // Rings of cells around q's cell, clamped into the grid when q lies outside. After ring r
-    // every unvisited point lies in one of four blocks: left or right of the visited square
-    // (spanning the grid's height), or below or above it (spanning the square's columns, which
-    // reach the grid's edge on q's side). Once the nearest block is farther than the best
-    // point, no unvisited point can be closer. Equality keeps searching, so that ties resolve
-    // to the lowest index whatever the cell layout. Blocks are widened by the rounding
-    // tolerance so that the bound stays a lower bound.
-    const Eigen::Vector2d u = (q - origin_) * inv_cell_size_;
-    const int cx = clamp_cell(u.x(), nx_), cy = clamp_cell(u.y(), ny_);
-    const double tol = slack(q, 0.0);
-    const double s = cell_size_;
-    // Distance from q to the grid's extent along each axis, zero inside it.
-    const double gx = gap(q.x(), origin_.x() - tol, origin_.x() + nx_ * s + tol);
-    const double gy = gap(q.y(), origin_.y() - tol, origin_.y() + ny_ * s + tol);
-    constexpr double kInf = std::numeric_limits<double>::infinity();
+    // Rings of cells around q's cell, clamped into the grid when q lies outside, until the
+    // nearest unvisited cell is farther than the best point. Equality keeps searching, so that
+    // ties resolve to the lowest index whatever the cell layout.
+    const Eigen::Vector2i c = cells_.cell_of(q);
+    const int nx = cells_.nx(), ny = cells_.ny();
+    const OutsideBound outside(cells_, q, slack(q, 0.0));
     for (int r = 0;; ++r) {
-        const int x0 = std::max(cx - r, 0), x1 = std::min(cx + r, nx_ - 1);
-        if (cy - r >= 0) scan_row(q, cy - r, x0, x1, best);
-        if (r > 0 && cy + r < ny_) scan_row(q, cy + r, x0, x1, best);
-        // The ring's columns, when inside the grid (else a tall grid would cost r per ring).
-        if (r > 0 && (cx - r >= 0 || cx + r < nx_)) {
-            for (int y = std::max(cy - r + 1, 0); y <= std::min(cy + r - 1, ny_ - 1); ++y) {
-                if (cx - r >= 0) scan_row(q, y, cx - r, cx - r, best);
-                if (cx + r < nx_) scan_row(q, y, cx + r, cx + r, best);
-            }
-        }
-        const auto beyond = [](double d) { return d > 0.0 ? d * d : 0.0; };
-        const double left = cx - r > 0 ? beyond(q.x() - (origin_.x() + (cx - r) * s) - tol) : kInf;
-        const double right =
-            cx + r + 1 < nx_ ? beyond(origin_.x() + (cx + r + 1) * s - tol - q.x()) : kInf;
-        const double below = cy - r > 0 ? beyond(q.y() - (origin_.y() + (cy - r) * s) - tol) : kInf;
-        const double above =
-            cy + r + 1 < ny_ ? beyond(origin_.y() + (cy + r + 1) * s - tol - q.y()) : kInf;
-        const double bound =
-            std::min(std::min(left, right) + gy * gy, std::min(below, above) + gx * gx);
+        for_each_ring_run(c.x(), c.y(), r, nx, ny,
+                          [&](int y, int x0, int x1) { scan_row(q, y, x0, x1, best); });
+        const double bound = outside.squared(ring_box(c.x(), c.y(), r, nx, ny));
         // Once everything is visited the bound is +inf (and best.worst() may be too).
         if (bound > best.worst() || std::isinf(bound)) return;
     }

@@ -3,31 +3,32 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "samplemap/reducers/grid_sampling.h"
+#include "samplemap/geometry/cell_bucketing.h"
 #include "samplemap/geometry/ray_casting.h"
+#include "samplemap/reducers/grid_sampling.h"
 
 namespace samplemap {
 namespace {
 
-// Which cells are tallied: a bitmap over their bounding box rejects the (many) free cells a
-// beam crosses at the cost of one bit each; a sorted key list finds a tallied cell's slot.
+// Which cells are tallied: a bitmap over their bounding box (keyed as in cell_bucketing.h)
+// rejects the (many) free cells a beam crosses at the cost of one bit each; a sorted key list
+// finds a tallied cell's slot.
 class CellIndex {
   public:
     explicit CellIndex(const std::vector<Eigen::Vector2i>& cells) {
         if (cells.empty()) return;
-        lo_ = hi_ = cells.front();
+        Eigen::Vector2i lo = cells.front(), hi = cells.front();
         for (const auto& c : cells) {
-            lo_ = lo_.cwiseMin(c);
-            hi_ = hi_.cwiseMax(c);
+            lo = lo.cwiseMin(c);
+            hi = hi.cwiseMax(c);
         }
-        width_ = static_cast<std::uint64_t>(hi_.x() - lo_.x()) + 1;
-        const std::uint64_t height = static_cast<std::uint64_t>(hi_.y() - lo_.y()) + 1;
-        if (width_ * height > (std::uint64_t{1} << 36))
+        range_ = CellRange::spanning(lo, hi);
+        if (range_.size() > (std::uint64_t{1} << 36))
             throw std::invalid_argument("occupancy grid: resolution too fine for the map's extent");
-        bits_.assign((width_ * height + 63) / 64, 0);
+        bits_.assign((range_.size() + 63) / 64, 0);
         keys_.reserve(cells.size());
         for (std::size_t i = 0; i < cells.size(); ++i) {
-            const std::uint64_t k = key(cells[i]);
+            const std::uint64_t k = range_.key(cells[i]);
             bits_[k / 64] |= std::uint64_t{1} << (k % 64);
             keys_.push_back({k, i});
         }
@@ -36,9 +37,8 @@ class CellIndex {
 
     /// Slot of the cell in the constructor's list, or -1 when it is not tallied.
     std::int64_t find(const Eigen::Vector2i& c) const {
-        if (keys_.empty() || (c.array() < lo_.array()).any() || (c.array() > hi_.array()).any())
-            return -1;
-        const std::uint64_t k = key(c);
+        if (keys_.empty() || !range_.contains(c)) return -1;
+        const std::uint64_t k = range_.key(c);
         if (!(bits_[k / 64] >> (k % 64) & 1)) return -1;
         const auto it =
             std::lower_bound(keys_.begin(), keys_.end(), std::make_pair(k, std::size_t{0}));
@@ -46,13 +46,7 @@ class CellIndex {
     }
 
   private:
-    std::uint64_t key(const Eigen::Vector2i& c) const {
-        return static_cast<std::uint64_t>(c.y() - lo_.y()) * width_ +
-               static_cast<std::uint64_t>(c.x() - lo_.x());
-    }
-
-    Eigen::Vector2i lo_, hi_;
-    std::uint64_t width_ = 0;
+    CellRange range_;
     std::vector<std::uint64_t> bits_;
     std::vector<std::pair<std::uint64_t, std::size_t>> keys_;
 };

@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "samplemap/geometry/cell_bucketing.h"
+
 namespace samplemap {
 
 /// Dense grid of square cells in CSR layout: the points are copied into cell order (row-major
@@ -39,8 +41,8 @@ class PointGrid {
     std::size_t size() const { return index_.size(); }
     bool empty() const { return index_.empty(); }
     /// The cell size in use: the requested one, or larger if the cell cap required it.
-    double cell_size() const { return cell_size_; }
-    std::size_t cell_count() const { return static_cast<std::size_t>(nx_) * ny_; }
+    double cell_size() const { return cells_.cell_size(); }
+    std::size_t cell_count() const { return cells_.cell_count(); }
 
     /// The point nearest to q, exact; of equidistant points the one with the lowest index.
     /// q may lie anywhere, also far outside the points' bounding box. On an empty grid returns
@@ -68,9 +70,8 @@ class PointGrid {
     void for_each_candidate(const Eigen::Vector2d& q, double radius, F&& f) const {
         const CellBox box = cells_within(q, radius);
         for (int y = box.y0; y <= box.y1; ++y) {
-            const std::size_t row = static_cast<std::size_t>(y) * nx_;
-            const std::uint32_t end = cell_start_[row + box.x1 + 1];
-            for (std::uint32_t k = cell_start_[row + box.x0]; k < end; ++k) {
+            const std::uint32_t end = cell_start_[cells_.key(box.x1, y) + 1];
+            for (std::uint32_t k = cell_start_[cells_.key(box.x0, y)]; k < end; ++k) {
                 const double dx = xs_[k] - q.x(), dy = ys_[k] - q.y();
                 f(static_cast<std::size_t>(index_[k]), dx * dx + dy * dy);
             }
@@ -78,11 +79,6 @@ class PointGrid {
     }
 
   private:
-    /// An inclusive range of cells; empty when x0 > x1 or y0 > y1.
-    struct CellBox {
-        int x0, x1, y0, y1;
-    };
-
     /// The cells that can hold a point within radius of q, clipped to the grid.
     CellBox cells_within(const Eigen::Vector2d& q, double radius) const;
     /// Tolerance, in metres, for rounding in the cell arithmetic around q and `reach` metres
@@ -95,11 +91,8 @@ class PointGrid {
     template <class Best>
     void search_rings(const Eigen::Vector2d& q, Best& best) const;
 
-    Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();  ///< lower-left corner of cell (0, 0)
-    double cell_size_ = 1.0;
-    double inv_cell_size_ = 1.0;
+    CellGrid cells_;      ///< from the lower-left corner of the points' bounding box
     double scale_ = 0.0;  ///< magnitude of the grid's coordinates, for slack()
-    int nx_ = 1, ny_ = 1;
     std::vector<std::uint32_t> cell_start_;  ///< nx·ny + 1 offsets into xs_, ys_, index_
     std::vector<double> xs_, ys_;            ///< the points' coordinates, in cell order
     std::vector<std::uint32_t> index_;       ///< their indices in the input, in cell order
