@@ -11,6 +11,8 @@
 
 #include "evaluation/mixture_neighbourhood.h"
 #include "samplemap/geometry/bounding_box.h"
+#include "samplemap/geometry/cell_bucketing.h"
+#include "samplemap/geometry/cell_groups.h"
 #include "samplemap/geometry/point_grid.h"
 #include "samplemap/optimisers/snapping.h"
 
@@ -80,7 +82,8 @@ class Random {
 
 /// The model's points in a grid of cells over the samples' bounding box (model points are
 /// samples, so they never leave it); each cell an unordered list that an insertion appends to
-/// and a removal fills from its end. The dynamic counterpart of PointGrid, for the moves.
+/// and a removal fills from its end. The dynamic counterpart of PointGrid, for the moves: the
+/// cells and their walk are the shared ones (cell_bucketing.h), only the lists are its own.
 class ModelGrid {
   public:
     ModelGrid(const std::vector<Eigen::Vector2d>& samples, double cell_size) : samples_(samples) {
@@ -91,21 +94,16 @@ class ModelGrid {
         // no memory.
         const double cap = static_cast<double>(
             std::max(PointGrid::kMinCellCap, PointGrid::kCellsPerPoint * samples.size()));
-        cell_size_ = std::max({cell_size, std::sqrt(extent.x() * extent.y() / cap),
-                               extent.maxCoeff() / cap, std::numeric_limits<double>::min()});
-        inv_cell_size_ = 1.0 / cell_size_;
-        origin_ = lo;
-        nx_ = static_cast<int>(extent.x() * inv_cell_size_) + 1;
-        ny_ = static_cast<int>(extent.y() * inv_cell_size_) + 1;
-        slack_ =
-            kRelativeSlack * (lo.cwiseAbs().maxCoeff() + hi.cwiseAbs().maxCoeff() + cell_size_);
-        cells_.resize(static_cast<std::size_t>(nx_) * ny_);
+        const double s = std::max({cell_size, std::sqrt(extent.x() * extent.y() / cap),
+                                   extent.maxCoeff() / cap, std::numeric_limits<double>::min()});
+        const double inv = 1.0 / s;
+        grid_ = CellGrid(lo, s, static_cast<int>(extent.x() * inv) + 1,
+                         static_cast<int>(extent.y() * inv) + 1);
+        slack_ = kRelativeSlack * (lo.cwiseAbs().maxCoeff() + hi.cwiseAbs().maxCoeff() + s);
+        cells_.resize(grid_.cell_count());
         cell_of_.resize(samples.size());
-        for (std::size_t s = 0; s < samples.size(); ++s) {
-            const Eigen::Vector2d u = (samples[s] - origin_) * inv_cell_size_;
-            cell_of_[s] = static_cast<std::uint32_t>(
-                static_cast<std::size_t>(clamp(u.y(), ny_)) * nx_ + clamp(u.x(), nx_));
-        }
+        for (std::size_t i = 0; i < samples.size(); ++i)
+            cell_of_[i] = static_cast<std::uint32_t>(grid_.key_of(samples[i]));
     }
 
     void insert(SampleIndex s) {
@@ -121,17 +119,13 @@ class ModelGrid {
     }
 
     /// Calls f(index, squared distance) for every model point in the cells that can hold
-    /// points within radius of q.
+    /// points within radius of q, a sample.
     template <class F>
     void for_each_candidate(const Eigen::Vector2d& q, double radius, F&& f) const {
-        const double reach = radius + slack_ + kRelativeSlack * radius;
-        const int x0 = clamp((q.x() - reach - origin_.x()) * inv_cell_size_, nx_);
-        const int x1 = clamp((q.x() + reach - origin_.x()) * inv_cell_size_, nx_);
-        const int y0 = clamp((q.y() - reach - origin_.y()) * inv_cell_size_, ny_);
-        const int y1 = clamp((q.y() + reach - origin_.y()) * inv_cell_size_, ny_);
-        for (int y = y0; y <= y1; ++y)
-            for (int x = x0; x <= x1; ++x)
-                for (const Entry& e : cells_[static_cast<std::size_t>(y) * nx_ + x])
+        const CellBox box = grid_.cells_within(q, radius + slack_ + kRelativeSlack * radius);
+        for (int y = box.y0; y <= box.y1; ++y)
+            for (int x = box.x0; x <= box.x1; ++x)
+                for (const Entry& e : cells_[grid_.key(x, y)])
                     f(e.index, squared_distance({e.x, e.y}, q));
     }
 
@@ -139,37 +133,21 @@ class ModelGrid {
     /// empty and q must lie in the samples' bounding box. Rings of cells around q's cell until
     /// no unvisited cell can hold a nearer point.
     std::pair<SampleIndex, double> nearest(const Eigen::Vector2d& q) const {
-        const Eigen::Vector2d u = (q - origin_) * inv_cell_size_;
-        const int cx = clamp(u.x(), nx_), cy = clamp(u.y(), ny_);
+        const Eigen::Vector2i c = grid_.cell_of(q);
+        const int nx = grid_.nx(), ny = grid_.ny();
         std::pair<SampleIndex, double> best{kNone, std::numeric_limits<double>::infinity()};
-        const auto scan = [&](int x, int y) {
-            for (const Entry& e : cells_[static_cast<std::size_t>(y) * nx_ + x]) {
-                const double d2 = squared_distance({e.x, e.y}, q);
-                if (d2 < best.second) best = {e.index, d2};
-            }
+        const auto scan = [&](int y, int x0, int x1) {
+            for (int x = x0; x <= x1; ++x)
+                for (const Entry& e : cells_[grid_.key(x, y)]) {
+                    const double d2 = squared_distance({e.x, e.y}, q);
+                    if (d2 < best.second) best = {e.index, d2};
+                }
         };
-        constexpr double kInf = std::numeric_limits<double>::infinity();
+        const OutsideBound outside(grid_, q, slack_);
         for (int r = 0;; ++r) {
-            const int x0 = std::max(cx - r, 0), x1 = std::min(cx + r, nx_ - 1);
-            const int y0 = std::max(cy - r, 0), y1 = std::min(cy + r, ny_ - 1);
-            for (int x = x0; x <= x1; ++x) {
-                if (cy - r >= 0) scan(x, cy - r);
-                if (r > 0 && cy + r < ny_) scan(x, cy + r);
-            }
-            for (int y = std::max(cy - r + 1, 0); y <= std::min(cy + r - 1, ny_ - 1); ++y) {
-                if (r > 0 && cx - r >= 0) scan(cx - r, y);
-                if (r > 0 && cx + r < nx_) scan(cx + r, y);
-            }
-            // Every unvisited cell lies beyond one of the four sides of the visited block.
-            const double s = cell_size_;
-            const double gap =
-                std::min(std::min(x0 > 0 ? q.x() - (origin_.x() + x0 * s) : kInf,
-                                  x1 < nx_ - 1 ? origin_.x() + (x1 + 1) * s - q.x() : kInf),
-                         std::min(y0 > 0 ? q.y() - (origin_.y() + y0 * s) : kInf,
-                                  y1 < ny_ - 1 ? origin_.y() + (y1 + 1) * s - q.y() : kInf));
-            if (std::isinf(gap)) return best;
-            const double bound = std::max(gap - slack_, 0.0);
-            if (best.second <= bound * bound) return best;
+            for_each_ring_run(c.x(), c.y(), r, nx, ny, scan);
+            const double bound = outside.squared(ring_box(c.x(), c.y(), r, nx, ny));
+            if (std::isinf(bound) || best.second <= bound) return best;
         }
     }
 
@@ -179,19 +157,11 @@ class ModelGrid {
         SampleIndex index;
     };
 
-    /// The cell of coordinate u (in cells from the origin), clamped to [0, n).
-    static int clamp(double u, int n) {
-        if (!(u >= 0.0)) return 0;
-        if (u >= n - 1) return n - 1;
-        return static_cast<int>(u);
-    }
-
     const std::vector<Eigen::Vector2d>& samples_;
-    Eigen::Vector2d origin_;
-    double cell_size_, inv_cell_size_, slack_;
-    int nx_, ny_;
+    CellGrid grid_;
+    double slack_;
     std::vector<std::vector<Entry>> cells_;
-    std::vector<std::uint32_t> cell_of_;  ///< per sample, the cell it falls in
+    std::vector<std::uint32_t> cell_of_;  ///< per sample, the key of the cell it falls in
 };
 
 /// The samples sorted by the rows and columns of a grid of `cell_size`, so that samples near
@@ -203,26 +173,15 @@ struct SpatialOrder {
 };
 
 SpatialOrder spatial_order(const std::vector<Eigen::Vector2d>& samples, double cell_size) {
-    const Eigen::Vector2d lo = bounding_box(samples).lo;
-    struct Key {
-        double row, column;
-        SampleIndex index;
-    };
-    std::vector<Key> keys(samples.size());
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-        const Eigen::Vector2d u = (samples[i] - lo) / cell_size;
-        keys[i] = {std::floor(u.y()), std::floor(u.x()), static_cast<SampleIndex>(i)};
-    }
-    std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
-        return std::tie(a.row, a.column, a.index) < std::tie(b.row, b.column, b.index);
-    });
     SpatialOrder order;
+    if (samples.empty()) return order;
+    // Row-major cells from the bounding box's corner, each by increasing index.
+    const CellGroups groups =
+        group_by_cell(samples, GridFrame{cell_size, bounding_box(samples).lo});
+    order.original = groups.members;
     order.points.reserve(samples.size());
-    order.original.reserve(samples.size());
-    for (const Key& key : keys) {
-        order.points.push_back(samples[key.index]);
-        order.original.push_back(key.index);
-    }
+    for (const SampleIndex s : order.original)
+        order.points.push_back(samples[s]);
     return order;
 }
 
