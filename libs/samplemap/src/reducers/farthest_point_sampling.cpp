@@ -1,6 +1,7 @@
 #include "samplemap/reducers/farthest_point_sampling.h"
 
 #include "samplemap/geometry/bounding_box.h"
+#include "samplemap/geometry/cell_bucketing.h"
 
 #include <algorithm>
 #include <cmath>
@@ -63,20 +64,12 @@ class Tournament {
 
 // The samples bucketed on a grid, stored contiguously bucket by bucket for cache locality.
 struct Buckets {
-    double cell = 1.0;
-    Eigen::Vector2d origin;
-    int nx = 1, ny = 1;
+    CellGrid grid;
     std::vector<std::uint32_t> start;     // bucket b holds slots start[b] .. start[b+1]
     std::vector<Eigen::Vector2d> xy;      // per slot
     std::vector<SampleIndex> index;       // per slot: the sample's index
     std::vector<double> d2;               // per slot: squared distance to the model
     std::vector<Eigen::Vector2d> lo, hi;  // per bucket: bounding box of its samples
-
-    Eigen::Vector2i cell_of(const Eigen::Vector2d& p) const {
-        const Eigen::Vector2d q = (p - origin) / cell;
-        return {std::clamp(static_cast<int>(std::floor(q.x())), 0, nx - 1),
-                std::clamp(static_cast<int>(std::floor(q.y())), 0, ny - 1)};
-    }
 };
 
 Buckets make_buckets(const std::vector<Eigen::Vector2d>& points, double cell_size, std::size_t k) {
@@ -88,41 +81,28 @@ Buckets make_buckets(const std::vector<Eigen::Vector2d>& points, double cell_siz
     // evenly, times 0.6·√(n/k) within [1, 4], as the final model spacing shrinks with √k.
     // Never more than ~4n buckets, whatever the caller asked for.
     const double spread = std::clamp(0.6 * std::sqrt(n / static_cast<double>(k)), 1.0, 4.0);
-    b.cell = cell_size > 0 ? cell_size : spread * cell_size_for(points, 4.0);
+    double cell = cell_size > 0 ? cell_size : spread * cell_size_for(points, 4.0);
     const auto grid_size = [&](double extent_axis) {
-        return static_cast<int>(std::min(std::floor(extent_axis / b.cell), 4.0 * n + 16.0)) + 1;
+        return static_cast<int>(std::min(std::floor(extent_axis / cell), 4.0 * n + 16.0)) + 1;
     };
     while (static_cast<double>(grid_size(extent.x())) * grid_size(extent.y()) > 4.0 * n + 16.0)
-        b.cell *= 2.0;
-    b.origin = box.lo;
-    b.nx = grid_size(extent.x());
-    b.ny = grid_size(extent.y());
+        cell *= 2.0;
+    b.grid = CellGrid(box.lo, cell, grid_size(extent.x()), grid_size(extent.y()));
 
-    const std::size_t buckets = static_cast<std::size_t>(b.nx) * static_cast<std::size_t>(b.ny);
-    std::vector<std::uint32_t> bucket_of(points.size());
-    b.start.assign(buckets + 1, 0);
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        const Eigen::Vector2i c = b.cell_of(points[i]);
-        bucket_of[i] = static_cast<std::uint32_t>(c.y() * b.nx + c.x());
-        ++b.start[bucket_of[i] + 1];
-    }
-    for (std::size_t k = 0; k < buckets; ++k)
-        b.start[k + 1] += b.start[k];
-    std::vector<std::uint32_t> fill(b.start.begin(), b.start.end() - 1);
+    BucketTable table = BucketTable::of_points(b.grid, points);
+    b.start = std::move(table.start);
+    b.index = std::move(table.items);
     b.xy.resize(points.size());
-    b.index.resize(points.size());
+    for (std::size_t slot = 0; slot < points.size(); ++slot)
+        b.xy[slot] = points[b.index[slot]];
     b.d2.assign(points.size(), kInf);
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        const std::uint32_t slot = fill[bucket_of[i]]++;
-        b.xy[slot] = points[i];
-        b.index[slot] = static_cast<SampleIndex>(i);
-    }
+    const std::size_t buckets = b.grid.cell_count();
     b.lo.assign(buckets, Eigen::Vector2d::Constant(kInf));
     b.hi.assign(buckets, Eigen::Vector2d::Constant(-kInf));
-    for (std::size_t k = 0; k < buckets; ++k)
-        for (std::uint32_t s = b.start[k]; s < b.start[k + 1]; ++s) {
-            b.lo[k] = b.lo[k].cwiseMin(b.xy[s]);
-            b.hi[k] = b.hi[k].cwiseMax(b.xy[s]);
+    for (std::size_t c = 0; c < buckets; ++c)
+        for (std::uint32_t s = b.start[c]; s < b.start[c + 1]; ++s) {
+            b.lo[c] = b.lo[c].cwiseMin(b.xy[s]);
+            b.hi[c] = b.hi[c].cwiseMax(b.xy[s]);
         }
     return b;
 }
@@ -180,13 +160,11 @@ FarthestPointResult farthest_point_sampling(const std::vector<Eigen::Vector2d>& 
         // Only samples closer to p than to the model change, and none is farther than radius2
         // from the model, so only buckets within that radius of p are visited.
         const double r = std::sqrt(radius2);
-        const Eigen::Vector2i lo =
-            std::isfinite(r) ? b.cell_of(p.array() - r) : Eigen::Vector2i(0, 0);
-        const Eigen::Vector2i hi =
-            std::isfinite(r) ? b.cell_of(p.array() + r) : Eigen::Vector2i(b.nx - 1, b.ny - 1);
-        for (int y = lo.y(); y <= hi.y(); ++y) {
-            for (int x = lo.x(); x <= hi.x(); ++x) {
-                const std::size_t bucket = static_cast<std::size_t>(y) * b.nx + x;
+        const CellBox near = std::isfinite(r) ? b.grid.cells_within(p, r)
+                                              : CellBox{0, b.grid.nx() - 1, 0, b.grid.ny() - 1};
+        for (int y = near.y0; y <= near.y1; ++y) {
+            for (int x = near.x0; x <= near.x1; ++x) {
+                const std::size_t bucket = b.grid.key(x, y);
                 const std::uint32_t first = b.start[bucket], last = b.start[bucket + 1];
                 if (first == last) continue;
                 // |x − p|² over the bucket is at least the squared distance to the bucket's
