@@ -38,3 +38,13 @@ endif()
 add_executable(localisation_data localisation_data.cpp)
 target_link_libraries(localisation_data PRIVATE samplemap::samplemap)
 samplemap_warnings(localisation_data)
+
+# PointGrid next to nanoflann's and FLANN's k-d trees, checked to agree before it is timed. Both
+# are header libraries used here only (scripts/setup installs them); the library links neither.
+find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
+find_path(FLANN_INCLUDE_DIR flann/flann.hpp REQUIRED)
+find_library(LZ4_LIBRARY lz4 REQUIRED)  # FLANN's headers call it (Debian 12 builds it with lz4)
+samplemap_benchmark(spatial_index_bench)
+target_include_directories(spatial_index_bench SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR}
+                                                              ${FLANN_INCLUDE_DIR})
+target_link_libraries(spatial_index_bench PRIVATE ${LZ4_LIBRARY})
