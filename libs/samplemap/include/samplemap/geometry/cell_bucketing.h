@@ -198,18 +198,21 @@ struct CellRange {
                 static_cast<std::uint64_t>(hi.y() - lo.y()) + 1};
     }
     std::uint64_t size() const { return width * height; }
+    /// One unsigned comparison an axis: a cell below lo wraps around to a huge offset.
     bool contains(const Eigen::Vector2i& c) const {
-        const std::int64_t dx = std::int64_t{c.x()} - lo.x(), dy = std::int64_t{c.y()} - lo.y();
-        return dx >= 0 && dy >= 0 && static_cast<std::uint64_t>(dx) < width &&
-               static_cast<std::uint64_t>(dy) < height;
+        return offset(c.x(), lo.x()) < width && offset(c.y(), lo.y()) < height;
     }
     /// c must be contained.
     std::uint64_t key(const Eigen::Vector2i& c) const {
-        return static_cast<std::uint64_t>(c.y() - lo.y()) * width +
-               static_cast<std::uint64_t>(c.x() - lo.x());
+        return offset(c.y(), lo.y()) * width + offset(c.x(), lo.x());
     }
     Eigen::Vector2i cell(std::uint64_t key) const {
         return lo + Eigen::Vector2i(static_cast<int>(key % width), static_cast<int>(key / width));
+    }
+
+  private:
+    static std::uint64_t offset(int c, int from) {
+        return static_cast<std::uint64_t>(std::int64_t{c} - from);
     }
 };
 
