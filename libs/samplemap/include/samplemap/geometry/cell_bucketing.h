@@ -47,7 +47,6 @@ class CellGrid {
 
     const Eigen::Vector2d& origin() const { return origin_; }
     double cell_size() const { return cell_size_; }
-    double inverse_cell_size() const { return inv_cell_size_; }
     int nx() const { return nx_; }
     int ny() const { return ny_; }
     std::size_t cell_count() const { return static_cast<std::size_t>(nx_) * ny_; }
@@ -63,8 +62,8 @@ class CellGrid {
         return key(c.x(), c.y());
     }
 
-    /// The cells that meet the square of half-side `reach` around q, clipped to the grid;
-    /// empty if it misses the grid (or reach is negative or NaN).
+    /// The cells that meet the square of half-side `reach` >= 0 around q, clipped to the grid;
+    /// empty if it misses the grid or q is NaN.
     CellBox cells_within(const Eigen::Vector2d& q, double reach) const {
         constexpr CellBox kNoCells{0, -1, 0, -1};
         // Floors in double first: q may be far enough away that the cell numbers overflow an
