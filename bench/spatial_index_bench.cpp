@@ -175,7 +175,9 @@ std::size_t flann_within(const FlannIndex& index, const Points& queries, double 
     // above r², then keep d² <= r² as the grid does.
     const double r2 = r * r;
     const float radius = std::nextafter(static_cast<float>(r2), 2.0f * static_cast<float>(r2));
-    index.radiusSearch(flann_matrix(queries), ids, d2, radius, search_params(index));
+    flann::SearchParams params = search_params(index);
+    params.sorted = false;  // only counted
+    index.radiusSearch(flann_matrix(queries), ids, d2, radius, params);
     std::size_t count = 0;
     for (const auto& row : d2)
         for (const double d : row)
