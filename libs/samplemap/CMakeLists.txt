@@ -28,6 +28,7 @@ set(core_sources
   src/geometry/projection.cpp
   src/evaluation/dataset_stats.cpp
   src/evaluation/likelihood.cpp
+  src/evaluation/memory.cpp
   src/evaluation/mixture_neighbourhood.cpp
   src/evaluation/model_size.cpp
   src/evaluation/squared_error.cpp

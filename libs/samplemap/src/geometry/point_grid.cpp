@@ -204,4 +204,10 @@ void PointGrid::search_rings(const Eigen::Vector2d& q, Best& best) const {
     }
 }
 
+std::size_t PointGrid::heap_bytes() const {
+    return cell_start_.capacity() * sizeof(std::uint32_t) +
+           (xs_.capacity() + ys_.capacity()) * sizeof(double) +
+           index_.capacity() * sizeof(std::uint32_t);
+}
+
 }  // namespace samplemap

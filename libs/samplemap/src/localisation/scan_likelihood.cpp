@@ -121,6 +121,11 @@ std::size_t ScanLikelihood::lattice_bytes() const {
     return lattice_.size() * sizeof(float) + tile_offset_.size() * sizeof(std::uint32_t);
 }
 
+std::size_t ScanLikelihood::memory_bytes() const {
+    return sizeof(*this) + grid_.heap_bytes() + lattice_.capacity() * sizeof(float) +
+           tile_offset_.capacity() * sizeof(std::uint32_t);
+}
+
 double ScanLikelihood::exact_log_density(const Eigen::Vector2d& x) const {
     return std::log(density(x));
 }

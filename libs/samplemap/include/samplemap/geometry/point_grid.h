@@ -41,6 +41,8 @@ class PointGrid {
     /// The cell size in use: the requested one, or larger if the cell cap required it.
     double cell_size() const { return cell_size_; }
     std::size_t cell_count() const { return static_cast<std::size_t>(nx_) * ny_; }
+    /// Heap bytes the grid holds: its offsets, coordinates and indices (capacity, not size).
+    std::size_t heap_bytes() const;
 
     /// The point nearest to q, exact; of equidistant points the one with the lowest index.
     /// q may lie anywhere, also far outside the points' bounding box. On an empty grid returns

@@ -78,6 +78,9 @@ class ScanLikelihood {
     double outlier_area() const { return area_; }
     /// Memory held by the lattice (0 without one).
     std::size_t lattice_bytes() const;
+    /// Every byte the model holds: the object, its bucket grid over the map points and the
+    /// lattice, what a localiser using this map keeps in memory besides the points themselves.
+    std::size_t memory_bytes() const;
     bool has_lattice() const { return !tile_offset_.empty(); }
 
   private:
