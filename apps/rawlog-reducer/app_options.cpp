@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
@@ -137,6 +138,19 @@ LoadedInput load_input(const InputFlags& input, double max_range) {
                                                         samplemap::round_trip_decimal(max_range) +
                                                         " m");
     return loaded;
+}
+
+void warn_if_other_data(const std::string& map_path, const std::string& learned_from,
+                        std::uint64_t learned_samples, const std::string& input_path,
+                        std::size_t samples) {
+    if (learned_from.empty()) return;
+    const std::string input_name = std::filesystem::path(input_path).filename().string();
+    if (learned_from == input_name && learned_samples == samples) return;
+    std::fprintf(stderr,
+                 "rawlog-reducer: warning: %s was learned from %s (%llu samples), not from %s "
+                 "(%zu samples)\n",
+                 map_path.c_str(), learned_from.c_str(),
+                 static_cast<unsigned long long>(learned_samples), input_name.c_str(), samples);
 }
 
 bool same_file(const std::string& a, const std::string& b) {

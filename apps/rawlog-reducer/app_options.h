@@ -3,6 +3,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -77,6 +78,14 @@ struct LoadedInput {
 /// Reads the log and projects it (Eq. 2.1) with `max_range`. Throws InputError for bad input
 /// and for data without a single sample.
 LoadedInput load_input(const InputFlags& input, double max_range);
+
+/// Warns on stderr (not an error: a map may be compared with other data on purpose) when a
+/// map's fingerprint, the file name of the log it was learned from and that log's sample
+/// count, names other data than `input_path` with `samples` samples. Maps without a
+/// fingerprint (an empty name) pass.
+void warn_if_other_data(const std::string& map_path, const std::string& learned_from,
+                        std::uint64_t learned_samples, const std::string& input_path,
+                        std::size_t samples);
 
 /// True when paths `a` and `b` name the same file (or would, once created).
 bool same_file(const std::string& a, const std::string& b);

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
     rawlog_reducer::add_info_command(app);
     rawlog_reducer::add_reduce_command(app);
     rawlog_reducer::add_size_command(app);
+    rawlog_reducer::add_memory_command(app);
     try {
         app.parse(argc, argv);  // runs the chosen command's callback
         return 0;

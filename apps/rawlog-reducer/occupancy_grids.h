@@ -1,0 +1,47 @@
+// The occupancy grids the memory comparison measures (thesis Sec. 5.5) besides the thesis's
+// counting grid: MRPT's COccupancyGridMap2D and OctoMap's OcTree, each built from every scan
+// of a log the way their users build them, and measured as they are.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "samplemap/geometry/bounding_box.h"
+#include "samplemap/types.h"
+
+namespace rawlog_reducer {
+
+struct MrptGridMemory {
+    std::uint64_t cells_x = 0, cells_y = 0;  ///< getSizeX(), getSizeY() after every insertion
+    std::size_t cell_bytes = 0;              ///< cells × sizeof(cellType): the occupancy array
+    /// What the map object holds: the object itself, its cell array (capacity) and the
+    /// auxiliary grids (Voronoi diagram and its basis map, empty unless built).
+    std::size_t bytes = 0;
+    /// Its .gridmap.gz: the map serialised as MRPT archives it, gzipped at level 1, the default
+    /// of the CFileGZOutputStream MRPT's tools save grids with (done in memory here).
+    std::size_t file_bytes = 0;
+};
+
+/// A COccupancyGridMap2D at `resolution`, sized first to `box` (it grows as MRPT sees fit),
+/// with every scan inserted as a CObservation2DRangeScan at its robot pose; beams beyond
+/// `max_range` and no-return beams clear their first max_range metres (maxDistanceInsertion,
+/// considerInvalidRangesAsFreeSpace), as the counting model does.
+MrptGridMemory mrpt_grid_memory(const samplemap::ScanLog& log, const samplemap::BoundingBox& box,
+                                double resolution, double max_range);
+
+struct OctreeMemory {
+    std::size_t memory_bytes = 0;  ///< OcTree::memoryUsage()
+    std::size_t nodes = 0;         ///< OcTree::size()
+    std::size_t file_bytes = 0;    ///< its .bt file (writeBinary: maximum likelihood, pruned)
+};
+
+/// An OcTree at `resolution` with every scan inserted as a point cloud in the plane z = 0
+/// from the sensor's position, as insertPointCloud(cloud, origin, maxrange = max_range) inserts
+/// it: end-points within max_range are hits, longer and no-return beams clear their first
+/// max_range metres. The updates are tallied per voxel first (OctoMap's own ray keys, hit and
+/// miss log-odds and clamping) and the tree set from the result, the same tree in a tenth of
+/// the time; it needs 8 B per cell of a window reaching max_range around every sensor
+/// position for the tally.
+OctreeMemory octree_memory(const samplemap::ScanLog& log, double resolution, double max_range);
+
+}  // namespace rawlog_reducer
