@@ -23,6 +23,7 @@ set(core_sources
   src/io/log_format.cpp
   src/io/number_text.cpp
   src/io/output_files.cpp
+  src/io/point_file_reader.cpp
   src/geometry/cell_groups.cpp
   src/geometry/point_grid.cpp
   src/geometry/projection.cpp
