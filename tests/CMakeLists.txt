@@ -1,5 +1,7 @@
 find_package(GTest REQUIRED)
 find_package(EXPAT REQUIRED)  # reads back the SVG figures
+find_package(nlohmann_json 3 REQUIRED)  # reads the app's JSON reports
+find_package(octomap REQUIRED)  # builds the trees the memory report is checked against
 include(GoogleTest)
 
 # Real data is read in place, never copied: the shared datasets beside the checkout, or
@@ -10,7 +12,8 @@ set(SAMPLEMAP_TEST_DATA_DIR "${default_data_dir}" CACHE PATH "Folder holding car
 file(GLOB test_sources CONFIGURE_DEPENDS *_test.cpp)
 add_executable(samplemap_tests ${test_sources})
 target_link_libraries(samplemap_tests PRIVATE samplemap::samplemap samplemap::output ZLIB::ZLIB
-  PkgConfig::CAIRO EXPAT::EXPAT GTest::gtest_main)
+  PkgConfig::CAIRO EXPAT::EXPAT GTest::gtest_main nlohmann_json::nlohmann_json ${OCTOMAP_LIBRARIES})
+target_include_directories(samplemap_tests SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_compile_definitions(samplemap_tests PRIVATE
   SAMPLEMAP_TEST_DATA_DIR="${SAMPLEMAP_TEST_DATA_DIR}"
   RAWLOG_REDUCER_EXE="$<TARGET_FILE:rawlog-reducer>"
