@@ -67,7 +67,11 @@ class Lines {
         if (!next(line)) throw InputError::at(path_, number_ + 1, "file ends; expected " + what);
         return line;
     }
-    InputError error(const std::string& what) const { return InputError::at(path_, number_, what); }
+    InputError error(const std::string& what) const { return error_at(number_, what); }
+    InputError error_at(std::size_t line, const std::string& what) const {
+        return InputError::at(path_, line, what);
+    }
+    std::size_t number() const { return number_; }
     std::size_t offset() const { return offset_; }
 
   private:
@@ -82,6 +86,7 @@ struct Field {
     int size = 0;
     char type = 'F';
     std::uint64_t count = 1;
+    std::size_t line = 0;  ///< of the header that declares it, for errors
 };
 
 /// The fields of a point record, and where x and y are in it.
@@ -98,7 +103,7 @@ struct Record {
         for (const Field& f : fields) {
             if (f.name == "x" || f.name == "y") {
                 if (f.type != 'F' || (f.size != 4 && f.size != 8) || f.count != 1)
-                    throw lines.error(f.name + " must be one float or double value");
+                    throw lines.error_at(f.line, f.name + " must be one float or double value");
                 (f.name == "x" ? x_value : y_value) = values;
                 (f.name == "x" ? x_byte : y_byte) = bytes;
                 (f.name == "x" ? x_size : y_size) = f.size;
@@ -185,7 +190,7 @@ std::optional<Field> ply_scalar(std::string_view type, std::string_view name) {
                                  {{"float", "float32"}, 4, 'F'}, {{"double", "float64"}, 8, 'F'}};
     for (const Type& t : types)
         if (type == t.names[0] || type == t.names[1])
-            return Field{std::string(name), t.size, t.kind, 1};
+            return Field{std::string(name), t.size, t.kind, 1, 0};
     return std::nullopt;
 }
 
@@ -220,6 +225,7 @@ std::vector<Eigen::Vector2d> read_ply(std::string_view bytes, const std::string&
             const auto field = ply_scalar(w[1], w[2]);
             if (!field) throw lines.error("unknown property type " + quote(w[1]));
             elements.back().record.fields.push_back(*field);
+            elements.back().record.fields.back().line = lines.number();
         } else {
             throw lines.error("not a PLY header line: " + quote(line));
         }
@@ -279,7 +285,7 @@ std::vector<Eigen::Vector2d> read_pcd(std::string_view bytes, const std::string&
         if (w[0] == "VERSION" || w[0] == "VIEWPOINT") {
         } else if (w[0] == "FIELDS") {
             for (const std::string_view name : values)
-                record.fields.push_back({std::string(name), 0, 'F', 1});
+                record.fields.push_back({std::string(name), 0, 'F', 1, lines.number()});
         } else if (w[0] == "SIZE") {
             sizes = values;
         } else if (w[0] == "TYPE") {
