@@ -14,8 +14,9 @@ namespace rawlog_reducer {
 struct MrptGridMemory {
     std::uint64_t cells_x = 0, cells_y = 0;  ///< getSizeX(), getSizeY() after every insertion
     std::size_t cell_bytes = 0;              ///< cells × sizeof(cellType): the occupancy array
-    /// What the map object holds: the object itself, its cell array (capacity) and the
-    /// auxiliary grids (Voronoi diagram and its basis map, empty unless built).
+    /// What the map object holds: the object itself (840 B), its cell array (capacity) and its
+    /// Voronoi diagram (2 B per cell) and basis map (1 B per cell), which MRPT allocates at
+    /// 200 x 200 cells on construction (120 kB) even when they are never built.
     std::size_t bytes = 0;
     /// Its .gridmap.gz: the map serialised as MRPT archives it, gzipped at level 1, the default
     /// of the CFileGZOutputStream MRPT's tools save grids with (done in memory here).
