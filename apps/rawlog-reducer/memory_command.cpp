@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "occupancy_grids.h"
 #include "samplemap/evaluation/memory.h"
+#include "samplemap/io/input_error.h"
 #include "samplemap/io/number_text.h"
 #include "samplemap/io/output_files.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
@@ -116,6 +117,7 @@ MapMemory measure_map(const std::string& path, const LoadedInput& input) {
     map.loadFromFile(path);
     warn_if_other_data(path, map.input().name, map.input().samples, input.log.source,
                        input.samples.size());
+    if (map.points().empty()) throw samplemap::InputError::at(path, "the map has no points");
     MapMemory memory;
     memory.path = path;
     memory.points = map.points().size();
