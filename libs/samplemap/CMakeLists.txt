@@ -23,12 +23,14 @@ set(core_sources
   src/io/log_format.cpp
   src/io/number_text.cpp
   src/io/output_files.cpp
+  src/io/point_file_reader.cpp
   src/io/scan_checks.cpp
   src/geometry/cell_groups.cpp
   src/geometry/point_grid.cpp
   src/geometry/projection.cpp
   src/evaluation/dataset_stats.cpp
   src/evaluation/likelihood.cpp
+  src/evaluation/memory.cpp
   src/evaluation/mixture_neighbourhood.cpp
   src/evaluation/model_size.cpp
   src/evaluation/squared_error.cpp
