@@ -20,24 +20,13 @@ namespace {
 
 namespace fs = std::filesystem;
 using samplemap::mrpt_adapter::CSampleBasedMap;
+using samplemap::test::flag_of;
 using samplemap::test::parse_json;
 using samplemap::test::rawlog_reducer;
 using samplemap::test::scratch_dir;
+using samplemap::test::shell_quoted;
 using samplemap::test::slurp;
 using samplemap::test::write_file;
-
-std::string quoted(const std::string& text) {
-    std::string out = "'";
-    for (const char c : text)
-        out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
-
-std::string flag_of(const std::string& key) {
-    std::string flag = "--" + key;
-    std::replace(flag.begin(), flag.end(), '_', '-');
-    return flag;
-}
 
 /// Intel's first `scans` scans as a scratch CARMEN log, or "" when intel is absent.
 std::string intel_head(int scans) {
@@ -62,12 +51,12 @@ TEST(CliOptions, SeedBeyondADoubleRoundTripsExactly) {
     REQUIRE_INTEL(input);
     const std::string out = (scratch_dir() / "seed.samplemap").string();
     // 2^53 + 1: a double would make it 9007199254740992.
-    const auto run = rawlog_reducer("reduce " + quoted(input) +
+    const auto run = rawlog_reducer("reduce " + shell_quoted(input) +
                                     " --method fps --size 20 --seed 9007199254740993 -o " +
-                                    quoted(out) + " --json --quiet");
+                                    shell_quoted(out) + " --json --quiet");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     EXPECT_EQ(parse_json(run.out).at("options").at("seed"), "9007199254740993") << run.out;
-    const auto info = rawlog_reducer("info " + quoted(out) + " --json");
+    const auto info = rawlog_reducer("info " + shell_quoted(out) + " --json");
     ASSERT_EQ(info.exit_code, 0) << info.err;
     const auto described = parse_json(info.out);
     EXPECT_EQ(described.at("options").at("seed"), "9007199254740993") << info.out;
@@ -80,9 +69,9 @@ TEST(CliOptions, SeedBeyondADoubleRoundTripsExactly) {
 
     // The neighbouring seed is another seed: it is not rounded onto this one.
     const std::string other = (scratch_dir() / "other.samplemap").string();
-    ASSERT_EQ(rawlog_reducer("reduce " + quoted(input) +
-                             " --method fps --size 20 --seed 9007199254740992 -o " + quoted(other) +
-                             " --quiet")
+    ASSERT_EQ(rawlog_reducer("reduce " + shell_quoted(input) +
+                             " --method fps --size 20 --seed 9007199254740992 -o " +
+                             shell_quoted(other) + " --quiet")
                   .exit_code,
               0);
     CSampleBasedMap neighbour;
@@ -98,9 +87,9 @@ TEST(CliOptions, TheRecordedOptionsRemakeTheSameFile) {
         SCOPED_TRACE(method);
         const std::string a = (scratch_dir() / (method + "-a.samplemap")).string();
         const std::string b = (scratch_dir() / (method + "-b.samplemap")).string();
-        const auto made = rawlog_reducer("reduce " + quoted(input) + " --method " + method +
-                                         " --size 60 --optimise kmeans --seed 7 -o " + quoted(a) +
-                                         " --json --quiet");
+        const auto made = rawlog_reducer("reduce " + shell_quoted(input) + " --method " + method +
+                                         " --size 60 --optimise kmeans --seed 7 -o " +
+                                         shell_quoted(a) + " --json --quiet");
         ASSERT_EQ(made.exit_code, 0) << made.err;
         const auto reduced = parse_json(made.out);
         const std::string parameter = method == "ic" ? "radius_m" : "resolution_m";
@@ -108,7 +97,7 @@ TEST(CliOptions, TheRecordedOptionsRemakeTheSameFile) {
         EXPECT_EQ(reduced.at("target_size"), 60);
         EXPECT_GT(reduced.at("reducer_runs"), 1) << "no size search: " << made.out;
 
-        const auto info = rawlog_reducer("info " + quoted(a) + " --json");
+        const auto info = rawlog_reducer("info " + shell_quoted(a) + " --json");
         ASSERT_EQ(info.exit_code, 0) << info.err;
         const auto described = parse_json(info.out);
         // What the size search found is recorded, to the bit.
@@ -120,9 +109,9 @@ TEST(CliOptions, TheRecordedOptionsRemakeTheSameFile) {
         // The recorded options as flags make the same file again.
         std::string flags;
         for (const auto& [key, value] : described.at("options").items())
-            flags += " " + flag_of(key) + " " + quoted(value.get<std::string>());
-        const auto again =
-            rawlog_reducer("reduce " + quoted(input) + flags + " -o " + quoted(b) + " --quiet");
+            flags += " " + flag_of(key) + " " + shell_quoted(value.get<std::string>());
+        const auto again = rawlog_reducer("reduce " + shell_quoted(input) + flags + " -o " +
+                                          shell_quoted(b) + " --quiet");
         ASSERT_EQ(again.exit_code, 0) << flags << "\n" << again.err;
         EXPECT_EQ(slurp(a), slurp(b)) << flags;
     }
@@ -138,8 +127,9 @@ TEST(CliOptions, TheThreadCountDoesNotChangeTheFile) {
         std::vector<std::string> files;
         for (const std::string threads : {"1", "2"}) {
             const std::string out = (scratch_dir() / ("t" + threads + ".samplemap")).string();
-            const auto run = rawlog_reducer("reduce " + quoted(input) + pipeline + " --threads " +
-                                            threads + " -o " + quoted(out) + " --quiet");
+            const auto run =
+                rawlog_reducer("reduce " + shell_quoted(input) + pipeline + " --threads " +
+                               threads + " -o " + shell_quoted(out) + " --quiet");
             ASSERT_EQ(run.exit_code, 0) << run.err;
             files.push_back(slurp(out));
         }
@@ -194,24 +184,24 @@ TEST(CliOptions, EveryCommandPrintsJson) {
     const std::string input = intel_head(12);
     REQUIRE_INTEL(input);
     const std::string out = (scratch_dir() / "m.samplemap").string();
-    const auto reduce =
-        rawlog_reducer("reduce " + quoted(input) + " -o " + quoted(out) + " --json --quiet");
+    const auto reduce = rawlog_reducer("reduce " + shell_quoted(input) + " -o " +
+                                       shell_quoted(out) + " --json --quiet");
     ASSERT_EQ(reduce.exit_code, 0) << reduce.err;
     const auto reduced = parse_json(reduce.out);
     EXPECT_EQ(reduced.at("input"), input);
 
-    const auto log_info = rawlog_reducer("info " + quoted(input) + " --json");
+    const auto log_info = rawlog_reducer("info " + shell_quoted(input) + " --json");
     ASSERT_EQ(log_info.exit_code, 0) << log_info.err;
     const auto described = parse_json(log_info.out);
     EXPECT_EQ(described.at("scans"), 12);
     EXPECT_EQ(described.at("samples"), reduced.at("samples"));
     EXPECT_EQ(described.at("max_range_m"), 10.0);
 
-    const auto map_info = rawlog_reducer("info " + quoted(out) + " --json");
+    const auto map_info = rawlog_reducer("info " + shell_quoted(out) + " --json");
     ASSERT_EQ(map_info.exit_code, 0) << map_info.err;
     EXPECT_EQ(parse_json(map_info.out).at("points"), reduced.at("size"));
 
-    const auto size = rawlog_reducer("size " + quoted(input) + " --max-size 100 --json");
+    const auto size = rawlog_reducer("size " + shell_quoted(input) + " --max-size 100 --json");
     ASSERT_EQ(size.exit_code, 0) << size.err;
     const auto sized = parse_json(size.out);
     EXPECT_EQ(sized.at("samples"), reduced.at("samples"));
@@ -231,8 +221,8 @@ TEST(CliOptions, RefusesValuesBeyondTheLimitsAndWritesNothing) {
         {" --sigma 5000 --json", "--sigma: must lie from 0.0001 to 1000 m"},
     };
     for (const auto& [flags, what] : cases) {
-        const auto run = rawlog_reducer("reduce " + quoted(input) + flags + " -o " + quoted(out) +
-                                        " --export ply --quiet");
+        const auto run = rawlog_reducer("reduce " + shell_quoted(input) + flags + " -o " +
+                                        shell_quoted(out) + " --export ply --quiet");
         EXPECT_EQ(run.exit_code, 2) << flags << "\n" << run.err;
         EXPECT_EQ(run.err,
                   "rawlog-reducer reduce: " + what + " (see rawlog-reducer reduce --help)\n")
@@ -257,8 +247,8 @@ TEST(CliOptions, AGridTooFineForTheDataNamesItsFlag) {
         {" --method gbs --origin 1e9,0 --size 50", "--origin"},
     };
     for (const auto& [flags, flag] : cases) {
-        const auto run =
-            rawlog_reducer("reduce " + quoted(input) + flags + " -o " + quoted(out) + " --quiet");
+        const auto run = rawlog_reducer("reduce " + shell_quoted(input) + flags + " -o " +
+                                        shell_quoted(out) + " --quiet");
         EXPECT_EQ(run.exit_code, 2) << flags << "\n" << run.err;
         EXPECT_EQ(run.err.rfind("rawlog-reducer reduce: " + flag + ": ", 0), 0u) << run.err;
         EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
@@ -266,10 +256,11 @@ TEST(CliOptions, AGridTooFineForTheDataNamesItsFlag) {
     }
     // The same origin at a coarse enough resolution is a map.
     const std::string coarse = (scratch_dir() / "coarse.samplemap").string();
-    EXPECT_EQ(rawlog_reducer("reduce " + quoted(input) + " --origin 1e9,-1e9 --resolution 10 -o " +
-                             quoted(coarse) + " --quiet")
-                  .exit_code,
-              0);
+    EXPECT_EQ(
+        rawlog_reducer("reduce " + shell_quoted(input) + " --origin 1e9,-1e9 --resolution 10 -o " +
+                       shell_quoted(coarse) + " --quiet")
+            .exit_code,
+        0);
 }
 
 }  // namespace

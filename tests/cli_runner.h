@@ -38,6 +38,22 @@ inline fs::path scratch_dir() {
     return dir;
 }
 
+/// `text` as one word for the shell.
+inline std::string shell_quoted(const std::string& text) {
+    std::string out = "'";
+    for (const char c : text)
+        out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+/// rawlog-reducer's flag of a learning option key: "max_range" -> "--max-range".
+inline std::string flag_of(const std::string& key) {
+    std::string flag = "--" + key;
+    for (char& c : flag)
+        if (c == '_') c = '-';
+    return flag;
+}
+
 /// Runs rawlog-reducer with `arguments`, which the caller shell-quotes.
 inline CliResult rawlog_reducer(const std::string& arguments) {
     const fs::path dir = scratch_dir();

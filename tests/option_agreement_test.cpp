@@ -57,9 +57,11 @@
 namespace {
 
 using samplemap::mrpt_adapter::CSampleBasedMap;
+using samplemap::test::flag_of;
 using samplemap::test::parse_json;
 using samplemap::test::rawlog_reducer;
 using samplemap::test::scratch_dir;
+using samplemap::test::shell_quoted;
 using samplemap::test::slurp;
 using samplemap::test::write_file;
 namespace fs = std::filesystem;
@@ -156,19 +158,6 @@ const std::map<std::string, std::vector<std::string>>& candidates() {
         {"threads", {"0", "1", "2", "1024", "1025", "-1", "18446744073709551616", "two", ""}},
     };
     return table;
-}
-
-std::string shell_quoted(const std::string& text) {
-    std::string out = "'";
-    for (const char c : text)
-        out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
-
-std::string flag_of(const std::string& key) {
-    std::string flag = "--" + key;
-    std::replace(flag.begin(), flag.end(), '_', '-');
-    return flag;
 }
 
 std::string value_of(const OptionSet& set, const std::string& key, const std::string& fallback) {

@@ -80,6 +80,20 @@ std::string Canvas::finish() {
     return std::move(bytes_);
 }
 
+void add_frame_and_ticks(cairo_t* cr, double left, double top, double width, double height,
+                         const std::vector<double>& x_at, const std::vector<double>& y_at,
+                         double tick) {
+    cairo_rectangle(cr, left, top, width, height);
+    for (const double x : x_at) {
+        cairo_move_to(cr, x, top + height);
+        cairo_line_to(cr, x, top + height + tick);
+    }
+    for (const double y : y_at) {
+        cairo_move_to(cr, left - tick, y);
+        cairo_line_to(cr, left, y);
+    }
+}
+
 void set_colour(cairo_t* cr, Rgb colour, double alpha) {
     cairo_set_source_rgba(cr, colour.r / 255.0, colour.g / 255.0, colour.b / 255.0, alpha);
 }

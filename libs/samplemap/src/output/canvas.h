@@ -5,6 +5,7 @@
 #include <cairo.h>
 
 #include <string>
+#include <vector>
 
 #include "samplemap/output/figure.h"
 
@@ -30,6 +31,24 @@ class Canvas {
 };
 
 void set_colour(cairo_t* cr, Rgb colour, double alpha = 1.0);
+
+/// The device positions of axis values, through `to_device` (a lambda of the figure's
+/// scales).
+template <class ToDevice>
+std::vector<double> device(const std::vector<double>& values, const ToDevice& to_device) {
+    std::vector<double> out;
+    out.reserve(values.size());
+    for (const double v : values)
+        out.push_back(to_device(v));
+    return out;
+}
+
+/// Adds to the path the plot frame (left, top, width, height) and its outward tick marks of
+/// length `tick`, at the device positions `x_at` along the bottom edge and `y_at` along the
+/// left edge; the caller strokes.
+void add_frame_and_ticks(cairo_t* cr, double left, double top, double width, double height,
+                         const std::vector<double>& x_at, const std::vector<double>& y_at,
+                         double tick);
 
 /// Selects the sans-serif face used for every label, at `size` units.
 void set_font(cairo_t* cr, double size, bool bold = false);

@@ -182,15 +182,8 @@ std::string line_chart(const std::vector<ChartSeries>& series, const ChartOption
     cairo_stroke(cr);
 
     set_colour(cr, kInk);
-    for (const double t : x_ticks) {
-        cairo_move_to(cr, px(t), top + plot_h);
-        cairo_line_to(cr, px(t), top + plot_h + tick);
-    }
-    for (const double t : y_ticks) {
-        cairo_move_to(cr, left - tick, py(t));
-        cairo_line_to(cr, left, py(t));
-    }
-    cairo_rectangle(cr, left, top, plot_w, plot_h);
+    add_frame_and_ticks(cr, left, top, plot_w, plot_h, device(x_ticks, px), device(y_ticks, py),
+                        tick);
     cairo_stroke(cr);
     for (const double t : x_ticks)
         draw_text(cr, number_label(t), px(t), top + plot_h + tick + gap, 0.5, 1);

@@ -182,15 +182,8 @@ std::string map_picture(const std::vector<Eigen::Vector2d>& background,
 
     set_colour(cr, kInk);
     cairo_set_line_width(cr, thin);
-    cairo_rectangle(cr, left, top, plot_w, plot_h);
-    for (const double t : x_ticks) {
-        cairo_move_to(cr, px(t), top + plot_h);
-        cairo_line_to(cr, px(t), top + plot_h + tick);
-    }
-    for (const double t : y_ticks) {
-        cairo_move_to(cr, left - tick, py(t));
-        cairo_line_to(cr, left, py(t));
-    }
+    add_frame_and_ticks(cr, left, top, plot_w, plot_h, device(x_ticks, px), device(y_ticks, py),
+                        tick);
     cairo_stroke(cr);
     set_font(cr, f);
     for (const double t : x_ticks)
