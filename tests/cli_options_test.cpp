@@ -117,24 +117,43 @@ TEST(CliOptions, TheRecordedOptionsRemakeTheSameFile) {
     }
 }
 
-TEST(CliOptions, TheThreadCountDoesNotChangeTheFile) {
+/// A reduce --json report without its timings, the one part that may differ between runs.
+nlohmann::json without_timings(nlohmann::json report) {
+    report.erase("seconds");
+    report.erase("reducer_seconds");
+    for (auto& stage : report.at("optimisers"))
+        stage.erase("seconds");
+    return report;
+}
+
+TEST(CliOptions, SameInputOptionsAndSeedGiveTheSameFilesForAnyThreadCount) {
     const std::string input = intel_head(12);
     REQUIRE_INTEL(input);
     for (const std::string pipeline :
-         {" --method ogs --size 5%", " --method ic --radius 0.1 --optimise kmeans,fuzzy",
+         {" --method gbs --optimise kmeans", " --method ogs --size 5% --optimise fuzzy",
+          " --method ic --radius 0.1 --optimise kmeans,fuzzy",
           " --method fps --size 40 --optimise kmeans,fuzzy,sa --sa-iterations 2000 --seed 5"}) {
         SCOPED_TRACE(pipeline);
-        std::vector<std::string> files;
-        for (const std::string threads : {"1", "2"}) {
-            const std::string out = (scratch_dir() / ("t" + threads + ".samplemap")).string();
-            const auto run =
-                rawlog_reducer("reduce " + shell_quoted(input) + pipeline + " --threads " +
-                               threads + " -o " + shell_quoted(out) + " --quiet");
+        std::vector<std::vector<std::string>> files;  // per run: samplemap, ply, txt
+        std::vector<nlohmann::json> reports;
+        for (const std::string threads : {"1", "2", "2"}) {
+            const fs::path dir = scratch_dir() / ("run" + std::to_string(files.size()));
+            fs::create_directories(dir);
+            const auto run = rawlog_reducer(
+                "reduce " + shell_quoted(input) + pipeline + " --threads " + threads + " -o " +
+                shell_quoted((dir / "m.samplemap").string()) + " --export ply,txt --json --quiet");
             ASSERT_EQ(run.exit_code, 0) << run.err;
-            files.push_back(slurp(out));
+            files.push_back(
+                {slurp(dir / "m.samplemap"), slurp(dir / "m.ply"), slurp(dir / "m.txt")});
+            auto report = without_timings(parse_json(run.out));
+            report.erase("outputs");  // the paths differ by folder
+            reports.push_back(report);
         }
-        EXPECT_FALSE(files[0].empty());
-        EXPECT_EQ(files[0], files[1]);
+        EXPECT_FALSE(files[0][0].empty());
+        for (std::size_t r = 1; r < files.size(); ++r) {
+            EXPECT_EQ(files[0], files[r]) << "run " << r;
+            EXPECT_EQ(reports[0], reports[r]) << "run " << r;
+        }
     }
 }
 
