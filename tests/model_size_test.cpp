@@ -2,11 +2,13 @@
 // against E computed from scratch, and the minimiser against brute force.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include "samplemap/evaluation/model_size.h"
-#include "samplemap/mrpt/log_reader.h"
-#include "samplemap/geometry/projection.h"
-#include "samplemap/optimisers/snapping.h"
 #include "samplemap/evaluation/squared_error.h"
+#include "samplemap/geometry/projection.h"
+#include "samplemap/mrpt/log_reader.h"
+#include "samplemap/optimisers/snapping.h"
 #include "test_data.h"
 
 namespace {
@@ -41,6 +43,17 @@ TEST(ModelSize, OptimalSizeMinimisesBicAndGrowsWithAlpha) {
         EXPECT_GT(k, previous) << "alpha " << alpha;  // Fig. 2.7: larger alpha, larger model
         previous = k;
     }
+}
+
+TEST(ModelSize, OptimalSizeIsOnTheCurveEvenWhenEveryBicOverflows) {
+    samplemap::ErrorCurve curve;
+    curve.squared_error = {4e300, 3e300, 2e300};
+    EXPECT_EQ(samplemap::bic_optimal_size(curve, 1e300, 10), 1u);  // every BIC_E is inf
+    EXPECT_EQ(samplemap::bic_optimal_size(curve, 1e-300, 10), 1u);
+    curve.squared_error = {3.0, 1.0, 0.5};
+    EXPECT_EQ(samplemap::bic_optimal_size(curve, 100.0, 10), 3u);
+    curve.squared_error.clear();
+    EXPECT_THROW(samplemap::bic_optimal_size(curve, 1.0, 10), std::invalid_argument);
 }
 
 }  // namespace

@@ -2,9 +2,10 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
-#include "samplemap/reducers/farthest_point_sampling.h"
 #include "samplemap/evaluation/squared_error.h"
+#include "samplemap/reducers/farthest_point_sampling.h"
 
 namespace samplemap {
 
@@ -19,9 +20,12 @@ ErrorCurve farthest_point_error_curve(const std::vector<Eigen::Vector2d>& points
 }
 
 std::size_t bic_optimal_size(const ErrorCurve& curve, double alpha, std::size_t n) {
-    std::size_t best = 0;
-    double best_bic = std::numeric_limits<double>::infinity();
-    for (std::size_t m = 0; m < curve.squared_error.size(); ++m) {
+    if (curve.squared_error.empty())
+        throw std::invalid_argument("bic_optimal_size: the error curve is empty");
+    // k = 1 stands even when every BIC_E overflows (a huge alpha), so k* is a size on the curve.
+    std::size_t best = 1;
+    double best_bic = bic_e(curve.squared_error[0], 1, n, alpha);
+    for (std::size_t m = 1; m < curve.squared_error.size(); ++m) {
         const double bic = bic_e(curve.squared_error[m], m + 1, n, alpha);
         if (bic < best_bic) {
             best_bic = bic;

@@ -19,7 +19,8 @@ struct ErrorCurve {
 ErrorCurve farthest_point_error_curve(const std::vector<Eigen::Vector2d>& points,
                                       std::size_t max_size, std::uint64_t seed = 0);
 
-/// The k minimising BIC_E(k) = α·E(k) + k·ln n on the curve (the smallest such k on ties).
+/// The k minimising BIC_E(k) = α·E(k) + k·ln n on the curve (the smallest such k on ties; 1
+/// when every BIC_E overflows). Throws std::invalid_argument for an empty curve.
 std::size_t bic_optimal_size(const ErrorCurve& curve, double alpha, std::size_t n);
 
 }  // namespace samplemap
