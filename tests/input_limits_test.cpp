@@ -62,4 +62,15 @@ TEST(InputLimits, InfoReadsAPipeOnce) {
     EXPECT_EQ(nlohmann::json::parse(run.out).at("samples"), 155648) << run.out;
 }
 
+TEST(InputLimits, ErrorLinesStayShortAndPrintableWhateverTheyEcho) {
+    const std::string field = "\x01\xff" + std::string(10 << 20, 'x');
+    const fs::path log = write_file("huge-field.log", "FLASER 2 1 2 0 0 0 0 0 0 0 h 0\nFLASER 2 " +
+                                                          field + " 1 0 0 0 0 0 0 h 0\n");
+    const auto run = rawlog_reducer("info '" + log.string() + "'");
+    EXPECT_EQ(run.exit_code, 1);
+    EXPECT_LT(run.err.size(), 300u) << run.err.substr(0, 300);
+    EXPECT_NE(run.err.find(":2: bad range '\\x01\\xffxxxxxxxx"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("...'"), std::string::npos) << run.err;
+}
+
 }  // namespace

@@ -42,22 +42,22 @@ class LineParser {
         const std::string_view w = last_ = word();
         if (w.empty()) fail(std::string("too few numbers: missing ") + what);
         const auto value = parse_number(w);
-        if (!value) fail(std::string("bad ") + what + " '" + std::string(w) + "'");
+        if (!value) fail(std::string("bad ") + what + " " + quoted_excerpt(w));
         if (!std::isfinite(*value))
-            fail(std::string("non-finite ") + what + " '" + std::string(w) + "'");
+            fail(std::string("non-finite ") + what + " " + quoted_excerpt(w));
         return *value;
     }
 
     std::size_t count(const char* what) {
         const double value = number(what);
         if (value < 0 || value != std::floor(value) || value > kMaxBeams)
-            fail(std::string("bad ") + what + " '" + std::string(last_) + "'");
+            fail(std::string("bad ") + what + " " + quoted_excerpt(last_));
         return static_cast<std::size_t>(value);
     }
 
     double range() {
         const double r = number("range");
-        if (r < 0) fail("negative range '" + std::string(last_) + "'");
+        if (r < 0) fail("negative range " + quoted_excerpt(last_));
         return r;
     }
 

@@ -24,14 +24,6 @@ std::string lower_extension(const std::string& path) {
 }
 
 /// Quoted for an error message, cut short: a garbage line may be megabytes long.
-std::string quote(std::string_view text) {
-    constexpr std::size_t kShown = 40;
-    std::string out = "'" + std::string(text.substr(0, kShown));
-    for (char& c : out)
-        if (!std::isprint(static_cast<unsigned char>(c))) c = '?';
-    return out + (text.size() > kShown ? "...'" : "'");
-}
-
 std::vector<std::string_view> split_blanks(std::string_view line) {
     std::vector<std::string_view> words;
     std::size_t i = 0;
@@ -144,7 +136,7 @@ void read_ascii_points(Lines& lines, const Record& record, std::uint64_t count,
             throw lines.error("expected " + std::to_string(record.values) + " numbers, found " +
                               std::to_string(words.size()));
         for (const std::string_view w : words)
-            if (!parse_number(w)) throw lines.error("not a number: " + quote(w));
+            if (!parse_number(w)) throw lines.error("not a number: " + quoted_excerpt(w));
         const auto x = parse_real(words[record.x_value]), y = parse_real(words[record.y_value]);
         if (!x || !y) throw lines.error("x and y must be finite");
         points.emplace_back(*x, *y);
@@ -175,7 +167,7 @@ void expect_no_more_lines(Lines& lines) {
     std::string_view line;
     while (lines.next(line))
         if (!split_blanks(line).empty())
-            throw lines.error("data after the points declared: " + quote(line));
+            throw lines.error("data after the points declared: " + quoted_excerpt(line));
 }
 
 std::optional<Field> ply_scalar(std::string_view type, std::string_view name) {
@@ -213,21 +205,21 @@ std::vector<Eigen::Vector2d> read_ply(std::string_view bytes, const std::string&
         if (w[0] == "format" && w.size() == 3) {
             format = std::string(w[1]);
             if (format != "ascii" && format != "binary_little_endian")
-                throw lines.error("PLY format " + quote(w[1]) +
+                throw lines.error("PLY format " + quoted_excerpt(w[1]) +
                                   " is not supported (ascii or binary_little_endian)");
         } else if (w[0] == "element" && w.size() == 3) {
             const auto count = parse_whole(w[2]);
-            if (!count) throw lines.error("bad element count " + quote(w[2]));
+            if (!count) throw lines.error("bad element count " + quoted_excerpt(w[2]));
             elements.push_back({std::string(w[1]), *count, {}, false});
         } else if (w[0] == "property" && !elements.empty() && w.size() == 5 && w[1] == "list") {
             elements.back().has_list = true;
         } else if (w[0] == "property" && !elements.empty() && w.size() == 3) {
             const auto field = ply_scalar(w[1], w[2]);
-            if (!field) throw lines.error("unknown property type " + quote(w[1]));
+            if (!field) throw lines.error("unknown property type " + quoted_excerpt(w[1]));
             elements.back().record.fields.push_back(*field);
             elements.back().record.fields.back().line = lines.number();
         } else {
-            throw lines.error("not a PLY header line: " + quote(line));
+            throw lines.error("not a PLY header line: " + quoted_excerpt(line));
         }
     }
     if (format.empty()) throw lines.error("the PLY header has no format line");
@@ -279,7 +271,7 @@ std::vector<Eigen::Vector2d> read_pcd(std::string_view bytes, const std::string&
         const std::vector<std::string_view> values(w.begin() + 1, w.end());
         const auto whole = [&]() {
             const auto v = values.size() == 1 ? parse_whole(values[0]) : std::nullopt;
-            if (!v) throw lines.error("expected one whole number: " + quote(line));
+            if (!v) throw lines.error("expected one whole number: " + quoted_excerpt(line));
             return *v;
         };
         if (w[0] == "VERSION" || w[0] == "VIEWPOINT") {
@@ -301,10 +293,10 @@ std::vector<Eigen::Vector2d> read_pcd(std::string_view bytes, const std::string&
         } else if (w[0] == "DATA" && values.size() == 1) {
             data = std::string(values[0]);
             if (data != "ascii" && data != "binary")
-                throw lines.error("PCD DATA " + quote(values[0]) +
+                throw lines.error("PCD DATA " + quoted_excerpt(values[0]) +
                                   " is not supported (ascii or binary)");
         } else {
-            throw lines.error("not a PCD header line: " + quote(line));
+            throw lines.error("not a PCD header line: " + quoted_excerpt(line));
         }
     }
     const std::size_t n = record.fields.size();
@@ -314,15 +306,15 @@ std::vector<Eigen::Vector2d> read_pcd(std::string_view bytes, const std::string&
         Field& field = record.fields[f];
         const auto size = parse_whole(sizes[f]);
         if (!size || (*size != 1 && *size != 2 && *size != 4 && *size != 8))
-            throw lines.error("bad SIZE " + quote(sizes[f]));
+            throw lines.error("bad SIZE " + quoted_excerpt(sizes[f]));
         field.size = static_cast<int>(*size);
         if (types[f] != "F" && types[f] != "I" && types[f] != "U")
-            throw lines.error("bad TYPE " + quote(types[f]));
+            throw lines.error("bad TYPE " + quoted_excerpt(types[f]));
         field.type = types[f].front();
         if (!counts.empty()) {
             const auto count = parse_whole(counts[f]);
             if (!count || *count == 0 || *count > 1u << 20)
-                throw lines.error("bad COUNT " + quote(counts[f]));
+                throw lines.error("bad COUNT " + quoted_excerpt(counts[f]));
             field.count = *count;
         }
     }
@@ -373,7 +365,7 @@ std::vector<Eigen::Vector2d> read_text_points(std::string_view bytes, const std:
             throw lines.error("expected x y (or x y z), found " + std::to_string(words.size()) +
                               " fields");
         for (const std::string_view w : words)
-            if (!parse_real(w)) throw lines.error("not a finite number: " + quote(w));
+            if (!parse_real(w)) throw lines.error("not a finite number: " + quoted_excerpt(w));
         points.emplace_back(*parse_real(words[0]), *parse_real(words[1]));
     }
     return points;
@@ -393,7 +385,7 @@ std::vector<Eigen::Vector2d> read_point_file(const std::string& path) {
 std::vector<Eigen::Vector2d> parse_point_file(const std::string& bytes, const std::string& path) {
     const std::string ext = lower_extension(path);
     if (!is_point_file(path))
-        throw InputError::at(path, "unknown map format " + quote(ext) +
+        throw InputError::at(path, "unknown map format " + quoted_excerpt(ext) +
                                        " (expected .samplemap, .ply, .pcd or .txt)");
     std::vector<Eigen::Vector2d> points = ext == ".ply"   ? read_ply(bytes, path)
                                           : ext == ".pcd" ? read_pcd(bytes, path)

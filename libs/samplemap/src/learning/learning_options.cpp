@@ -1,39 +1,17 @@
 #include "samplemap/learning/learning_options.h"
 
 #include <algorithm>
-#include <cctype>
-#include <cstdio>
 #include <functional>
 #include <sstream>
 #include <type_traits>
 
 #include "enum_names.h"
+#include "samplemap/io/input_error.h"
 #include "samplemap/io/number_text.h"
 #include "samplemap/reducers/size_targeting.h"
 
 namespace samplemap {
 namespace {
-
-/// At most 40 characters of `text`, bytes outside printable ASCII written as \xNN, so an error
-/// line stays one short line whatever it echoes.
-std::string printable(const std::string& text) {
-    std::string out;
-    for (std::size_t i = 0; i < text.size() && i < 40; ++i) {
-        const auto c = static_cast<unsigned char>(text[i]);
-        if (c >= 0x20 && c < 0x7f) {
-            out += static_cast<char>(c);
-        } else {
-            char hex[8];
-            std::snprintf(hex, sizeof hex, "\\x%02x", c);
-            out += hex;
-        }
-    }
-    return out + (text.size() > 40 ? "..." : "");
-}
-
-std::string excerpt(const std::string& text) {
-    return "'" + printable(text) + "'";
-}
 
 std::vector<std::string> words(const std::string& text) {
     std::string spaced = text;
@@ -87,7 +65,7 @@ Entry real(const char* key, Member member, Limits limits, const char* help, doub
               true};
     e.parse = [member](LearningOptions& o, const std::string& text) {
         const auto v = parse_real(text);
-        if (!v) throw BadText{"expected a number, got " + excerpt(text)};
+        if (!v) throw BadText{"expected a number, got " + quoted_excerpt(text)};
         o.*member = *v;
     };
     e.format = [member](const LearningOptions& o) { return round_trip_decimal(o.*member); };
@@ -107,7 +85,7 @@ Entry whole(const char* key, T LearningOptions::*member, std::uint64_t hi, const
               true};
     e.parse = [member, hi](LearningOptions& o, const std::string& text) {
         const auto v = parse_whole(text);
-        if (!v) throw BadText{"expected a whole number, got " + excerpt(text)};
+        if (!v) throw BadText{"expected a whole number, got " + quoted_excerpt(text)};
         // Range is checked here as well as in problem(): a value must fit its type to be kept.
         if (*v > hi) throw BadText{"must lie from 0 to " + std::to_string(hi)};
         o.*member = static_cast<T>(*v);
@@ -150,7 +128,8 @@ const std::vector<Entry>& entries() {
                  }
                  const auto method = parse_reduce_method(text);
                  if (!method)
-                     throw BadText{"expected none, gbs, ogs, ic or fps, got " + excerpt(text)};
+                     throw BadText{"expected none, gbs, ogs, ic or fps, got " +
+                                   quoted_excerpt(text)};
                  o.reducer = method;
              },
              [](const LearningOptions& o) -> std::string {
@@ -168,7 +147,7 @@ const std::vector<Entry>& entries() {
                          const auto x = xy.size() == 2 ? parse_real(xy[0]) : std::nullopt;
                          const auto y = xy.size() == 2 ? parse_real(xy[1]) : std::nullopt;
                          if (!x || !y)
-                             throw BadText{"expected two numbers X,Y, got " + excerpt(text)};
+                             throw BadText{"expected two numbers X,Y, got " + quoted_excerpt(text)};
                          o.origin = {*x, *y};
                      },
                      [](const LearningOptions& o) {
@@ -193,13 +172,13 @@ const std::vector<Entry>& entries() {
               true},
              [size_syntax](LearningOptions& o, const std::string& text) {
                  if (!text.empty() && !parse_map_size(text, 1))
-                     throw BadText{size_syntax + excerpt(text)};
+                     throw BadText{size_syntax + quoted_excerpt(text)};
                  o.size = text;
              },
              [](const LearningOptions& o) { return o.size; },
              [size_syntax](const LearningOptions& o) {
                  if (!o.size.empty() && !parse_map_size(o.size, 1))
-                     return size_syntax + excerpt(o.size);
+                     return size_syntax + quoted_excerpt(o.size);
                  if (o.size.empty() && o.reducer == ReduceMethod::FarthestPoint)
                      return std::string("reducer fps needs a size");
                  if (!o.size.empty() && !o.reducer)
@@ -218,7 +197,7 @@ const std::vector<Entry>& entries() {
                      if (name == "none" && names.size() == 1) break;
                      const auto optimiser = parse_optimiser(name);
                      if (!optimiser)
-                         throw BadText{"unknown optimiser " + excerpt(name) +
+                         throw BadText{"unknown optimiser " + quoted_excerpt(name) +
                                        " (kmeans, fuzzy, sa)"};
                      chain.push_back(*optimiser);
                  }
@@ -252,7 +231,8 @@ const std::vector<Entry>& entries() {
                      [](LearningOptions& o, const std::string& text) {
                          const auto proposal = detail::enum_from_name(kProposalNames, text);
                          if (!proposal)
-                             throw BadText{"expected uniform or local, got " + excerpt(text)};
+                             throw BadText{"expected uniform or local, got " +
+                                           quoted_excerpt(text)};
                          o.sa_proposal = *proposal;
                      },
                      [](const LearningOptions& o) -> std::string {
@@ -283,7 +263,7 @@ const Entry& entry(const std::string& key) {
     std::string known;
     for (const Entry& e : entries())
         known += (known.empty() ? "" : ", ") + e.info.key;
-    throw OptionError(printable(key), "unknown option (known: " + known + ")");
+    throw OptionError(printable_excerpt(key), "unknown option (known: " + known + ")");
 }
 
 }  // namespace

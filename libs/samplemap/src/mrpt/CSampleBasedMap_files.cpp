@@ -137,7 +137,7 @@ LearningOptions read_binary_learning_options(Reader& r) {
         l.reducer.reset();
     } else {
         l.reducer = parse_reduce_method(reducer);
-        if (!l.reducer) throw CorruptArchive("unknown reducer '" + reducer + "'");
+        if (!l.reducer) throw CorruptArchive("unknown reducer " + quoted_excerpt(reducer));
     }
     l.resolution = r.finite("resolution");
     const double ox = r.finite("origin"), oy = r.finite("origin");
@@ -150,7 +150,7 @@ LearningOptions read_binary_learning_options(Reader& r) {
     for (std::uint32_t i = 0; i < m; ++i) {
         const std::string name = r.text("optimiser");
         const auto o = parse_optimiser(name);
-        if (!o) throw CorruptArchive("unknown optimiser '" + name + "'");
+        if (!o) throw CorruptArchive("unknown optimiser " + quoted_excerpt(name));
         l.optimisers.push_back(*o);
     }
     l.epsilon = r.finite("epsilon");
@@ -199,7 +199,7 @@ LearningReport read_report(Reader& r, std::uint64_t samples) {
         OptimiserStage stage;
         const std::string name = r.text("optimiser");
         const auto o = parse_optimiser(name);
-        if (!o) throw CorruptArchive("unknown optimiser '" + name + "'");
+        if (!o) throw CorruptArchive("unknown optimiser " + quoted_excerpt(name));
         stage.optimiser = *o;
         stage.iterations = r.value<std::int32_t>();
         stage.log_likelihood_before = r.finite("a log-likelihood");

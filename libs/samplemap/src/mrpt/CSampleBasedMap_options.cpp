@@ -7,6 +7,7 @@
 #include <cctype>
 #include <stdexcept>
 
+#include "samplemap/io/input_error.h"
 #include "samplemap/io/number_text.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 
@@ -51,7 +52,7 @@ class Section {
         const auto value = text(key);
         if (!value) return fallback;
         const auto v = parse_real(*value);
-        if (!v) fail(key, "expected a number, got '" + *value + "'");
+        if (!v) fail(key, "expected a number, got " + quoted_excerpt(*value));
         return *v;
     }
 
@@ -59,7 +60,8 @@ class Section {
         const auto value = text(key);
         if (!value) return fallback;
         const auto v = parse_whole(*value);
-        if (!v) fail(key, "expected a whole number from 0 to 2^64 - 1, got '" + *value + "'");
+        if (!v)
+            fail(key, "expected a whole number from 0 to 2^64 - 1, got " + quoted_excerpt(*value));
         return *v;
     }
 
