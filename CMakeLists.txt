@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SAMPLEMAP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SAMPLEMAP_BUILD_BENCH "Build the benchmarks under bench/ (needs libbenchmark-dev)" OFF)
+option(SAMPLEMAP_BUILD_FUZZ "Build the libFuzzer targets under fuzz/ (clang; see scripts/fuzz)" OFF)
 
 include(GNUInstallDirs)
 # Installed binaries find the project's own shared libraries without LD_LIBRARY_PATH.
@@ -39,6 +40,9 @@ if(SAMPLEMAP_BUILD_TESTS)
 endif()
 if(SAMPLEMAP_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(SAMPLEMAP_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 include(CMakePackageConfigHelpers)

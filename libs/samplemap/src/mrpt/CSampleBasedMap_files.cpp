@@ -19,7 +19,6 @@
 // Nothing is allocated on a length's word: strings are capped at 64 KiB and points are read
 // as they arrive, so a count the data cannot back ends in "truncated". Option values pass the
 // same parser and limits as rawlog-reducer's flags and the .ini's keys.
-#include <mrpt/core/initializer.h>
 #include <mrpt/io/CMemoryStream.h>
 #include <mrpt/rtti/CObject.h>
 #include <mrpt/serialization/CArchive.h>
@@ -35,10 +34,13 @@
 
 IMPLEMENTS_SERIALIZABLE(CSampleBasedMap, CMetricMap, samplemap::mrpt_adapter)
 
-// Deserialising needs the class in MRPT's registry as soon as the library is loaded.
-MRPT_INITIALIZER(samplemap_register_classes) {
-    mrpt::rtti::registerClass(CLASS_ID(samplemap::mrpt_adapter::CSampleBasedMap));
-}
+namespace {
+// Deserialising needs the class in MRPT's registry as soon as the library is loaded. A static
+// initialiser of this file runs after the class's runtime id above; MRPT_INITIALIZER's
+// constructor attribute may run before it (it does with clang: the class was never registered).
+[[maybe_unused]] const bool kClassRegistered =
+    (mrpt::rtti::registerClass(CLASS_ID(samplemap::mrpt_adapter::CSampleBasedMap)), true);
+}  // namespace
 
 namespace samplemap::mrpt_adapter {
 
