@@ -6,13 +6,14 @@
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 
+#include <numeric>
 #include <random>
 #include <set>
 
-#include "samplemap/reducers/grid_sampling.h"
-#include "samplemap/mrpt/scan_conversion.h"
-#include "samplemap/reducers/occupancy_grid_sampling.h"
 #include "samplemap/geometry/ray_casting.h"
+#include "samplemap/mrpt/scan_conversion.h"
+#include "samplemap/reducers/grid_sampling.h"
+#include "samplemap/reducers/occupancy_grid_sampling.h"
 
 namespace {
 
@@ -72,6 +73,41 @@ TEST(OccupancyCounts, MatchAHandComputedGrid) {
     const auto counts = samplemap::count_hits_and_misses(log, cells, frame(1.0), ranges);
     EXPECT_EQ(counts.hits, (std::vector<std::uint32_t>{0, 0, 1, 0, 1, 1, 0}));
     EXPECT_EQ(counts.misses, (std::vector<std::uint32_t>{4, 3, 1, 1, 0, 0, 0}));
+}
+
+TEST(OccupancyCounts, CellsFarApartAreTalliedWithoutAGridOverTheirExtent) {
+    // The hand-computed scan of MatchAHandComputedGrid, plus a second one 90 km away at 5 mm
+    // cells: the cells' box spans 1.8e7 x 1 cells, far past the bitmap's budget, so the counts
+    // come from the sorted cells alone and must be the same as for the near scan by itself.
+    samplemap::ScanLog near_log;
+    samplemap::Scan scan;
+    scan.robot_pose = {0.5, 0.5, 0.0};
+    scan.angles = {0.0, kPi / 2, 0.0, kPi / 4, 1.0};
+    scan.ranges = {2.2, 1.2, samplemap::Scan::kNoReturn, 2.0, 0.0};
+    near_log.scans.push_back(scan);
+    samplemap::ScanLog both = near_log;
+    samplemap::Scan far = scan;
+    far.robot_pose.x += 90000.0;
+    both.scans.push_back(far);
+    samplemap::ProjectionOptions ranges;
+    ranges.max_range = 3.0;
+    std::vector<Eigen::Vector2i> cells;
+    for (int x = 0; x < 600; x += 7)
+        for (int y = 0; y < 600; y += 11)
+            cells.emplace_back(x, y);
+    const std::size_t near_cells = cells.size();
+    cells.emplace_back(18000000 + 100, 100);  // where the far scan's first beam ends
+    const auto alone = samplemap::count_hits_and_misses(
+        near_log, {cells.begin(), cells.begin() + static_cast<long>(near_cells)}, frame(0.005),
+        ranges);
+    const auto together = samplemap::count_hits_and_misses(both, cells, frame(0.005), ranges);
+    ASSERT_EQ(together.hits.size(), cells.size());
+    EXPECT_EQ(std::vector<std::uint32_t>(together.hits.begin(), together.hits.begin() + near_cells),
+              alone.hits);
+    EXPECT_EQ(
+        std::vector<std::uint32_t>(together.misses.begin(), together.misses.begin() + near_cells),
+        alone.misses);
+    EXPECT_GT(std::accumulate(alone.misses.begin(), alone.misses.end(), 0u), 0u);
 }
 
 TEST(OccupancyGridSampling, ThresholdSelectsCellsByEq3_2) {

@@ -12,7 +12,8 @@ namespace {
 
 // Which cells are tallied: a bitmap over their bounding box (keyed as in cell_bucketing.h)
 // rejects the (many) free cells a beam crosses at the cost of one bit each; a sorted key list
-// finds a tallied cell's slot.
+// finds a tallied cell's slot. Over a box too large for the bitmap's budget (cells far apart,
+// a fine resolution) the key list alone answers, so memory follows the cells, not the extent.
 class CellIndex {
   public:
     explicit CellIndex(const std::vector<Eigen::Vector2i>& cells) {
@@ -23,13 +24,12 @@ class CellIndex {
             hi = hi.cwiseMax(c);
         }
         range_ = CellRange::spanning(lo, hi);
-        if (range_.size() > (std::uint64_t{1} << 36))
-            throw std::invalid_argument("occupancy grid: resolution too fine for the map's extent");
-        bits_.assign((range_.size() + 63) / 64, 0);
+        const bool bitmap = range_.size() <= kMaxBitmapBits;
+        if (bitmap) bits_.assign((range_.size() + 63) / 64, 0);
         keys_.reserve(cells.size());
         for (std::size_t i = 0; i < cells.size(); ++i) {
             const std::uint64_t k = range_.key(cells[i]);
-            bits_[k / 64] |= std::uint64_t{1} << (k % 64);
+            if (bitmap) bits_[k / 64] |= std::uint64_t{1} << (k % 64);
             keys_.push_back({k, i});
         }
         std::sort(keys_.begin(), keys_.end());
@@ -39,15 +39,17 @@ class CellIndex {
     std::int64_t find(const Eigen::Vector2i& c) const {
         if (keys_.empty() || !range_.contains(c)) return -1;
         const std::uint64_t k = range_.key(c);
-        if (!(bits_[k / 64] >> (k % 64) & 1)) return -1;
+        if (!bits_.empty() && !(bits_[k / 64] >> (k % 64) & 1)) return -1;
         const auto it =
             std::lower_bound(keys_.begin(), keys_.end(), std::make_pair(k, std::size_t{0}));
+        if (it == keys_.end() || it->first != k) return -1;
         return static_cast<std::int64_t>(it->second);
     }
 
   private:
+    static constexpr std::uint64_t kMaxBitmapBits = std::uint64_t{1} << 30;  // 128 MiB
     CellRange range_;
-    std::vector<std::uint64_t> bits_;
+    std::vector<std::uint64_t> bits_;  // empty when the box exceeds the budget
     std::vector<std::pair<std::uint64_t, std::size_t>> keys_;
 };
 
