@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "samplemap/mrpt/log_reader.h"
 #include "samplemap/geometry/projection.h"
-#include "samplemap/reducers/reduce.h"
+#include "samplemap/mrpt/log_reader.h"
 #include "samplemap/optimisers/snapping.h"
+#include "samplemap/reducers/reduce.h"
 
 namespace samplemap::bench {
 

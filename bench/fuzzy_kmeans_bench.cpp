@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "bench_data.h"
-#include "samplemap/optimisers/fuzzy_kmeans.h"
 #include "samplemap/evaluation/likelihood.h"
+#include "samplemap/optimisers/fuzzy_kmeans.h"
 #include "samplemap/optimisers/snapping.h"
 
 namespace {

@@ -55,9 +55,9 @@
 #include <vector>
 
 #include "odometry_noise.h"
+#include "samplemap/geometry/projection.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "samplemap/mrpt/scan_conversion.h"
-#include "samplemap/geometry/projection.h"
 
 namespace {
 

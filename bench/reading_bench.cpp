@@ -14,9 +14,9 @@
 
 #include "bench_data.h"
 #include "samplemap/evaluation/dataset_stats.h"
+#include "samplemap/geometry/projection.h"
 #include "samplemap/io/file_reader.h"
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/geometry/projection.h"
 
 namespace {
 

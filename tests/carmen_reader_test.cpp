@@ -6,9 +6,9 @@
 #include <sstream>
 #include <string>
 
+#include "samplemap/geometry/projection.h"
 #include "samplemap/io/carmen_reader.h"
 #include "samplemap/io/input_error.h"
-#include "samplemap/geometry/projection.h"
 
 namespace {
 

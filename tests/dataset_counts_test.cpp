@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "samplemap/evaluation/dataset_stats.h"
-#include "samplemap/mrpt/log_reader.h"
 #include "samplemap/geometry/projection.h"
+#include "samplemap/mrpt/log_reader.h"
 #include "test_data.h"
 
 namespace {

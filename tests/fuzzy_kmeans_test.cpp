@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "samplemap/io/carmen_reader.h"
 #include "samplemap/evaluation/likelihood.h"
 #include "samplemap/geometry/projection.h"
+#include "samplemap/io/carmen_reader.h"
 #include "test_data.h"
 
 namespace {

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "samplemap/io/carmen_reader.h"
 #include "samplemap/geometry/projection.h"
+#include "samplemap/io/carmen_reader.h"
 #include "test_data.h"
 
 namespace {

@@ -15,9 +15,9 @@
 #include <filesystem>
 #include <functional>
 
+#include "samplemap/geometry/projection.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/geometry/projection.h"
 #include "test_data.h"
 
 namespace {

@@ -4,8 +4,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "samplemap/mrpt/scan_conversion.h"
 #include "samplemap/geometry/projection.h"
+#include "samplemap/mrpt/scan_conversion.h"
 
 namespace {
 

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "samplemap/io/carmen_reader.h"
 #include "samplemap/geometry/projection.h"
+#include "samplemap/io/carmen_reader.h"
 
 namespace samplemap::test {
 

@@ -1,8 +1,8 @@
 // Reads a log with the installed library and prints its sample count.
 #include <cstdio>
 
-#include "samplemap/mrpt/log_reader.h"
 #include "samplemap/geometry/projection.h"
+#include "samplemap/mrpt/log_reader.h"
 
 int main(int argc, char** argv) {
     if (argc != 2) return 2;
