@@ -21,15 +21,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (equals == std::string::npos) continue;
         const std::string key = line.substr(0, equals), value = line.substr(equals + 1);
         // Only what an .ini line carries unchanged: a lower-case key, a value without control
-        // bytes, comment markers, MRPT's preprocessor syntax (@define, ${...}), brackets,
-        // quotes or blanks at its ends.
+        // bytes, comment markers, MRPT's preprocessor syntax (@define, ${...}), backslashes
+        // (line continuation), brackets, quotes or blanks at its ends.
         if (key.empty() ||
             key.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") != std::string::npos)
             continue;
         const bool control = std::any_of(value.begin(), value.end(), [](char c) {
             return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
         });
-        if (control || value.find_first_of(";#/=[]\"'@$") != std::string::npos || value.empty() ||
+        if (control || value.find_first_of(";#/=[]\"'@$\\") != std::string::npos || value.empty() ||
             value.front() == ' ' || value.back() == ' ' || value.front() == '\t' ||
             value.back() == '\t')
             continue;
