@@ -31,6 +31,14 @@ add_test(NAME InstalledPackage.ConsumerBuildsAndRuns
                  -DINPUT=/usr/share/mrpt/datasets/malaga-cs-fac-building.simplemap.gz
                  -DEXPECTED=18506 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(InstalledPackage.ConsumerBuildsAndRuns PROPERTIES TIMEOUT 600)
+# A program that only uses MRPT's .ini API gets CSampleBasedMap, linked with --as-needed
+# (Ubuntu's default) and --no-as-needed (Debian's).
+add_test(NAME InstalledPackage.IniConsumerGetsTheMapLinkedAsNeeded
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/ini_consumer
+                 -DCHECK=ini -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+set_tests_properties(InstalledPackage.IniConsumerGetsTheMapLinkedAsNeeded PROPERTIES TIMEOUT 600)
 
 # Stock pf-localization on MRPT's localization_demo (tests/pf_localization), on MRPT's points
 # map. The dataset has no ground truth; the expected pose is where MRPT's own demo configuration

@@ -70,6 +70,16 @@ set(mrpt_sources
 samplemap_library(samplemap_mrpt samplemap samplemap ${mrpt_sources})
 target_link_libraries(samplemap_mrpt PUBLIC samplemap_core mrpt::obs mrpt::maps
   PRIVATE samplemap_output ZLIB::ZLIB)
+# MRPT finds CSampleBasedMap through registration that runs when the library loads; a consumer
+# that only uses MRPT's generic API names no symbol of it, and a linker run with --as-needed
+# (Ubuntu's default) drops it. This source, compiled into every consumer, calls
+# registerClasses() and so names the library. Chosen over an INTERFACE -Wl,--no-as-needed: a
+# link option cannot be scoped to one library on CMake's link line (it would switch
+# --as-needed off for every library after it) and is specific to GNU-style linkers.
+target_sources(samplemap_mrpt INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/interface/keep_samplemap_linked.cpp>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_DATADIR}/samplemap/keep_samplemap_linked.cpp>)
+install(FILES interface/keep_samplemap_linked.cpp DESTINATION ${CMAKE_INSTALL_DATADIR}/samplemap)
 
 install(TARGETS samplemap_core samplemap_output samplemap_mrpt EXPORT samplemapTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -2,9 +2,11 @@
 // errors, named by section and key), writing them back, and the map definition MRPT's factory
 // uses to create the map from `[MetricMap] CSampleBasedMap_count=1`.
 #include <mrpt/config/CConfigFileBase.h>
+#include <mrpt/maps/TMetricMapTypesRegistry.h>
 
 #include <algorithm>
 #include <cctype>
+#include <mutex>
 #include <stdexcept>
 
 #include "samplemap/io/input_error.h"
@@ -149,8 +151,20 @@ bool CSampleBasedMap::TLikelihoodOptions::operator==(const TLikelihoodOptions& o
 
 // --- the map definition: what `[MetricMap] CSampleBasedMap_count=N` creates -------------------
 
-MAP_DEFINITION_REGISTER("CSampleBasedMap,samplemap::mrpt_adapter::CSampleBasedMap",
-                        samplemap::mrpt_adapter::CSampleBasedMap)
+// The names `[MetricMap] <name>_count=N` may use.
+#define SAMPLEMAP_MAP_NAMES "CSampleBasedMap,samplemap::mrpt_adapter::CSampleBasedMap"
+
+MAP_DEFINITION_REGISTER(SAMPLEMAP_MAP_NAMES, samplemap::mrpt_adapter::CSampleBasedMap)
+
+void registerClasses() {
+    static std::once_flag once;
+    std::call_once(once, [] {
+        mrpt::rtti::registerClass(CLASS_ID(CSampleBasedMap));
+        mrpt::maps::internal::TMetricMapTypesRegistry::Instance().doRegister(
+            SAMPLEMAP_MAP_NAMES, &CSampleBasedMap::MapDefinition,
+            &CSampleBasedMap::internal_CreateFromMapDefinition);
+    });
+}
 
 CSampleBasedMap::TMapDefinition::TMapDefinition() = default;
 

@@ -18,6 +18,7 @@
 
 #include "samplemap/learning/learn.h"
 #include "samplemap/localisation/scan_likelihood.h"
+#include "samplemap/mrpt/register_classes.h"
 #include "samplemap/types.h"
 
 namespace samplemap::mrpt_adapter {
