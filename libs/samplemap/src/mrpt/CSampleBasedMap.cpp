@@ -4,6 +4,8 @@
 #include <mrpt/opengl/CPointCloud.h>
 #include <mrpt/opengl/CSetOfObjects.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -29,14 +31,25 @@ void CSampleBasedMap::forgetDerivedLocked() const {
 
 // --- data ------------------------------------------------------------------------------------
 
+void CSampleBasedMap::resetToLoadedLocked() const {
+    if (m_loaded) {
+        m_points = m_loaded->points;
+        m_input = m_loaded->input;
+        m_report = m_loaded->report;
+    } else {
+        m_points.clear();
+        m_input = {};
+        m_report = {};
+    }
+    forgetDerivedLocked();
+}
+
 void CSampleBasedMap::internal_clear() {
-    m_points.clear();
-    m_input = {};
-    m_report = {};
+    std::lock_guard<std::mutex> lock(m_derived->mutex);
     m_learningError.clear();
     m_learnedScans = 0;
     m_scans = {};
-    forgetDerived();
+    resetToLoadedLocked();  // MRPT's apps clear a map before they fill it: a loaded map stays
 }
 
 bool CSampleBasedMap::internal_insertObservation(
@@ -44,6 +57,16 @@ bool CSampleBasedMap::internal_insertObservation(
     const std::optional<const mrpt::poses::CPose3D>& robotPose) {
     const auto* scan = dynamic_cast<const mrpt::obs::CObservation2DRangeScan*>(&obs);
     if (!scan) return false;
+    if (m_loaded && loadedMapInsertion == TLoadedMapInsertion::Ignore) {
+        if (!m_insertionNoticeGiven)
+            std::fprintf(stderr,
+                         "CSampleBasedMap: the map loaded from %s stays as loaded; inserted "
+                         "scans are ignored (on_insert=append in _creationOpts learns from "
+                         "them and adds their points)\n",
+                         m_loaded->source.c_str());
+        m_insertionNoticeGiven = true;
+        return false;
+    }
     Scan converted = to_scan(*scan, to_pose2(robotPose.value_or(mrpt::poses::CPose3D())));
     // Refused here, where the caller fills the map and can report it, rather than as NaN
     // samples that would break learning later in whatever thread first uses the map.
@@ -78,6 +101,11 @@ void CSampleBasedMap::learnLocked() const {
     m_points = learned.points();
     m_input = {m_scans.source, learned.samples.size()};
     m_report = std::move(learned.report);
+    if (m_loaded) {  // on_insert=append: the loaded points first, then the learned ones
+        m_points.insert(m_points.begin(), m_loaded->points.begin(), m_loaded->points.end());
+        m_input = {m_loaded->input.name + " + " + m_scans.source,
+                   m_loaded->input.samples + learned.samples.size()};
+    }
     m_learnedScans = m_scans.scans.size();
     forgetDerivedLocked();
 }
@@ -91,13 +119,11 @@ void CSampleBasedMap::learnIfPending() const {
         learnLocked();
         m_learningError.clear();
     } catch (const std::exception& e) {
-        m_points.clear();
-        m_report = {};
+        resetToLoadedLocked();
         m_learnedScans = m_scans.scans.size();
         m_learningError = e.what();
-        forgetDerivedLocked();
-        std::fprintf(stderr, "CSampleBasedMap: cannot learn the map, it stays empty: %s\n",
-                     m_learningError.c_str());
+        std::fprintf(stderr, "CSampleBasedMap: cannot learn the map, it stays %s: %s\n",
+                     m_loaded ? "as loaded" : "empty", m_learningError.c_str());
     }
 }
 
@@ -119,6 +145,7 @@ void CSampleBasedMap::setPoints(std::vector<Eigen::Vector2d> points, TInputFinge
     m_report = {};
     m_scans = {};
     m_learnedScans = 0;
+    m_loaded.reset();
     forgetDerived();
 }
 
@@ -137,6 +164,40 @@ const LearningReport& CSampleBasedMap::learningReport() const {
 const CSampleBasedMap::TInputFingerprint& CSampleBasedMap::input() const {
     learnIfPending();
     return m_input;
+}
+
+void CSampleBasedMap::getPoint(std::size_t index, double& x, double& y) const {
+    const std::vector<Eigen::Vector2d>& p = points();
+    if (index >= p.size())
+        throw std::out_of_range("CSampleBasedMap::getPoint: index " + std::to_string(index) +
+                                " of a map with " + std::to_string(p.size()) + " points");
+    x = p[index].x();
+    y = p[index].y();
+}
+
+void CSampleBasedMap::getPoint(std::size_t index, double& x, double& y, double& z) const {
+    getPoint(index, x, y);
+    z = 0.0;
+}
+
+void CSampleBasedMap::getPoint(std::size_t index, float& x, float& y) const {
+    double dx = 0, dy = 0;
+    getPoint(index, dx, dy);
+    x = static_cast<float>(dx);
+    y = static_cast<float>(dy);
+}
+
+void CSampleBasedMap::getPoint(std::size_t index, float& x, float& y, float& z) const {
+    getPoint(index, x, y);
+    z = 0.0f;
+}
+
+void CSampleBasedMap::getPoint(std::size_t index, mrpt::math::TPoint2D& p) const {
+    getPoint(index, p.x, p.y);
+}
+
+void CSampleBasedMap::getPoint(std::size_t index, mrpt::math::TPoint3D& p) const {
+    getPoint(index, p.x, p.y, p.z);
 }
 
 bool CSampleBasedMap::isEmpty() const {
@@ -197,6 +258,10 @@ std::string CSampleBasedMap::asString() const {
     }
     out << ", sigma " << learningOptions.sigma << " m, learned from " << m_input.samples
         << " samples of '" << m_input.name << "' by " << describe(learningOptions);
+    if (m_loaded)
+        out << "; loaded from " << m_loaded->source
+            << (loadedMapInsertion == TLoadedMapInsertion::Ignore ? ", insertions ignored"
+                                                                  : ", insertions appended");
     return out.str();
 }
 
@@ -206,8 +271,9 @@ void CSampleBasedMap::saveMetricMapRepresentationToFile(const std::string& prefi
     text.precision(17);
     for (const Eigen::Vector2d& x : p)
         text << x.x() << ' ' << x.y() << '\n';
-    write_files_atomically(
-        {{prefix + "_points.txt", text.str()}, {prefix + ".png", map_picture({}, p)}});
+    write_files_atomically({{prefix + "_points.txt", text.str()},
+                            {prefix + ".png", map_picture({}, p)},
+                            {prefix + ".samplemap", toFileBytes()}});
 }
 
 void CSampleBasedMap::getVisualizationInto(mrpt::opengl::CSetOfObjects& outObj) const {

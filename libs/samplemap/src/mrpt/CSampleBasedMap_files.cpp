@@ -251,6 +251,7 @@ void CSampleBasedMap::serializeFrom(mrpt::serialization::CArchive& in, std::uint
     learningOptions = l;
     likelihoodOptions = likelihood;
     m_report = report;
+    m_loaded = LoadedContent{"an MRPT archive", m_points, m_input, m_report};
 }
 
 std::string CSampleBasedMap::toFileBytes() const {
@@ -304,6 +305,9 @@ void CSampleBasedMap::loadFromData(const std::string& bytes, const std::string& 
     learningOptions = map.learningOptions;
     likelihoodOptions = map.likelihoodOptions;
     m_report = map.m_report;
+    m_loaded = map.m_loaded;
+    m_loaded->source = "'" + path + "'";
+    m_insertionNoticeGiven = false;
 }
 
 void CSampleBasedMap::loadFromFile(const std::string& path) {

@@ -172,9 +172,20 @@ void CSampleBasedMap::TMapDefinition::loadFromConfigFile_map_specific(
     const mrpt::config::CConfigFileBase& source, const std::string& prefix) {
     // MRPT has already read its generic keys from _creationOpts; they are known here too.
     const Section creation(source, prefix + "_creationOpts",
-                           {"file", "enableSaveAs3DObject", "enableObservationLikelihood",
-                            "enableObservationInsertion"});
+                           {"file", "on_insert", "enableSaveAs3DObject",
+                            "enableObservationLikelihood", "enableObservationInsertion"});
     file = creation.text("file").value_or("");
+    if (const auto on_insert = creation.text("on_insert")) {
+        if (file.empty())
+            creation.fail("on_insert", "applies to a map loaded from file=, and there is none");
+        if (lower(*on_insert) == "ignore")
+            onInsert = TLoadedMapInsertion::Ignore;
+        else if (lower(*on_insert) == "append")
+            onInsert = TLoadedMapInsertion::Append;
+        else
+            creation.fail("on_insert",
+                          "expected ignore or append, got " + quoted_excerpt(*on_insert));
+    }
     learningOpts.loadFromConfigFile(source, prefix + "_learningOpts");
     likelihoodOpts.loadFromConfigFile(source, prefix + "_likelihoodOpts");
     if (!file.empty()) {  // the file's σ and pipeline made its points; others cannot apply
@@ -197,8 +208,9 @@ void CSampleBasedMap::TMapDefinition::loadFromConfigFile_map_specific(
 }
 
 void CSampleBasedMap::TMapDefinition::dumpToTextStream_map_specific(std::ostream& out) const {
-    out << "file = " << file << "\nlearning = " << describe(learningOpts)
-        << ", sigma = " << learningOpts.sigma
+    out << "file = " << file
+        << "\non_insert = " << (onInsert == TLoadedMapInsertion::Ignore ? "ignore" : "append")
+        << "\nlearning = " << describe(learningOpts) << ", sigma = " << learningOpts.sigma
         << "\nlikelihood sigma = " << likelihoodOpts.mixture.sigma
         << ", cutoff = " << likelihoodOpts.mixture.cutoff
         << ", outlier_weight = " << likelihoodOpts.mixture.outlier_weight
@@ -212,6 +224,7 @@ mrpt::maps::CMetricMap* CSampleBasedMap::internal_CreateFromMapDefinition(
     auto map = std::make_unique<CSampleBasedMap>();
     map->learningOptions = def.learningOpts;
     if (!def.file.empty()) map->loadFromFile(def.file);
+    map->loadedMapInsertion = def.onInsert;
     map->likelihoodOptions = def.likelihoodOpts;  // how to use the map is the .ini's choice
     return map.release();
 }

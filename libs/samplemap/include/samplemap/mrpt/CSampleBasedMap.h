@@ -1,11 +1,13 @@
 // CSampleBasedMap: a sample-based map as a metric map of MRPT's framework, so that stock MRPT
-// applications (pf-localization, rawlog-edit) create, fill, save and localise with it from
-// .ini text once libsamplemap is loaded.
+// applications (pf-localization, rawlog-edit, observations2map) create, fill, save, align to
+// and localise with it from .ini text once libsamplemap is loaded.
 #pragma once
 
 #include <mrpt/config/CLoadableOptions.h>
 #include <mrpt/maps/CMetricMap.h>
 #include <mrpt/maps/CSimplePointsMap.h>
+#include <mrpt/math/TPoint2D.h>
+#include <mrpt/math/TPoint3D.h>
 #include <mrpt/obs/obs_frwds.h>
 
 #include <Eigen/Core>
@@ -42,8 +44,23 @@ namespace samplemap::mrpt_adapter {
 /// first use never throws (MRPT may first use the map in any thread): if it fails, the map
 /// stays empty and says why once on stderr and in learningError().
 ///
+/// A loaded map (loadFromFile(), an MRPT archive, or `file=` in the .ini) is the map: MRPT's
+/// apps fill every map they create (pf-localization from map_file=, observations2map from
+/// its simplemap), and a learned map must survive that. So for a loaded map
+///   - clear() drops the inserted scans and returns to the loaded points (MRPT clears a map
+///     before filling it, e.g. in loadFromProbabilisticPosesAndObservations());
+///   - with loadedMapInsertion Ignore (the default; .ini `on_insert=ignore`) insertions are
+///     ignored: insertObservation() returns false, and the first one says so on stderr;
+///   - with Append (`on_insert=append`) the inserted scans are learned with the map's own
+///     pipeline (learningOptions, as loaded) and the points learned from them are added to the
+///     loaded ones.
+/// setPoints() and setLearnedMap() make a map that is not loaded.
+///
+/// size() and getPoint() read the points as CSimplePointsMap's accessors do.
+///
 /// In an .ini (`[MetricMap] CSampleBasedMap_count=1`), with prefix MetricMap_CSampleBasedMap_00:
-///   _creationOpts:   file (a learned .samplemap to start from), and MRPT's generic
+///   _creationOpts:   file (a learned .samplemap to start from), on_insert (ignore or append:
+///                    what insertions do to that loaded map, see above), and MRPT's generic
 ///                    enableSaveAs3DObject, enableObservationLikelihood, enableObservationInsertion
 ///   _learningOpts:   the keys of samplemap::learning_option_keys() (sigma, reducer, resolution,
 ///                    origin, radius, threshold, size, optimisers, epsilon, sa_*, seed,
@@ -96,9 +113,17 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
         }
     };
 
+    /// What inserting observations does to a loaded map.
+    enum class TLoadedMapInsertion {
+        Ignore,  ///< the map stays the loaded one; insertions return false (one notice)
+        Append   ///< inserted scans are learned and their points added to the loaded ones
+    };
+
     /// How the points are learned; learningOptions.sigma is the mixture's σ (Eq. 2.7).
     TLearningOptions learningOptions;
     TLikelihoodOptions likelihoodOptions;
+    /// Used only when the map is loaded (isLoaded()).
+    TLoadedMapInsertion loadedMapInsertion = TLoadedMapInsertion::Ignore;
 
     CSampleBasedMap() = default;
 
@@ -123,6 +148,8 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     void setLearnedMap(const LearnedMap& learned, const LearningOptions& options,
                        const std::string& input_name);
     const TInputFingerprint& input() const;
+    /// True when the map's points came from a file or an archive (see the class comment).
+    bool isLoaded() const { return m_loaded.has_value(); }
     /// What the last learning did (the size search's result, each optimiser's iterations and
     /// log-likelihoods, the final log-likelihood and squared error); recorded in .samplemap
     /// files without the timings. Empty stages and zeros for a map given by setPoints().
@@ -143,6 +170,17 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     /// a file once can tell maps from logs.
     static bool isSampleMapData(const std::string& bytes);
 
+    // Read access as CSimplePointsMap's (z is 0); points() is the same data in double.
+    /// Number of points; learns first if scans are waiting.
+    std::size_t size() const { return points().size(); }
+    /// Point `index`; throws std::out_of_range for index >= size().
+    void getPoint(std::size_t index, double& x, double& y) const;
+    void getPoint(std::size_t index, double& x, double& y, double& z) const;
+    void getPoint(std::size_t index, float& x, float& y) const;
+    void getPoint(std::size_t index, float& x, float& y, float& z) const;
+    void getPoint(std::size_t index, mrpt::math::TPoint2D& p) const;
+    void getPoint(std::size_t index, mrpt::math::TPoint3D& p) const;
+
     /// ln p(scan | pose): Σ over every decimation-th valid beam of ln p(end-point), the
     /// mixture of Eq. 2.4 over the map points with an outlier floor.
     double scanLogLikelihood(const mrpt::obs::CObservation2DRangeScan& scan,
@@ -150,7 +188,8 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
 
     // CMetricMap
     bool isEmpty() const override;
-    /// PREFIX_points.txt ("x y" per line) and PREFIX.png (a top-down picture).
+    /// PREFIX_points.txt ("x y" per line), PREFIX.png (a top-down picture) and PREFIX.samplemap
+    /// (the map, for loadFromFile() and `file=`), all or none.
     void saveMetricMapRepresentationToFile(const std::string& prefix) const override;
     std::string asString() const override;
     void getVisualizationInto(mrpt::opengl::CSetOfObjects& outObj) const override;
@@ -159,6 +198,7 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
 
     MAP_DEFINITION_START(CSampleBasedMap)
     std::string file;  ///< a learned .samplemap the map starts from; empty: start empty
+    TLoadedMapInsertion onInsert = TLoadedMapInsertion::Ignore;  ///< for the map from `file`
     TLearningOptions learningOpts;
     TLikelihoodOptions likelihoodOpts;
     MAP_DEFINITION_END(CSampleBasedMap)
@@ -179,6 +219,8 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     bool pendingLocked() const;
     void learnIfPending() const;
     const ScanLikelihood& likelihoodModel() const;
+    /// Back to the loaded points, or to none for a map that is not loaded.
+    void resetToLoadedLocked() const;
 
     // The map's data. Mutable because the first use of a map with waiting scans learns.
     mutable std::vector<Eigen::Vector2d> m_points;
@@ -187,6 +229,15 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     mutable std::string m_learningError;
     mutable std::size_t m_learnedScans = 0;  ///< scans of m_scans the points were learned from
     ScanLog m_scans;
+    /// What a loaded map was loaded with, to return to on clear().
+    struct LoadedContent {
+        std::string source;  ///< the file, for messages
+        std::vector<Eigen::Vector2d> points;
+        TInputFingerprint input;
+        LearningReport report;
+    };
+    std::optional<LoadedContent> m_loaded;
+    bool m_insertionNoticeGiven = false;
 
     /// What is derived from the data on demand, and the lock that guards deriving it.
     struct Derived {
