@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 find_package(EXPAT REQUIRED)  # reads back the SVG figures
 find_package(nlohmann_json 3 REQUIRED)  # reads the app's JSON reports, never searched as text
 find_package(octomap REQUIRED)  # builds the trees the memory report is checked against
+find_package(mrpt-slam REQUIRED)  # MRPT's ICP, aligning scans to CSampleBasedMap
 include(GoogleTest)
 
 # Real data is read in place, never copied: the shared datasets beside the checkout, or
@@ -12,7 +13,8 @@ set(SAMPLEMAP_TEST_DATA_DIR "${default_data_dir}" CACHE PATH "Folder holding car
 file(GLOB test_sources CONFIGURE_DEPENDS *_test.cpp)
 add_executable(samplemap_tests ${test_sources})
 target_link_libraries(samplemap_tests PRIVATE samplemap::samplemap samplemap::output ZLIB::ZLIB
-  PkgConfig::CAIRO EXPAT::EXPAT GTest::gtest_main nlohmann_json::nlohmann_json ${OCTOMAP_LIBRARIES})
+  PkgConfig::CAIRO EXPAT::EXPAT GTest::gtest_main nlohmann_json::nlohmann_json ${OCTOMAP_LIBRARIES}
+  mrpt::slam)
 target_include_directories(samplemap_tests SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_compile_definitions(samplemap_tests PRIVATE
   SAMPLEMAP_TEST_DATA_DIR="${SAMPLEMAP_TEST_DATA_DIR}"

@@ -1,8 +1,10 @@
 #include "samplemap/mrpt/CSampleBasedMap.h"
 
+#include <mrpt/maps/CPointsMap.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/opengl/CPointCloud.h>
 #include <mrpt/opengl/CSetOfObjects.h>
+#include <mrpt/poses/CPose2D.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +13,7 @@
 #include <stdexcept>
 
 #include "samplemap/geometry/bounding_box.h"
+#include "samplemap/geometry/point_grid.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/output_files.h"
 #include "samplemap/io/scan_checks.h"
@@ -27,6 +30,7 @@ void CSampleBasedMap::forgetDerived() const {
 void CSampleBasedMap::forgetDerivedLocked() const {
     m_derived->likelihood.reset();
     m_derived->simplePoints.reset();
+    m_derived->grid.reset();
 }
 
 // --- data ------------------------------------------------------------------------------------
@@ -299,6 +303,92 @@ const mrpt::maps::CSimplePointsMap* CSampleBasedMap::getAsSimplePointsMap() cons
         d.simplePoints->mark_as_modified();
     }
     return &*d.simplePoints;
+}
+
+// --- ICP: matching another map's points to this map's ------------------------------------------
+
+const PointGrid& CSampleBasedMap::pointGrid() const {
+    learnIfPending();
+    std::lock_guard<std::mutex> lock(m_derived->mutex);
+    Derived& d = *m_derived;
+    if (!d.grid) {
+        // Half the spacing the points would have spread evenly over their box: map points
+        // crowd along walls, so such cells hold a few each there. The cell size changes the
+        // speed only, never a result (bench/icp_matching_bench).
+        double cell = 0.25;
+        if (m_points.size() > 1) {
+            const BoundingBox box = bounding_box(m_points);
+            const Eigen::Vector2d extent = box.hi - box.lo;
+            const double area = std::max(extent.x(), 1e-3) * std::max(extent.y(), 1e-3);
+            cell = std::clamp(0.5 * std::sqrt(area / static_cast<double>(m_points.size())), 0.01,
+                              10.0);
+        }
+        d.grid = std::make_shared<const PointGrid>(m_points, cell);
+    }
+    return *d.grid;
+}
+
+void CSampleBasedMap::determineMatching2D(const mrpt::maps::CMetricMap* otherMap,
+                                          const mrpt::poses::CPose2D& otherMapPose,
+                                          mrpt::tfest::TMatchingPairList& correspondences,
+                                          const mrpt::maps::TMatchingParams& params,
+                                          mrpt::maps::TMatchingExtraResults& extraResults) const {
+    extraResults = {};
+    correspondences.clear();
+    const auto* other = dynamic_cast<const mrpt::maps::CPointsMap*>(otherMap);
+    if (!other)
+        throw std::invalid_argument(
+            "CSampleBasedMap::determineMatching2D: the other map must be a points map (a "
+            "CPointsMap such as CSimplePointsMap)");
+    if (params.decimation_other_map_points < 1 ||
+        params.offset_other_map_points >= params.decimation_other_map_points)
+        throw std::invalid_argument(
+            "CSampleBasedMap::determineMatching2D: need decimation_other_map_points >= 1 and "
+            "offset_other_map_points below it");
+    if (params.onlyUniqueRobust && !params.onlyKeepTheClosest)
+        throw std::invalid_argument(
+            "CSampleBasedMap::determineMatching2D: onlyUniqueRobust needs onlyKeepTheClosest");
+    const PointGrid& grid = pointGrid();
+    const std::vector<Eigen::Vector2d>& here = m_points;  // pointGrid() has learned
+    const std::size_t n_other = other->size();
+    if (grid.empty() || n_other == 0) return;
+
+    const double c = std::cos(otherMapPose.phi()), s = std::sin(otherMapPose.phi());
+    const Eigen::Vector2d pivot(params.angularDistPivotPoint.x, params.angularDistPivotPoint.y);
+    const auto& xs = other->getPointsBufferRef_x();
+    const auto& ys = other->getPointsBufferRef_y();
+    const auto& zs = other->getPointsBufferRef_z();
+    mrpt::tfest::TMatchingPairList pairs;
+    pairs.reserve(n_other / params.decimation_other_map_points + 1);
+    double sum_squared = 0.0;
+    for (std::size_t i = params.offset_other_map_points; i < n_other;
+         i += params.decimation_other_map_points) {
+        const Eigen::Vector2d q(otherMapPose.x() + c * xs[i] - s * ys[i],
+                                otherMapPose.y() + s * xs[i] + c * ys[i]);
+        // The threshold grows with the distance from the pivot, so that a small rotation
+        // error still pairs far points (CPointsMap's rule).
+        const double reach = params.maxAngularDistForCorrespondence * (q - pivot).norm() +
+                             params.maxDistForCorrespondence;
+        if (!(reach > 0)) continue;
+        const PointGrid::Neighbour best = grid.nearest(q);
+        if (best.index == PointGrid::kNone || !(best.squared_distance < reach * reach)) continue;
+        mrpt::tfest::TMatchingPair& pair = pairs.emplace_back();
+        pair.globalIdx = static_cast<std::uint32_t>(best.index);
+        pair.global = {static_cast<float>(here[best.index].x()),
+                       static_cast<float>(here[best.index].y()), 0.0f};
+        pair.localIdx = static_cast<std::uint32_t>(i);
+        pair.local = {xs[i], ys[i], zs[i]};
+        pair.errorSquareAfterTransformation = static_cast<float>(best.squared_distance);
+        sum_squared += best.squared_distance;
+    }
+    if (!pairs.empty()) extraResults.sumSqrDist = sum_squared / static_cast<double>(pairs.size());
+    extraResults.correspondencesRatio =
+        static_cast<float>(params.decimation_other_map_points * pairs.size()) /
+        static_cast<float>(n_other);
+    if (params.onlyUniqueRobust)
+        pairs.filterUniqueRobustPairs(here.size(), correspondences);
+    else
+        correspondences = std::move(pairs);
 }
 
 }  // namespace samplemap::mrpt_adapter

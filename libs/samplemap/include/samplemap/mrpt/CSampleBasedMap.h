@@ -23,6 +23,10 @@
 #include "samplemap/mrpt/register_classes.h"
 #include "samplemap/types.h"
 
+namespace samplemap {
+class PointGrid;
+}
+
 namespace samplemap::mrpt_adapter {
 
 /// A set of real laser end-points (samples) learned from aligned scans, and the mixture of
@@ -56,6 +60,9 @@ namespace samplemap::mrpt_adapter {
 ///     loaded ones.
 /// setPoints() and setLearnedMap() make a map that is not loaded.
 ///
+/// ICP: determineMatching2D() pairs the points of a points map (a scan's, say) with this map's
+/// points, so mrpt::slam::CICP::Align(&sampleMap, &scanPoints, ...) works with MRPT's classic
+/// ICP (icpClassic, the default; icpLevenbergMarquardt needs a CPointsMap as first map).
 /// size() and getPoint() read the points as CSimplePointsMap's accessors do.
 ///
 /// In an .ini (`[MetricMap] CSampleBasedMap_count=1`), with prefix MetricMap_CSampleBasedMap_00:
@@ -195,6 +202,16 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     void getVisualizationInto(mrpt::opengl::CSetOfObjects& outObj) const override;
     /// The points in float precision, for MRPT algorithms that need a points map (ICP).
     const mrpt::maps::CSimplePointsMap* getAsSimplePointsMap() const override;
+    /// Pairs every decimation-th point of `otherMap` (a CPointsMap, else std::invalid_argument),
+    /// placed at otherMapPose, with the nearest point of this map when it lies closer than
+    /// params.maxDistForCorrespondence + params.maxAngularDistForCorrespondence × its distance
+    /// from params.angularDistPivotPoint, as CPointsMap does; onlyUniqueRobust keeps, of pairs
+    /// sharing a map point, the closest. Nearest neighbours come from a PointGrid.
+    void determineMatching2D(const mrpt::maps::CMetricMap* otherMap,
+                             const mrpt::poses::CPose2D& otherMapPose,
+                             mrpt::tfest::TMatchingPairList& correspondences,
+                             const mrpt::maps::TMatchingParams& params,
+                             mrpt::maps::TMatchingExtraResults& extraResults) const override;
 
     MAP_DEFINITION_START(CSampleBasedMap)
     std::string file;  ///< a learned .samplemap the map starts from; empty: start empty
@@ -219,6 +236,7 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     bool pendingLocked() const;
     void learnIfPending() const;
     const ScanLikelihood& likelihoodModel() const;
+    const PointGrid& pointGrid() const;
     /// Back to the loaded points, or to none for a map that is not loaded.
     void resetToLoadedLocked() const;
 
@@ -245,6 +263,7 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
         std::optional<ScanLikelihood> likelihood;
         TLikelihoodOptions likelihoodFor;  ///< the options `likelihood` was built with
         std::optional<mrpt::maps::CSimplePointsMap> simplePoints;
+        std::shared_ptr<const PointGrid> grid;  ///< over the points, for determineMatching2D()
     };
     /// Holds a Derived that a copied or assigned map starts afresh, so that the map's own
     /// copy and assignment stay the compiler's (MRPT's clone() copies maps).

@@ -1,0 +1,222 @@
+// MRPT's ICP against a CSampleBasedMap: determineMatching2D() against a brute-force reference,
+// and CICP::Align() from offset poses on real scans, next to the same alignment against a
+// CSimplePointsMap of every sample.
+#include <gtest/gtest.h>
+#include <mrpt/maps/CSimplePointsMap.h>
+#include <mrpt/poses/CPose2D.h>
+#include <mrpt/poses/CPosePDF.h>
+#include <mrpt/slam/CICP.h>
+
+#include <cmath>
+#include <random>
+
+#include "samplemap/geometry/projection.h"
+#include "samplemap/learning/learn.h"
+#include "samplemap/mrpt/CSampleBasedMap.h"
+#include "samplemap/mrpt/log_reader.h"
+#include "test_data.h"
+
+namespace {
+
+using samplemap::mrpt_adapter::CSampleBasedMap;
+
+const std::string kMalaga = samplemap::test::mrpt_dataset("malaga-cs-fac-building.simplemap.gz");
+
+/// A scan's end-points in the robot's frame, as MRPT's ICP takes them.
+mrpt::maps::CSimplePointsMap robot_frame_points(const samplemap::Scan& scan) {
+    mrpt::maps::CSimplePointsMap points;
+    for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+        if (!samplemap::is_sample_range(scan.ranges[i], {})) continue;
+        const Eigen::Vector2d p =
+            samplemap::beam_end(scan.sensor_pose, scan.angles[i], scan.ranges[i]);
+        points.insertPointFast(static_cast<float>(p.x()), static_cast<float>(p.y()), 0.0f);
+    }
+    points.mark_as_modified();
+    return points;
+}
+
+/// The log split into the scans the maps are made of and every `step`-th scan, kept out of
+/// them to be aligned.
+struct Split {
+    samplemap::ScanLog training;
+    std::vector<samplemap::Scan> test_scans;
+};
+
+Split split(const samplemap::ScanLog& log, std::size_t step) {
+    Split s;
+    s.training.source = log.source;
+    s.training.format = log.format;
+    for (std::size_t i = 0; i < log.scans.size(); ++i)
+        (i % step == step / 2 ? s.test_scans : s.training.scans).push_back(log.scans[i]);
+    return s;
+}
+
+/// The reference matching: every other point against every map point, CPointsMap's rule.
+mrpt::tfest::TMatchingPairList brute_force_matching(const std::vector<Eigen::Vector2d>& map,
+                                                    const mrpt::maps::CSimplePointsMap& other,
+                                                    const mrpt::poses::CPose2D& pose,
+                                                    const mrpt::maps::TMatchingParams& params) {
+    mrpt::tfest::TMatchingPairList pairs;
+    const double c = std::cos(pose.phi()), s = std::sin(pose.phi());
+    const auto& xs = other.getPointsBufferRef_x();
+    const auto& ys = other.getPointsBufferRef_y();
+    for (std::size_t i = params.offset_other_map_points; i < other.size();
+         i += params.decimation_other_map_points) {
+        const Eigen::Vector2d q(pose.x() + c * xs[i] - s * ys[i], pose.y() + s * xs[i] + c * ys[i]);
+        std::size_t best = map.size();
+        double best_d2 = 0;
+        for (std::size_t k = 0; k < map.size(); ++k) {
+            const double d2 = (map[k] - q).squaredNorm();
+            if (best == map.size() || d2 < best_d2) best = k, best_d2 = d2;
+        }
+        const double reach = params.maxAngularDistForCorrespondence *
+                                 std::hypot(q.x() - params.angularDistPivotPoint.x,
+                                            q.y() - params.angularDistPivotPoint.y) +
+                             params.maxDistForCorrespondence;
+        if (best == map.size() || !(best_d2 < reach * reach)) continue;
+        auto& pair = pairs.emplace_back();
+        pair.globalIdx = static_cast<std::uint32_t>(best);
+        pair.localIdx = static_cast<std::uint32_t>(i);
+        pair.errorSquareAfterTransformation = static_cast<float>(best_d2);
+    }
+    return pairs;
+}
+
+samplemap::LearningOptions malaga_learning() {
+    samplemap::LearningOptions options;
+    options.sigma = 0.05;
+    options.reducer = samplemap::ReduceMethod::IncrementalClustering;
+    options.size = "10%";
+    options.seed = 0;
+    return options;
+}
+
+TEST(CSampleBasedMapIcp, MatchingEqualsTheBruteForceReferenceOnRealScans) {
+    SAMPLEMAP_REQUIRE_FILE(kMalaga);
+    const Split data = split(samplemap::mrpt_adapter::read_log(kMalaga), 5);
+    CSampleBasedMap map;
+    map.setLearnedMap(samplemap::learn(data.training, malaga_learning()), malaga_learning(),
+                      "malaga");
+    ASSERT_GT(map.size(), 1000u);
+
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> offset(-0.3, 0.3), turn(-0.17, 0.17);
+    std::size_t compared = 0;
+    for (const samplemap::Scan& scan : data.test_scans) {
+        const mrpt::maps::CSimplePointsMap points = robot_frame_points(scan);
+        const mrpt::poses::CPose2D pose(scan.robot_pose.x + offset(rng),
+                                        scan.robot_pose.y + offset(rng),
+                                        scan.robot_pose.theta + turn(rng));
+        mrpt::maps::TMatchingParams params;
+        params.maxDistForCorrespondence = 0.5;
+        params.maxAngularDistForCorrespondence = 0.02;
+        params.angularDistPivotPoint = {pose.x(), pose.y(), 0};
+        params.decimation_other_map_points = 3;
+        params.offset_other_map_points = compared % 3;
+        mrpt::tfest::TMatchingPairList pairs;
+        mrpt::maps::TMatchingExtraResults extra;
+        map.determineMatching2D(&points, pose, pairs, params, extra);
+        const auto reference = brute_force_matching(map.points(), points, pose, params);
+        ASSERT_EQ(pairs.size(), reference.size());
+        double sum = 0;
+        for (std::size_t k = 0; k < pairs.size(); ++k) {
+            EXPECT_EQ(pairs[k].localIdx, reference[k].localIdx);
+            EXPECT_EQ(pairs[k].globalIdx, reference[k].globalIdx);
+            EXPECT_EQ(pairs[k].errorSquareAfterTransformation,
+                      reference[k].errorSquareAfterTransformation);
+            EXPECT_EQ(pairs[k].global.x, static_cast<float>(map.points()[pairs[k].globalIdx].x()));
+            EXPECT_EQ(pairs[k].local.x, points.getPointsBufferRef_x()[pairs[k].localIdx]);
+            sum += pairs[k].errorSquareAfterTransformation;
+        }
+        if (!pairs.empty()) {
+            EXPECT_NEAR(extra.sumSqrDist, sum / pairs.size(), 1e-6);
+        }
+        EXPECT_FLOAT_EQ(extra.correspondencesRatio,
+                        3.0f * pairs.size() / static_cast<float>(points.size()));
+        compared += pairs.size();
+
+        params.onlyUniqueRobust = true;  // one pair per map point, the closest
+        mrpt::tfest::TMatchingPairList unique;
+        map.determineMatching2D(&points, pose, unique, params, extra);
+        EXPECT_LE(unique.size(), pairs.size());
+        std::vector<bool> used(map.size(), false);
+        for (const auto& pair : unique) {
+            EXPECT_FALSE(used[pair.globalIdx]);
+            used[pair.globalIdx] = true;
+        }
+    }
+    EXPECT_GT(compared, 1000u);
+}
+
+TEST(CSampleBasedMapIcp, RefusesWhatItCannotMatch) {
+    CSampleBasedMap map, other;
+    map.setPoints({{0, 0}, {1, 0}}, {"two", 2});
+    mrpt::tfest::TMatchingPairList pairs;
+    mrpt::maps::TMatchingExtraResults extra;
+    mrpt::maps::TMatchingParams params;
+    EXPECT_THROW(map.determineMatching2D(&other, {}, pairs, params, extra), std::invalid_argument);
+    mrpt::maps::CSimplePointsMap points;
+    points.insertPoint(0.1f, 0.0f, 0.0f);
+    params.decimation_other_map_points = 0;
+    EXPECT_THROW(map.determineMatching2D(&points, {}, pairs, params, extra), std::invalid_argument);
+    params.decimation_other_map_points = 1;
+    map.determineMatching2D(&points, {}, pairs, params, extra);
+    ASSERT_EQ(pairs.size(), 1u);
+    EXPECT_EQ(pairs[0].globalIdx, 0u);
+    CSampleBasedMap empty;
+    empty.determineMatching2D(&points, {}, pairs, params, extra);
+    EXPECT_TRUE(pairs.empty());
+}
+
+/// Aligns every test scan from `offsets` wrong poses around its true one, with CICP's default
+/// options (what a user gets); counts the alignments that end within 0.1 m and 2 degrees of
+/// the true pose.
+int converged_alignments(const mrpt::maps::CMetricMap& map,
+                         const std::vector<samplemap::Scan>& scans, int offsets) {
+    mrpt::slam::CICP icp;
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> offset(-0.3, 0.3),
+        turn(-10 * M_PI / 180, 10 * M_PI / 180);
+    int converged = 0;
+    for (const samplemap::Scan& scan : scans) {
+        const mrpt::maps::CSimplePointsMap points = robot_frame_points(scan);
+        const mrpt::poses::CPose2D truth(scan.robot_pose.x, scan.robot_pose.y,
+                                         scan.robot_pose.theta);
+        for (int k = 0; k < offsets; ++k) {
+            const mrpt::poses::CPose2D start(truth.x() + offset(rng), truth.y() + offset(rng),
+                                             truth.phi() + turn(rng));
+            const mrpt::poses::CPose2D found = icp.Align(&map, &points, start)->getMeanVal();
+            const double error_xy = std::hypot(found.x() - truth.x(), found.y() - truth.y());
+            const double error_phi = std::abs(mrpt::math::wrapToPi(found.phi() - truth.phi()));
+            if (error_xy < 0.1 && error_phi < 2 * M_PI / 180) ++converged;
+        }
+    }
+    return converged;
+}
+
+TEST(CSampleBasedMapIcp, AlignsScansFromOffsetsAsOftenAsAPointsMapOfAllSamples) {
+    SAMPLEMAP_REQUIRE_FILE(kMalaga);
+    const Split data = split(samplemap::mrpt_adapter::read_log(kMalaga), 5);
+    const samplemap::LearnedMap learned = samplemap::learn(data.training, malaga_learning());
+    CSampleBasedMap sample_map;
+    sample_map.setLearnedMap(learned, malaga_learning(), "malaga");
+    mrpt::maps::CSimplePointsMap all_samples;
+    for (const Eigen::Vector2d& p : learned.samples.points)
+        all_samples.insertPointFast(static_cast<float>(p.x()), static_cast<float>(p.y()), 0.0f);
+    all_samples.mark_as_modified();
+
+    const int offsets = 25;
+    const int tries = offsets * static_cast<int>(data.test_scans.size());
+    const int on_samples = converged_alignments(sample_map, data.test_scans, offsets);
+    const int on_all = converged_alignments(all_samples, data.test_scans, offsets);
+    std::printf(
+        "ICP from +-0.3 m / +-10 deg on %zu held-out Malaga scans, %d offsets each: "
+        "converged %d of %d against the sample-based map (%zu points), %d of %d "
+        "against all %zu samples\n",
+        data.test_scans.size(), offsets, on_samples, tries, sample_map.size(), on_all, tries,
+        all_samples.size());
+    EXPECT_GE(on_samples, on_all);
+    EXPECT_GE(on_samples, tries / 2);  // and it does converge, not merely as rarely
+}
+
+}  // namespace
