@@ -90,3 +90,12 @@ add_test(NAME RawlogEdit.PluginReadsMaps
                  $<TARGET_FILE:rawlog-reducer> $<TARGET_FILE:samplemap::samplemap>
                  ${CMAKE_CURRENT_BINARY_DIR}/rawlog_edit)
 set_tests_properties(RawlogEdit.PluginReadsMaps PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# observations2map with the shipped .ini and the plugin preloaded writes a .samplemap.
+add_test(NAME Observations2Map.ShippedIniWritesASampleMap
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/observations2map/writes_sample_map.sh
+                 $<TARGET_FILE:rawlog-reducer> $<TARGET_FILE:samplemap::samplemap>
+                 ${PROJECT_SOURCE_DIR}/share/samplemap/observations2map.ini
+                 ${CMAKE_CURRENT_BINARY_DIR}/observations2map)
+set_tests_properties(Observations2Map.ShippedIniWritesASampleMap PROPERTIES SKIP_RETURN_CODE 77
+                     TIMEOUT 300)
