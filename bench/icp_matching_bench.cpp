@@ -1,0 +1,138 @@
+// The cost of one ICP matching step, determineMatching2D(): CSampleBasedMap (PointGrid) next to
+// MRPT's CSimplePointsMap (its k-d tree) over the same points, and the brute-force loop the
+// tests use as reference, on MRPT's Malaga simplemap.
+//
+// The map is the simplemap's samples reduced by grid sampling at 10 cm; every scan is matched
+// at its own pose moved by up to ±0.3 m and ±10° (seed 1), with CICP's first-iteration
+// thresholds (0.75 m, 0.15°) and every point of the scan. Reported: time per scan matched.
+#include <benchmark/benchmark.h>
+#include <mrpt/maps/CSimpleMap.h>
+#include <mrpt/maps/CSimplePointsMap.h>
+#include <mrpt/poses/CPose2D.h>
+
+#include <random>
+#include <vector>
+
+#include "samplemap/geometry/projection.h"
+#include "samplemap/learning/learn.h"
+#include "samplemap/mrpt/CSampleBasedMap.h"
+#include "samplemap/mrpt/log_reader.h"
+
+namespace {
+
+const char* const kSimplemap = "/usr/share/mrpt/datasets/malaga-cs-fac-building.simplemap.gz";
+
+struct Query {
+    mrpt::maps::CSimplePointsMap points;  ///< the scan, in the robot's frame
+    mrpt::poses::CPose2D pose;
+};
+
+struct Problem {
+    samplemap::mrpt_adapter::CSampleBasedMap samples;
+    mrpt::maps::CSimplePointsMap points;  ///< the same points in MRPT's points map
+    std::vector<Query> queries;
+    mrpt::maps::TMatchingParams params;
+};
+
+Problem& problem() {
+    static Problem p = [] {
+        Problem q;
+        const samplemap::ScanLog log = samplemap::mrpt_adapter::read_log(kSimplemap);
+        samplemap::LearningOptions options;
+        options.reducer = samplemap::ReduceMethod::GridSampling;
+        options.resolution = 0.1;
+        q.samples.setLearnedMap(samplemap::learn(log, options), options, "malaga");
+        for (const Eigen::Vector2d& x : q.samples.points())
+            q.points.insertPointFast(static_cast<float>(x.x()), static_cast<float>(x.y()), 0);
+        q.points.mark_as_modified();
+        std::mt19937 rng(1);
+        std::uniform_real_distribution<double> shift(-0.3, 0.3), turn(-0.1745, 0.1745);
+        for (const samplemap::Scan& scan : log.scans) {
+            Query query;
+            for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+                if (!samplemap::is_sample_range(scan.ranges[i], {})) continue;
+                const Eigen::Vector2d e =
+                    samplemap::beam_end(scan.sensor_pose, scan.angles[i], scan.ranges[i]);
+                query.points.insertPointFast(static_cast<float>(e.x()), static_cast<float>(e.y()),
+                                             0);
+            }
+            query.points.mark_as_modified();
+            query.pose = {scan.robot_pose.x + shift(rng), scan.robot_pose.y + shift(rng),
+                          scan.robot_pose.theta + turn(rng)};
+            q.queries.push_back(std::move(query));
+        }
+        q.params.maxDistForCorrespondence = 0.75;
+        q.params.maxAngularDistForCorrespondence = 0.15 * M_PI / 180;
+        q.params.onlyKeepTheClosest = true;
+        // The k-d tree is built on first use: build it before timing, as the grid is.
+        mrpt::tfest::TMatchingPairList pairs;
+        mrpt::maps::TMatchingExtraResults extra;
+        q.samples.determineMatching2D(&q.queries[0].points, q.queries[0].pose, pairs, q.params,
+                                      extra);
+        q.points.determineMatching2D(&q.queries[0].points, q.queries[0].pose, pairs, q.params,
+                                     extra);
+        return q;
+    }();
+    return p;
+}
+
+template <class Map>
+void match_all(benchmark::State& state, const Map& map) {
+    Problem& p = problem();
+    mrpt::tfest::TMatchingPairList pairs;
+    mrpt::maps::TMatchingExtraResults extra;
+    std::size_t matched = 0;
+    for (auto _ : state) {
+        for (Query& q : p.queries) {
+            p.params.angularDistPivotPoint = {q.pose.x(), q.pose.y(), 0};
+            map.determineMatching2D(&q.points, q.pose, pairs, p.params, extra);
+            matched += pairs.size();
+        }
+    }
+    benchmark::DoNotOptimize(matched);
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(p.queries.size()));
+    state.counters["map_points"] = static_cast<double>(p.samples.size());
+}
+
+void BM_SampleBasedMap(benchmark::State& state) {
+    match_all(state, problem().samples);
+}
+
+void BM_CSimplePointsMap(benchmark::State& state) {
+    match_all(state, problem().points);
+}
+
+/// Every scan point against every map point, as the tests' reference does.
+void BM_BruteForce(benchmark::State& state) {
+    Problem& p = problem();
+    const std::vector<Eigen::Vector2d>& map = p.samples.points();
+    std::size_t matched = 0;
+    for (auto _ : state) {
+        for (const Query& q : p.queries) {
+            const double c = std::cos(q.pose.phi()), s = std::sin(q.pose.phi());
+            const auto& xs = q.points.getPointsBufferRef_x();
+            const auto& ys = q.points.getPointsBufferRef_y();
+            for (std::size_t i = 0; i < q.points.size(); ++i) {
+                const Eigen::Vector2d x(q.pose.x() + c * xs[i] - s * ys[i],
+                                        q.pose.y() + s * xs[i] + c * ys[i]);
+                double best = std::numeric_limits<double>::infinity();
+                for (const Eigen::Vector2d& m : map)
+                    best = std::min(best, (m - x).squaredNorm());
+                const double reach = p.params.maxAngularDistForCorrespondence *
+                                         std::hypot(x.x() - q.pose.x(), x.y() - q.pose.y()) +
+                                     p.params.maxDistForCorrespondence;
+                matched += best < reach * reach;
+            }
+        }
+    }
+    benchmark::DoNotOptimize(matched);
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(p.queries.size()));
+}
+
+BENCHMARK(BM_SampleBasedMap)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CSimplePointsMap)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BruteForce)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
