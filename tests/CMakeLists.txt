@@ -76,12 +76,19 @@ add_test(NAME PfLocalization.SharedExampleConverges
 set_tests_properties(PfLocalization.SharedExampleConverges PROPERTIES SKIP_RETURN_CODE 77
                      TIMEOUT 600)
 
-# file= and the usual map_file= together: the loaded map is kept, not relearned from map_file=.
+# file= with the usual map_file= (the loaded map is kept, not relearned from it) and without.
 add_test(NAME PfLocalization.LoadedMapStaysWithMapFile
          COMMAND ${pf_dir}/loaded_map.sh --preload $<TARGET_FILE:samplemap::samplemap>
                  --reducer $<TARGET_FILE:rawlog-reducer>
                  --work-dir ${CMAKE_CURRENT_BINARY_DIR}/pf_localization/loaded_map ${pf_options})
 set_tests_properties(PfLocalization.LoadedMapStaysWithMapFile PROPERTIES SKIP_RETURN_CODE 77
+                     TIMEOUT 600)
+add_test(NAME PfLocalization.LoadedMapWithoutMapFile
+         COMMAND ${pf_dir}/loaded_map.sh --preload $<TARGET_FILE:samplemap::samplemap>
+                 --reducer $<TARGET_FILE:rawlog-reducer> --map-file none
+                 --work-dir ${CMAKE_CURRENT_BINARY_DIR}/pf_localization/loaded_map_alone
+                 ${pf_options})
+set_tests_properties(PfLocalization.LoadedMapWithoutMapFile PROPERTIES SKIP_RETURN_CODE 77
                      TIMEOUT 600)
 
 # rawlog-edit -p loads the plugin, which registers the class its .samplemap archives hold.

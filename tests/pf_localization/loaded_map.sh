@@ -5,15 +5,17 @@
 #
 #   loaded_map.sh --work-dir DIR --preload LIBSAMPLEMAP.so --reducer RAWLOG_REDUCER
 #                 [--expect "X Y PHI_DEG"] [--data-dir DIR] [--pf-localization EXE]
+#                 [--map-file none]
 #
 # The map is learned by rawlog-reducer from the demo's simplemap with the options of
 # sample_based_map.ini; DIR/run holds the pf-localization run (see run_pf_localization.sh).
 # Passes when the run converges (at --expect), the map pf-localization saved holds exactly the
-# file's points, and the notice was given once. Exit status: 0 passed, 1 failed, 77 skipped.
+# file's points, and the notice was given once. With --map-file none, map_file= stays empty:
+# nothing is inserted, and no notice may appear. Exit status: 0 passed, 1 failed, 77 skipped.
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
-work_dir="" preload="" reducer="" data_dir="${MRPT_DATASETS_DIR:-/usr/share/mrpt/datasets}"
+work_dir="" preload="" reducer="" notices_expected=1 data_dir="${MRPT_DATASETS_DIR:-/usr/share/mrpt/datasets}"
 pass=()
 
 usage() {
@@ -28,6 +30,7 @@ while (($#)); do
     --reducer) reducer=$2 ;;
     --data-dir) data_dir=$2 pass+=("$1" "$2") ;;
     --expect | --pf-localization) pass+=("$1" "$2") ;;
+    --map-file) notices_expected=0 pass+=("$1" "$2") ;;
     *) usage ;;
     esac
     shift 2
@@ -72,6 +75,7 @@ cmp -s "${saved[0]}" "$work_dir/demo.txt" ||
     fail "the map pf-localization used is not the file's: ${saved[0]} differs from $work_dir/demo.txt"
 [[ -f ${saved[0]%_points.txt}.samplemap ]] || fail "no .samplemap beside ${saved[0]}"
 notices=$(grep -c 'inserted scans are ignored' "$work_dir/run/pf-localization.log" || true)
-((notices == 1)) || fail "expected one notice of the ignored insertions, got $notices"
+((notices == notices_expected)) ||
+    fail "expected $notices_expected notice(s) of ignored insertions, got $notices"
 echo "pf-localization localised on the loaded map: $(wc -l <"$work_dir/demo.txt") points, as" \
-    "in the file, with map_file= given"
+    "in the file"

@@ -3,14 +3,16 @@
 # reports the final pose estimate and how tightly the particles gather around it.
 #
 #   run_pf_localization.sh --map BLOCK.ini | --config FULL.ini  --work-dir DIR [--preload LIB.so]
-#                          [--data-dir DIR] [--pf-localization EXE] [--max-spread-xy M]
+#                          [--data-dir DIR] [--pf-localization EXE] [--map-file none]
+#                          [--max-spread-xy M]
 #                          [--max-spread-phi DEG] [--expect "X Y PHI_DEG" [--tolerance "M DEG"]]
 #
 # BLOCK.ini holds the [MetricMap] sections (points_map.ini, sample_based_map.ini); it is appended
 # to localization_demo.ini, whose @...@ paths are filled in here. FULL.ini is a complete
 # configuration used as it is (share/samplemap/pf-localization-demo.ini), run inside DIR. DIR is emptied first and then
 # holds config.ini, pf-localization.log and result.txt (one line: x y phi_deg spread_xy
-# spread_phi_deg particles seconds). LIB.so is loaded into pf-localization with LD_PRELOAD,
+# spread_phi_deg particles seconds). --map-file none leaves map_file= of localization_demo.ini
+# empty, so pf-localization fills no map from the demo's simplemap. LIB.so is loaded into pf-localization with LD_PRELOAD,
 # which has no plugin option of its own.
 #
 # The data are found at run time: --data-dir, else $MRPT_DATASETS_DIR, else Debian's
@@ -27,7 +29,7 @@ set -euo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
 map_block="" full_config="" work_dir="" preload="" data_dir="${MRPT_DATASETS_DIR:-/usr/share/mrpt/datasets}"
-pf_exe="${PF_LOCALIZATION:-}" max_spread_xy=0.25 max_spread_phi=5 expect="" tolerance="0.3 5"
+pf_exe="${PF_LOCALIZATION:-}" map_file_choice="" max_spread_xy=0.25 max_spread_phi=5 expect="" tolerance="0.3 5"
 
 usage() {
     sed -n '/^#   [a-z_]*\.sh /,/^#$/s/^# \{0,3\}//p' "$0" >&2
@@ -42,6 +44,7 @@ while (($#)); do
     --preload) preload=$2 ;;
     --data-dir) data_dir=$2 ;;
     --pf-localization) pf_exe=$2 ;;
+    --map-file) [[ $2 == none ]] || usage; map_file_choice=$2 ;;
     --max-spread-xy) max_spread_xy=$2 ;;
     --max-spread-phi) max_spread_phi=$2 ;;
     --expect) expect=$2 ;;
@@ -91,6 +94,7 @@ if [[ -n $full_config ]]; then
     cp "$full_config" "$config"
 else
     # Literal substitution: the paths may hold characters that sed would read as syntax.
+    [[ $map_file_choice != none ]] || map_file=""
     awk -v map="$map_file" -v rawlog="$rawlog_file" -v prefix="$work_dir/LOG" '
         function put(key, value) {
             while ((i = index($0, key)) > 0) $0 = substr($0, 1, i - 1) value substr($0, i + length(key))
