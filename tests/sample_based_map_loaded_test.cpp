@@ -3,7 +3,6 @@
 // on_insert=append, adds what it learns to them). Also the points-map accessors and the
 // .samplemap that saveMetricMapRepresentationToFile() writes.
 #include <gtest/gtest.h>
-#include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/maps/CMultiMetricMap.h>
 #include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
@@ -12,6 +11,7 @@
 #include <filesystem>
 
 #include "cli_runner.h"
+#include "metric_maps_from_ini.h"
 #include "samplemap/io/output_files.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 #include "samplemap/mrpt/log_reader.h"
@@ -25,14 +25,8 @@ namespace fs = std::filesystem;
 const std::string kMalaga = samplemap::test::mrpt_dataset("malaga-cs-fac-building.simplemap.gz");
 const char* const kInsertionNotice = "inserted scans are ignored";
 
-mrpt::maps::CMultiMetricMap maps_from_ini(const std::string& ini) {
-    mrpt::config::CConfigFileMemory config(ini);
-    mrpt::maps::TSetOfMetricMapInitializers initializers;
-    initializers.loadFromConfigFile(config, "MetricMap");
-    mrpt::maps::CMultiMetricMap maps;
-    maps.setListOfMaps(initializers);
-    return maps;
-}
+using samplemap::test::error_of;
+using samplemap::test::maps_from_ini;
 
 std::string ini_with_file(const std::string& path, const std::string& creation_extra = "") {
     return "[MetricMap]\nCSampleBasedMap_count=1\n"
@@ -138,21 +132,16 @@ TEST_F(CSampleBasedMapLoaded, LoadFromFileMakesALoadedMapAndSetPointsOneThatIsNo
 }
 
 TEST(CSampleBasedMapIni, OnInsertNeedsAFileAndAKnownValue) {
-    const auto error_of = [](const std::string& ini) -> std::string {
-        try {
-            maps_from_ini(ini);
-        } catch (const std::exception& e) {
-            return e.what();
-        }
-        return "";
-    };
-    const std::string without_file = error_of(
-        "[MetricMap]\nCSampleBasedMap_count=1\n"
-        "[MetricMap_CSampleBasedMap_00_creationOpts]\non_insert=append\n");
+    const std::string without_file = error_of([] {
+        maps_from_ini(
+            "[MetricMap]\nCSampleBasedMap_count=1\n"
+            "[MetricMap_CSampleBasedMap_00_creationOpts]\non_insert=append\n");
+    });
     EXPECT_NE(without_file.find("key on_insert: applies to a map loaded from file="),
               std::string::npos)
         << without_file;
-    const std::string bad_value = error_of(ini_with_file("any.samplemap", "on_insert=keep\n"));
+    const std::string bad_value =
+        error_of([] { maps_from_ini(ini_with_file("any.samplemap", "on_insert=keep\n")); });
     EXPECT_NE(bad_value.find("key on_insert: expected ignore or append, got 'keep'"),
               std::string::npos)
         << bad_value;

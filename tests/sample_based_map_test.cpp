@@ -3,7 +3,6 @@
 #include "samplemap/mrpt/CSampleBasedMap.h"
 
 #include <gtest/gtest.h>
-#include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/io/CMemoryStream.h>
 #include <mrpt/maps/CMultiMetricMap.h>
 #include <mrpt/maps/CSimpleMap.h>
@@ -15,9 +14,9 @@
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
-#include <functional>
 
 #include "cli_runner.h"
+#include "metric_maps_from_ini.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/gzip.h"
 #include "samplemap/io/input_error.h"
@@ -38,24 +37,8 @@ mrpt::maps::CSimpleMap load_simplemap(const std::string& path) {
     return simplemap;
 }
 
-/// The maps an .ini creates, as pf-localization and rawlog-edit create them.
-mrpt::maps::CMultiMetricMap maps_from_ini(const std::string& ini) {
-    mrpt::config::CConfigFileMemory config(ini);
-    mrpt::maps::TSetOfMetricMapInitializers initializers;
-    initializers.loadFromConfigFile(config, "MetricMap");
-    mrpt::maps::CMultiMetricMap maps;
-    maps.setListOfMaps(initializers);
-    return maps;
-}
-
-std::string error_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const std::exception& e) {
-        return e.what();
-    }
-    return "";
-}
+using samplemap::test::error_of;
+using samplemap::test::maps_from_ini;
 
 TEST(CSampleBasedMapIni, CreatesTheMapWithTheConfiguredOptions) {
     const auto maps = maps_from_ini(R"ini(
