@@ -18,10 +18,8 @@ here=$(cd "$(dirname "$0")" && pwd)
 work_dir="" preload="" reducer="" notices_expected=1 data_dir="${MRPT_DATASETS_DIR:-/usr/share/mrpt/datasets}"
 pass=()
 
-usage() {
-    sed -n '/^#   [a-z_]*\.sh /,/^#$/s/^# \{0,3\}//p' "$0" >&2
-    exit 1
-}
+# shellcheck source=script_support.sh
+source "$here/script_support.sh"
 while (($#)); do
     (($# >= 2)) || usage
     case "$1" in
@@ -36,12 +34,8 @@ while (($#)); do
     shift 2
 done
 [[ -n $work_dir && -n $preload && -n $reducer ]] || usage
-fail() {
-    echo "FAILED: $*" >&2
-    exit 1
-}
 simplemap="$data_dir/localization_demo.simplemap.gz"
-[[ -f $simplemap ]] || { echo "SKIPPED: $simplemap not found (Debian package mrpt-common)"; exit 77; }
+[[ -f $simplemap ]] || skip "$simplemap not found (Debian package mrpt-common)"
 
 rm -rf "$work_dir"
 mkdir -p "$work_dir"

@@ -31,10 +31,8 @@ here=$(cd "$(dirname "$0")" && pwd)
 map_block="" full_config="" work_dir="" preload="" data_dir="${MRPT_DATASETS_DIR:-/usr/share/mrpt/datasets}"
 pf_exe="${PF_LOCALIZATION:-}" map_file_choice="" max_spread_xy=0.25 max_spread_phi=5 expect="" tolerance="0.3 5"
 
-usage() {
-    sed -n '/^#   [a-z_]*\.sh /,/^#$/s/^# \{0,3\}//p' "$0" >&2
-    exit 1
-}
+# shellcheck source=script_support.sh
+source "$here/script_support.sh"
 while (($#)); do
     (($# >= 2)) || usage
     case "$1" in
@@ -57,15 +55,6 @@ done
 [[ -z $map_block || -z $full_config ]] || usage
 input=${map_block:-$full_config}
 [[ -f $input ]] || { echo "configuration '$input' not found" >&2; exit 1; }
-
-skip() {
-    echo "SKIPPED: $*"
-    exit 77
-}
-fail() {
-    echo "FAILED: $*" >&2
-    exit 1
-}
 
 if [[ -z $pf_exe ]]; then
     pf_exe=$(command -v pf-localization || true)
