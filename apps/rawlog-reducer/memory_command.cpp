@@ -9,6 +9,7 @@
 
 #include "app_options.h"
 #include "commands.h"
+#include "memory_figures.h"
 #include "occupancy_grids.h"
 #include "samplemap/evaluation/memory.h"
 #include "samplemap/io/input_error.h"
@@ -49,25 +50,6 @@ struct MemoryFlags {
     std::string out;
     bool json = false;
     bool quiet = false;
-};
-
-struct MapMemory {
-    std::string path;
-    std::size_t points = 0;
-    std::uintmax_t file_bytes = 0;
-    std::size_t localisation_bytes = 0, lattice_bytes = 0;
-    double bytes() const { return static_cast<double>(points * samplemap::kDoublePointBytes); }
-};
-
-struct GridMemory {
-    double resolution = 0.0;
-    samplemap::GridCells counting;
-    MrptGridMemory mrpt;
-    OctreeMemory octree;
-    double mrpt_seconds = 0.0, octree_seconds = 0.0;
-    double counting_bytes() const {
-        return static_cast<double>(counting.count() * samplemap::kCountingCellBytes);
-    }
 };
 
 /// One memory figure of every grid, by resolution: a line of the charts and a crossover.
@@ -156,8 +138,6 @@ const char* crossover_kind(samplemap::Crossover::Kind kind) {
     return "";
 }
 
-constexpr double kMegabyte = 1e6;
-
 /// Memory against resolution, log-log: one line per grid figure, one level per map.
 std::string resolution_chart(const std::vector<GridMemory>& grids,
                              const std::vector<MapMemory>& maps, samplemap::FigureFormat format) {
@@ -186,49 +166,6 @@ std::string resolution_chart(const std::vector<GridMemory>& grids,
     options.log_x = options.log_y = true;
     options.legend = samplemap::LegendCorner::TopRight;
     if (lo == hi) options.x_range = Eigen::Vector2d(lo / 2, hi * 2);
-    return samplemap::line_chart(series, options);
-}
-
-/// Fig. 5.15: memory against map size k, the sample-based map's line from k = 1 to n and each
-/// counting grid as a level.
-std::string size_chart(const std::vector<GridMemory>& grids, const std::vector<MapMemory>& maps,
-                       std::size_t n, samplemap::FigureFormat format) {
-    const double k_max = static_cast<double>(n);
-    std::vector<samplemap::ChartSeries> series;
-    samplemap::ChartSeries doubles{"sample-based map, 2 x 8 B/point", {}, {}, {}};
-    samplemap::ChartSeries floats{"sample-based map, 2 x 4 B/point", {}, {}, {}};
-    for (const double k : {1.0, k_max}) {
-        doubles.points.emplace_back(k, k * samplemap::kDoublePointBytes / kMegabyte);
-        floats.points.emplace_back(k, k * samplemap::kFloatPointBytes / kMegabyte);
-    }
-    series.push_back(doubles);
-    series.push_back(floats);
-    for (const MapMemory& m : maps) {
-        samplemap::ChartSeries s;
-        s.label = std::filesystem::path(m.path).filename().string();
-        s.marker = Eigen::Vector2d(static_cast<double>(m.points), m.bytes() / kMegabyte);
-        s.marker_label = "k = " + std::to_string(m.points);
-        series.push_back(std::move(s));
-    }
-    for (const GridMemory& g : grids) {
-        samplemap::ChartSeries s;
-        s.label = "counting grid " + samplemap::round_trip_decimal(g.resolution) + " m";
-        s.points = {{1.0, g.counting_bytes() / kMegabyte}, {k_max, g.counting_bytes() / kMegabyte}};
-        series.push_back(std::move(s));
-    }
-    samplemap::ChartOptions options;
-    options.format = format;
-    options.title = "Memory against map size (Fig. 5.15), n = " + std::to_string(n);
-    options.x_label = "k (points in the map)";
-    options.y_label = "memory, MB";
-    options.log_x = options.log_y = true;
-    options.legend = samplemap::LegendCorner::TopLeft;
-    options.x_range = Eigen::Vector2d(1, std::max(2.0, k_max));
-    double highest = k_max * samplemap::kDoublePointBytes;
-    for (const GridMemory& g : grids)
-        highest = std::max(highest, g.counting_bytes());
-    options.y_range =
-        Eigen::Vector2d(samplemap::kFloatPointBytes / kMegabyte / 2, 2 * highest / kMegabyte);
     return samplemap::line_chart(series, options);
 }
 
@@ -410,12 +347,7 @@ void run_memory(MemoryFlags& flags) {
         if (progress)
             std::fprintf(stderr, "\rmemory: grids at %g m (%zu of %zu)\033[K", g.resolution, r + 1,
                          grids.size());
-        auto t = std::chrono::steady_clock::now();
-        g.mrpt = mrpt_grid_memory(input.log, box, g.resolution, options.max_range);
-        g.mrpt_seconds = seconds_since(t);
-        t = std::chrono::steady_clock::now();
-        g.octree = octree_memory(input.log, g.resolution, options.max_range);
-        g.octree_seconds = seconds_since(t);
+        measure_grids(input.log, box, options.max_range, g);
     }
     if (progress) std::fputc('\n', stderr);
 
