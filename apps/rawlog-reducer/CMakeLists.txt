@@ -3,7 +3,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(octomap REQUIRED)  # the memory comparison measures OctoMap's OcTree
 add_executable(rawlog-reducer main.cpp app_options.cpp info_command.cpp reduce_command.cpp
                size_command.cpp memory_command.cpp evaluate_command.cpp
-               occupancy_grids.cpp memory_figures.cpp
+               occupancy_grids.cpp memory_figures.cpp experiment_command.cpp
                map_exports.cpp)
 target_include_directories(rawlog-reducer SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(rawlog-reducer PRIVATE samplemap::samplemap samplemap::output CLI11::CLI11

@@ -7,6 +7,7 @@
 namespace rawlog_reducer {
 
 void add_evaluate_command(CLI::App& app);
+void add_experiment_command(CLI::App& app);
 void add_info_command(CLI::App& app);
 void add_memory_command(CLI::App& app);
 void add_reduce_command(CLI::App& app);
