@@ -8,6 +8,9 @@
 #include <sstream>
 
 #include "cli_runner.h"
+#include "samplemap/evaluation/memory.h"
+#include "samplemap/geometry/bounding_box.h"
+#include "samplemap/geometry/projection.h"
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/number_text.h"
 #include "samplemap/learning/learn.h"
@@ -154,6 +157,20 @@ TEST_F(ExperimentCli, MiniatureReportHasEverySectionAndTheLibrarysNumbers) {
         samplemap::LearningOptions fps = ic;
         fps.reducer = samplemap::ReduceMethod::FarthestPoint;
         EXPECT_NEAR(number(reducers[3]), samplemap::learn(log_, fps).report.log_likelihood, 0.051);
+    }
+
+    // The counting grid of Fig. 5.15 and the σ sweep of Fig. 2.3 (gbs at the coarser size).
+    const samplemap::BoundingBox box = samplemap::bounding_box(samplemap::project(log_).points);
+    const auto memory = row(report, "## 6. Memory", "0.2 |");
+    ASSERT_GE(memory.size(), 2u);
+    EXPECT_EQ(std::stoull(memory[1]), samplemap::grid_cells(box, 0.2).count());
+    for (const double sigma : {0.02, 0.1}) {
+        samplemap::LearningOptions o = gbs_options(0.2);
+        o.sigma = sigma;
+        const auto swept =
+            row(report, "## 7. Likelihood against σ", samplemap::round_trip_decimal(sigma) + " |");
+        ASSERT_GE(swept.size(), 2u);
+        EXPECT_NEAR(number(swept[1]), samplemap::learn(log_, o).report.log_likelihood, 0.051);
     }
 
     // Annealing from fps (300 samples, seed 0) with p0 = e^-1 and the budget given.

@@ -609,6 +609,13 @@ std::optional<double> sigma_where(const std::vector<double>& sigmas,
     return std::nullopt;
 }
 
+/// A list built as "a; b; " without its last "; ".
+std::string without_last_separator(std::string list) {
+    if (list.size() >= 2 && list.compare(list.size() - 2, 2, "; ") == 0)
+        list.resize(list.size() - 2);
+    return list;
+}
+
 /// Why a dip of the annealing curve may not show.
 const char* const kCurveResolution =
     "We see the current model's LL at the end of each temperature step (every m = k "
@@ -729,8 +736,8 @@ std::vector<Claim> claims(const Results& r, const ThesisDataset* thesis) {
                                                                 : std::optional<bool>(false),
                        format("LL falls with k for: %s; spread between reducers %.1f at k = %zu, "
                               "%.1f at k = %zu",
-                              increasing ? "none" : exceptions.c_str(), first_spread,
-                              r.sizes.front(), last_spread, r.sizes.back()),
+                              increasing ? "none" : without_last_separator(exceptions).c_str(),
+                              first_spread, r.sizes.front(), last_spread, r.sizes.back()),
                        increasing ? ""
                                   : "ogs is tuned to each size on its own: a larger ogs model has "
                                     "a finer grid, whose occupancy test drops more of the "
@@ -855,7 +862,7 @@ std::vector<Claim> claims(const Results& r, const ThesisDataset* thesis) {
         }
         out.push_back({"5.2, Fig. 5.8",
                        "The gain of k-means (from ic starts) falls as the model size grows.",
-                       shrinking, "k-means gain from ic: " + numbers, ""});
+                       shrinking, "k-means gain from ic: " + without_last_separator(numbers), ""});
         const Start& g = r.start(0, 0);
         const Start& f = r.start(2, 0);
         const double ratio = f.kmeans.gain() / g.kmeans.gain();
@@ -909,9 +916,10 @@ std::vector<Claim> claims(const Results& r, const ThesisDataset* thesis) {
              "For a size, the longest k-means runs are those with the most iterations.",
              same * 2 >= sizes,
              format("at %d of %d sizes the run with the most iterations took longest", same, sizes),
-             "Our k-means skips samples whose nearest mean cannot change (Hamerly's "
-             "bounds), so late iterations are cheap and times follow iterations "
-             "loosely; timings are noisy on a shared machine."});
+             same == sizes ? ""
+                           : "Our k-means skips samples whose nearest mean cannot change "
+                             "(Hamerly's bounds), so late iterations are cheap and times follow "
+                             "iterations loosely; timings are noisy on a shared machine."});
     }
     // Sec. 5.3
     {
@@ -1041,7 +1049,7 @@ std::vector<Claim> claims(const Results& r, const ThesisDataset* thesis) {
         out.push_back({"5.4, Fig. 5.14",
                        "With the greedier schedule (p0 = 1 %) the curve does not go down as much.",
                        less == static_cast<int>(half),
-                       "drop below the start, 1 % vs 37 %: " + drops,
+                       "drop below the start, 1 % vs 37 %: " + without_last_separator(drops),
                        less == static_cast<int>(half) ? "" : kCurveResolution});
         std::uint64_t shortest = UINT64_MAX;
         double us = 0;
@@ -1340,7 +1348,7 @@ Report write_report(const Results& r, const ExperimentFlags& flags, const Settin
     }
 
     // Main table
-    const auto main_table = [&](double table_sigma, int compare) {
+    const auto main_table = [&](int compare) {
         md += format(
             "| start | size | LL start | LL k-means | LL fuzzy | k-means gain | fuzzy gain |\n"
             "|---|---:|---:|---:|---:|---:|---:|\n");
@@ -1357,17 +1365,16 @@ Report write_report(const Results& r, const ExperimentFlags& flags, const Settin
                        reducer_name(st.reducer), st.model.size(), ll0, km, fz, km - ll0, fz - ll0);
         }
         md += "\n";
-        (void)table_sigma;
     };
     md += "## 4. The main table: every start, k-means and fuzzy k-means (Fig. 5.7-5.11)\n\n";
     md += format("### Table M: log-likelihood at σ = %g m\n\n", sigma);
-    main_table(sigma, -1);
+    main_table(-1);
     for (std::size_t c = 0; c < flags.compare_sigmas.size(); ++c) {
         md += format("### Table M at σ = %g m\n\n", flags.compare_sigmas[c]);
         md +=
             "The same starts and k-means models (k-means does not depend on σ) evaluated at this "
             "σ; fuzzy k-means run again with this σ as its model.\n\n";
-        main_table(flags.compare_sigmas[c], static_cast<int>(c));
+        main_table(static_cast<int>(c));
     }
     const auto thesis_grid = [&](const char* title, const ThesisTable& t,
                                  const std::function<std::string(const Start&)>& ours,
