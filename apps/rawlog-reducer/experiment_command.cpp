@@ -833,11 +833,23 @@ std::vector<Claim> claims(const Results& r, const ThesisDataset* thesis) {
     // Sec. 5.2
     {
         int improved = 0;
-        for (const Start& s : r.starts)
+        std::string worse;
+        for (const Start& s : r.starts) {
             improved += s.kmeans.gain() > 0;
-        out.push_back({"5.2, Fig. 5.7", "k-means improves the likelihood of every starting model.",
-                       improved == static_cast<int>(r.starts.size()),
-                       format("improved %d of %zu starts", improved, r.starts.size()), ""});
+            if (s.kmeans.gain() <= 0)
+                worse += format("; %s k = %zu: %.1f", reducer_name(s.reducer), s.model.size(),
+                                s.kmeans.gain());
+        }
+        out.push_back(
+            {"5.2, Fig. 5.7", "k-means improves the likelihood of every starting model.",
+             improved == static_cast<int>(r.starts.size()),
+             format("improved %d of %zu starts", improved, r.starts.size()) + worse,
+             improved == static_cast<int>(r.starts.size())
+                 ? ""
+                 : "k-means lowers the squared error (Eq. 2.8), not the likelihood: where the "
+                   "start is already close to the samples (large ic models), moving each "
+                   "mean to its cell's centroid and snapping it back to a sample can cost "
+                   "likelihood."});
         int matches = 0;
         for (int i = 0; i < sizes; ++i) {
             int lowest = 0, largest = 0;
