@@ -19,7 +19,8 @@
 //                       insertion steps its rays by aperture/N where getScanAngle steps by
 //                       aperture/(N-1), which would turn the last of 180 beams by 1° (17 cm at
 //                       10 m). Here aperture = N·step, so the grid's rays hit the true end-points.
-//   localise.rawlog     action/observation pairs, one per odd scan: a CActionRobotMovement2D
+//   localise.rawlog     action/observation pairs, one per odd scan (write_odometry_rawlog): a
+//   CActionRobotMovement2D
 //                       from the noisy odometry step (the first is zero, as pf-localization
 //                       skips its first entry), then a CSensoryFrame with the scan. Entry k is
 //                       stamped kTime0 + k·kTimeStep.
@@ -30,9 +31,9 @@
 //   odometry.txt        "time x y phi": the noisy steps integrated from the true first pose.
 //   summary.txt         "key value" lines: counts, the first pose, the noise model.
 //
-// The odometry noise is the model of odometry_noise.h with --alpha (default 0.05,0.035,0.08,
-// 0.01) and t_min = 5 cm, drawn from std::mt19937_64 seeded with --seed (default 0). The
-// particle filter samples its motion from the Gaussian model stored with each action
+// The odometry noise is the model of samplemap/localisation/odometry_noise.h with --alpha (default
+// 0.05,0.035,0.08, 0.01) and t_min = 5 cm, drawn from std::mt19937_64 seeded with --seed (default
+// 0). The particle filter samples its motion from the Gaussian model stored with each action
 // (filter_motion below), wider than the noise. MRPT's Thrun model cannot be used there:
 // pf-localization's standard proposal draws from its particle set as if the weights were
 // normalised, so every particle gets the set's first sample.
@@ -40,7 +41,6 @@
 #include <mrpt/io/CFileGZOutputStream.h>
 #include <mrpt/io/CFileOutputStream.h>
 #include <mrpt/maps/CSimpleMap.h>
-#include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
 #include <mrpt/obs/CSensoryFrame.h>
 #include <mrpt/poses/CPose3DPDFGaussian.h>
@@ -49,14 +49,14 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "odometry_noise.h"
 #include "samplemap/geometry/projection.h"
+#include "samplemap/localisation/odometry_noise.h"
 #include "samplemap/mrpt/log_reader.h"
+#include "samplemap/mrpt/odometry_rawlog.h"
 #include "samplemap/mrpt/scan_conversion.h"
 
 namespace {
@@ -73,7 +73,7 @@ struct Options {
     std::string log;
     std::filesystem::path out_dir;
     unsigned long long seed = 0;
-    samplemap::bench::OdometryNoise noise;
+    samplemap::OdometryNoise noise;
     samplemap::ProjectionOptions range;  // which beams are samples (0 < d <= 10 m)
 };
 
@@ -129,19 +129,6 @@ mrpt::poses::CPose3D to_pose3d(const Pose2& p) {
     return mrpt::poses::CPose3D(p.x, p.y, 0.0, p.theta, 0.0, 0.0);
 }
 
-// The scan with every beam that is not a sample marked as a no-return.
-mrpt::obs::CObservation2DRangeScan::Ptr observation(Scan scan, const Options& o, double time) {
-    for (double& r : scan.ranges)
-        if (!samplemap::is_sample_range(r, o.range)) r = Scan::kNoReturn;
-    samplemap::mrpt_adapter::ObservationOptions options;
-    options.max_range = static_cast<float>(o.range.max_range);
-    auto obs = mrpt::obs::CObservation2DRangeScan::Create(
-        samplemap::mrpt_adapter::to_observation(scan, options));
-    obs->sensorLabel = "LASER";
-    obs->timestamp = mrpt::Clock::fromDouble(time);
-    return obs;
-}
-
 // The beams re-laid for COccupancyGridMap2D's insertion (see the file comment): same ranges,
 // aperture N·step, and the sensor turned so that its first ray keeps its bearing.
 void lay_out_for_grid(mrpt::obs::CObservation2DRangeScan& obs) {
@@ -158,7 +145,7 @@ std::size_t write_maps(const std::vector<const Scan*>& scans, const Options& o) 
     std::size_t samples = 0;
     for (const Scan* scan : scans) {
         const auto pose = mrpt::poses::CPose3DPDFGaussian::Create(to_pose3d(scan->robot_pose));
-        auto obs = observation(*scan, o, 0.0);
+        auto obs = samplemap::mrpt_adapter::sample_observation(*scan, o.range, 0.0);
         for (std::size_t i = 0; i < obs->getScanSize(); ++i)
             samples += obs->getScanRangeValidity(i) ? 1 : 0;
         auto frame = mrpt::obs::CSensoryFrame::Create();
@@ -191,38 +178,29 @@ Track write_localisation(const std::vector<const Scan*>& scans, const Options& o
     std::FILE* odometry = std::fopen((o.out_dir / "odometry.txt").c_str(), "w");
     if (!truth || !odometry) throw std::runtime_error("cannot write to " + o.out_dir.string());
 
-    std::mt19937_64 random(o.seed);
-    const auto motion = filter_motion();
+    samplemap::mrpt_adapter::OdometryRawlogOptions options;
+    options.noise = o.noise;
+    options.seed = o.seed;
+    options.range = o.range;
+    options.time0 = kTime0;
+    options.time_step = kTimeStep;
+    options.motion = filter_motion();
+    const std::vector<samplemap::mrpt_adapter::OdometryEntry> entries =
+        samplemap::mrpt_adapter::write_odometry_rawlog(archive, scans, options);
     Track track;
-    Pose2 dead_reckoning = scans.front()->robot_pose;
-    for (std::size_t k = 0; k < scans.size(); ++k) {
-        const double time = kTime0 + kTimeStep * static_cast<double>(k);
-        const Pose2& pose = scans[k]->robot_pose;
-        Pose2 step;  // zero for the first entry
-        if (k > 0) {
-            const Pose2& previous = scans[k - 1]->robot_pose;
-            step = samplemap::bench::noisy_step(previous, pose, o.noise, random);
-            track.path_length += std::hypot(pose.x - previous.x, pose.y - previous.y);
-        }
-        dead_reckoning = samplemap::compose(dead_reckoning, step);
-        dead_reckoning.theta = samplemap::bench::wrap_angle(dead_reckoning.theta);
-
-        mrpt::obs::CActionRobotMovement2D action;
-        action.computeFromOdometry(mrpt::poses::CPose2D(step.x, step.y, step.theta), motion);
-        action.timestamp = mrpt::Clock::fromDouble(time);
-        mrpt::obs::CActionCollection actions;
-        actions.insert(action);
-        mrpt::obs::CSensoryFrame frame;
-        frame.insert(observation(*scans[k], o, time));
-        archive << actions << frame;
-
-        std::fprintf(truth, "%.4f %.6f %.6f %.6f\n", time, pose.x, pose.y,
-                     samplemap::bench::wrap_angle(pose.theta));
-        std::fprintf(odometry, "%.4f %.6f %.6f %.6f\n", time, dead_reckoning.x, dead_reckoning.y,
-                     dead_reckoning.theta);
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+        const samplemap::mrpt_adapter::OdometryEntry& e = entries[k];
+        if (k > 0)
+            track.path_length +=
+                std::hypot(e.truth.x - entries[k - 1].truth.x, e.truth.y - entries[k - 1].truth.y);
+        std::fprintf(truth, "%.4f %.6f %.6f %.6f\n", e.time, e.truth.x, e.truth.y,
+                     samplemap::wrap_angle(e.truth.theta));
+        std::fprintf(odometry, "%.4f %.6f %.6f %.6f\n", e.time, e.dead_reckoning.x,
+                     e.dead_reckoning.y, e.dead_reckoning.theta);
     }
-    track.final_odometry_error = std::hypot(dead_reckoning.x - scans.back()->robot_pose.x,
-                                            dead_reckoning.y - scans.back()->robot_pose.y);
+    const Pose2& last = entries.back().dead_reckoning;
+    track.final_odometry_error =
+        std::hypot(last.x - scans.back()->robot_pose.x, last.y - scans.back()->robot_pose.y);
     std::fclose(truth);
     std::fclose(odometry);
     return track;
@@ -252,7 +230,7 @@ int main(int argc, char** argv) {
             std::fprintf(out, "map_scans %zu\nmap_samples %zu\nsteps %zu\n", map_scans.size(),
                          map_samples, localise_scans.size());
             std::fprintf(out, "start %.6f %.6f %.6f\n", start.x, start.y,
-                         samplemap::bench::wrap_angle(start.theta));
+                         samplemap::wrap_angle(start.theta));
             std::fprintf(out, "seed %llu\nalpha %g %g %g %g\n", o.seed, o.noise.rot_per_rot,
                          o.noise.rot_per_trans, o.noise.trans_per_trans, o.noise.trans_per_rot);
             std::fprintf(out, "path_length %.2f\nfinal_odometry_error %.2f\n", track.path_length,

@@ -114,10 +114,10 @@ TEST(BadInput, RawlogWithoutLaserScans) {
                           "no 2-D laser scans");
 }
 
-TEST(BadInput, UnalignedRawlogPointsToIcpSlam) {
+TEST(BadInput, UnalignedRawlogPointsToAlignIcp) {
     const std::string path = samplemap::test::mrpt_dataset("localization_demo.rawlog");
     SAMPLEMAP_REQUIRE_FILE(path);
-    expect_one_error_line(rawlog_reducer("info '" + path + "'"), path, "icp-slam");
+    expect_one_error_line(rawlog_reducer("info '" + path + "'"), path, "--align icp");
     EXPECT_EQ(rawlog_reducer("info '" + path + "' --accept-odometry").exit_code, 0);
 }
 

@@ -12,6 +12,7 @@
 #include "samplemap/io/input_error.h"
 #include "samplemap/io/number_text.h"
 #include "samplemap/mrpt/log_reader.h"
+#include "samplemap/mrpt/scan_alignment.h"
 
 namespace rawlog_reducer {
 
@@ -128,6 +129,12 @@ void InputFlags::add_to(CLI::App& command) {
         ->required();
     command.add_flag("--accept-odometry", accept_odometry,
                      "accept an MRPT rawlog whose poses are raw odometry (not aligned)");
+    command
+        .add_option("--align", align,
+                     "align the scans first, their poses taken as odometry: icp (MRPT's "
+                     "CMetricMapBuilderICP; accepts odometry-only rawlogs), or none")
+        ->check(CLI::IsMember({"none", "icp"}))
+        ->type_name("METHOD");
     add_real(command, "--max-input-mb", max_input_mb, 1, 1 << 20,
              "the most MiB the input may hold, before and after gunzip");
 }
@@ -136,15 +143,24 @@ std::string InputFlags::read() const {
     return samplemap::read_input_file(path, static_cast<std::size_t>(max_input_mb * (1 << 20)));
 }
 
-LoadedInput load_input(const InputFlags& input, double max_range) {
-    return load_input(input, input.read(), max_range);
+LoadedInput load_input(const InputFlags& input, double max_range,
+                       const samplemap::ProgressCallback& progress) {
+    return load_input(input, input.read(), max_range, progress);
 }
 
-LoadedInput load_input(const InputFlags& input, const std::string& bytes, double max_range) {
+LoadedInput load_input(const InputFlags& input, const std::string& bytes, double max_range,
+                       const samplemap::ProgressCallback& progress) {
     LoadedInput loaded;
     samplemap::mrpt_adapter::ReadOptions read_options;
-    read_options.accept_odometry = input.accept_odometry;
+    const bool align = input.align == "icp";
+    read_options.accept_odometry = input.accept_odometry || align;
     loaded.log = samplemap::mrpt_adapter::parse_log(bytes, input.path, read_options);
+    if (align) {
+        samplemap::mrpt_adapter::IcpAlignmentOptions align_options;
+        align_options.range.max_range = max_range;
+        loaded.log =
+            samplemap::mrpt_adapter::align_scans_icp(loaded.log, align_options, progress).log;
+    }
     loaded.samples = samplemap::project(loaded.log, {0.0, max_range});
     if (loaded.samples.empty())
         throw samplemap::InputError::at(input.path, "no samples: no reading with 0 < d <= " +
@@ -185,6 +201,16 @@ void check_outputs(const std::string& input, const std::vector<std::string>& out
 
 bool show_progress(bool quiet) {
     return !quiet && isatty(STDERR_FILENO);
+}
+
+samplemap::ProgressCallback progress_printer(bool quiet) {
+    if (!show_progress(quiet)) return {};
+    return [](const samplemap::ProgressUpdate& update) {
+        if (update.finished)
+            std::fputc('\n', stderr);
+        else
+            std::fprintf(stderr, "\r%s: %s\033[K", update.stage.c_str(), update.status.c_str());
+    };
 }
 
 }  // namespace rawlog_reducer

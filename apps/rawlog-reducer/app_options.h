@@ -62,27 +62,32 @@ void add_real(CLI::App& command, const std::string& name, double& value, double 
 void add_reals(CLI::App& command, const std::string& name, std::vector<double>& values, double lo,
                double hi, const std::string& help);
 
-/// The input: which log, and whether raw odometry is accepted.
+/// The input: which log, whether raw odometry is accepted or aligned first, and how it is read.
 struct InputFlags {
     std::string path;
     bool accept_odometry = false;
+    /// "none", or "icp": align the scans with MRPT's ICP map builder (scan_alignment.h) before
+    /// anything else, taking their poses as odometry (so odometry-only rawlogs are accepted).
+    std::string align = "none";
     double max_input_mb = 2048;
-    /// Adds INPUT, --accept-odometry and --max-input-mb to `command`.
+    /// Adds INPUT, --accept-odometry, --align and --max-input-mb to `command`.
     void add_to(CLI::App& command);
     /// The input's bytes, gunzipped, read once (so a pipe works); InputError when unreadable.
     std::string read() const;
 };
 
 struct LoadedInput {
-    samplemap::ScanLog log;
+    samplemap::ScanLog log;  ///< aligned by --align when it was given
     samplemap::SampleSet samples;
 };
 
-/// Reads the log and projects it (Eq. 2.1) with `max_range`. Throws InputError for bad input
-/// and for data without a single sample.
-LoadedInput load_input(const InputFlags& input, double max_range);
+/// Reads the log, aligns it when --align asks (showing `progress`), and projects it (Eq. 2.1)
+/// with `max_range`. Throws InputError for bad input and for data without a single sample.
+LoadedInput load_input(const InputFlags& input, double max_range,
+                       const samplemap::ProgressCallback& progress = {});
 /// The same from the input's bytes, already read.
-LoadedInput load_input(const InputFlags& input, const std::string& bytes, double max_range);
+LoadedInput load_input(const InputFlags& input, const std::string& bytes, double max_range,
+                       const samplemap::ProgressCallback& progress = {});
 
 /// Warns on stderr (not an error: a map may be compared with other data on purpose) when a
 /// map's fingerprint, the file name of the log it was learned from and that log's sample
@@ -98,7 +103,10 @@ bool same_file(const std::string& a, const std::string& b);
 /// Refuses (UsageError) outputs that would overwrite the input or each other.
 void check_outputs(const std::string& input, const std::vector<std::string>& outputs);
 
-/// Installs progress on stderr when it is a terminal and `quiet` is off; else empty.
+/// Whether progress goes to stderr: when it is a terminal and `quiet` is off.
 bool show_progress(bool quiet);
+
+/// A progress line on stderr, rewritten in place, when show_progress(quiet); else empty.
+samplemap::ProgressCallback progress_printer(bool quiet);
 
 }  // namespace rawlog_reducer

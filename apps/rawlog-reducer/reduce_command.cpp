@@ -10,6 +10,7 @@
 #include "samplemap/io/output_files.h"
 #include "samplemap/learning/learn.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
+#include "samplemap/mrpt/scan_alignment.h"
 
 namespace rawlog_reducer {
 namespace {
@@ -41,16 +42,10 @@ struct ReduceFlags {
     LearningFlags learning;
     std::string output;
     std::vector<std::string> exports;
+    std::string save_aligned;
     bool json = false;
     bool quiet = false;
 };
-
-void print_progress(const samplemap::ProgressUpdate& update) {
-    if (update.finished)
-        std::fputc('\n', stderr);
-    else
-        std::fprintf(stderr, "\r%s: %s\033[K", update.stage.c_str(), update.status.c_str());
-}
 
 Json report_json(const ReduceFlags& flags, const samplemap::LearningOptions& options,
                  const samplemap::LearnedMap& learned, const std::vector<std::string>& outputs,
@@ -103,18 +98,20 @@ void print_text(const samplemap::LearningOptions& options, const samplemap::Lear
 
 void run_reduce(const ReduceFlags& flags) {
     const samplemap::LearningOptions options = flags.learning.options();
+    if (!flags.save_aligned.empty() && flags.input.align == "none")
+        throw UsageError("--save-aligned needs --align");
     std::vector<std::string> outputs = {flags.output};
     for (const std::string& e : flags.exports)
         outputs.push_back(sibling(flags.output, e));
+    if (!flags.save_aligned.empty()) outputs.push_back(flags.save_aligned);
     check_outputs(flags.input.path, outputs);
 
     const auto start = std::chrono::steady_clock::now();
-    const LoadedInput input = load_input(flags.input, options.max_range);
+    const samplemap::ProgressCallback progress = progress_printer(flags.quiet);
+    const LoadedInput input = load_input(flags.input, options.max_range, progress);
     samplemap::LearnedMap learned;
     try {
-        learned = samplemap::learn(
-            input.log, options,
-            show_progress(flags.quiet) ? print_progress : samplemap::ProgressCallback());
+        learned = samplemap::learn(input.log, options, progress);
     } catch (const samplemap::OptionError& e) {
         throw UsageError(flag_of(e.key()) + ": " + e.problem());
     }
@@ -126,6 +123,9 @@ void run_reduce(const ReduceFlags& flags) {
     for (std::size_t e = 0; e < flags.exports.size(); ++e)
         files.push_back(
             {outputs[e + 1], export_bytes(flags.exports[e], learned.samples, learned.model)});
+    if (!flags.save_aligned.empty())
+        files.push_back(
+            {flags.save_aligned, samplemap::mrpt_adapter::simplemap_file_bytes(input.log)});
     samplemap::write_files_atomically(files);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -153,6 +153,10 @@ void add_reduce_command(CLI::App& app) {
         ->delimiter(',')
         ->check(CLI::IsMember(export_format_list()))
         ->type_name("LIST");
+    command
+        ->add_option("--save-aligned", flags->save_aligned,
+                     "with --align, also write the aligned scans as an MRPT simplemap")
+        ->type_name("OUT.simplemap");
     command->add_flag("--json", flags->json, "print a JSON summary instead of text");
     command->add_flag("--quiet", flags->quiet, "no progress on stderr");
     command->callback([flags] { run_reduce(*flags); });

@@ -147,7 +147,7 @@ ScanLog read_mrpt(const std::string& bytes, const std::string& qualified_class,
     if (!simplemap && !options.accept_odometry)
         throw InputError::at(path,
                              "rawlog poses come from odometry only, so its scans are not "
-                             "aligned; build an aligned .simplemap with MRPT's icp-slam first, "
+                             "aligned; align them with MRPT's ICP map builder (--align icp), "
                              "or accept odometry explicitly (--accept-odometry)");
     return log;
 }

@@ -1,7 +1,7 @@
-// Simulated wheel odometry for the localisation experiment: the true motion between two
-// aligned poses, corrupted as a differential-drive robot's odometry is, following the odometry
-// motion model of Thrun, Burgard and Fox, Probabilistic Robotics (2005), Sec. 5.4, with the
-// standard deviations linear in the motion (the form MRPT's CActionRobotMovement2D uses).
+// Simulated wheel odometry (the localisation experiment, the alignment tests): the true motion
+// between two aligned poses, corrupted as a differential-drive robot's odometry is, following the
+// odometry motion model of Thrun, Burgard and Fox, Probabilistic Robotics (2005), Sec. 5.4, with
+// the standard deviations linear in the motion (the form MRPT's CActionRobotMovement2D uses).
 //
 // The step from pose a to pose b is decomposed, in a's frame, as a turn rot1 towards the
 // destination, a straight line trans, and a turn rot2 to the final heading:
@@ -31,7 +31,7 @@
 
 #include "samplemap/types.h"
 
-namespace samplemap::bench {
+namespace samplemap {
 
 struct OdometryNoise {
     double rot_per_rot = 0.05;      ///< α1, rad/rad: 2.9° per radian turned
@@ -67,4 +67,4 @@ Pose2 noisy_step(const Pose2& from, const Pose2& to, const OdometryNoise& noise,
             wrap_angle(noisy_rot1 + noisy_rot2)};
 }
 
-}  // namespace samplemap::bench
+}  // namespace samplemap

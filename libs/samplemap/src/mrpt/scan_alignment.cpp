@@ -1,0 +1,99 @@
+#include "samplemap/mrpt/scan_alignment.h"
+
+#include <mrpt/io/CMemoryStream.h>
+#include <mrpt/maps/CSimplePointsMap.h>
+#include <mrpt/obs/CObservationOdometry.h>
+#include <mrpt/obs/CSensoryFrame.h>
+#include <mrpt/poses/CPose3DPDFGaussian.h>
+#include <mrpt/serialization/CArchive.h>
+#include <mrpt/slam/CMetricMapBuilderICP.h>
+
+#include <algorithm>
+
+#include "samplemap/io/gzip.h"
+#include "samplemap/mrpt/odometry_rawlog.h"
+#include "samplemap/mrpt/scan_conversion.h"
+
+namespace samplemap::mrpt_adapter {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kTimeStep = 0.1;  // s, within CRobot2DPoseEstimator's odometry age (1 s)
+
+mrpt::poses::CPose2D to_cpose2d(const Pose2& p) {
+    return mrpt::poses::CPose2D(p.x, p.y, p.theta);
+}
+
+}  // namespace
+
+AlignedLog align_scans_icp(const ScanLog& log, const IcpAlignmentOptions& options,
+                           const ProgressCallback& progress) {
+    mrpt::slam::CMetricMapBuilderICP builder;
+    builder.setVerbosityLevel(mrpt::system::LVL_ERROR);
+    builder.ICP_options.insertionLinDistance = options.insertion_distance;
+    builder.ICP_options.insertionAngDistance = options.insertion_angle;
+    builder.ICP_options.localizationLinDistance = 0.0;
+    builder.ICP_options.localizationAngDistance = 0.0;
+    builder.ICP_options.minICPgoodnessToAccept = options.min_goodness;
+    // ICP as MRPT's icp-slam demo configures it (icp-slam_demo_classic.ini). With CICP's
+    // defaults (0.75 m initial matching distance, ALFA 0.5) intel's scans slide along its
+    // corridors: 2 m mean pose error on the noisy-odometry test log instead of 0.3 m.
+    mrpt::slam::CICP::TConfigParams& icp = builder.ICP_params;
+    icp.maxIterations = 80;
+    icp.thresholdDist = 0.3;
+    icp.thresholdAng = 5.0 * kPi / 180.0;
+    icp.ALFA = 0.8;
+    icp.smallestThresholdDist = 0.05;
+    icp.corresponding_points_decimation = 5;
+    mrpt::maps::CSimplePointsMap::TMapDefinition points_map;
+    points_map.insertionOpts.minDistBetweenLaserPoints = 0.05f;
+    builder.ICP_options.mapInitializers.push_back(points_map);
+    builder.initialize(mrpt::maps::CSimpleMap());
+
+    AlignedLog aligned;
+    aligned.log = log;
+    const std::size_t n = log.scans.size();
+    for (std::size_t k = 0; k < n; ++k) {
+        if (progress && (k % 10 == 0 || k + 1 == n))
+            progress({"align icp", "scan " + std::to_string(k + 1) + " of " + std::to_string(n)});
+        Scan& scan = aligned.log.scans[k];
+        const double time = kTimeStep * static_cast<double>(k + 1);
+        auto odometry = mrpt::obs::CObservationOdometry::Create();
+        odometry->odometry = to_cpose2d(log.scans[k].robot_pose);
+        odometry->timestamp = mrpt::Clock::fromDouble(time);
+        builder.processObservation(odometry);
+        const mrpt::poses::CPose3D predicted = builder.getCurrentPoseEstimation()->getMeanVal();
+        builder.processObservation(sample_observation(scan, options.range, time));
+        const mrpt::poses::CPose3D pose = builder.getCurrentPoseEstimation()->getMeanVal();
+        if (k > 0 && pose == predicted) ++aligned.icp_rejected;
+        scan.robot_pose = to_pose2(pose);
+    }
+    if (progress) progress({"align icp", "", true});
+    return aligned;
+}
+
+std::string simplemap_file_bytes(const ScanLog& log) {
+    mrpt::maps::CSimpleMap simplemap;
+    for (const Scan& scan : log.scans) {
+        ObservationOptions observation_options;
+        for (const double r : scan.ranges)
+            if (!is_no_return(r))
+                observation_options.max_range =
+                    std::max(observation_options.max_range, static_cast<float>(r));
+        auto observation =
+            mrpt::obs::CObservation2DRangeScan::Create(to_observation(scan, observation_options));
+        observation->sensorLabel = "LASER";
+        auto frame = mrpt::obs::CSensoryFrame::Create();
+        frame->insert(observation);
+        const Pose2& p = scan.robot_pose;
+        simplemap.insert(mrpt::poses::CPose3DPDFGaussian::Create(
+                             mrpt::poses::CPose3D(p.x, p.y, 0.0, p.theta, 0.0, 0.0)),
+                         frame);
+    }
+    mrpt::io::CMemoryStream memory;
+    mrpt::serialization::archiveFrom(memory) << simplemap;
+    return gzip_compress(std::string(static_cast<const char*>(memory.getRawBufferData()),
+                                     static_cast<std::size_t>(memory.getTotalBytesCount())));
+}
+
+}  // namespace samplemap::mrpt_adapter
