@@ -179,15 +179,16 @@ TEST(CliOptions, VersionAndHelp) {
         EXPECT_NE(help.out.find(word), std::string::npos) << word << "\n" << help.out;
 
     std::vector<std::string> reduce_flags = {
-        "INPUT",    "--output",   "--export", "--json",         "--quiet", "--accept-odometry",
-        "--method", "--optimise", "--align",  "--save-aligned", "--help"};
+        "INPUT",   "--output",          "--export",       "--json",
+        "--quiet", "--accept-odometry", "--method",       "--optimise",
+        "--align", "--save-aligned",    "--fix-aperture", "--help"};
     for (const samplemap::LearningOptionKey& k : samplemap::learning_option_keys())
         reduce_flags.push_back(flag_of(k.key));
     const std::vector<std::pair<std::string, std::vector<std::string>>> commands = {
         {"reduce", reduce_flags},
         {"info",
-         {"INPUT", "--max-range", "--cell-size", "--accept-odometry", "--align", "--json",
-          "--help"}},
+         {"INPUT", "--max-range", "--cell-size", "--accept-odometry", "--align", "--fix-aperture",
+          "--json", "--help"}},
         {"size",
          {"INPUT", "--max-range", "--seed", "--alpha", "--max-size", "--csv", "--png", "--json",
           "--accept-odometry", "--help"}},

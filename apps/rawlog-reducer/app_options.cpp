@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -131,10 +132,19 @@ void InputFlags::add_to(CLI::App& command) {
                      "accept an MRPT rawlog whose poses are raw odometry (not aligned)");
     command
         .add_option("--align", align,
-                     "align the scans first, their poses taken as odometry: icp (MRPT's "
-                     "CMetricMapBuilderICP; accepts odometry-only rawlogs), or none")
+                    "align the scans first, their poses taken as odometry: icp (MRPT's "
+                    "CMetricMapBuilderICP; accepts odometry-only rawlogs), or none")
         ->check(CLI::IsMember({"none", "icp"}))
         ->type_name("METHOD");
+    command
+        .add_option_function<std::string>(
+            "--fix-aperture",
+            [this](const std::string& text) {
+                aperture_degrees = checked_real("--fix-aperture", text, 1, 360);
+            },
+            "read MRPT scans as spread over DEG degrees, whatever aperture they store (from 1 to "
+            "360; for files from MRPT's carmen2simplemap, 180)")
+        ->type_name("DEG");
     add_real(command, "--max-input-mb", max_input_mb, 1, 1 << 20,
              "the most MiB the input may hold, before and after gunzip");
 }
@@ -154,7 +164,10 @@ LoadedInput load_input(const InputFlags& input, const std::string& bytes, double
     samplemap::mrpt_adapter::ReadOptions read_options;
     const bool align = input.align == "icp";
     read_options.accept_odometry = input.accept_odometry || align;
+    if (input.aperture_degrees) read_options.aperture = *input.aperture_degrees * M_PI / 180.0;
     loaded.log = samplemap::mrpt_adapter::parse_log(bytes, input.path, read_options);
+    for (const std::string& warning : loaded.log.warnings)
+        std::fprintf(stderr, "rawlog-reducer: warning: %s\n", warning.c_str());
     if (align) {
         samplemap::mrpt_adapter::IcpAlignmentOptions align_options;
         align_options.range.max_range = max_range;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -69,8 +70,10 @@ struct InputFlags {
     /// "none", or "icp": align the scans with MRPT's ICP map builder (scan_alignment.h) before
     /// anything else, taking their poses as odometry (so odometry-only rawlogs are accepted).
     std::string align = "none";
+    /// --fix-aperture: the aperture, degrees, MRPT scans are read with (ReadOptions::aperture).
+    std::optional<double> aperture_degrees;
     double max_input_mb = 2048;
-    /// Adds INPUT, --accept-odometry, --align and --max-input-mb to `command`.
+    /// Adds INPUT, --accept-odometry, --align, --fix-aperture and --max-input-mb to `command`.
     void add_to(CLI::App& command);
     /// The input's bytes, gunzipped, read once (so a pipe works); InputError when unreadable.
     std::string read() const;
@@ -81,8 +84,9 @@ struct LoadedInput {
     samplemap::SampleSet samples;
 };
 
-/// Reads the log, aligns it when --align asks (showing `progress`), and projects it (Eq. 2.1)
-/// with `max_range`. Throws InputError for bad input and for data without a single sample.
+/// Reads the log, prints the reader's warnings on stderr, aligns it when --align asks (showing
+/// `progress`), and projects it (Eq. 2.1) with `max_range`. Throws InputError for bad input and
+/// for data without a single sample.
 LoadedInput load_input(const InputFlags& input, double max_range,
                        const samplemap::ProgressCallback& progress = {});
 /// The same from the input's bytes, already read.

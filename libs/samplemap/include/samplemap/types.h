@@ -69,6 +69,8 @@ struct ScanLog {
     std::string source;  ///< file the scans came from
     std::string format;  ///< e.g. "carmen", "mrpt-simplemap", "mrpt-rawlog"
     std::vector<Scan> scans;
+    /// What the reader found suspicious but could read, one sentence each, for the user.
+    std::vector<std::string> warnings;
 };
 
 /// Where a sample came from: the scan and the beam within it.

@@ -87,16 +87,6 @@ Pose2 read_pose(LineParser& p) {
     return pose;
 }
 
-// FLASER/RLASER carry no angles: the field of view is 180°, first beam at −90°. Even beam
-// counts (180, 360) split it into n steps, odd ones (181, 361) cover both ends with n−1 steps.
-std::vector<double> old_laser_angles(std::size_t n) {
-    const double step = kPi / static_cast<double>(n % 2 == 0 ? n : std::max<std::size_t>(n - 1, 1));
-    std::vector<double> angles(n);
-    for (std::size_t i = 0; i < n; ++i)
-        angles[i] = -kPi / 2 + step * static_cast<double>(i);
-    return angles;
-}
-
 // FLASER n r1..rn x y θ odom_x odom_y odom_θ [timestamp host logger_timestamp].
 // The first pose is the laser's own (corrected) pose, so the sensor offset is the identity.
 Scan parse_old_laser(LineParser& p) {
@@ -107,7 +97,7 @@ Scan parse_old_laser(LineParser& p) {
         r = p.range();
     scan.robot_pose = read_pose(p);
     read_pose(p);  // raw odometry: not used, but required by the format
-    scan.angles = old_laser_angles(n);
+    scan.angles = carmen_laser_angles(n, kPi);  // FLASER/RLASER carry no angles: 180°
     return scan;
 }
 
@@ -166,6 +156,15 @@ void mark_sentinel(std::vector<Scan>& scans, const std::vector<Laser>& lasers, L
 }
 
 }  // namespace
+
+std::vector<double> carmen_laser_angles(std::size_t n, double field_of_view) {
+    const double step =
+        field_of_view / static_cast<double>(n % 2 == 0 ? n : std::max<std::size_t>(n - 1, 1));
+    std::vector<double> angles(n);
+    for (std::size_t i = 0; i < n; ++i)
+        angles[i] = -field_of_view / 2 + step * static_cast<double>(i);
+    return angles;
+}
 
 ScanLog parse_carmen(std::string_view text, const std::string& source,
                      const CarmenOptions& options) {

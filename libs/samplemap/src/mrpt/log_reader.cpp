@@ -9,7 +9,10 @@
 #include <mrpt/poses/CPose3DPDF.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include <cmath>
 #include <new>
+#include <stdexcept>
+#include <utility>
 
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/input_error.h"
@@ -22,17 +25,60 @@ namespace {
 
 using mrpt::obs::CObservation2DRangeScan;
 
-void add_scans_of(const mrpt::obs::CSensoryFrame& frame, const Pose2& robot, ScanLog& log) {
-    for (const auto& observation : frame)
-        if (const auto scan = std::dynamic_pointer_cast<CObservation2DRangeScan>(observation))
-            log.scans.push_back(to_scan(*scan, robot));
-}
+constexpr double kPi = 3.14159265358979323846;
+
+// Converts the scans of one file, applying ReadOptions::aperture and counting those that look
+// like carmen2simplemap's import of 180° FLASER scans.
+class ScanCollector {
+  public:
+    ScanCollector(ScanLog& log, const ReadOptions& options) : log_(log), options_(options) {
+        if (options.aperture && !(*options.aperture > 0.0 && *options.aperture <= 2.0 * kPi))
+            throw std::invalid_argument("ReadOptions::aperture must lie in (0, 2 pi]");
+    }
+
+    void add(const CObservation2DRangeScan& observation, const Pose2& robot) {
+        if (options_.aperture) {
+            // The file's scans came from CARMEN (or were written as if): lay the beams out as
+            // CARMEN does, so that the file reads as the CARMEN log it came from.
+            Scan scan = to_scan(observation, robot);
+            scan.angles = carmen_laser_angles(scan.angles.size(), *options_.aperture);
+            if (!observation.rightToLeft)
+                for (double& a : scan.angles)
+                    a = -a;
+            log_.scans.push_back(std::move(scan));
+            return;
+        }
+        if (observation.getScanSize() == 180 && std::abs(observation.aperture - kPi / 2) < 1e-4)
+            ++carmen_imports_;
+        log_.scans.push_back(to_scan(observation, robot));
+    }
+    void add_scans_of(const mrpt::obs::CSensoryFrame& frame, const Pose2& robot) {
+        for (const auto& observation : frame)
+            if (const auto scan = std::dynamic_pointer_cast<CObservation2DRangeScan>(observation))
+                add(*scan, robot);
+    }
+    // Adds the warning, if any, to the log.
+    void finish() const {
+        if (carmen_imports_ == 0) return;
+        log_.warnings.push_back(
+            log_.source + ": " + std::to_string(carmen_imports_) + " of " +
+            std::to_string(log_.scans.size()) +
+            " scans have 180 beams over a 90 degree aperture, as MRPT's carmen2simplemap "
+            "writes 180 degree CARMEN FLASER scans (it assumes 0.5 degree steps), which folds "
+            "the map; read the CARMEN log itself, or correct the aperture (--fix-aperture 180)");
+    }
+
+  private:
+    ScanLog& log_;
+    const ReadOptions& options_;
+    std::size_t carmen_imports_ = 0;
+};
 
 // Rawlogs place scans by dead reckoning: actions add odometry increments (action/frame
 // layouts), CObservationOdometry gives the odometry pose (observation-only layout).
 class OdometryTrack {
   public:
-    explicit OdometryTrack(ScanLog& log) : log_(log) {}
+    explicit OdometryTrack(ScanCollector& scans) : scans_(scans) {}
 
     void on_action(const mrpt::obs::CActionCollection& actions) {
         if (const auto motion = actions.getBestMovementEstimation()) {
@@ -40,34 +86,34 @@ class OdometryTrack {
             pose_ = compose(pose_, {step.x(), step.y(), step.phi()});
         }
     }
-    void on_frame(const mrpt::obs::CSensoryFrame& frame) { add_scans_of(frame, pose_, log_); }
+    void on_frame(const mrpt::obs::CSensoryFrame& frame) { scans_.add_scans_of(frame, pose_); }
     void on_observation(const mrpt::obs::CObservation::Ptr& observation) {
         if (const auto odometry =
                 std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(observation))
             pose_ = {odometry->odometry.x(), odometry->odometry.y(), odometry->odometry.phi()};
         else if (const auto scan = std::dynamic_pointer_cast<CObservation2DRangeScan>(observation))
-            log_.scans.push_back(to_scan(*scan, pose_));
+            scans_.add(*scan, pose_);
     }
 
   private:
-    ScanLog& log_;
+    ScanCollector& scans_;
     Pose2 pose_;
 };
 
-void read_simplemap(mrpt::serialization::CArchive& archive, ScanLog& log) {
+void read_simplemap(mrpt::serialization::CArchive& archive, ScanCollector& scans) {
     mrpt::maps::CSimpleMap simplemap;
     archive >> simplemap;
     for (std::size_t i = 0; i < simplemap.size(); ++i) {
         const auto [pose, frame] = simplemap.get(i);
         if (!pose || !frame) continue;
-        add_scans_of(*frame, to_pose2(pose->getMeanVal()), log);
+        scans.add_scans_of(*frame, to_pose2(pose->getMeanVal()));
     }
 }
 
-void read_rawlog_object(mrpt::serialization::CArchive& archive, ScanLog& log) {
+void read_rawlog_object(mrpt::serialization::CArchive& archive, ScanCollector& scans) {
     mrpt::obs::CRawlog rawlog;
     archive >> rawlog;
-    OdometryTrack track(log);
+    OdometryTrack track(scans);
     for (std::size_t i = 0; i < rawlog.size(); ++i) {
         switch (rawlog.getType(i)) {
             case mrpt::obs::CRawlog::etActionCollection:
@@ -85,8 +131,8 @@ void read_rawlog_object(mrpt::serialization::CArchive& archive, ScanLog& log) {
     }
 }
 
-void read_rawlog_stream(mrpt::serialization::CArchive& archive, ScanLog& log) {
-    OdometryTrack track(log);
+void read_rawlog_stream(mrpt::serialization::CArchive& archive, ScanCollector& scans) {
+    OdometryTrack track(scans);
     mrpt::obs::CActionCollection::Ptr actions;
     mrpt::obs::CSensoryFrame::Ptr frame;
     mrpt::obs::CObservation::Ptr observation;
@@ -127,13 +173,14 @@ ScanLog read_mrpt(const std::string& bytes, const std::string& qualified_class,
     mrpt::io::CMemoryStream memory;
     memory.assignMemoryNotOwn(bytes.data(), bytes.size());
     auto archive = mrpt::serialization::archiveFrom(memory);
+    ScanCollector scans(log, options);
     try {
         if (simplemap)
-            read_simplemap(archive, log);
+            read_simplemap(archive, scans);
         else if (first_class == "CRawlog")
-            read_rawlog_object(archive, log);
+            read_rawlog_object(archive, scans);
         else
-            read_rawlog_stream(archive, log);
+            read_rawlog_stream(archive, scans);
     } catch (const std::bad_alloc&) {
         throw InputError::at(path, "corrupt MRPT archive (implausible sizes)");
     } catch (const std::exception& e) {
@@ -144,6 +191,7 @@ ScanLog read_mrpt(const std::string& bytes, const std::string& qualified_class,
         throw InputError::at(path,
                              "no 2-D laser scans (CObservation2DRangeScan) in this " + log.format);
     check_scans(log);
+    scans.finish();
     if (!simplemap && !options.accept_odometry)
         throw InputError::at(path,
                              "rawlog poses come from odometry only, so its scans are not "

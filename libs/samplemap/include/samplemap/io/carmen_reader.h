@@ -3,6 +3,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "samplemap/types.h"
 
@@ -14,6 +15,12 @@ struct CarmenOptions {
     /// no PARAM robot_front_laser_max.
     double sentinel_tolerance = 1e-3;
 };
+
+/// The bearings (radians, counter-clockwise) of n beams spread over `field_of_view` as CARMEN
+/// lays out FLASER/RLASER scans (whose field of view is 180°): from −field_of_view/2, in steps
+/// of field_of_view/n for even counts (180, 360) and field_of_view/(n−1) for odd ones (181,
+/// 361), which cover both ends.
+std::vector<double> carmen_laser_angles(std::size_t n, double field_of_view);
 
 /// Reads FLASER, RLASER and ROBOTLASER1 scans, in the order of the lines (timestamps in
 /// Radish logs can be zero or wrap, so they are not used). PARAM lines set the no-return

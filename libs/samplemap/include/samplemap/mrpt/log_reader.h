@@ -1,6 +1,7 @@
 // Reading any supported log into aligned scans: CARMEN text logs and MRPT's files.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "samplemap/io/carmen_reader.h"
@@ -16,11 +17,23 @@ struct ReadOptions {
     bool accept_odometry = false;
     /// The most bytes the file may hold, before and after gunzip.
     std::size_t max_input_bytes = kDefaultMaxInputBytes;
+    /// MRPT scans only: the aperture (radians) their beams spread over, replacing the one each
+    /// CObservation2DRangeScan stores, for files written with a wrong one. The beams are laid
+    /// out as CARMEN lays out this field of view (carmen_laser_angles: 1° steps from −90° for
+    /// 180 beams over 180°), since such files come from CARMEN logs; so a carmen2simplemap file
+    /// read with π gives the CARMEN log's samples. CARMEN logs state their own field of view
+    /// and ignore it.
+    std::optional<double> aperture;
 };
 
 /// Reads a CARMEN log (.log/.clf), an MRPT rawlog (any of its three layouts) or an MRPT
 /// simplemap (.simplemap, .simplemap.gz); gzip and the format are recognised from the content.
 /// Throws InputError with one line naming the file for anything it cannot use.
+///
+/// MRPT's carmen2simplemap (2.5) spreads a FLASER scan's n beams over n·0.5°, so intel's
+/// 180-beam 180° scans become 90° scans and a map of them is folded. An MRPT file with 2-D
+/// scans of 180 beams over 90° gets, unless ReadOptions::aperture is set, a warning in
+/// ScanLog::warnings that names this cause and the remedies.
 ScanLog read_log(const std::string& path, const ReadOptions& options = {});
 
 /// read_log() of a file's bytes (gunzipped), read by the caller; `path` names it in errors.
