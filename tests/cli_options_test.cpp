@@ -181,7 +181,8 @@ TEST(CliOptions, VersionAndHelp) {
     std::vector<std::string> reduce_flags = {
         "INPUT",   "--output",          "--export",       "--json",
         "--quiet", "--accept-odometry", "--method",       "--optimise",
-        "--align", "--save-aligned",    "--fix-aperture", "--help"};
+        "--align", "--save-aligned",    "--fix-aperture", "--scene-likelihood",
+        "--help"};
     for (const samplemap::LearningOptionKey& k : samplemap::learning_option_keys())
         reduce_flags.push_back(flag_of(k.key));
     const std::vector<std::pair<std::string, std::vector<std::string>>> commands = {

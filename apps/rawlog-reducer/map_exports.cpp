@@ -7,6 +7,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "samplemap/mrpt/scene_export.h"
 #include "samplemap/output/map_picture.h"
 
 namespace rawlog_reducer {
@@ -65,19 +66,30 @@ std::string map_figure(const samplemap::SampleSet& samples, const samplemap::Mod
 }
 
 const std::vector<std::string>& export_format_list() {
-    static const std::vector<std::string> formats = {"ply", "txt", "png", "svg", "pdf"};
+    static const std::vector<std::string> formats = {"ply", "txt", "png", "svg", "pdf", "3dscene"};
     return formats;
 }
 
 std::string export_formats() {
-    return "ply (binary; x, y, z, scan, beam, sample), txt (x y), and png, svg or pdf (the map "
-           "over all samples, with axes in metres and a scale bar)";
+    return "ply (binary; x, y, z, scan, beam, sample), txt (x y), png, svg or pdf (the map "
+           "over all samples, with axes in metres and a scale bar), and 3dscene (OUT.3Dscene, "
+           "an mrpt::opengl scene for SceneViewer3D)";
+}
+
+std::string export_extension(const std::string& format) {
+    return format == "3dscene" ? "3Dscene" : format;
 }
 
 std::string export_bytes(const std::string& format, const samplemap::SampleSet& samples,
-                         const samplemap::Model& model) {
+                         const samplemap::Model& model, const ExportOptions& options) {
     if (format == "ply") return ply_bytes(samples, model);
     if (format == "txt") return xy_text(samples, model);
+    if (format == "3dscene") {
+        samplemap::mrpt_adapter::SceneOptions scene;
+        scene.likelihood_field = options.scene_likelihood;
+        return samplemap::mrpt_adapter::scene_file_bytes(
+            samplemap::model_points(samples.points, model), scene);
+    }
     if (const auto figure = samplemap::parse_figure_format(format))
         return map_figure(samples, model, *figure);
     throw std::invalid_argument("unknown export format " + format);

@@ -1,4 +1,5 @@
-// The exports `reduce` writes beside the map: PLY, text and a picture (PNG, SVG or PDF).
+// The exports `reduce` writes beside the map: PLY, text, a picture (PNG, SVG or PDF) and an
+// mrpt::opengl scene.
 #pragma once
 
 #include <string>
@@ -21,20 +22,20 @@ std::string xy_text(const samplemap::SampleSet& samples, const samplemap::Model&
 std::string map_figure(const samplemap::SampleSet& samples, const samplemap::Model& model,
                        samplemap::FigureFormat format);
 
-/// The formats --export knows ("ply", "txt", "png").
-const std::vector<std::string>& export_format_list();
-/// The same as one phrase for help texts.
-std::string export_formats();
-/// The bytes of the map in `format`, one of export_format_list().
-std::string export_bytes(const std::string& format, const samplemap::SampleSet& samples,
-                         const samplemap::Model& model);
+struct ExportOptions {
+    /// 3dscene: also the likelihood field as a height map (SceneOptions::likelihood_field).
+    bool scene_likelihood = false;
+};
 
-/// The formats --export knows: ply, txt and the picture's formats.
+/// The formats --export knows: ply, txt, the picture's formats and 3dscene.
 const std::vector<std::string>& export_format_list();
 /// The same as one phrase for help texts.
 std::string export_formats();
+/// The file name extension of `format`: the format itself, but "3Dscene" for 3dscene (the
+/// extension SceneViewer3D looks for).
+std::string export_extension(const std::string& format);
 /// The bytes of the map in `format`, one of export_format_list().
 std::string export_bytes(const std::string& format, const samplemap::SampleSet& samples,
-                         const samplemap::Model& model);
+                         const samplemap::Model& model, const ExportOptions& options = {});
 
 }  // namespace rawlog_reducer

@@ -1,5 +1,6 @@
 // rawlog-reducer reduce: a sample-based map from a log, by the library's learning pipeline
 // (a reducer of Chapter 3, then the optimisers of Chapter 4).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -42,6 +43,7 @@ struct ReduceFlags {
     LearningFlags learning;
     std::string output;
     std::vector<std::string> exports;
+    ExportOptions export_options;
     std::string save_aligned;
     bool json = false;
     bool quiet = false;
@@ -100,9 +102,12 @@ void run_reduce(const ReduceFlags& flags) {
     const samplemap::LearningOptions options = flags.learning.options();
     if (!flags.save_aligned.empty() && flags.input.align == "none")
         throw UsageError("--save-aligned needs --align");
+    if (flags.export_options.scene_likelihood &&
+        std::find(flags.exports.begin(), flags.exports.end(), "3dscene") == flags.exports.end())
+        throw UsageError("--scene-likelihood needs --export 3dscene");
     std::vector<std::string> outputs = {flags.output};
     for (const std::string& e : flags.exports)
-        outputs.push_back(sibling(flags.output, e));
+        outputs.push_back(sibling(flags.output, export_extension(e)));
     if (!flags.save_aligned.empty()) outputs.push_back(flags.save_aligned);
     check_outputs(flags.input.path, outputs);
 
@@ -121,8 +126,8 @@ void run_reduce(const ReduceFlags& flags) {
                       std::filesystem::path(flags.input.path).filename().string());
     std::vector<std::pair<std::string, std::string>> files = {{flags.output, map.toFileBytes()}};
     for (std::size_t e = 0; e < flags.exports.size(); ++e)
-        files.push_back(
-            {outputs[e + 1], export_bytes(flags.exports[e], learned.samples, learned.model)});
+        files.push_back({outputs[e + 1], export_bytes(flags.exports[e], learned.samples,
+                                                      learned.model, flags.export_options)});
     if (!flags.save_aligned.empty())
         files.push_back(
             {flags.save_aligned, samplemap::mrpt_adapter::simplemap_file_bytes(input.log)});
@@ -153,6 +158,9 @@ void add_reduce_command(CLI::App& app) {
         ->delimiter(',')
         ->check(CLI::IsMember(export_format_list()))
         ->type_name("LIST");
+    command->add_flag("--scene-likelihood", flags->export_options.scene_likelihood,
+                      "with --export 3dscene, also the map's likelihood field (the density "
+                      "CSampleBasedMap scores scans with) as a height map");
     command
         ->add_option("--save-aligned", flags->save_aligned,
                      "with --align, also write the aligned scans as an MRPT simplemap")

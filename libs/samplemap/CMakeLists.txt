@@ -68,6 +68,7 @@ set(mrpt_sources
   src/mrpt/log_reader.cpp
   src/mrpt/odometry_rawlog.cpp
   src/mrpt/scan_alignment.cpp
+  src/mrpt/scene_export.cpp
   src/mrpt/scan_conversion.cpp)
 samplemap_library(samplemap_mrpt samplemap samplemap ${mrpt_sources})
 target_link_libraries(samplemap_mrpt PUBLIC samplemap_core mrpt::obs mrpt::maps
