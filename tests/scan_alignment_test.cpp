@@ -140,6 +140,43 @@ TEST(Align, LocalizationDemoKeepsEveryScan) {
     EXPECT_EQ(samplemap::mrpt_adapter::read_log(aligned).scans.size(), scans);
 }
 
+TEST(Align, SameInputSameAlignedLog) {
+    const std::string path = mrpt_dataset("localization_demo.rawlog");
+    SAMPLEMAP_REQUIRE_FILE(path);
+    const fs::path dir = scratch_dir();
+    std::string first;
+    for (int run = 0; run < 2; ++run) {
+        const std::string aligned =
+            (dir / ("aligned" + std::to_string(run) + ".simplemap")).string();
+        const CliResult result = rawlog_reducer(
+            "reduce " + shell_quoted(path) + " --align icp --save-aligned " +
+            shell_quoted(aligned) + " -o " +
+            shell_quoted((dir / ("m" + std::to_string(run) + ".samplemap")).string()) + " --quiet");
+        ASSERT_EQ(result.exit_code, 0) << result.err;
+        if (run == 0)
+            first = slurp(aligned);
+        else
+            EXPECT_TRUE(slurp(aligned) == first) << "two runs aligned the log differently";
+    }
+    EXPECT_FALSE(first.empty());
+}
+
+// A CARMEN scan of one beam is a valid log but no MRPT scan: one error line, no output.
+TEST(Align, ScanMrptCannotHoldIsOneErrorLine) {
+    const fs::path dir = scratch_dir();
+    const fs::path log = write_file("one-beam.log",
+                                    "FLASER 2 1.0 1.5 0 0 0 0 0 0 1 h 1\n"
+                                    "FLASER 1 1.0 0.5 0 0 0.5 0 0 2 h 2\n");
+    const CliResult run =
+        rawlog_reducer("reduce " + shell_quoted(log.string()) + " --align icp -o " +
+                       shell_quoted((dir / "m.samplemap").string()));
+    EXPECT_EQ(run.exit_code, 1) << run.err;
+    EXPECT_EQ(run.err, "rawlog-reducer: error: " + log.string() +
+                           ": scan 2 cannot be stored as an MRPT scan: needs at least two "
+                           "beams, one range each\n");
+    EXPECT_FALSE(fs::exists(dir / "m.samplemap"));
+}
+
 TEST(Align, SaveAlignedNeedsAlign) {
     const std::string path = mrpt_dataset("localization_demo.rawlog");
     SAMPLEMAP_REQUIRE_FILE(path);

@@ -9,8 +9,10 @@
 #include <mrpt/slam/CMetricMapBuilderICP.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "samplemap/io/gzip.h"
+#include "samplemap/io/input_error.h"
 #include "samplemap/mrpt/odometry_rawlog.h"
 #include "samplemap/mrpt/scan_conversion.h"
 
@@ -20,8 +22,22 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTimeStep = 0.1;  // s, within CRobot2DPoseEstimator's odometry age (1 s)
 
+// The stamp of scan k (from 0), seconds: the log's own stamps, if any, are not used.
+double scan_time(std::size_t k) {
+    return kTimeStep * static_cast<double>(k + 1);
+}
+
 mrpt::poses::CPose2D to_cpose2d(const Pose2& p) {
     return mrpt::poses::CPose2D(p.x, p.y, p.theta);
+}
+
+// MRPT stores a scan as an evenly spaced fan of at least two beams (to_observation); a log
+// whose scans are not cannot be aligned or written as a simplemap.
+InputError not_a_fan(const ScanLog& log, std::size_t scan, const std::invalid_argument& e) {
+    std::string why = e.what();
+    why = why.substr(why.find(": ") == std::string::npos ? 0 : why.find(": ") + 2);
+    return InputError::at(log.source, "scan " + std::to_string(scan + 1) +
+                                          " cannot be stored as an MRPT scan: " + why);
 }
 
 }  // namespace
@@ -57,13 +73,19 @@ AlignedLog align_scans_icp(const ScanLog& log, const IcpAlignmentOptions& option
         if (progress && (k % 10 == 0 || k + 1 == n))
             progress({"align icp", "scan " + std::to_string(k + 1) + " of " + std::to_string(n)});
         Scan& scan = aligned.log.scans[k];
-        const double time = kTimeStep * static_cast<double>(k + 1);
+        const double time = scan_time(k);
         auto odometry = mrpt::obs::CObservationOdometry::Create();
         odometry->odometry = to_cpose2d(log.scans[k].robot_pose);
         odometry->timestamp = mrpt::Clock::fromDouble(time);
         builder.processObservation(odometry);
         const mrpt::poses::CPose3D predicted = builder.getCurrentPoseEstimation()->getMeanVal();
-        builder.processObservation(sample_observation(scan, options.range, time));
+        mrpt::obs::CObservation2DRangeScan::Ptr observation;
+        try {
+            observation = sample_observation(scan, options.range, time);
+        } catch (const std::invalid_argument& e) {
+            throw not_a_fan(log, k, e);
+        }
+        builder.processObservation(observation);
         const mrpt::poses::CPose3D pose = builder.getCurrentPoseEstimation()->getMeanVal();
         if (k > 0 && pose == predicted) ++aligned.icp_rejected;
         scan.robot_pose = to_pose2(pose);
@@ -74,15 +96,23 @@ AlignedLog align_scans_icp(const ScanLog& log, const IcpAlignmentOptions& option
 
 std::string simplemap_file_bytes(const ScanLog& log) {
     mrpt::maps::CSimpleMap simplemap;
-    for (const Scan& scan : log.scans) {
+    for (std::size_t k = 0; k < log.scans.size(); ++k) {
+        const Scan& scan = log.scans[k];
         ObservationOptions observation_options;
         for (const double r : scan.ranges)
             if (!is_no_return(r))
                 observation_options.max_range =
                     std::max(observation_options.max_range, static_cast<float>(r));
-        auto observation =
-            mrpt::obs::CObservation2DRangeScan::Create(to_observation(scan, observation_options));
+        mrpt::obs::CObservation2DRangeScan::Ptr observation;
+        try {
+            observation = mrpt::obs::CObservation2DRangeScan::Create(
+                to_observation(scan, observation_options));
+        } catch (const std::invalid_argument& e) {
+            throw not_a_fan(log, k, e);
+        }
         observation->sensorLabel = "LASER";
+        // Not now(), MRPT's default: the same log gives the same file.
+        observation->timestamp = mrpt::Clock::fromDouble(scan_time(k));
         auto frame = mrpt::obs::CSensoryFrame::Create();
         frame->insert(observation);
         const Pose2& p = scan.robot_pose;

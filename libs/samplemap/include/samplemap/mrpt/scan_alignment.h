@@ -36,12 +36,15 @@ struct AlignedLog {
 /// simplemap keeps only the scans it inserts). The builder runs on every scan (its
 /// localisation distances are zero). MRPT asserts that odometry carries timestamps, which
 /// rawlogs often lack (MRPT's localization_demo.rawlog); the log's own stamps play no part
-/// here: scan k and its odometry are stamped k·0.1 s. `progress` sees "scan k of n".
+/// here: scan k (from 0) and its odometry are stamped (k+1)·0.1 s. `progress` sees "scan k of n".
+/// Throws InputError naming the scan for one MRPT cannot hold (fewer than two beams, or bearings
+/// that are not evenly spaced).
 AlignedLog align_scans_icp(const ScanLog& log, const IcpAlignmentOptions& options = {},
                            const ProgressCallback& progress = {});
 
 /// `log` as an MRPT simplemap (robot pose + a sensory frame with the scan, all beams, no-returns
-/// invalid), in the gzipped archive MRPT's apps read as .simplemap.
+/// invalid, scan k stamped (k+1)·0.1 s), in the gzipped archive MRPT's apps read as .simplemap.
+/// Throws InputError as align_scans_icp does.
 std::string simplemap_file_bytes(const ScanLog& log);
 
 }  // namespace samplemap::mrpt_adapter
