@@ -129,6 +129,13 @@ TEST(Aperture, Carmen2SimplemapIntelWarnsAndIsFixed) {
     ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
     EXPECT_EQ(fixed.err, "");
 
+    const CliResult carmen_fixed =
+        rawlog_reducer("info " + shell_quoted(intel) + " --fix-aperture 180 --json");
+    ASSERT_EQ(carmen_fixed.exit_code, 0) << carmen_fixed.err;
+    EXPECT_EQ(carmen_fixed.out, carmen.out);  // CARMEN logs keep their own layout
+    EXPECT_NE(carmen_fixed.err.find("applies to MRPT files only"), std::string::npos)
+        << carmen_fixed.err;
+
     const auto expected = parse_json(carmen.out), folded = parse_json(as_is.out),
                got = parse_json(fixed.out);
     EXPECT_EQ(got.at("scans"), expected.at("scans"));
