@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 #include "cli_runner.h"
@@ -175,6 +176,27 @@ TEST(Align, ScanMrptCannotHoldIsOneErrorLine) {
                            ": scan 2 cannot be stored as an MRPT scan: needs at least two "
                            "beams, one range each\n");
     EXPECT_FALSE(fs::exists(dir / "m.samplemap"));
+}
+
+// Progress goes to stderr when it is a terminal: util-linux's script(1) gives the app one.
+TEST(Align, ShowsProgressOnATerminal) {
+    const std::string path = mrpt_dataset("localization_demo.rawlog");
+    SAMPLEMAP_REQUIRE_FILE(path);
+    if (std::system("command -v script >/dev/null 2>&1") != 0)
+        GTEST_SKIP() << "script (util-linux) not on PATH";
+    const fs::path dir = scratch_dir();
+    const std::string reduce = shell_quoted(RAWLOG_REDUCER_EXE) + " reduce " + shell_quoted(path) +
+                               " --align icp -o " + shell_quoted((dir / "m.samplemap").string());
+    const std::string command = "script -qec " + shell_quoted(reduce) + " /dev/null >" +
+                                shell_quoted((dir / "terminal").string());
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    const std::string terminal = slurp(dir / "terminal");
+    EXPECT_NE(terminal.find("\ralign icp: scan 37 of 37"), std::string::npos) << terminal;
+
+    const CliResult quiet = rawlog_reducer("reduce " + shell_quoted(path) + " --align icp -o " +
+                                           shell_quoted((dir / "q.samplemap").string()));
+    ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+    EXPECT_EQ(quiet.err, "");  // stderr is a file here
 }
 
 TEST(Align, SaveAlignedNeedsAlign) {
