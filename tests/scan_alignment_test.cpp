@@ -136,8 +136,11 @@ TEST(Align, LocalizationDemoKeepsEveryScan) {
         "reduce " + shell_quoted(path) + " --align icp --save-aligned " + shell_quoted(aligned) +
         " -o " + shell_quoted((dir / "map.samplemap").string()) + " --json --quiet");
     ASSERT_EQ(run.exit_code, 0) << run.err;
-    EXPECT_EQ(parse_json(run.out).at("samples"),
+    const auto report = parse_json(run.out);
+    EXPECT_EQ(report.at("samples"),
               samplemap::project(samplemap::mrpt_adapter::read_log(path, odometry)).size());
+    EXPECT_EQ(report.at("aligned").at("method"), "icp");
+    EXPECT_EQ(report.at("aligned").at("scans"), scans);
     EXPECT_EQ(samplemap::mrpt_adapter::read_log(aligned).scans.size(), scans);
 }
 

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <utility>
 
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/file_reader.h"
@@ -171,8 +172,10 @@ LoadedInput load_input(const InputFlags& input, const std::string& bytes, double
     if (align) {
         samplemap::mrpt_adapter::IcpAlignmentOptions align_options;
         align_options.range.max_range = max_range;
-        loaded.log =
-            samplemap::mrpt_adapter::align_scans_icp(loaded.log, align_options, progress).log;
+        samplemap::mrpt_adapter::AlignedLog aligned =
+            samplemap::mrpt_adapter::align_scans_icp(loaded.log, align_options, progress);
+        loaded.log = std::move(aligned.log);
+        loaded.icp_rejected = aligned.icp_rejected;
     }
     loaded.samples = samplemap::project(loaded.log, {0.0, max_range});
     if (loaded.samples.empty())

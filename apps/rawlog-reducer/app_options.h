@@ -82,6 +82,8 @@ struct InputFlags {
 struct LoadedInput {
     samplemap::ScanLog log;  ///< aligned by --align when it was given
     samplemap::SampleSet samples;
+    /// With --align icp: the scans whose match ICP rejected, left at their odometry prediction.
+    std::optional<std::size_t> icp_rejected;
 };
 
 /// Reads the log, prints the reader's warnings on stderr, aligns it when --align asks (showing

@@ -50,11 +50,15 @@ struct ReduceFlags {
 };
 
 Json report_json(const ReduceFlags& flags, const samplemap::LearningOptions& options,
-                 const samplemap::LearnedMap& learned, const std::vector<std::string>& outputs,
-                 double seconds) {
+                 const LoadedInput& input, const samplemap::LearnedMap& learned,
+                 const std::vector<std::string>& outputs, double seconds) {
     const samplemap::LearningReport& r = learned.report;
     Json json;
     json["input"] = flags.input.path;
+    if (input.icp_rejected)
+        json["aligned"] = {{"method", "icp"},
+                           {"scans", input.log.scans.size()},
+                           {"icp_rejected", *input.icp_rejected}};
     json["reducer"] = samplemap::learning_option_text(options, "reducer");
     json["samples"] = r.samples;
     json["size"] = learned.model.size();
@@ -73,10 +77,14 @@ Json report_json(const ReduceFlags& flags, const samplemap::LearningOptions& opt
     return json;
 }
 
-void print_text(const samplemap::LearningOptions& options, const samplemap::LearnedMap& learned,
-                const std::vector<std::string>& outputs, double seconds) {
+void print_text(const samplemap::LearningOptions& options, const LoadedInput& input,
+                const samplemap::LearnedMap& learned, const std::vector<std::string>& outputs,
+                double seconds) {
     const samplemap::LearningReport& r = learned.report;
     const std::size_t n = r.samples, k = learned.model.size();
+    if (input.icp_rejected)
+        std::printf("aligned %zu scans by ICP (%zu matches rejected, left at odometry)\n",
+                    input.log.scans.size(), *input.icp_rejected);
     std::printf("%s: %zu of %zu samples (%.2f %%)",
                 samplemap::learning_option_text(options, "reducer").c_str(), k, n,
                 100.0 * static_cast<double>(k) / static_cast<double>(n));
@@ -135,9 +143,9 @@ void run_reduce(const ReduceFlags& flags) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (flags.json)
-        print_json(report_json(flags, options, learned, outputs, seconds));
+        print_json(report_json(flags, options, input, learned, outputs, seconds));
     else
-        print_text(options, learned, outputs, seconds);
+        print_text(options, input, learned, outputs, seconds);
 }
 
 }  // namespace
