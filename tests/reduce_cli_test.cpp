@@ -152,6 +152,30 @@ TEST(ReduceCli, OptimisersRaiseTheLikelihoodAndKeepTheSize) {
               2);
 }
 
+// --fuzzy-iterations ends fuzzy k-means before epsilon does, and the file records it.
+TEST(ReduceCli, FuzzyIterationsBoundFuzzyKMeans) {
+    const auto input = write_file("corner.log", corner_log()).string();
+    const auto out = (scratch_dir() / "m.samplemap").string();
+    const auto run = rawlog_reducer("reduce '" + input +
+                                    "' --method fps --size 60 --optimise fuzzy --epsilon 1e-9 "
+                                    "--fuzzy-iterations 3 -o '" +
+                                    out + "' --json");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto json = parse_json(run.out);
+    ASSERT_EQ(json.at("optimisers").size(), 1u) << json;
+    EXPECT_EQ(json.at("optimisers")[0].at("iterations"), 3);
+    EXPECT_EQ(json.at("options").at("fuzzy_iterations"), "3");
+    samplemap::mrpt_adapter::CSampleBasedMap map;
+    map.loadFromFile(out);
+    EXPECT_EQ(map.learningOptions.fuzzy_iterations, 3);
+    EXPECT_EQ(rawlog_reducer("reduce '" + input +
+                             "' --method fps --size 60 --optimise fuzzy --fuzzy-iterations 1000001 "
+                             "-o '" +
+                             out + "'")
+                  .exit_code,
+              2);
+}
+
 TEST(ReduceCli, AnnealingIsSeededAndRaisesTheLikelihood) {
     const auto input = write_file("corner.log", corner_log()).string();
     const auto a = (scratch_dir() / "a.samplemap").string(),

@@ -32,6 +32,7 @@ OptimiseOptions optimise_options(const LearningOptions& o) {
     OptimiseOptions r;
     r.sigma = o.sigma;
     r.epsilon = o.epsilon;
+    r.fuzzy_iterations = o.fuzzy_iterations;
     r.threads = o.threads;
     AnnealingOptions& a = r.annealing;
     a.cooling = o.sa_cooling;

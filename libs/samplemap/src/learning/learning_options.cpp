@@ -214,6 +214,10 @@ const std::vector<Entry>& entries() {
              }});
         t.push_back(real("epsilon", &LearningOptions::epsilon, {1e-9, 1e3, false, false, "m"},
                          "fuzzy: stop when no mean moves this far", d.epsilon));
+        t.push_back(whole("fuzzy_iterations", &LearningOptions::fuzzy_iterations, 1000000,
+                          "fuzzy: iterations at most, a budget for large maps, where some mean "
+                          "creeps by epsilon for hundreds of iterations",
+                          static_cast<std::uint64_t>(d.fuzzy_iterations)));
         t.push_back(real("sa_cooling", &LearningOptions::sa_cooling, {0, 1, true, true},
                          "sa: alpha, the temperature's factor after every m moves", d.sa_cooling));
         t.push_back(whole("sa_steps", &LearningOptions::sa_steps, 1000000000,
@@ -335,7 +339,11 @@ std::string describe(const LearningOptions& o) {
     out += " max_range=" + text("max_range");
     for (const Optimiser optimiser : o.optimisers) {
         out += std::string(" > ") + optimiser_name(optimiser);
-        if (optimiser == Optimiser::Fuzzy) out += " epsilon=" + text("epsilon");
+        if (optimiser == Optimiser::Fuzzy) {
+            out += " epsilon=" + text("epsilon");
+            if (o.fuzzy_iterations != LearningOptions{}.fuzzy_iterations)
+                out += " fuzzy_iterations=" + text("fuzzy_iterations");
+        }
         if (optimiser == Optimiser::Annealing) out += " seed=" + text("seed");
     }
     return out;

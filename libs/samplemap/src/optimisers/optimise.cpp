@@ -57,6 +57,7 @@ Model optimise(const std::vector<Eigen::Vector2d>& samples, const Model& model, 
             FuzzyKMeansOptions f;
             f.sigma = options.sigma;
             f.epsilon = options.epsilon;
+            f.max_iterations = options.fuzzy_iterations;
             f.threads = options.threads;
             if (options.progress)
                 f.progress = [&](int iteration, double ll, double shift) {

@@ -19,7 +19,8 @@ struct FuzzyKMeansOptions {
     /// iterations, 99 %). EM creeps where the Gaussians overlap; the thesis's 18 iterations
     /// (Table 5.3) match ε ≈ 4 cm. 0 runs max_iterations.
     double epsilon = 0.01;
-    /// Iterations at most: on large maps the budget that ends a run (see epsilon).
+    /// Iterations at most: on large maps the budget that ends a run (see epsilon). The
+    /// pipeline's key fuzzy_iterations (learning_options.h).
     int max_iterations = 1000;
     /// c in units of σ, as LikelihoodOptions::cutoff: 0 chooses it as log_likelihood() does.
     double cutoff = 0.0;
