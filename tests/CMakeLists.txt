@@ -16,6 +16,8 @@ target_link_libraries(samplemap_tests PRIVATE samplemap::samplemap samplemap::ou
   PkgConfig::CAIRO EXPAT::EXPAT GTest::gtest_main nlohmann_json::nlohmann_json ${OCTOMAP_LIBRARIES}
   mrpt::slam)
 target_include_directories(samplemap_tests SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+# The library's internal headers, for tests of header-only internals (exp_of_non_positive_test).
+target_include_directories(samplemap_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/samplemap/src)
 target_compile_definitions(samplemap_tests PRIVATE
   SAMPLEMAP_TEST_DATA_DIR="${SAMPLEMAP_TEST_DATA_DIR}"
   RAWLOG_REDUCER_EXE="$<TARGET_FILE:rawlog-reducer>"

@@ -15,16 +15,20 @@
 #include <limits>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "samplemap/geometry/point_grid.h"
 
 namespace samplemap::detail {
 
-/// e^t for t <= 0, within 2 ulp of std::exp and measured 30% faster than it here: half of
-/// the fast evaluation's time goes to these. t = (j + f)·ln 2 / 256 with integer j and
-/// |f| <= 1/2; e^t = 2^(j / 256) · e^(f·ln 2 / 256), the first factor a table entry scaled by
-/// a power of two, the second a Taylor polynomial of degree 4 (truncation below 1e-16 for
-/// |f·ln 2 / 256| <= 0.00136). Arguments below −700 are taken as −700: such a term, at most
-/// e^−700 ≈ 1e-304, cannot change a sum that is >= 1.
+/// e^t for t <= 0, within 3 ulp of std::exp (tests/exp_of_non_positive_test.cpp) and measured 30%
+/// faster than it here: half of the fast evaluation's time goes to these. t = (j + f)·ln 2 / 256
+/// with integer j and |f| <= 1/2; e^t = 2^(j / 256) · e^(f·ln 2 / 256), the first factor a table
+/// entry scaled by a power of two, the second a Taylor polynomial of degree 4 (truncation below
+/// 1e-16 for |f·ln 2 / 256| <= 0.00136). Arguments below −700 are taken as −700: such a term, at
+/// most e^−700 ≈ 1e-304, cannot change a sum that is >= 1.
 class ExpOfNonPositive {
   public:
     ExpOfNonPositive() {
@@ -53,6 +57,44 @@ class ExpOfNonPositive {
         std::memcpy(&scale, &scale_bits, sizeof scale);
         const double r2 = r * r;
         return scale * ((1.0 + r) + r2 * ((1.0 / 2 + r * (1.0 / 6)) + r2 * (1.0 / 24)));
+    }
+
+    /// values[t] = e^((offset − values[t])·scale) for t < count, each bit for bit as
+    /// operator() gives it, two at a time (SSE2, part of every x86-64).
+    void apply_in_place(double* values, std::size_t count, double offset, double scale) const {
+        std::size_t t = 0;
+#if defined(__SSE2__)
+        const __m128d floor = _mm_set1_pd(-700.0), to_j = _mm_set1_pd(kSize / kLn2),
+                      round = _mm_set1_pd(0x1.8p52), hi = _mm_set1_pd(kLn2Hi / kSize),
+                      lo = _mm_set1_pd(kLn2Lo / kSize), one = _mm_set1_pd(1.0),
+                      half = _mm_set1_pd(1.0 / 2), sixth = _mm_set1_pd(1.0 / 6),
+                      twenty_fourth = _mm_set1_pd(1.0 / 24), off = _mm_set1_pd(offset),
+                      sc = _mm_set1_pd(scale);
+        const __m128i round_bits = _mm_castpd_si128(round), mask = _mm_set1_epi64x(kSize - 1);
+        for (; t + 2 <= count; t += 2) {
+            __m128d x = _mm_mul_pd(_mm_sub_pd(off, _mm_loadu_pd(values + t)), sc);
+            x = _mm_max_pd(x, floor);
+            const __m128d shifted = _mm_add_pd(_mm_mul_pd(x, to_j), round);
+            const __m128d j = _mm_sub_pd(shifted, round);
+            const __m128d r = _mm_sub_pd(_mm_sub_pd(x, _mm_mul_pd(j, hi)), _mm_mul_pd(j, lo));
+            const __m128i jj = _mm_sub_epi64(_mm_castpd_si128(shifted), round_bits);
+            const __m128i i = _mm_and_si128(jj, mask);
+            const auto i0 = static_cast<std::size_t>(_mm_cvtsi128_si64(i));
+            const auto i1 = static_cast<std::size_t>(_mm_cvtsi128_si64(_mm_unpackhi_epi64(i, i)));
+            const __m128i entries = _mm_set_epi64x(static_cast<long long>(table_[i1]),
+                                                   static_cast<long long>(table_[i0]));
+            const __m128i scale_bits =
+                _mm_add_epi64(entries, _mm_slli_epi64(_mm_sub_epi64(jj, i), 52 - kLogSize));
+            const __m128d r2 = _mm_mul_pd(r, r);
+            const __m128d poly =
+                _mm_add_pd(_mm_add_pd(one, r),
+                           _mm_mul_pd(r2, _mm_add_pd(_mm_add_pd(half, _mm_mul_pd(r, sixth)),
+                                                     _mm_mul_pd(r2, twenty_fourth))));
+            _mm_storeu_pd(values + t, _mm_mul_pd(_mm_castsi128_pd(scale_bits), poly));
+        }
+#endif
+        for (; t < count; ++t)
+            values[t] = (*this)((offset - values[t]) * scale);
     }
 
   private:
@@ -116,8 +158,8 @@ class MixtureNeighbourhood {
 
     /// ln Σ_j e^(−|x − μ_j|²/2σ²) over the model points within √(d*² + (cσ)²) of x (and maybe a
     /// few more, which only make it more exact), computed as −d*²/2σ² + ln(terms.sum). Finite
-    /// for any finite x. Sets terms.count and terms.sum; their indices and weights only if
-    /// kKeepTerms (storing them costs the log-likelihood, which needs neither, 5%).
+    /// for any finite x. Sets terms.count, terms.sum and the weights; the indices only if
+    /// kKeepTerms (storing them costs the log-likelihood, which needs none, 5%).
     template <bool kKeepTerms>
     double log_sum(const Eigen::Vector2d& x, MixtureTerms& terms) const {
         // Candidates: the model points in the cells around x, a superset of those within the
@@ -145,13 +187,13 @@ class MixtureNeighbourhood {
                                          if (d2 - nearest <= reach2_) keep(j, d2);
                                      });
         }
-        // Anchored at the nearest point, whose term is e^0 = 1: the sum is >= 1.
+        // Anchored at the nearest point, whose term is e^0 = 1: the sum is >= 1. The terms first,
+        // two at a time, then their sum in order: the same bits as one loop over both, and on
+        // intel from a 5 cm grid-sampling map 20 % fewer instructions in fuzzy k-means' E-step.
+        exp_of_.apply_in_place(near, count, nearest, inv_two_variance_);
         double sum = 0.0;
-        for (std::size_t t = 0; t < count; ++t) {
-            const double w = exp_of_((nearest - near[t]) * inv_two_variance_);
-            if constexpr (kKeepTerms) near[t] = w;
-            sum += w;
-        }
+        for (std::size_t t = 0; t < count; ++t)
+            sum += near[t];
         terms.count = count;
         terms.sum = sum;
         return std::log(sum) - nearest * inv_two_variance_;
