@@ -94,6 +94,20 @@ TEST(IncrementalClustering, SameSeedSameMap) {
     EXPECT_EQ(a.seeds, brute_force_ic(points, 1.5, a.seeds.front()));
 }
 
+// Samples on an axis-parallel line span no area: the grid's cap once counted no cells across
+// the line, so 2 samples 2,000 km apart at r = 0.1 mm asked for 10^10 cells along it, and the
+// count overflowed (std::length_error); 200 km apart, 8 GB. The cap counts the cells the grid
+// has, so both take a handful.
+TEST(IncrementalClustering, SamplesOnALineFarApartGetAGridThatFits) {
+    for (const Points& points :
+         {Points{{-1e6, 0.0}, {1e6, 0.0}}, Points{{3.0, -1e6}, {3.0, 1e6}, {3.0, 0.5}},
+          Points{{-1e6, 0.0}, {1e6, 1e-9}, {0.0, 0.0}, {0.0, 2e-4}}}) {
+        const auto result = ic(points, 1e-4, 0);
+        EXPECT_EQ(result.seeds, brute_force_ic(points, 1e-4, 0));
+        expect_valid_clustering(points, 1e-4, result);
+    }
+}
+
 TEST(IncrementalClustering, RejectsBadOptions) {
     const Points points = {{0, 0}};
     EXPECT_THROW(ic(points, 0.0, 0), std::invalid_argument);

@@ -25,9 +25,11 @@ class LiveGrid {
         const BoundingBox box = bounding_box(points);
         const Eigen::Vector2d extent = box.hi - box.lo;
         // Never more cells than ~4 per sample: a tiny radius over a large extent gets coarser
-        // cells (still correct, only slower).
+        // cells (still correct, only slower). Counted as the grid has them, at least one per
+        // axis, so that samples on a line also get a grid along it that fits.
         const double n = static_cast<double>(points.size());
-        while ((extent / cell).array().floor().cwiseMax(0.0).prod() > 4.0 * n + 64.0)
+        while (CellGrid::cells_along(extent.x(), cell) * CellGrid::cells_along(extent.y(), cell) >
+               4.0 * n + 64.0)
             cell *= 2.0;
         grid_ = CellGrid(box.lo, cell, static_cast<int>(CellGrid::cells_along(extent.x(), cell)),
                          static_cast<int>(CellGrid::cells_along(extent.y(), cell)));
