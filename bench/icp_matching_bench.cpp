@@ -1,6 +1,7 @@
-// The cost of one ICP matching step, determineMatching2D(): CSampleBasedMap (PointGrid) next to
-// MRPT's CSimplePointsMap (its k-d tree) over the same points, and the brute-force loop the
-// tests use as reference, on MRPT's Malaga simplemap.
+// The cost of one ICP matching step, determineMatching2D(): CSampleBasedMap (the two nearest
+// map points from its PointGrid, and the virtual point between them) next to MRPT's
+// CSimplePointsMap (the nearest point from its k-d tree) over the same points, and the
+// brute-force loop the tests use as reference, on MRPT's Malaga simplemap.
 //
 // The map is the simplemap's samples reduced by grid sampling at 10 cm; every scan is matched
 // at its own pose moved by up to ±0.3 m and ±10° (seed 1), with CICP's first-iteration
@@ -102,7 +103,8 @@ void BM_CSimplePointsMap(benchmark::State& state) {
     match_all(state, problem().points);
 }
 
-/// Every scan point against every map point, as the tests' reference does.
+/// Every scan point against every map point for its two nearest, as the tests' reference
+/// reads them off (the virtual point between them costs the same in every variant).
 void BM_BruteForce(benchmark::State& state) {
     Problem& p = problem();
     const std::vector<Eigen::Vector2d>& map = p.samples.points();
@@ -115,13 +117,19 @@ void BM_BruteForce(benchmark::State& state) {
             for (std::size_t i = 0; i < q.points.size(); ++i) {
                 const Eigen::Vector2d x(q.pose.x() + c * xs[i] - s * ys[i],
                                         q.pose.y() + s * xs[i] + c * ys[i]);
-                double best = std::numeric_limits<double>::infinity();
-                for (const Eigen::Vector2d& m : map)
-                    best = std::min(best, (m - x).squaredNorm());
+                double best = std::numeric_limits<double>::infinity(), second = best;
+                for (const Eigen::Vector2d& m : map) {
+                    const double d2 = (m - x).squaredNorm();
+                    if (d2 < best)
+                        second = best, best = d2;
+                    else if (d2 < second)
+                        second = d2;
+                }
                 const double reach = p.params.maxAngularDistForCorrespondence *
                                          std::hypot(x.x() - q.pose.x(), x.y() - q.pose.y()) +
                                      p.params.maxDistForCorrespondence;
                 matched += best < reach * reach;
+                benchmark::DoNotOptimize(second);
             }
         }
     }

@@ -7,10 +7,14 @@
 #include <mrpt/poses/CPosePDF.h>
 #include <mrpt/slam/CICP.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numeric>
 #include <random>
 
 #include "samplemap/geometry/projection.h"
+#include "samplemap/io/carmen_reader.h"
 #include "samplemap/learning/learn.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 #include "samplemap/mrpt/log_reader.h"
@@ -51,7 +55,10 @@ Split split(const samplemap::ScanLog& log, std::size_t step) {
     return s;
 }
 
-/// The reference matching: every other point against every map point, CPointsMap's rule.
+/// The reference matching, read off every map point: each other point whose nearest map point
+/// lies within CPointsMap's reach pairs with the closest of the virtual points that divide the
+/// segment to its second nearest map point into parts of at most 1 cm (of equidistant map
+/// points, the lower index first).
 mrpt::tfest::TMatchingPairList brute_force_matching(const std::vector<Eigen::Vector2d>& map,
                                                     const mrpt::maps::CSimplePointsMap& other,
                                                     const mrpt::poses::CPose2D& pose,
@@ -63,26 +70,36 @@ mrpt::tfest::TMatchingPairList brute_force_matching(const std::vector<Eigen::Vec
     for (std::size_t i = params.offset_other_map_points; i < other.size();
          i += params.decimation_other_map_points) {
         const Eigen::Vector2d q(pose.x() + c * xs[i] - s * ys[i], pose.y() + s * xs[i] + c * ys[i]);
-        std::size_t best = map.size();
-        double best_d2 = 0;
-        for (std::size_t k = 0; k < map.size(); ++k) {
-            const double d2 = (map[k] - q).squaredNorm();
-            if (best == map.size() || d2 < best_d2) best = k, best_d2 = d2;
-        }
+        std::vector<std::size_t> order(map.size());
+        std::iota(order.begin(), order.end(), std::size_t{0});
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+            return (map[a] - q).squaredNorm() < (map[b] - q).squaredNorm();
+        });
         const double reach = params.maxAngularDistForCorrespondence *
                                  std::hypot(q.x() - params.angularDistPivotPoint.x,
                                             q.y() - params.angularDistPivotPoint.y) +
                              params.maxDistForCorrespondence;
-        if (best == map.size() || !(best_d2 < reach * reach)) continue;
+        if (order.empty() || !((map[order[0]] - q).squaredNorm() < reach * reach)) continue;
+        const Eigen::Vector2d a = map[order[0]];
+        const Eigen::Vector2d b = order.size() > 1 ? map[order[1]] : a;
+        // Every virtual point: the segment divided into equal parts of at most 1 cm.
+        const double parts = std::max(1.0, std::ceil((b - a).norm() / 0.01));
+        Eigen::Vector2d best = a;
+        for (double k = 1; k <= parts; ++k) {
+            const Eigen::Vector2d x = a + (k / parts) * (b - a);
+            if ((x - q).squaredNorm() < (best - q).squaredNorm()) best = x;
+        }
+        const double best_d2 = (best - q).squaredNorm();
         auto& pair = pairs.emplace_back();
-        pair.globalIdx = static_cast<std::uint32_t>(best);
+        pair.globalIdx = static_cast<std::uint32_t>(order[0]);
+        pair.global = {static_cast<float>(best.x()), static_cast<float>(best.y()), 0.0f};
         pair.localIdx = static_cast<std::uint32_t>(i);
         pair.errorSquareAfterTransformation = static_cast<float>(best_d2);
     }
     return pairs;
 }
 
-samplemap::LearningOptions malaga_learning() {
+samplemap::LearningOptions ten_percent_learning() {
     samplemap::LearningOptions options;
     options.sigma = 0.05;
     options.reducer = samplemap::ReduceMethod::IncrementalClustering;
@@ -95,8 +112,8 @@ TEST(CSampleBasedMapIcp, MatchingEqualsTheBruteForceReferenceOnRealScans) {
     SAMPLEMAP_REQUIRE_FILE(kMalaga);
     const Split data = split(samplemap::mrpt_adapter::read_log(kMalaga), 5);
     CSampleBasedMap map;
-    map.setLearnedMap(samplemap::learn(data.training, malaga_learning()), malaga_learning(),
-                      "malaga");
+    map.setLearnedMap(samplemap::learn(data.training, ten_percent_learning()),
+                      ten_percent_learning(), "malaga");
     ASSERT_GT(map.size(), 1000u);
 
     std::mt19937 rng(3);
@@ -122,9 +139,10 @@ TEST(CSampleBasedMapIcp, MatchingEqualsTheBruteForceReferenceOnRealScans) {
         for (std::size_t k = 0; k < pairs.size(); ++k) {
             EXPECT_EQ(pairs[k].localIdx, reference[k].localIdx);
             EXPECT_EQ(pairs[k].globalIdx, reference[k].globalIdx);
-            EXPECT_EQ(pairs[k].errorSquareAfterTransformation,
-                      reference[k].errorSquareAfterTransformation);
-            EXPECT_EQ(pairs[k].global.x, static_cast<float>(map.points()[pairs[k].globalIdx].x()));
+            EXPECT_NEAR(pairs[k].errorSquareAfterTransformation,
+                        reference[k].errorSquareAfterTransformation, 1e-6);
+            EXPECT_NEAR(pairs[k].global.x, reference[k].global.x, 1e-4);
+            EXPECT_NEAR(pairs[k].global.y, reference[k].global.y, 1e-4);
             EXPECT_EQ(pairs[k].local.x, points.getPointsBufferRef_x()[pairs[k].localIdx]);
             sum += pairs[k].errorSquareAfterTransformation;
         }
@@ -168,13 +186,13 @@ TEST(CSampleBasedMapIcp, RefusesWhatItCannotMatch) {
     EXPECT_TRUE(pairs.empty());
 }
 
-/// Aligns every test scan from `offsets` wrong poses around its true one, with CICP's default
-/// options (what a user gets); counts the alignments that end within 0.1 m and 2 degrees of
-/// the true pose.
+/// Aligns every test scan from `offsets` wrong poses around its true one (drawn from `seed`),
+/// with CICP's default options (what a user gets); counts the alignments that end within
+/// 0.1 m and 2 degrees of the true pose.
 int converged_alignments(const mrpt::maps::CMetricMap& map,
-                         const std::vector<samplemap::Scan>& scans, int offsets) {
+                         const std::vector<samplemap::Scan>& scans, int offsets, unsigned seed) {
     mrpt::slam::CICP icp;
-    std::mt19937 rng(11);
+    std::mt19937 rng(seed);
     std::uniform_real_distribution<double> offset(-0.3, 0.3),
         turn(-10 * M_PI / 180, 10 * M_PI / 180);
     int converged = 0;
@@ -194,29 +212,47 @@ int converged_alignments(const mrpt::maps::CMetricMap& map,
     return converged;
 }
 
-TEST(CSampleBasedMapIcp, AlignsScansFromOffsetsAsOftenAsAPointsMapOfAllSamples) {
-    SAMPLEMAP_REQUIRE_FILE(kMalaga);
-    const Split data = split(samplemap::mrpt_adapter::read_log(kMalaga), 5);
-    const samplemap::LearnedMap learned = samplemap::learn(data.training, malaga_learning());
+/// Learns a map from the training scans and aligns the test scans against it and against a
+/// CSimplePointsMap of all the training samples, for each seed of the starts; expects the
+/// sample-based map to converge at least as often for every seed, and for half the starts.
+void expect_aligns_as_often_as_all_samples(const std::string& name, const Split& data, int offsets,
+                                           const std::vector<unsigned>& seeds) {
+    const samplemap::LearnedMap learned = samplemap::learn(data.training, ten_percent_learning());
     CSampleBasedMap sample_map;
-    sample_map.setLearnedMap(learned, malaga_learning(), "malaga");
+    sample_map.setLearnedMap(learned, ten_percent_learning(), name);
     mrpt::maps::CSimplePointsMap all_samples;
     for (const Eigen::Vector2d& p : learned.samples.points)
         all_samples.insertPointFast(static_cast<float>(p.x()), static_cast<float>(p.y()), 0.0f);
     all_samples.mark_as_modified();
 
-    const int offsets = 25;
     const int tries = offsets * static_cast<int>(data.test_scans.size());
-    const int on_samples = converged_alignments(sample_map, data.test_scans, offsets);
-    const int on_all = converged_alignments(all_samples, data.test_scans, offsets);
-    std::printf(
-        "ICP from +-0.3 m / +-10 deg on %zu held-out Malaga scans, %d offsets each: "
-        "converged %d of %d against the sample-based map (%zu points), %d of %d "
-        "against all %zu samples\n",
-        data.test_scans.size(), offsets, on_samples, tries, sample_map.size(), on_all, tries,
-        all_samples.size());
-    EXPECT_GE(on_samples, on_all);
-    EXPECT_GE(on_samples, tries / 2);  // and it does converge, not merely as rarely
+    for (const unsigned seed : seeds) {
+        const int on_samples = converged_alignments(sample_map, data.test_scans, offsets, seed);
+        const int on_all = converged_alignments(all_samples, data.test_scans, offsets, seed);
+        std::printf(
+            "ICP from +-0.3 m / +-10 deg on %zu held-out %s scans, %d offsets each (seed %u): "
+            "converged %d of %d against the sample-based map (%zu points), %d of %d "
+            "against all %zu samples\n",
+            data.test_scans.size(), name.c_str(), offsets, seed, on_samples, tries,
+            sample_map.size(), on_all, tries, all_samples.size());
+        EXPECT_GE(on_samples, on_all) << name << ", seed " << seed;
+        EXPECT_GE(on_samples, tries / 2) << name << ", seed " << seed;  // it does converge
+    }
+}
+
+TEST(CSampleBasedMapIcp, AlignsScansFromOffsetsAsOftenAsAPointsMapOfAllSamples) {
+    SAMPLEMAP_REQUIRE_FILE(kMalaga);
+    expect_aligns_as_often_as_all_samples(
+        "Malaga", split(samplemap::mrpt_adapter::read_log(kMalaga), 5), 25, {11, 12, 13});
+}
+
+// Intel's 910 scans, every 10th held out, 10 starts each: a denser map than Malaga's, where
+// nearest-point pairing was only on par with all samples.
+TEST(CSampleBasedMapIcp, AlignsIntelScansFromOffsetsAsOftenAsAPointsMapOfAllSamples) {
+    const std::string intel = samplemap::test::carmen_log("intel");
+    SAMPLEMAP_REQUIRE_FILE(intel);
+    expect_aligns_as_often_as_all_samples("intel", split(samplemap::read_carmen(intel), 10), 10,
+                                          {11, 12, 13, 14});
 }
 
 }  // namespace

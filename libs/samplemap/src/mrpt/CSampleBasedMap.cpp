@@ -307,6 +307,28 @@ const mrpt::maps::CSimplePointsMap* CSampleBasedMap::getAsSimplePointsMap() cons
 
 // --- ICP: matching another map's points to this map's ------------------------------------------
 
+namespace {
+
+/// Spacing of the virtual map points along the segment between two map points. They are a
+/// finite set, so that ICP's pairs settle exactly: MRPT's CICP narrows its pairing threshold
+/// only after a step below minAbsStep, which a pairing that moved continuously with the pose
+/// would reach only in the limit. 1 cm is far below the map's sigma and ICP's thresholds.
+constexpr double kVirtualPointSpacing = 0.01;
+
+/// Of the points dividing segment [a, b] into equal parts at most kVirtualPointSpacing long
+/// (its ends included), the one closest to q; a when the segment is a point.
+Eigen::Vector2d virtual_map_point(const Eigen::Vector2d& q, const Eigen::Vector2d& a,
+                                  const Eigen::Vector2d& b) {
+    const Eigen::Vector2d ab = b - a;
+    const double length2 = ab.squaredNorm();
+    if (!(length2 > 0)) return a;
+    const double parts = std::ceil(std::sqrt(length2) / kVirtualPointSpacing);
+    const double t = std::clamp((q - a).dot(ab) / length2, 0.0, 1.0);
+    return a + (std::round(t * parts) / parts) * ab;
+}
+
+}  // namespace
+
 const PointGrid& CSampleBasedMap::pointGrid() const {
     learnIfPending();
     std::lock_guard<std::mutex> lock(m_derived->mutex);
@@ -370,16 +392,23 @@ void CSampleBasedMap::determineMatching2D(const mrpt::maps::CMetricMap* otherMap
         const double reach = params.maxAngularDistForCorrespondence * (q - pivot).norm() +
                              params.maxDistForCorrespondence;
         if (!(reach > 0)) continue;
-        const PointGrid::Neighbour best = grid.nearest(q);
-        if (best.index == PointGrid::kNone || !(best.squared_distance < reach * reach)) continue;
+        const auto [first, second] = grid.nearest_two(q);
+        if (first.index == PointGrid::kNone || !(first.squared_distance < reach * reach)) continue;
+        // A sample-based map is sparse: its nearest point is often well off the surface the
+        // scan point lies on, and pairing with it biases the fit. The segment to the second
+        // nearest point follows that surface; its nearest endpoint lies on it, so the virtual
+        // point is never farther than the nearest map point.
+        const Eigen::Vector2d on_map =
+            virtual_map_point(q, here[first.index],
+                              here[second.index == PointGrid::kNone ? first.index : second.index]);
+        const double squared_distance = (q - on_map).squaredNorm();
         mrpt::tfest::TMatchingPair& pair = pairs.emplace_back();
-        pair.globalIdx = static_cast<std::uint32_t>(best.index);
-        pair.global = {static_cast<float>(here[best.index].x()),
-                       static_cast<float>(here[best.index].y()), 0.0f};
+        pair.globalIdx = static_cast<std::uint32_t>(first.index);
+        pair.global = {static_cast<float>(on_map.x()), static_cast<float>(on_map.y()), 0.0f};
         pair.localIdx = static_cast<std::uint32_t>(i);
         pair.local = {xs[i], ys[i], zs[i]};
-        pair.errorSquareAfterTransformation = static_cast<float>(best.squared_distance);
-        sum_squared += best.squared_distance;
+        pair.errorSquareAfterTransformation = static_cast<float>(squared_distance);
+        sum_squared += squared_distance;
     }
     if (!pairs.empty()) extraResults.sumSqrDist = sum_squared / static_cast<double>(pairs.size());
     extraResults.correspondencesRatio =

@@ -203,10 +203,13 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     /// The points in float precision, for MRPT algorithms that need a points map (ICP).
     const mrpt::maps::CSimplePointsMap* getAsSimplePointsMap() const override;
     /// Pairs every decimation-th point of `otherMap` (a CPointsMap, else std::invalid_argument),
-    /// placed at otherMapPose, with the nearest point of this map when it lies closer than
+    /// placed at otherMapPose, whose nearest point of this map lies closer than
     /// params.maxDistForCorrespondence + params.maxAngularDistForCorrespondence × its distance
-    /// from params.angularDistPivotPoint, as CPointsMap does; onlyUniqueRobust keeps, of pairs
-    /// sharing a map point, the closest. Nearest neighbours come from a PointGrid.
+    /// from params.angularDistPivotPoint, as CPointsMap does. The pair's map point is virtual:
+    /// the point closest to it of those dividing the segment from the nearest map point
+    /// (globalIdx) to the second nearest into parts of at most 1 cm, so that ICP fits the
+    /// surface between a sparse map's points rather than the points. onlyUniqueRobust keeps,
+    /// of pairs sharing a nearest map point, the closest. Neighbours come from a PointGrid.
     void determineMatching2D(const mrpt::maps::CMetricMap* otherMap,
                              const mrpt::poses::CPose2D& otherMapPose,
                              mrpt::tfest::TMatchingPairList& correspondences,
