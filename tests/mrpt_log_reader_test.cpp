@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <functional>
 
+#include "cli_runner.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/mrpt/log_reader.h"
@@ -46,7 +47,7 @@ std::vector<Keyframe> load_keyframes(const std::string& path) {
 }
 
 std::string temp_path(const std::string& name) {
-    return (std::filesystem::path(::testing::TempDir()) / name).string();
+    return (samplemap::test::scratch_dir() / name).string();
 }
 
 void write_archive(const std::string& path,
