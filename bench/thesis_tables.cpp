@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
                 for (const auto& chain : chains) {
                     samplemap::Model model = start_model;
                     samplemap::OptimiseReport report;
-                    int iterations = 0;
+                    std::uint64_t iterations = 0;
                     double start_ll = 0.0;
                     const auto start = std::chrono::steady_clock::now();
                     for (const auto o : chain) {
@@ -85,8 +85,8 @@ int main(int argc, char** argv) {
                             .count();
                     if (first) std::printf(" %14.1f", start_ll);
                     first = false;
-                    std::printf("   %-12s %12.1f %5d %7.2f", "", report.log_likelihood_after,
-                                iterations, seconds);
+                    std::printf("   %-12s %12.1f %5llu %7.2f", "", report.log_likelihood_after,
+                                static_cast<unsigned long long>(iterations), seconds);
                 }
                 std::printf("\n");
                 std::fflush(stdout);

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 
 #include "cli_runner.h"
 #include "metric_maps_from_ini.h"
@@ -277,14 +278,17 @@ TEST_F(SampleMapFiles, SaveAndLoadGiveTheSameMap) {
     expect_same_map(map, *copy);
 }
 
-/// Writes the version-0 layout by hand: the map and its learning, no likelihood options.
-std::string version_0_archive(const std::vector<Eigen::Vector2d>& points) {
+/// Writes the version-0 layout by hand: the map and its learning, no likelihood options; or the
+/// version-1 layout, the same followed by `likelihood`.
+std::string binary_options_archive(
+    const std::vector<Eigen::Vector2d>& points,
+    const std::optional<CSampleBasedMap::TLikelihoodOptions>& likelihood = std::nullopt) {
     mrpt::io::CMemoryStream buffer;
     auto out = mrpt::serialization::archiveFrom(buffer);
     const std::string name = "samplemap::mrpt_adapter::CSampleBasedMap";
     out << static_cast<std::int8_t>(name.size() | 0x80);
     out.WriteBuffer(name.data(), name.size());
-    out << static_cast<std::uint8_t>(0);
+    out << static_cast<std::uint8_t>(likelihood ? 1 : 0);
     out << static_cast<std::uint64_t>(points.size());
     for (const auto& p : points)
         out << p.x() << p.y();
@@ -293,6 +297,11 @@ std::string version_0_archive(const std::vector<Eigen::Vector2d>& points) {
     out << std::string("") << static_cast<std::uint32_t>(1) << std::string("kmeans");
     out << 0.01 << static_cast<std::uint64_t>(0) << 10.0 << static_cast<std::int32_t>(0);
     out << std::string("old.log") << static_cast<std::uint64_t>(1234);
+    if (likelihood)
+        out << likelihood->mixture.sigma << likelihood->mixture.cutoff
+            << likelihood->mixture.outlier_weight
+            << static_cast<std::uint32_t>(likelihood->decimation)
+            << likelihood->mixture.lattice_step;
     out << static_cast<std::uint8_t>(0x88);  // MRPT's end-of-object flag
     const auto* data = static_cast<const char*>(buffer.getRawBufferData());
     return std::string(data, data + buffer.getTotalBytesCount());
@@ -304,7 +313,7 @@ std::string gzipped(const std::string& raw) {
 
 TEST_F(SampleMapFiles, LoadsTheVersion0Layout) {
     const std::vector<Eigen::Vector2d> points = {{1.5, -2.25}, {0.1, 0.2}, {1e-17, 3e5}};
-    const std::string path = write_file("old.samplemap", gzipped(version_0_archive(points)));
+    const std::string path = write_file("old.samplemap", gzipped(binary_options_archive(points)));
     CSampleBasedMap map;
     map.loadFromFile(path);
     EXPECT_EQ(map.points(), points);
@@ -313,6 +322,101 @@ TEST_F(SampleMapFiles, LoadsTheVersion0Layout) {
               std::vector<samplemap::Optimiser>{samplemap::Optimiser::KMeans});
     EXPECT_EQ(map.input(), (CSampleBasedMap::TInputFingerprint{"old.log", 1234}));
     EXPECT_EQ(map.likelihoodOptions, CSampleBasedMap::TLikelihoodOptions());
+}
+
+TEST_F(SampleMapFiles, LoadsTheVersion1Layout) {
+    const std::vector<Eigen::Vector2d> points = {{1.5, -2.25}, {0.1, 0.2}};
+    CSampleBasedMap::TLikelihoodOptions likelihood;
+    likelihood.mixture.sigma = 0.2;
+    likelihood.decimation = 7;
+    const std::string path =
+        write_file("v1.samplemap", gzipped(binary_options_archive(points, likelihood)));
+    CSampleBasedMap map;
+    map.loadFromFile(path);
+    EXPECT_EQ(map.points(), points);
+    EXPECT_EQ(map.learningOptions.resolution, 0.1);
+    EXPECT_EQ(map.likelihoodOptions, likelihood);
+    EXPECT_TRUE(map.learningReport().stages.empty());
+}
+
+/// Writes the version-2 layout by hand: options as (key, value) text, and the report with
+/// int32 iterations per optimiser stage.
+std::string version_2_archive(std::int32_t sa_iterations) {
+    mrpt::io::CMemoryStream buffer;
+    auto out = mrpt::serialization::archiveFrom(buffer);
+    const std::string name = "samplemap::mrpt_adapter::CSampleBasedMap";
+    out << static_cast<std::int8_t>(name.size() | 0x80);
+    out.WriteBuffer(name.data(), name.size());
+    out << static_cast<std::uint8_t>(2);
+    out << static_cast<std::uint64_t>(2) << 1.5 << -2.25 << 0.1 << 0.2;
+    out << static_cast<std::uint32_t>(2) << std::string("sigma") << std::string("0.07")
+        << std::string("optimisers") << std::string("sa");
+    out << std::string("v2.log") << static_cast<std::uint64_t>(99);
+    const CSampleBasedMap::TLikelihoodOptions likelihood;
+    out << likelihood.mixture.sigma << likelihood.mixture.cutoff
+        << likelihood.mixture.outlier_weight << static_cast<std::uint32_t>(likelihood.decimation)
+        << likelihood.mixture.lattice_step;
+    out << 0.25 << static_cast<std::int32_t>(3) << static_cast<std::uint32_t>(1)
+        << std::string("sa") << sa_iterations << -100.5 << -90.25;
+    out << -90.25 << 0.001;
+    out << static_cast<std::uint8_t>(0x88);  // MRPT's end-of-object flag
+    const auto* data = static_cast<const char*>(buffer.getRawBufferData());
+    return std::string(data, data + buffer.getTotalBytesCount());
+}
+
+TEST_F(SampleMapFiles, LoadsTheVersion2LayoutWithItsInt32Iterations) {
+    const std::string path = write_file("v2.samplemap", gzipped(version_2_archive(2'000'000'000)));
+    CSampleBasedMap map;
+    map.loadFromFile(path);
+    EXPECT_EQ(map.points(), (std::vector<Eigen::Vector2d>{{1.5, -2.25}, {0.1, 0.2}}));
+    EXPECT_EQ(map.learningOptions.sigma, 0.07);
+    EXPECT_EQ(map.input(), (CSampleBasedMap::TInputFingerprint{"v2.log", 99}));
+    const samplemap::LearningReport& report = map.learningReport();
+    EXPECT_EQ(report.parameter, 0.25);
+    EXPECT_EQ(report.reducer_runs, 3);
+    ASSERT_EQ(report.stages.size(), 1u);
+    EXPECT_EQ(report.stages[0].optimiser, samplemap::Optimiser::Annealing);
+    EXPECT_EQ(report.stages[0].iterations, 2'000'000'000u);
+    EXPECT_EQ(report.stages[0].log_likelihood_after, -90.25);
+    EXPECT_EQ(report.squared_error, 0.001);
+
+    const std::string negative =
+        write_file("v2-negative.samplemap", gzipped(version_2_archive(-5)));
+    try {
+        map.loadFromFile(negative);
+        ADD_FAILURE() << "a negative iteration count loaded";
+    } catch (const samplemap::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("claims -5 iterations"), std::string::npos)
+            << e.what();
+    }
+}
+
+// Simulated annealing may run up to 10^15 moves: the count survives the file, info and JSON.
+TEST_F(SampleMapFiles, IterationCountsBeyond32BitsSurviveTheFileAndInfo) {
+    samplemap::LearnedMap learned;
+    learned.samples.points = {{0.5, 1.0}, {2.0, -1.0}};
+    learned.model = {0, 1};
+    const std::uint64_t moves = 5'000'000'000'123;
+    learned.report.stages.push_back({samplemap::Optimiser::Annealing, moves, -10.0, -5.0, 0.0});
+    CSampleBasedMap map;
+    map.setLearnedMap(learned, {}, "long.log");
+    const std::string path = (dir / "long.samplemap").string();
+    map.saveToFile(path);
+    CSampleBasedMap loaded;
+    loaded.loadFromFile(path);
+    ASSERT_EQ(loaded.learningReport().stages.size(), 1u);
+    EXPECT_EQ(loaded.learningReport().stages[0].iterations, moves);
+
+    const samplemap::test::CliResult text =
+        samplemap::test::rawlog_reducer("info " + samplemap::test::shell_quoted(path));
+    ASSERT_EQ(text.exit_code, 0) << text.err;
+    EXPECT_NE(text.out.find("5000000000123 iterations"), std::string::npos) << text.out;
+    const samplemap::test::CliResult json =
+        samplemap::test::rawlog_reducer("info --json " + samplemap::test::shell_quoted(path));
+    ASSERT_EQ(json.exit_code, 0) << json.err;
+    EXPECT_EQ(
+        samplemap::test::parse_json(json.out)["optimisers"][0]["iterations"].get<std::uint64_t>(),
+        moves);
 }
 
 TEST_F(SampleMapFiles, TruncatedAndCorruptFilesAreOneLineErrorsAndLeaveTheMapAlone) {

@@ -250,7 +250,7 @@ SeededRuns run_seeds(const Setting& s, samplemap::ReduceMethod method, std::size
 
 struct OptimiserRun {
     samplemap::Model model;
-    int iterations = 0;
+    std::uint64_t iterations = 0;
     double before = 0.0, after = 0.0;  ///< LL at the optimiser's σ
     double seconds = 0.0;
     double gain() const { return after - before; }
@@ -884,9 +884,10 @@ std::vector<Claim> claims(const Results& r, const ThesisDataset* thesis) {
              "iterations (54, 54), yet from fps gains more than twice as much (49487 vs 23450): "
              "iterations do not characterise the improvement.",
              ratio > 2.0,
-             format("k = %zu: gbs %d iterations, gain %.1f; fps %d iterations, gain %.1f; ratio "
-                    "%.2f",
-                    r.sizes.front(), g.kmeans.iterations, g.kmeans.gain(), f.kmeans.iterations,
+             format("k = %zu: gbs %llu iterations, gain %.1f; fps %llu iterations, gain %.1f; "
+                    "ratio %.2f",
+                    r.sizes.front(), static_cast<unsigned long long>(g.kmeans.iterations),
+                    g.kmeans.gain(), static_cast<unsigned long long>(f.kmeans.iterations),
                     f.kmeans.gain(), ratio),
              std::string(thesis && std::string(thesis->key) == "intel"
                              ? ""
@@ -998,18 +999,20 @@ std::vector<Claim> claims(const Results& r, const ThesisDataset* thesis) {
                            "iterations."});
     }
     // Ch. 6: local optima
-    out.push_back({"Ch. 6",
-                   "k-means and fuzzy k-means results are local maxima: applying them again "
-                   "gives no further improvement.",
-                   std::abs(r.kmeans_again.gain()) < 1e-6 * std::abs(r.kmeans_again.before) &&
-                       std::abs(r.fuzzy_again.gain()) < 1e-3 * std::abs(r.fuzzy_again.before),
-                   format("again from gbs k = %zu: k-means %d iterations, gain %.1f; fuzzy %d "
-                          "iterations, gain %.1f",
-                          r.sizes.front(), r.kmeans_again.iterations, r.kmeans_again.gain(),
-                          r.fuzzy_again.iterations, r.fuzzy_again.gain()),
-                   "Snapping the means to distinct samples at the end moves them off the optimum, "
-                   "so a second run finds a little more; it stays small next to the first run's "
-                   "gain."});
+    out.push_back(
+        {"Ch. 6",
+         "k-means and fuzzy k-means results are local maxima: applying them again "
+         "gives no further improvement.",
+         std::abs(r.kmeans_again.gain()) < 1e-6 * std::abs(r.kmeans_again.before) &&
+             std::abs(r.fuzzy_again.gain()) < 1e-3 * std::abs(r.fuzzy_again.before),
+         format("again from gbs k = %zu: k-means %llu iterations, gain %.1f; fuzzy %llu "
+                "iterations, gain %.1f",
+                r.sizes.front(), static_cast<unsigned long long>(r.kmeans_again.iterations),
+                r.kmeans_again.gain(), static_cast<unsigned long long>(r.fuzzy_again.iterations),
+                r.fuzzy_again.gain()),
+         "Snapping the means to distinct samples at the end moves them off the optimum, "
+         "so a second run finds a little more; it stays small next to the first run's "
+         "gain."});
     // Sec. 5.4
     {
         const std::size_t half = r.annealing.size() / 2;
@@ -1462,9 +1465,10 @@ Report write_report(const Results& r, const ExperimentFlags& flags, const Settin
                   true, false, samplemap::LegendCorner::TopLeft});
     }
     md += format(
-        "Applied again to their own results (gbs, k = %zu): k-means %d iterations, gain "
-        "%.1f; fuzzy k-means %d iterations, gain %.1f.\n\n",
-        r.sizes.front(), r.kmeans_again.iterations, r.kmeans_again.gain(), r.fuzzy_again.iterations,
+        "Applied again to their own results (gbs, k = %zu): k-means %llu iterations, gain "
+        "%.1f; fuzzy k-means %llu iterations, gain %.1f.\n\n",
+        r.sizes.front(), static_cast<unsigned long long>(r.kmeans_again.iterations),
+        r.kmeans_again.gain(), static_cast<unsigned long long>(r.fuzzy_again.iterations),
         r.fuzzy_again.gain());
 
     md += format(

@@ -99,9 +99,10 @@ void print_map(const std::string& path, const std::string& file_bytes, bool json
         std::printf("  %-16s %.17g m (%d reducer runs)\n", parameter, report.parameter,
                     report.reducer_runs);
     for (const samplemap::OptimiserStage& stage : report.stages)
-        std::printf("  %-16s %d iterations, log-likelihood %.1f -> %.1f\n",
-                    samplemap::optimiser_name(stage.optimiser), stage.iterations,
-                    stage.log_likelihood_before, stage.log_likelihood_after);
+        std::printf("  %-16s %llu iterations, log-likelihood %.1f -> %.1f\n",
+                    samplemap::optimiser_name(stage.optimiser),
+                    static_cast<unsigned long long>(stage.iterations), stage.log_likelihood_before,
+                    stage.log_likelihood_after);
     if (report.reducer_runs > 0)
         std::printf("  fit              log-likelihood %.1f, squared error %.4g m^2\n",
                     report.log_likelihood, report.squared_error);

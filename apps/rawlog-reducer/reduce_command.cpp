@@ -95,10 +95,10 @@ void print_text(const samplemap::LearningOptions& options, const LoadedInput& in
     }
     std::printf(", %.2f s\n", r.reduce_seconds);
     for (const samplemap::OptimiserStage& stage : r.stages)
-        std::printf("  %s: %d iterations, log-likelihood %.1f -> %.1f (sigma %g m), %.2f s\n",
-                    samplemap::optimiser_name(stage.optimiser), stage.iterations,
-                    stage.log_likelihood_before, stage.log_likelihood_after, options.sigma,
-                    stage.seconds);
+        std::printf("  %s: %llu iterations, log-likelihood %.1f -> %.1f (sigma %g m), %.2f s\n",
+                    samplemap::optimiser_name(stage.optimiser),
+                    static_cast<unsigned long long>(stage.iterations), stage.log_likelihood_before,
+                    stage.log_likelihood_after, options.sigma, stage.seconds);
     std::printf("  map: log-likelihood %.1f (sigma %g m), squared error %.4g m^2\n",
                 r.log_likelihood, options.sigma, r.squared_error);
     for (const std::string& o : outputs)

@@ -117,7 +117,7 @@ LearnedMap learn(const ScanLog& log, const LearningOptions& options,
         if (out.model.empty()) break;
         const char* stage = optimiser_name(optimiser);
         if (progress)
-            o.progress = [&](int iteration, const std::string& status) {
+            o.progress = [&](std::uint64_t iteration, const std::string& status) {
                 progress({stage, "iteration " + std::to_string(iteration) + ", " + status, false});
             };
         const auto stage_start = std::chrono::steady_clock::now();

@@ -2,20 +2,22 @@
 // CSampleBasedMap.
 //
 // Archive layout, little-endian, strings as uint32 length + bytes:
-//   version 2: uint64 k, k × (double x, double y);
+//   version 3: uint64 k, k × (double x, double y);
 //              learning options: uint32 m, m × (string key, string value), the recorded keys of
 //              samplemap::learning_option_keys() in their text form;
 //              input: string name, uint64 samples;
 //              likelihood: double σ, cutoff, outlier_weight; uint32 decimation; double
 //              lattice_step;
 //              report: double parameter, int32 reducer runs, uint32 s, s × (string optimiser,
-//              int32 iterations, double log-likelihood before, after); double log-likelihood,
+//              uint64 iterations, double log-likelihood before, after); double log-likelihood,
 //              squared error. No timings and no thread count, so the same map is the same file.
+//   version 2 (read only): as version 3 but int32 iterations, which could not hold simulated
+//              annealing's longest runs.
 //   version 0 and 1 (read only): k points; double σ; learning: string reducer, double
 //              resolution, origin x, origin y, radius, threshold; string size; uint32 m,
 //              m × string optimiser; double epsilon; uint64 seed; double max_range; int32
 //              threads; input: string name, uint64 samples; version 1 then the likelihood as
-//              in version 2.
+//              in version 3.
 // Nothing is allocated on a length's word: strings are capped at 64 KiB and points are read
 // as they arrive, so a count the data cannot back ends in "truncated". Option values pass the
 // same parser and limits as rawlog-reducer's flags and the .ini's keys.
@@ -46,7 +48,7 @@ namespace samplemap::mrpt_adapter {
 
 namespace {
 
-constexpr std::uint8_t kArchiveVersion = 2;
+constexpr std::uint8_t kArchiveVersion = 3;
 constexpr std::uint32_t kMaxTextBytes = 1u << 16;  // names, paths, option values
 constexpr std::uint64_t kMaxPoints = std::uint64_t{1} << 32;
 constexpr std::uint32_t kMaxListEntries = 256;  // options, optimiser stages
@@ -122,9 +124,8 @@ void CSampleBasedMap::serializeTo(mrpt::serialization::CArchive& out) const {
     out << r.parameter << static_cast<std::int32_t>(r.reducer_runs)
         << static_cast<std::uint32_t>(r.stages.size());
     for (const OptimiserStage& stage : r.stages)
-        out << std::string(optimiser_name(stage.optimiser))
-            << static_cast<std::int32_t>(stage.iterations) << stage.log_likelihood_before
-            << stage.log_likelihood_after;
+        out << std::string(optimiser_name(stage.optimiser)) << stage.iterations
+            << stage.log_likelihood_before << stage.log_likelihood_after;
     out << r.log_likelihood << r.squared_error;
 }
 
@@ -189,7 +190,7 @@ CSampleBasedMap::TLikelihoodOptions read_likelihood_options(Reader& r) {
     return likelihood;
 }
 
-LearningReport read_report(Reader& r, std::uint64_t samples) {
+LearningReport read_report(Reader& r, std::uint8_t version, std::uint64_t samples) {
     LearningReport report;
     report.samples = samples;
     report.parameter = r.finite("report parameter");
@@ -203,7 +204,14 @@ LearningReport read_report(Reader& r, std::uint64_t samples) {
         const auto o = parse_optimiser(name);
         if (!o) throw CorruptArchive("unknown optimiser " + quoted_excerpt(name));
         stage.optimiser = *o;
-        stage.iterations = r.value<std::int32_t>();
+        if (version >= 3) {
+            stage.iterations = r.value<std::uint64_t>();
+        } else {
+            const auto iterations = r.value<std::int32_t>();
+            if (iterations < 0)
+                throw CorruptArchive("claims " + std::to_string(iterations) + " iterations");
+            stage.iterations = static_cast<std::uint64_t>(iterations);
+        }
         stage.log_likelihood_before = r.finite("a log-likelihood");
         stage.log_likelihood_after = r.finite("a log-likelihood");
         report.stages.push_back(stage);
@@ -238,7 +246,8 @@ void CSampleBasedMap::serializeFrom(mrpt::serialization::CArchive& in, std::uint
     // Version 0 maps get today's likelihood defaults.
     const TLikelihoodOptions likelihood =
         version >= 1 ? read_likelihood_options(r) : TLikelihoodOptions();
-    const LearningReport report = version >= 2 ? read_report(r, input.samples) : LearningReport();
+    const LearningReport report =
+        version >= 2 ? read_report(r, version, input.samples) : LearningReport();
     // The same checks as the .ini's: a file must not smuggle in what a user could not set.
     try {
         validate(l);

@@ -46,10 +46,11 @@ Model optimise(const std::vector<Eigen::Vector2d>& samples, const Model& model, 
             k.threads = options.threads;
             if (options.progress)
                 k.progress = [&](int iteration, std::size_t changed) {
-                    options.progress(iteration, std::to_string(changed) + " assignments changed");
+                    options.progress(static_cast<std::uint64_t>(iteration),
+                                     std::to_string(changed) + " assignments changed");
                 };
             KMeansResult r = kmeans(samples, model_points(samples, model), k);
-            report.iterations = r.iterations;
+            report.iterations = static_cast<std::uint64_t>(r.iterations);
             means = std::move(r.means);
             break;
         }
@@ -63,10 +64,10 @@ Model optimise(const std::vector<Eigen::Vector2d>& samples, const Model& model, 
                     char status[96];
                     std::snprintf(status, sizeof(status),
                                   "log-likelihood %.1f, largest move %.3g m", ll, shift);
-                    options.progress(iteration, status);
+                    options.progress(static_cast<std::uint64_t>(iteration), status);
                 };
             FuzzyKMeansResult r = fuzzy_kmeans(samples, model_points(samples, model), f);
-            report.iterations = r.iterations;
+            report.iterations = static_cast<std::uint64_t>(r.iterations);
             means = std::move(r.means);
             break;
         }
@@ -96,10 +97,10 @@ Model optimise(const std::vector<Eigen::Vector2d>& samples, const Model& model, 
                     std::snprintf(status, sizeof(status),
                                   "temperature %.4g, log-likelihood %.1f, about %.0f s left",
                                   temperature, ll, eta);
-                    options.progress(static_cast<int>(iteration), status);
+                    options.progress(iteration, status);
                 };
             const AnnealingResult r = simulated_annealing(samples, model, a);
-            report.iterations = static_cast<int>(r.iterations);
+            report.iterations = r.iterations;
             report.log_likelihood_after = r.best_log_likelihood;
             return r.best;
         }

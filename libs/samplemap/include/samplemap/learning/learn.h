@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -17,7 +18,7 @@ namespace samplemap {
 /// What one optimiser did.
 struct OptimiserStage {
     Optimiser optimiser = Optimiser::KMeans;
-    int iterations = 0;
+    std::uint64_t iterations = 0;        ///< as OptimiseReport's
     double log_likelihood_before = 0.0;  ///< Eq. 2.7 at the options' σ
     double log_likelihood_after = 0.0;
     double seconds = 0.0;

@@ -1,6 +1,7 @@
 // One entry point for the iterative optimisers of Chapter 4, chained after any reducer.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -25,11 +26,12 @@ struct OptimiseOptions {
     AnnealingOptions annealing;
     int threads = 0;  ///< 0 = all hardware threads; results identical for any value
     /// Called after each iteration with (iteration, a short status such as "12 changed").
-    std::function<void(int, const std::string&)> progress;
+    std::function<void(std::uint64_t, const std::string&)> progress;
 };
 
 struct OptimiseReport {
-    int iterations = 0;
+    /// 64 bits: simulated annealing may run up to 10^15 moves (sa_iterations).
+    std::uint64_t iterations = 0;
     double log_likelihood_before = 0.0;  ///< of the model it started from
     double log_likelihood_after = 0.0;   ///< of the returned model, after snapping
 };
