@@ -39,6 +39,9 @@ endif()
 add_executable(localisation_data localisation_data.cpp)
 target_link_libraries(localisation_data PRIVATE samplemap::samplemap)
 samplemap_warnings(localisation_data)
+add_executable(localisation_model_bytes localisation_model_bytes.cpp)
+target_link_libraries(localisation_model_bytes PRIVATE samplemap::samplemap)
+samplemap_warnings(localisation_model_bytes)
 
 # PointGrid next to nanoflann's and FLANN's k-d trees, checked to agree before it is timed. Both
 # are header libraries used here only (scripts/setup installs them); the library links neither.

@@ -53,6 +53,7 @@
 #include <string>
 #include <vector>
 
+#include "localisation_scans.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/localisation/odometry_noise.h"
 #include "samplemap/mrpt/log_reader.h"
@@ -129,17 +130,6 @@ mrpt::poses::CPose3D to_pose3d(const Pose2& p) {
     return mrpt::poses::CPose3D(p.x, p.y, 0.0, p.theta, 0.0, 0.0);
 }
 
-// The beams re-laid for COccupancyGridMap2D's insertion (see the file comment): same ranges,
-// aperture N·step, and the sensor turned so that its first ray keeps its bearing.
-void lay_out_for_grid(mrpt::obs::CObservation2DRangeScan& obs) {
-    const double n = static_cast<double>(obs.getScanSize());
-    const double step = obs.aperture / (n - 1.0);
-    const double sign = obs.rightToLeft ? 1.0 : -1.0;
-    const double first = obs.sensorPose.yaw() - sign * 0.5 * obs.aperture;
-    obs.aperture = static_cast<float>(n * step);
-    obs.sensorPose.setYawPitchRoll(first + sign * 0.5 * n * step, 0.0, 0.0);
-}
-
 std::size_t write_maps(const std::vector<const Scan*>& scans, const Options& o) {
     mrpt::maps::CSimpleMap points, grid;
     std::size_t samples = 0;
@@ -153,7 +143,7 @@ std::size_t write_maps(const std::vector<const Scan*>& scans, const Options& o) 
         points.insert(pose, frame);
 
         auto grid_obs = mrpt::obs::CObservation2DRangeScan::Create(*obs);
-        lay_out_for_grid(*grid_obs);
+        samplemap::bench::lay_out_for_grid(*grid_obs);
         auto grid_frame = mrpt::obs::CSensoryFrame::Create();
         grid_frame->insert(grid_obs);
         grid.insert(pose, grid_frame);

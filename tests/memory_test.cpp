@@ -3,8 +3,10 @@
 #include "samplemap/evaluation/memory.h"
 
 #include <gtest/gtest.h>
+#include <malloc.h>
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -68,18 +70,35 @@ TEST(SmallerFrom, RefusesInconsistentLists) {
     EXPECT_THROW(smaller_from({0.1}, {1}, 0), std::invalid_argument);
 }
 
-TEST(ScanLikelihoodMemory, CountsTheLatticeTheGridAndTheObject) {
+/// Bytes the allocator has handed out and not got back, in every arena and mapping; 0 when the
+/// allocator does not say (sanitizers replace it).
+std::size_t heap_in_use() {
+    const struct mallinfo2 info = mallinfo2();
+    return info.uordblks + info.hblkhd;
+}
+
+TEST(ScanLikelihoodMemory, CountsEveryByteTheModelAllocates) {
     std::mt19937 rng(3);
     const std::vector<Eigen::Vector2d> points = samplemap::test::uniform_points(rng, 2000, 0, 20);
     samplemap::ScanLikelihoodOptions options;
+    options.sigma = 0.1;
+    const samplemap::ScanLikelihood warm_up(points, options);  // starts the thread pool
+    if (heap_in_use() == 0) GTEST_SKIP() << "this allocator does not report its heap in use";
+    for (const double step : {0.5, 0.0}) {
+        options.lattice_step = step;
+        const std::size_t before = heap_in_use();
+        const auto model = std::make_unique<samplemap::ScanLikelihood>(points, options);
+        const double allocated = static_cast<double>(heap_in_use() - before);
+        EXPECT_EQ(model->has_lattice(), step > 0);
+        EXPECT_EQ(model->lattice_bytes() > 0, step > 0);
+        // Within the allocator's own bookkeeping (16 B a block, pages for mapped blocks).
+        EXPECT_NEAR(static_cast<double>(model->memory_bytes()), allocated, 0.01 * allocated + 8192)
+            << "lattice step " << step;
+    }
+    // The lattice replaces the bucket grid: the model then holds no copy of the points.
+    options.lattice_step = 0.5;
     const samplemap::ScanLikelihood with_lattice(points, options);
-    options.lattice_step = 0;
-    const samplemap::ScanLikelihood exact(points, options);
-    EXPECT_GT(with_lattice.lattice_bytes(), 0u);
-    EXPECT_EQ(exact.lattice_bytes(), 0u);
-    // The bucket grid holds at least two doubles and an index per point.
-    EXPECT_GE(exact.memory_bytes(), sizeof(exact) + points.size() * (2 * sizeof(double) + 4));
-    EXPECT_GE(with_lattice.memory_bytes(), exact.memory_bytes() + with_lattice.lattice_bytes());
+    EXPECT_EQ(with_lattice.memory_bytes(), sizeof(with_lattice) + with_lattice.lattice_bytes());
 }
 
 }  // namespace

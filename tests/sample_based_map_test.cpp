@@ -417,7 +417,7 @@ TEST(CSampleBasedMapIni, TheSharedExampleLoadsWithItsComments) {
     EXPECT_EQ(map->learningOptions.reducer, samplemap::ReduceMethod::IncrementalClustering);
     EXPECT_EQ(map->learningOptions.size, "5%");
     EXPECT_EQ(map->likelihoodOptions.mixture.sigma, 0.10);
-    EXPECT_EQ(map->likelihoodOptions.mixture.cutoff, 3.0);
+    EXPECT_EQ(map->likelihoodOptions.mixture.cutoff, 4.0);  // commented out: the default
 }
 
 }  // namespace

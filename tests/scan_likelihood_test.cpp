@@ -5,12 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "samplemap/geometry/bounding_box.h"
+#include "samplemap/io/carmen_reader.h"
 #include "test_data.h"
 
 namespace samplemap {
@@ -61,35 +63,75 @@ TEST(ScanLikelihood, EqualsTheBruteForceMixtureOnIntel) {
     }
 }
 
-TEST(ScanLikelihood, TheLatticeStaysWithinAFifthOfANatOfTheExactValue) {
-    SAMPLEMAP_REQUIRE_FILE(test::carmen_log("intel"));
-    const auto& samples = test::carmen_samples("intel");
-    const std::vector<Eigen::Vector2d> map = test::every_nth(samples, 20);
-    const ScanLikelihood lattice(map, {});  // default: step σ/4
-    std::mt19937 rng(11);
-    std::vector<Eigen::Vector2d> queries = test::every_nth(samples, 50, 7);  // on the walls
-    for (const auto& p : test::uniform_points(rng, 20000, -16, 16))
-        queries.push_back(p);
-    double worst = 0, sum = 0;
-    for (const Eigen::Vector2d& x : queries) {
-        const double error = std::abs(lattice.log_density(x) - lattice.exact_log_density(x));
-        worst = std::max(worst, error);
-        sum += error;
+/// End-points of every 10th beam of intel's scans as particles see them: at the corrected pose,
+/// and at that pose moved by up to ±0.5 m and ±10° (seed 5), where particles spend most of a
+/// filter's evaluations.
+std::vector<Eigen::Vector2d> intel_end_points(bool perturbed) {
+    const ScanLog log = read_carmen(test::carmen_log("intel"));
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> shift(-0.5, 0.5), turn(-0.1745, 0.1745);
+    std::vector<Eigen::Vector2d> points;
+    for (std::size_t s = 0; s < log.scans.size(); ++s) {
+        const Scan& scan = log.scans[s];
+        Pose2 robot = scan.robot_pose;
+        if (perturbed)
+            robot = {robot.x + shift(rng), robot.y + shift(rng), robot.theta + turn(rng)};
+        const Pose2 sensor = compose(robot, scan.sensor_pose);
+        for (std::size_t b = 0; b < scan.ranges.size(); b += 10) {
+            const double range = scan.ranges[b];
+            if (!(range > 0 && range <= 10)) continue;
+            const Pose2 end = compose(sensor, Pose2{range * std::cos(scan.angles[b]),
+                                                    range * std::sin(scan.angles[b]), 0.0});
+            points.emplace_back(end.x, end.y);
+        }
     }
-    // Measured: mean 0.005, 99th percentile 0.06, worst 0.19 nats (steep rises at wall edges).
-    EXPECT_LT(worst, 0.25);
-    EXPECT_GT(worst, 0.0);  // it is an approximation, and the test can see it
-    EXPECT_LT(sum / queries.size(), 0.01);
-    // Only the tiles near map points are stored: on this spread-out subset of intel, under
-    // nine tenths of the whole box's nodes.
+    return points;
+}
+
+TEST(ScanLikelihood, TheLatticeStaysWithinAFifthOfANatOfTheExactValueOnRealScans) {
+    SAMPLEMAP_REQUIRE_FILE(test::carmen_log("intel"));
+    const std::vector<Eigen::Vector2d> map = test::every_nth(test::carmen_samples("intel"), 20);
     const BoundingBox box = bounding_box(map);
-    const double reach = 3 * 0.2, step = 0.25 * 0.2;
-    const double dense = 4 * ((box.extent().x() + 2 * reach) / step + 2) *
-                         ((box.extent().y() + 2 * reach) / step + 2);
-    EXPECT_GT(lattice.lattice_bytes(), 0u);
-    EXPECT_LT(static_cast<double>(lattice.lattice_bytes()), 0.9 * dense);
-    // Far outside the map the floor is exact.
-    EXPECT_EQ(lattice.log_density({1e3, -1e3}), lattice.exact_log_density({1e3, -1e3}));
+    for (const bool perturbed : {false, true}) {
+        const std::vector<Eigen::Vector2d> queries = intel_end_points(perturbed);
+        ASSERT_GT(queries.size(), 10000u);
+        for (const double sigma : {0.05, 0.10, 0.20}) {
+            ScanLikelihoodOptions options;  // default: the lattice, step σ/2
+            options.sigma = sigma;
+            const ScanLikelihood lattice(map, options);
+            ASSERT_TRUE(lattice.has_lattice());
+            options.lattice_step = 0;
+            const ScanLikelihood exact(map, options);
+            double worst = 0, sum = 0;
+            for (const Eigen::Vector2d& x : queries) {
+                const double error = std::abs(lattice.log_density(x) - exact.log_density(x));
+                worst = std::max(worst, error);
+                sum += error;
+            }
+            const std::string at = "sigma " + std::to_string(sigma) +
+                                   (perturbed ? ", perturbed poses" : ", true poses");
+            std::printf("lattice vs exact, %s: mean %.4f, worst %.3f nats per end-point\n",
+                        at.c_str(), sum / queries.size(), worst);
+            // Measured: mean 0.002-0.003, worst 0.06-0.10 nats, the worst where ln p bends
+            // onto the floor at the cutoff.
+            EXPECT_LE(sum / queries.size(), 0.005) << at;
+            EXPECT_LE(worst, 0.2) << at;
+            EXPECT_GT(worst, 0.0) << at;  // it is an approximation, and the test can see it
+            // Only the tiles near map points are stored: at σ = 0.05 m, under half of the
+            // whole box's nodes at 2 B each; never more than the box and its tile index.
+            const double step = ScanLikelihoodOptions().lattice_step * sigma;
+            const double reach = options.cutoff * sigma;
+            const double nodes = ((box.extent().x() + 2 * reach) / step + 6) *
+                                 ((box.extent().y() + 2 * reach) / step + 6);
+            const double bytes = static_cast<double>(lattice.lattice_bytes());
+            EXPECT_LT(bytes, (2 + 4.0 / 64) * nodes + 1024) << at;
+            if (sigma == 0.05) {
+                EXPECT_LT(bytes, 0.5 * 2 * nodes) << at;
+            }
+            // Far outside the map the floor is exact.
+            EXPECT_EQ(lattice.log_density({1e3, -1e3}), exact.log_density({1e3, -1e3})) << at;
+        }
+    }
 }
 
 TEST(ScanLikelihood, SumsTheEndPointsAtTheRobotPose) {
@@ -149,8 +191,11 @@ TEST(ScanLikelihood, AStrayFarPointMeansExactEvaluationNotACoarseLattice) {
     const ScanLikelihood stray(map, {});
     EXPECT_FALSE(stray.has_lattice());
     EXPECT_EQ(stray.lattice_bytes(), 0u);
+    ScanLikelihoodOptions exact_options;
+    exact_options.lattice_step = 0;
+    const ScanLikelihood exact(map, exact_options);
     for (const Eigen::Vector2d& x : test::uniform_points(rng, 50, 0, 20))
-        EXPECT_EQ(stray.log_density(x), stray.exact_log_density(x));
+        EXPECT_EQ(stray.log_density(x), exact.log_density(x));
 }
 
 }  // namespace

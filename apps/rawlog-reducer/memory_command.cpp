@@ -31,10 +31,11 @@ thesis's count; 8 B in float). At each resolution, over the bounding box of the 
                  the object holds, and its .gridmap.gz (the serialised map, gzip level 1)
   OctoMap        an OcTree with every scan inserted from the sensor at z = 0: memoryUsage(),
                  its nodes, and its .bt file (writeBinary)
-For each --maps file: its points, its file size and the memory of the localisation model it
-builds (its likelihood options: the bucket grid and the lattice). Then, for each grid and map,
-the resolution from which the grid needs less memory than the map (16 B per point),
-interpolated on the log-log line between the two measured resolutions around it. A
+For each --maps file: its points, its file size and every byte of the localisation model it
+builds with its likelihood options (its lattice, or with lattice_step=0 its bucket grid).
+Then, for each grid and map, the resolution from which the grid needs less memory than the
+map (16 B per point), interpolated on the log-log line between the two measured resolutions
+around it. A
 resolution whose grid over the reach of the scans (the samples' box and max range around
 every sensor position) has more than 2^28 cells (268 million) is refused before any grid is
 built. --out writes

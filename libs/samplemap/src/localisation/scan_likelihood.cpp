@@ -2,6 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+#include <limits>
 #include <stdexcept>
 
 #include "samplemap/geometry/bounding_box.h"
@@ -11,10 +16,60 @@ namespace samplemap {
 
 namespace {
 
+using Floats4 = float __attribute__((vector_size(16)));
+
+/// Four consecutive lattice codes as floats, each from `here` or, from lane kTile - column on,
+/// from `beyond` (the same row's continuation in the next tile).
+class FourCodes {
+  public:
+    explicit FourCodes(int column) {
+        for (int c = 0; c < 4; ++c)
+            beyond_[c] = column + c >= 8 ? 0xffff : 0;
+#if defined(__SSE2__)
+        std::memcpy(&mask_, beyond_, sizeof beyond_);
+        mask_ = _mm_move_epi64(mask_);
+#endif
+    }
+    Floats4 operator()(const std::uint16_t* here, const std::uint16_t* beyond) const {
+#if defined(__SSE2__)
+        const __m128i a = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(here));
+        const __m128i b = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(beyond));
+        const __m128i codes = _mm_or_si128(_mm_andnot_si128(mask_, a), _mm_and_si128(mask_, b));
+        Floats4 out;
+        const __m128 f = _mm_cvtepi32_ps(_mm_unpacklo_epi16(codes, _mm_setzero_si128()));
+        std::memcpy(&out, &f, sizeof out);
+        return out;
+#else
+        Floats4 out;
+        for (int c = 0; c < 4; ++c)
+            out[c] = beyond_[c] ? beyond[c] : here[c];
+        return out;
+#endif
+    }
+
+  private:
+    std::uint16_t beyond_[8] = {};
+#if defined(__SSE2__)
+    __m128i mask_;
+#endif
+};
+
 const ScanLikelihoodOptions& checked(const ScanLikelihoodOptions& options) {
     const std::string problem = options.problem();
     if (!problem.empty()) throw std::invalid_argument("scan likelihood: " + problem);
     return options;
+}
+
+/// The Catmull-Rom weights of nodes -1, 0, 1, 2 at t in [0, 1) between nodes 0 and 1: the
+/// cubic through the node values with central-difference slopes. It reproduces quadratics,
+/// which is what ln p is across a wall (-d²/2σ² plus a constant), and needs no prefiltering,
+/// so the nodes hold ln p itself and each tile can be computed on its own.
+void catmull_rom_weights(float t, float w[4]) {
+    const float t2 = t * t, t3 = t2 * t;
+    w[0] = 0.5f * (-t3 + 2 * t2 - t);
+    w[1] = 0.5f * (3 * t3 - 5 * t2 + 2);
+    w[2] = 0.5f * (-3 * t3 + 4 * t2 + t);
+    w[3] = 0.5f * (t3 - t2);
 }
 
 }  // namespace
@@ -31,8 +86,9 @@ std::string ScanLikelihoodOptions::problem() const {
 
 ScanLikelihood::ScanLikelihood(const std::vector<Eigen::Vector2d>& map_points,
                                const ScanLikelihoodOptions& options)
-    : options_(checked(options)), grid_(map_points, options.cutoff * options.sigma) {
+    : options_(checked(options)) {
     if (map_points.empty()) return;
+    empty_ = false;
     const double margin = options.cutoff * options.sigma;
     const BoundingBox box = bounding_box(map_points);
     const Eigen::Vector2d lo = box.lo.array() - margin, hi = box.hi.array() + margin;
@@ -45,95 +101,145 @@ ScanLikelihood::ScanLikelihood(const std::vector<Eigen::Vector2d>& map_points,
         2 * M_PI * options.sigma * options.sigma * (1 - exp_cut_ * (1 + cut_ + cut_ * cut_ / 2));
     component_scale_ = (1 - options.outlier_weight) / (k * kernel_mass);
     outlier_density_ = options.outlier_weight / area_;
-    if (options.lattice_step > 0) build_lattice(map_points, lo, hi);
+    log_floor_ = std::log(outlier_density_);
+    PointGrid grid(map_points, margin);
+    if (options.lattice_step > 0) build_lattice(grid, map_points, lo, hi);
+    if (!has_lattice()) grid_.emplace(std::move(grid));
 }
 
-void ScanLikelihood::build_lattice(const std::vector<Eigen::Vector2d>& map_points,
+void ScanLikelihood::build_lattice(const PointGrid& grid,
+                                   const std::vector<Eigen::Vector2d>& map_points,
                                    const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
     const double step = options_.lattice_step * options_.sigma;
-    const double nodes_x = std::floor((hi.x() - lo.x()) / step) + 2;  // in double: no overflow
-    const double nodes_y = std::floor((hi.y() - lo.y()) / step) + 2;
+    // Two nodes beyond [lo, hi] on every side, so that the 4 × 4 nodes around any point where
+    // p is above the floor lie inside the lattice.
+    const Eigen::Vector2d origin = lo.array() - 2 * step;
+    const double nodes_x = std::floor((hi.x() - lo.x()) / step) + 6;  // in double: no overflow
+    const double nodes_y = std::floor((hi.y() - lo.y()) / step) + 6;
     const double tiles = std::ceil(nodes_x / kTile) * std::ceil(nodes_y / kTile);
     if (!(tiles <= static_cast<double>(kMaxLatticeTiles))) return;  // evaluate exactly
-    lattice_step_ = step;
-    lattice_origin_ = lo;
-    nx_ = static_cast<int>(nodes_x);
-    ny_ = static_cast<int>(nodes_y);
-    tiles_x_ = (nx_ + kTile - 1) / kTile;
-    const int tiles_y = (ny_ + kTile - 1) / kTile;
+    const int nx = static_cast<int>(nodes_x), ny = static_cast<int>(nodes_y);
+    const int tiles_x = (nx + kTile - 1) / kTile, tiles_y = (ny + kTile - 1) / kTile;
 
     // A tile is stored when a node of it may lie within the cutoff of a map point; every other
     // node holds exactly the floor.
-    tile_offset_.assign(static_cast<std::size_t>(tiles_x_) * tiles_y, kFloorTile);
+    std::vector<std::uint32_t> tile_offset(static_cast<std::size_t>(tiles_x) * tiles_y,
+                                           0);  // 1: stored
     const double reach = options_.cutoff * options_.sigma;
     for (const Eigen::Vector2d& p : map_points) {
-        const Eigen::Vector2d a = (p - lo).array() - reach, b = (p - lo).array() + reach;
-        const int i0 = std::max(0, static_cast<int>(std::floor(a.x() / step)) / kTile);
-        const int j0 = std::max(0, static_cast<int>(std::floor(a.y() / step)) / kTile);
-        const int i1 = std::min(tiles_x_ - 1, static_cast<int>(std::ceil(b.x() / step)) / kTile);
-        const int j1 = std::min(tiles_y - 1, static_cast<int>(std::ceil(b.y() / step)) / kTile);
+        const Eigen::Vector2d a = (p - origin).array() - reach, b = (p - origin).array() + reach;
+        const int i0 = std::max(0, static_cast<int>(std::floor(a.x() / step)) >> kTileBits);
+        const int j0 = std::max(0, static_cast<int>(std::floor(a.y() / step)) >> kTileBits);
+        const int i1 =
+            std::min(tiles_x - 1, static_cast<int>(std::ceil(b.x() / step)) >> kTileBits);
+        const int j1 =
+            std::min(tiles_y - 1, static_cast<int>(std::ceil(b.y() / step)) >> kTileBits);
         for (int j = j0; j <= j1; ++j)
             for (int i = i0; i <= i1; ++i)
-                tile_offset_[static_cast<std::size_t>(j) * tiles_x_ + i] = 0;
+                tile_offset[static_cast<std::size_t>(j) * tiles_x + i] = 1;
     }
+    constexpr std::size_t kTileNodes = kTile * kTile;
     std::vector<std::size_t> stored;
-    for (std::size_t t = 0; t < tile_offset_.size(); ++t)
-        if (tile_offset_[t] != kFloorTile) {
-            tile_offset_[t] = static_cast<std::uint32_t>(stored.size());
+    for (std::size_t t = 0; t < tile_offset.size(); ++t)
+        if (tile_offset[t] != 0) {
             stored.push_back(t);
+            tile_offset[t] = static_cast<std::uint32_t>(kPadding + stored.size() * kTileNodes);
+        } else {
+            tile_offset[t] = kPadding;  // the floor tile
         }
-    if (stored.size() * kTile * kTile > kMaxLatticeNodes) {  // evaluate exactly
-        tile_offset_.clear();
-        return;
-    }
-    lattice_.resize(stored.size() * kTile * kTile);
+    if ((stored.size() + 1) * kTileNodes > kMaxLatticeNodes) return;  // evaluate exactly
+
+    // ln p - ln(w / A) at every stored node, then scaled to 16 bits over its range.
+    std::vector<float> excess(stored.size() * kTileNodes);
 #pragma omp parallel for schedule(dynamic) num_threads(thread_count(options_.threads))
     for (std::size_t n = 0; n < stored.size(); ++n) {
-        const int ti = static_cast<int>(stored[n] % tiles_x_) * kTile;
-        const int tj = static_cast<int>(stored[n] / tiles_x_) * kTile;
-        float* tile = &lattice_[n * kTile * kTile];
+        const int ti = static_cast<int>(stored[n] % tiles_x) * kTile;
+        const int tj = static_cast<int>(stored[n] / tiles_x) * kTile;
+        float* tile = &excess[n * kTileNodes];
         for (int j = 0; j < kTile; ++j)
-            for (int i = 0; i < kTile; ++i)
-                tile[j * kTile + i] =
-                    static_cast<float>(density(lo + step * Eigen::Vector2d(ti + i, tj + j)));
+            for (int i = 0; i < kTile; ++i) {
+                const Eigen::Vector2d x = origin + step * Eigen::Vector2d(ti + i, tj + j);
+                tile[j * kTile + i] = static_cast<float>(std::log(density(grid, x)) - log_floor_);
+            }
     }
+    const float top = excess.empty() ? 0.0f : *std::max_element(excess.begin(), excess.end());
+    constexpr double kMaxCode = std::numeric_limits<std::uint16_t>::max();
+    code_scale_ = top > 0 ? top / kMaxCode : 1.0;
+    // Padding, the shared all-floor tile, the stored tiles, padding.
+    codes_.assign(kPadding + kTileNodes + excess.size() + kPadding, 0);
+    for (std::size_t n = 0; n < excess.size(); ++n)
+        codes_[kPadding + kTileNodes + n] = static_cast<std::uint16_t>(
+            std::clamp(std::lround(excess[n] / code_scale_), 0L, static_cast<long>(kMaxCode)));
+    tile_offset_ = std::move(tile_offset);
+    lattice_origin_ = origin;
+    inverse_step_ = 1 / step;
+    last_x_ = nx - 3;
+    last_y_ = ny - 3;
+    tiles_x_ = tiles_x;
 }
 
-double ScanLikelihood::node(int i, int j) const {
-    const std::uint32_t t =
-        tile_offset_[static_cast<std::size_t>(j / kTile) * tiles_x_ + i / kTile];
-    if (t == kFloorTile) return outlier_density_;
-    return lattice_[static_cast<std::size_t>(t) * kTile * kTile + (j % kTile) * kTile + i % kTile];
+float ScanLikelihood::lattice_code(double qx, double qy) const {
+    // Beyond the lattice p is the floor (also for NaN: no map point is near).
+    if (!(qx >= 1 && qy >= 1 && qx < last_x_ && qy < last_y_)) return 0;
+    const int i = static_cast<int>(qx), j = static_cast<int>(qy);
+    // The 4 × 4 nodes i-1 … i+2, j-1 … j+2, row by row, at most two tiles each way. Each row
+    // is read as 8 codes from its left tile (where the four start) and 8 from its right tile
+    // (as if that row ran on to the left), and each node taken from the one it lies in; codes_
+    // is padded so that both reads stay inside it. The columns are side by side in vectors
+    // (GCC and Clang vector extensions: SSE on x86-64, plain code elsewhere).
+    constexpr int kMask = kTile - 1;
+    const int tx = (i - 1) >> kTileBits, ty = (j - 1) >> kTileBits;
+    const int tx1 = (i + 2) >> kTileBits, ty1 = (j + 2) >> kTileBits;
+    const int column = (i - 1) & kMask;
+    const std::uint16_t* left[2];
+    std::ptrdiff_t across[2];
+    for (int lower = 0; lower < 2; ++lower) {
+        const std::size_t row = static_cast<std::size_t>(lower ? ty1 : ty) * tiles_x_;
+        left[lower] = codes_.data() + tile_offset_[row + tx] + column;
+        across[lower] =
+            static_cast<std::ptrdiff_t>(tile_offset_[row + tx1]) - tile_offset_[row + tx] - kTile;
+    }
+    if (left[0] == left[1] && across[0] == across[1] &&
+        left[0] - column == codes_.data() + kPadding && across[0] == -kTile)
+        return 0;  // all four tiles are the floor tile: far from every map point
+    const FourCodes pick(column);
+    float wx[4], wy[4];
+    catmull_rom_weights(static_cast<float>(qx - i), wx);
+    catmull_rom_weights(static_cast<float>(qy - j), wy);
+    Floats4 columns = {0, 0, 0, 0};
+    for (int r = 0; r < 4; ++r) {
+        const int m = j - 1 + r;
+        const int lower = (m >> kTileBits) - ty;
+        const std::uint16_t* p = left[lower] + ((m & kMask) << kTileBits);
+        columns += wy[r] * pick(p, p + across[lower]);
+    }
+    const float sum =
+        wx[0] * columns[0] + wx[1] * columns[1] + wx[2] * columns[2] + wx[3] * columns[3];
+    return std::max(0.0f, sum);  // the cubic may undershoot; p never falls below the floor
 }
 
 double ScanLikelihood::log_density(const Eigen::Vector2d& x) const {
-    if (!has_lattice()) return exact_log_density(x);
-    const Eigen::Vector2d q = (x - lattice_origin_) / lattice_step_;
-    if (!(q.x() >= 0 && q.y() >= 0 && q.x() < nx_ - 1 && q.y() < ny_ - 1))
-        return std::log(outlier_density_);  // also NaN: no map point is near
-    const int i = static_cast<int>(q.x()), j = static_cast<int>(q.y());
-    const double u = q.x() - i, v = q.y() - j;
-    return std::log((1 - v) * ((1 - u) * node(i, j) + u * node(i + 1, j)) +
-                    v * ((1 - u) * node(i, j + 1) + u * node(i + 1, j + 1)));
+    if (empty_) return 0;
+    if (has_lattice()) {
+        const Eigen::Vector2d q = (x - lattice_origin_) * inverse_step_;
+        return log_floor_ + code_scale_ * lattice_code(q.x(), q.y());
+    }
+    return std::log(density(*grid_, x));
 }
 
 std::size_t ScanLikelihood::lattice_bytes() const {
-    return lattice_.size() * sizeof(float) + tile_offset_.size() * sizeof(std::uint32_t);
-}
-
-std::size_t ScanLikelihood::memory_bytes() const {
-    return sizeof(*this) + grid_.heap_bytes() + lattice_.capacity() * sizeof(float) +
+    return codes_.capacity() * sizeof(std::uint16_t) +
            tile_offset_.capacity() * sizeof(std::uint32_t);
 }
 
-double ScanLikelihood::exact_log_density(const Eigen::Vector2d& x) const {
-    return std::log(density(x));
+std::size_t ScanLikelihood::memory_bytes() const {
+    return sizeof(*this) + (grid_ ? grid_->heap_bytes() : 0) + lattice_bytes();
 }
 
-double ScanLikelihood::density(const Eigen::Vector2d& x) const {
+double ScanLikelihood::density(const PointGrid& grid, const Eigen::Vector2d& x) const {
     const double inverse_two_var = 1 / (2 * options_.sigma * options_.sigma);
     double sum = 0;
-    grid_.for_each_within(x, options_.cutoff * options_.sigma, [&](std::size_t, double d2) {
+    grid.for_each_within(x, options_.cutoff * options_.sigma, [&](std::size_t, double d2) {
         const double u = d2 * inverse_two_var;
         sum += std::exp(-u) - exp_cut_ * (1 + cut_ - u);
     });
@@ -141,16 +247,34 @@ double ScanLikelihood::density(const Eigen::Vector2d& x) const {
 }
 
 double ScanLikelihood::log_likelihood(const std::vector<Eigen::Vector2d>& end_points,
-                                      const Pose2& robot_pose) const {
-    if (grid_.empty()) return 0;
-    const double c = std::cos(robot_pose.theta), s = std::sin(robot_pose.theta);
-    double total = 0;
-    for (const Eigen::Vector2d& z : end_points) {
-        const Eigen::Vector2d x(robot_pose.x + c * z.x() - s * z.y(),
-                                robot_pose.y + s * z.x() + c * z.y());
-        total += log_density(x);
+                                      const Pose2& frame_pose) const {
+    return log_likelihood(end_points.data(), end_points.size(), frame_pose);
+}
+
+double ScanLikelihood::log_likelihood(const Eigen::Vector2d* end_points, std::size_t count,
+                                      const Pose2& frame_pose) const {
+    if (empty_) return 0;
+    const double c = std::cos(frame_pose.theta), s = std::sin(frame_pose.theta);
+    if (!has_lattice()) {
+        double total = 0;
+        for (std::size_t n = 0; n < count; ++n) {
+            const Eigen::Vector2d& z = end_points[n];
+            total += std::log(density(*grid_, {frame_pose.x + c * z.x() - s * z.y(),
+                                               frame_pose.y + s * z.x() + c * z.y()}));
+        }
+        return total;
     }
-    return total;
+    // The end-points in lattice units, q = (world(z) - origin) / step, as one affine map; and
+    // ln p is linear in the codes: sum them, and scale once.
+    const double k = inverse_step_;
+    const double ax = (frame_pose.x - lattice_origin_.x()) * k, cx = c * k, sx = s * k;
+    const double ay = (frame_pose.y - lattice_origin_.y()) * k;
+    double codes = 0;
+    for (std::size_t n = 0; n < count; ++n) {
+        const Eigen::Vector2d& z = end_points[n];
+        codes += lattice_code(ax + cx * z.x() - sx * z.y(), ay + sx * z.x() + cx * z.y());
+    }
+    return static_cast<double>(count) * log_floor_ + code_scale_ * codes;
 }
 
 }  // namespace samplemap

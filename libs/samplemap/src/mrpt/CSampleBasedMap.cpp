@@ -116,6 +116,10 @@ void CSampleBasedMap::learnLocked() const {
 
 void CSampleBasedMap::learnIfPending() const {
     std::lock_guard<std::mutex> lock(m_derived->mutex);
+    learnIfPendingLocked();
+}
+
+void CSampleBasedMap::learnIfPendingLocked() const {
     if (!pendingLocked()) return;
     // A first use may come from any of MRPT's threads (pf-localization draws the map in its
     // viewer's), where an exception ends the program: the map stays empty and says why, once.
@@ -212,8 +216,9 @@ bool CSampleBasedMap::isEmpty() const {
 // --- observation likelihood --------------------------------------------------------------------
 
 const ScanLikelihood& CSampleBasedMap::likelihoodModel() const {
-    learnIfPending();
+    // One lock per evaluation: a particle filter comes here for every particle.
     std::lock_guard<std::mutex> lock(m_derived->mutex);
+    learnIfPendingLocked();
     Derived& d = *m_derived;
     if (!d.likelihood || !(d.likelihoodFor == likelihoodOptions)) {
         d.likelihood.emplace(m_points, likelihoodOptions.mixture);
@@ -222,20 +227,66 @@ const ScanLikelihood& CSampleBasedMap::likelihoodModel() const {
     return *d.likelihood;
 }
 
+std::size_t CSampleBasedMap::localisationModelBytes() const {
+    return likelihoodModel().memory_bytes();
+}
+
+namespace {
+
+/// The unit vectors, in the sensor's frame, of the beams a scan's likelihood reads (every
+/// decimation-th). MRPT spreads a scan's N beams evenly over its aperture (getScanAngle), so
+/// they depend on N, the aperture and the direction alone, which stay the same scan after scan:
+/// kept per thread for the last fan seen, so that a particle costs no sines and cosines.
+struct BeamFan {
+    std::size_t beams = 0, step = 0;
+    float aperture = 0;
+    bool rightToLeft = false;
+    std::vector<Eigen::Vector2d> directions;
+
+    void fit(const mrpt::obs::CObservation2DRangeScan& scan, std::size_t decimation) {
+        if (beams == scan.getScanSize() && step == decimation && aperture == scan.aperture &&
+            rightToLeft == scan.rightToLeft)
+            return;
+        beams = scan.getScanSize();
+        step = decimation;
+        aperture = scan.aperture;
+        rightToLeft = scan.rightToLeft;
+        directions.clear();
+        for (std::size_t i = 0; i < beams; i += step) {
+            const double angle = scan.getScanAngle(i);
+            directions.emplace_back(std::cos(angle), std::sin(angle));
+        }
+    }
+};
+
+}  // namespace
+
 double CSampleBasedMap::scanLogLikelihood(const mrpt::obs::CObservation2DRangeScan& scan,
                                           const mrpt::poses::CPose3D& robotPose) const {
     const ScanLikelihood& model = likelihoodModel();
-    const Pose2 sensor = to_pose2(scan.sensorPose);
     const std::size_t step = std::max(1u, likelihoodOptions.decimation);
-    std::vector<Eigen::Vector2d> end_points;
-    end_points.reserve(scan.getScanSize() / step + 1);
-    for (std::size_t i = 0; i < scan.getScanSize(); i += step) {
-        if (!scan.getScanRangeValidity(i)) continue;
-        const double range = scan.getScanRange(i);
-        if (!(range > 0) || !std::isfinite(range)) continue;
-        end_points.push_back(beam_end(sensor, scan.getScanAngle(i), range));
+    thread_local BeamFan fan;
+    fan.fit(scan, step);
+    const std::size_t beams = fan.beams;
+    if (beams == 0) return model.log_likelihood(nullptr, 0, {});
+    const Eigen::Vector2d* directions = fan.directions.data();
+    const float* ranges = &scan.getScanRange(0);  // MRPT keeps them in one vector
+    const Pose2 sensor = compose(to_pose2(robotPose), to_pose2(scan.sensorPose));
+    // The end-points in the sensor's frame, a chunk at a time on the stack.
+    constexpr std::size_t kChunk = 64;
+    Eigen::Vector2d chunk[kChunk];
+    std::size_t count = 0;
+    double total = 0;
+    for (std::size_t i = 0, beam = 0; i < beams; i += step, ++beam) {
+        const double range = ranges[i];
+        if (!(range > 0 && std::isfinite(range) && scan.getScanRangeValidity(i))) continue;
+        chunk[count++] = range * directions[beam];
+        if (count == kChunk) {
+            total += model.log_likelihood(chunk, count, sensor);
+            count = 0;
+        }
     }
-    return model.log_likelihood(end_points, to_pose2(robotPose));
+    return total + model.log_likelihood(chunk, count, sensor);
 }
 
 double CSampleBasedMap::internal_computeObservationLikelihood(

@@ -192,6 +192,10 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     /// mixture of Eq. 2.4 over the map points with an outlier floor.
     double scanLogLikelihood(const mrpt::obs::CObservation2DRangeScan& scan,
                              const mrpt::poses::CPose3D& robotPose) const;
+    /// Every byte of the likelihood model scanLogLikelihood() builds for likelihoodOptions
+    /// (ScanLikelihood::memory_bytes: its lattice, or its search grid), besides the points;
+    /// builds the model if it is not built yet.
+    std::size_t localisationModelBytes() const;
 
     // CMetricMap
     bool isEmpty() const override;
@@ -235,6 +239,7 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     void learnLocked() const;
     bool pendingLocked() const;
     void learnIfPending() const;
+    void learnIfPendingLocked() const;
     const ScanLikelihood& likelihoodModel() const;
     const PointGrid& pointGrid() const;
     /// Back to the loaded points, or to none for a map that is not loaded.
