@@ -112,8 +112,8 @@ TEST(ScanLikelihood, TheLatticeStaysWithinAFifthOfANatOfTheExactValueOnRealScans
                                    (perturbed ? ", perturbed poses" : ", true poses");
             std::printf("lattice vs exact, %s: mean %.4f, worst %.3f nats per end-point\n",
                         at.c_str(), sum / queries.size(), worst);
-            // Measured: mean 0.002-0.003, worst 0.06-0.10 nats, the worst where ln p bends
-            // onto the floor at the cutoff.
+            // Measured: mean 0.0007-0.0031, worst 0.02-0.10 nats, the worst where ln p
+            // bends onto the floor at the cutoff.
             EXPECT_LE(sum / queries.size(), 0.005) << at;
             EXPECT_LE(worst, 0.2) << at;
             EXPECT_GT(worst, 0.0) << at;  // it is an approximation, and the test can see it
