@@ -1,0 +1,36 @@
+#include "experiment_charts.h"
+
+#include "experiment_thesis.h"
+
+namespace rawlog_reducer {
+
+std::string chart_png(const Chart& c) {
+    samplemap::ChartOptions o;
+    o.format = samplemap::FigureFormat::Png;
+    o.width = 720;
+    o.height = 450;
+    o.title = c.title;
+    o.x_label = c.x_label;
+    o.y_label = c.y_label;
+    o.log_x = c.log_x;
+    o.log_y = c.log_y;
+    o.legend = c.legend;
+    return samplemap::line_chart(c.series, o);
+}
+
+std::vector<samplemap::ChartSeries> per_reducer(const Results& r,
+                                                const std::function<double(const Start&)>& y) {
+    std::vector<samplemap::ChartSeries> series;
+    for (int reducer = 0; reducer < kReducerCount; ++reducer) {
+        samplemap::ChartSeries s;
+        s.label = reducer_name(reducer);
+        for (std::size_t i = 0; i < r.sizes.size(); ++i) {
+            const Start& st = r.start(reducer, static_cast<int>(i));
+            s.points.emplace_back(static_cast<double>(st.model.size()), y(st));
+        }
+        series.push_back(s);
+    }
+    return series;
+}
+
+}  // namespace rawlog_reducer

@@ -1,0 +1,28 @@
+// The experiment report's charts: line charts as PNG, and series drawn per reducer.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "experiment_measurements.h"
+#include "samplemap/output/line_chart.h"
+
+namespace rawlog_reducer {
+
+/// A chart of the report: its PNG file name, title, axes and series.
+struct Chart {
+    std::string file, title, x_label, y_label;
+    std::vector<samplemap::ChartSeries> series;
+    bool log_x = false, log_y = false;
+    samplemap::LegendCorner legend = samplemap::LegendCorner::BottomRight;
+};
+
+/// The chart's PNG bytes, 720 × 450.
+std::string chart_png(const Chart& c);
+
+/// Series of one value per start, against the model size, one per reducer.
+std::vector<samplemap::ChartSeries> per_reducer(const Results& r,
+                                                const std::function<double(const Start&)>& y);
+
+}  // namespace rawlog_reducer
