@@ -2,27 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
-#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
+#include "printf_text.h"
 #include "samplemap/mrpt/scene_export.h"
 #include "samplemap/output/map_picture.h"
 
 namespace rawlog_reducer {
 namespace {
-
-void append_line(std::string& out, const char* format, ...) __attribute__((format(printf, 2, 3)));
-void append_line(std::string& out, const char* format, ...) {
-    char buffer[256];
-    va_list args;
-    va_start(args, format);
-    const int n = std::vsnprintf(buffer, sizeof(buffer), format, args);
-    va_end(args);
-    out.append(buffer,
-               static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof(buffer)) - 1)));
-}
 
 template <class T>
 void append_binary(std::string& out, T value) {
@@ -35,7 +23,7 @@ void append_binary(std::string& out, T value) {
 
 std::string ply_bytes(const samplemap::SampleSet& samples, const samplemap::Model& model) {
     std::string out = "ply\nformat binary_little_endian 1.0\ncomment samplemap map points\n";
-    append_line(out, "element vertex %zu\n", model.size());
+    out += format("element vertex %zu\n", model.size());
     out +=
         "property double x\nproperty double y\nproperty double z\n"
         "property uint scan\nproperty uint beam\nproperty uint sample\nend_header\n";
@@ -53,7 +41,7 @@ std::string ply_bytes(const samplemap::SampleSet& samples, const samplemap::Mode
 std::string xy_text(const samplemap::SampleSet& samples, const samplemap::Model& model) {
     std::string out;
     for (samplemap::SampleIndex i : model)
-        append_line(out, "%.17g %.17g\n", samples.points[i].x(), samples.points[i].y());
+        out += format("%.17g %.17g\n", samples.points[i].x(), samples.points[i].y());
     return out;
 }
 

@@ -1,7 +1,6 @@
 // rawlog-reducer memory: how much memory a sample-based map needs next to occupancy grids of
 // the same scans (thesis Sec. 5.5, Fig. 5.15).
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -9,6 +8,7 @@
 
 #include "app_options.h"
 #include "commands.h"
+#include "elapsed.h"
 #include "memory_figures.h"
 #include "occupancy_grids.h"
 #include "samplemap/evaluation/memory.h"
@@ -76,10 +76,6 @@ std::vector<double> figure_bytes(const std::vector<GridMemory>& grids, const Gri
     for (const GridMemory& g : grids)
         bytes.push_back(figure.bytes(g));
     return bytes;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 /// Where the grids can get cells: the samples' box and max_range around every sensor (beams
@@ -300,7 +296,7 @@ void print_text(const MemoryFlags& flags, const LoadedInput& input,
 }
 
 void run_memory(MemoryFlags& flags) {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     const samplemap::LearningOptions options = flags.learning.options();
     if (flags.resolutions.empty()) throw UsageError("--resolutions: give at least one");
     std::sort(flags.resolutions.begin(), flags.resolutions.end());

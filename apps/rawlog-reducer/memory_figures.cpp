@@ -2,9 +2,9 @@
 #include "memory_figures.h"
 
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 
+#include "elapsed.h"
 #include "samplemap/io/number_text.h"
 #include "samplemap/output/line_chart.h"
 
@@ -12,13 +12,12 @@ namespace rawlog_reducer {
 
 void measure_grids(const samplemap::ScanLog& log, const samplemap::BoundingBox& box,
                    double max_range, GridMemory& grid) {
-    using Clock = std::chrono::steady_clock;
     auto t = Clock::now();
     grid.mrpt = mrpt_grid_memory(log, box, grid.resolution, max_range);
-    grid.mrpt_seconds = std::chrono::duration<double>(Clock::now() - t).count();
+    grid.mrpt_seconds = seconds_since(t);
     t = Clock::now();
     grid.octree = octree_memory(log, grid.resolution, max_range);
-    grid.octree_seconds = std::chrono::duration<double>(Clock::now() - t).count();
+    grid.octree_seconds = seconds_since(t);
 }
 
 std::string size_chart(const std::vector<GridMemory>& grids, const std::vector<MapMemory>& maps,

@@ -1,12 +1,12 @@
 // rawlog-reducer reduce: a sample-based map from a log, by the library's learning pipeline
 // (a reducer of Chapter 3, then the optimisers of Chapter 4).
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 
 #include "app_options.h"
 #include "commands.h"
+#include "elapsed.h"
 #include "map_exports.h"
 #include "samplemap/io/output_files.h"
 #include "samplemap/learning/learn.h"
@@ -119,7 +119,7 @@ void run_reduce(const ReduceFlags& flags) {
     if (!flags.save_aligned.empty()) outputs.push_back(flags.save_aligned);
     check_outputs(flags.input.path, outputs);
 
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     const samplemap::ProgressCallback progress = progress_printer(flags.quiet);
     const LoadedInput input = load_input(flags.input, options.max_range, progress);
     samplemap::LearnedMap learned;
@@ -140,8 +140,7 @@ void run_reduce(const ReduceFlags& flags) {
         files.push_back(
             {flags.save_aligned, samplemap::mrpt_adapter::simplemap_file_bytes(input.log)});
     samplemap::write_files_atomically(files);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = seconds_since(start);
     if (flags.json)
         print_json(report_json(flags, options, input, learned, outputs, seconds));
     else
