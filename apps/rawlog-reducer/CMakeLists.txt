@@ -5,7 +5,9 @@ add_executable(rawlog-reducer main.cpp app_options.cpp info_command.cpp reduce_c
                size_command.cpp memory_command.cpp evaluate_command.cpp
                occupancy_grids.cpp memory_figures.cpp printf_text.cpp experiment_command.cpp
                experiment_thesis.cpp experiment_statistics.cpp experiment_measurements.cpp
-               experiment_claims.cpp experiment_charts.cpp experiment_report.cpp
+               experiment_claims.cpp experiment_claims_reducers.cpp experiment_claims_optimisers.cpp
+               experiment_claims_annealing.cpp experiment_claims_memory_sigma.cpp
+               experiment_charts.cpp experiment_report.cpp
                map_exports.cpp)
 target_include_directories(rawlog-reducer SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(rawlog-reducer PRIVATE samplemap::samplemap samplemap::output CLI11::CLI11
