@@ -7,7 +7,9 @@ add_executable(rawlog-reducer main.cpp app_options.cpp info_command.cpp reduce_c
                experiment_thesis.cpp experiment_statistics.cpp experiment_measurements.cpp
                experiment_claims.cpp experiment_claims_reducers.cpp experiment_claims_optimisers.cpp
                experiment_claims_annealing.cpp experiment_claims_memory_sigma.cpp
-               experiment_charts.cpp experiment_report.cpp
+               experiment_charts.cpp experiment_report.cpp experiment_report_reducers.cpp
+               experiment_report_optimisers.cpp experiment_report_annealing.cpp
+               experiment_report_memory_sigma.cpp
                map_exports.cpp)
 target_include_directories(rawlog-reducer SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(rawlog-reducer PRIVATE samplemap::samplemap samplemap::output CLI11::CLI11

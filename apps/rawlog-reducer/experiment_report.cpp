@@ -1,19 +1,18 @@
 #include "experiment_report.h"
 
-#include <algorithm>
-#include <cmath>
 #include <filesystem>
 
-#include "experiment_charts.h"
 #include "experiment_claims.h"
-#include "experiment_statistics.h"
-#include "memory_figures.h"
+#include "experiment_report_sections.h"
 #include "printf_text.h"
 
 namespace rawlog_reducer {
-namespace {
 
-/// "ours (thesis)" or "ours" when the thesis gives no number.
+void ReportWriter::figure(const Chart& c) {
+    rep.pngs.emplace_back(c.file, chart_png(c));
+    rep.markdown += "![" + c.title + "](" + c.file + ")\n\n";
+}
+
 std::string with_thesis(const std::string& ours, double thesis, const char* pattern) {
     if (thesis < 0) return ours;
     return ours + " (" + format(pattern, thesis) + ")";
@@ -33,6 +32,8 @@ std::string table_header(const Results& r, const std::string& first) {
     return h + "\n" + rule + "\n";
 }
 
+namespace {
+
 std::string markdown_escape_pipe(std::string text) {
     std::string out;
     for (const char c : text)
@@ -40,19 +41,14 @@ std::string markdown_escape_pipe(std::string text) {
     return out;
 }
 
-}  // namespace
-
-Report write_report(const Results& r, const ExperimentPlan& plan, const Setting& s,
-                    const ThesisDataset* thesis, const std::string& input_path,
-                    const std::string& command) {
-    Report rep;
-    std::string& md = rep.markdown;
-    const int sizes = static_cast<int>(r.sizes.size());
-    const double sigma = s.options.sigma;
-    const auto figure = [&rep, &md](const Chart& c) {
-        rep.pngs.emplace_back(c.file, chart_png(c));
-        md += "![" + c.title + "](" + c.file + ")\n\n";
-    };
+/// The title, the command that regenerates the report, and the data and settings.
+void write_header(ReportWriter& w, const std::string& input_path, const std::string& command) {
+    std::string& md = w.rep.markdown;
+    const Results& r = w.r;
+    const ExperimentPlan& plan = w.plan;
+    const Setting& s = w.s;
+    const ThesisDataset* thesis = w.thesis;
+    const double sigma = w.s.options.sigma;
     const std::string input_name = std::filesystem::path(input_path).filename().string();
 
     md += "# Thesis experiments (Chapter 5) on " + input_name + "\n\n";
@@ -92,358 +88,13 @@ Report write_report(const Results& r, const ExperimentPlan& plan, const Setting&
     md += format("* Total wall time: %.0f s.\n\n", r.seconds);
 
     // Sec. 5.1
-    md += "## 1. Reference sizes (Sec. 5.1)\n\n";
-    md +=
-        "Grid-based sampling at four resolutions gives the reference sizes every other method "
-        "is compared at. The thesis does not give its resolutions; 15, 10, 5 and 2.5 cm give "
-        "Sieg Hall's sizes within 3 % (below).\n\n";
-    md +=
-        "| resolution, m | gbs size | % of n | thesis size | ours / thesis "
-        "|\n|---:|---:|---:|---:|---:|\n";
-    for (int i = 0; i < sizes; ++i) {
-        const std::size_t t = thesis && i < 4 ? thesis->sizes[static_cast<std::size_t>(i)] : 0;
-        md += format("| %g | %zu | %.1f | %s | %s |\n", r.resolutions[static_cast<std::size_t>(i)],
-                     r.sizes[static_cast<std::size_t>(i)],
-                     100.0 * static_cast<double>(r.sizes[static_cast<std::size_t>(i)]) / r.n,
-                     t ? std::to_string(t).c_str() : "-",
-                     t ? format("%.3f", static_cast<double>(r.sizes[static_cast<std::size_t>(i)]) /
-                                            static_cast<double>(t))
-                             .c_str()
-                       : "-");
-    }
-    md += "\n";
+}
 
-    md += "## 2. Reducers (Fig. 5.3, 5.4)\n\n";
-    md += format("### Table R: log-likelihood of the reducers' models (σ = %g m)\n\n", sigma);
-    md +=
-        "ic and fps: mean ± standard deviation over the seeds; ic and ogs: the size the size "
-        "search reached (nearest to the target) and the radius or resolution it found.\n\n";
-    md +=
-        "| reference size | gbs | ic | fps | ogs | ic size (mean), r_max | ogs size, resolution |\n"
-        "|---:|---:|---:|---:|---:|---:|---:|\n";
-    for (int i = 0; i < sizes; ++i) {
-        const auto u = static_cast<std::size_t>(i);
-        md += format(
-            "| %s | %.1f | %.1f ± %.1f | %.1f ± %.1f | %.1f | %.1f, %.4f m | %zu, %.4f m |\n",
-            size_header(r, u).c_str(), r.gbs[u].log_likelihood, mean(r.ic[u].lls()),
-            standard_deviation(r.ic[u].lls()), mean(r.fps[u].lls()),
-            standard_deviation(r.fps[u].lls()), r.ogs[u].log_likelihood, r.ic[u].mean_size(),
-            r.ic[u].runs.front().parameter, r.ogs[u].model.size(), r.ogs[u].parameter);
-    }
-    md += "\n";
-    {
-        Chart c{"fig-5.3-reducers.png",
-                "Fig. 5.3: LL of the reducers' models minus gbs's",
-                "model size k",
-                "LL - LL(gbs), nats",
-                {},
-                true,
-                false,
-                samplemap::LegendCorner::BottomRight};
-        for (int red = 0; red < kReducerCount; ++red) {
-            samplemap::ChartSeries ser;
-            ser.label = reducer_name(red);
-            for (int i = 0; i < sizes; ++i)
-                ser.points.emplace_back(static_cast<double>(r.sizes[static_cast<std::size_t>(i)]),
-                                        r.reducer_ll(red, i) - r.reducer_ll(0, i));
-            c.series.push_back(ser);
-        }
-        figure(c);
-    }
-    md += format("### Table S: ic and fps against the model size (Fig. 5.4), seeds: %d\n\n",
-                 plan.seeds);
-    md += "| size | ic mean LL | ic std | fps mean LL | fps std |\n|---:|---:|---:|---:|---:|\n";
-    for (std::size_t i = 0; i < r.sweep_sizes.size(); ++i)
-        md += format("| %zu | %.1f | %.1f | %.1f | %.1f |\n", r.sweep_sizes[i],
-                     mean(r.sweep_ic[i].lls()), standard_deviation(r.sweep_ic[i].lls()),
-                     mean(r.sweep_fps[i].lls()), standard_deviation(r.sweep_fps[i].lls()));
-    md += "\n";
-    {
-        Chart c{"fig-5.4-ic-fps.png",
-                "Fig. 5.4: ic and fps, mean and mean ± 10 std",
-                "model size k",
-                "LL, nats",
-                {},
-                true,
-                false,
-                samplemap::LegendCorner::BottomRight};
-        for (const auto& [name, runs] :
-             {std::pair<const char*, const std::vector<SeededRuns>*>{"ic", &r.sweep_ic},
-              {"fps", &r.sweep_fps}}) {
-            samplemap::ChartSeries m{std::string(name) + " mean", {}, {}, {}},
-                lo{std::string(name) + " mean - 10 std", {}, {}, {}},
-                hi{std::string(name) + " mean + 10 std", {}, {}, {}};
-            for (std::size_t i = 0; i < r.sweep_sizes.size(); ++i) {
-                const double x = static_cast<double>(r.sweep_sizes[i]);
-                const double mu = mean((*runs)[i].lls()), sd = standard_deviation((*runs)[i].lls());
-                m.points.emplace_back(x, mu);
-                lo.points.emplace_back(x, mu - 10 * sd);
-                hi.points.emplace_back(x, mu + 10 * sd);
-            }
-            c.series.push_back(m);
-            c.series.push_back(lo);
-            c.series.push_back(hi);
-        }
-        figure(c);
-    }
-
-    md += "## 3. Reducer execution times (Fig. 5.5, 5.6)\n\n";
-    md +=
-        "Seconds of one run at the parameter found (ic, fps: seed 0); the size search "
-        "(reducer runs) is shown apart.\n\n";
-    md +=
-        "| reference size | gbs s | ic s | fps s | ogs s | ic search (runs) | ogs search (runs) |\n"
-        "|---:|---:|---:|---:|---:|---:|---:|\n";
-    for (int i = 0; i < sizes; ++i) {
-        const auto u = static_cast<std::size_t>(i);
-        md += format("| %s | %.3f | %.3f | %.3f | %.3f | %.2f s (%d) | %.2f s (%d) |\n",
-                     size_header(r, u).c_str(), r.reducer_seconds(0, i), r.reducer_seconds(1, i),
-                     r.reducer_seconds(2, i), r.reducer_seconds(3, i),
-                     r.ic[u].runs.front().search_seconds, r.ic[u].runs.front().search_runs,
-                     r.ogs[u].search_seconds, r.ogs[u].search_runs);
-    }
-    md += "\n";
-    {
-        Chart c{"fig-5.5-reducer-times.png",
-                "Fig. 5.5/5.6: reducer execution times",
-                "model size k",
-                "seconds",
-                {},
-                true,
-                true,
-                samplemap::LegendCorner::TopLeft};
-        for (int red = 0; red < kReducerCount; ++red) {
-            samplemap::ChartSeries ser;
-            ser.label = reducer_name(red);
-            for (int i = 0; i < sizes; ++i)
-                ser.points.emplace_back(static_cast<double>(r.sizes[static_cast<std::size_t>(i)]),
-                                        std::max(r.reducer_seconds(red, i), 1e-4));
-            c.series.push_back(ser);
-        }
-        figure(c);
-    }
-
-    // Main table
-    const auto main_table = [&](int compare) {
-        md += format(
-            "| start | size | LL start | LL k-means | LL fuzzy | k-means gain | fuzzy gain |\n"
-            "|---|---:|---:|---:|---:|---:|---:|\n");
-        for (const Start& st : r.starts) {
-            const double ll0 =
-                compare < 0 ? st.ll : st.ll_compare[static_cast<std::size_t>(compare)];
-            const double km = compare < 0 ? st.kmeans.after
-                                          : st.kmeans_compare[static_cast<std::size_t>(compare)];
-            const double fz = compare < 0
-                                  ? st.fuzzy.after
-                                  : st.fuzzy_compare[static_cast<std::size_t>(compare)].after;
-            md +=
-                format("| %s | %zu | %.1f | %.1f | %.1f | %.1f | %.1f |\n",
-                       reducer_name(st.reducer), st.model.size(), ll0, km, fz, km - ll0, fz - ll0);
-        }
-        md += "\n";
-    };
-    md += "## 4. The main table: every start, k-means and fuzzy k-means (Fig. 5.7-5.11)\n\n";
-    md += format("### Table M: log-likelihood at σ = %g m\n\n", sigma);
-    main_table(-1);
-    for (std::size_t c = 0; c < plan.compare_sigmas.size(); ++c) {
-        md += format("### Table M at σ = %g m\n\n", plan.compare_sigmas[c]);
-        md +=
-            "The same starts and k-means models (k-means does not depend on σ) evaluated at this "
-            "σ; fuzzy k-means run again with this σ as its model.\n\n";
-        main_table(static_cast<int>(c));
-    }
-    const auto thesis_grid = [&](const char* title, const ThesisTable& t,
-                                 const std::function<std::string(const Start&)>& ours,
-                                 const char* thesis_pattern) {
-        md += std::string("### ") + title + "\n\n";
-        md += table_header(r, "start");
-        const bool have = thesis && t[0][0] >= 0;
-        for (int red = 0; red < kReducerCount; ++red) {
-            md += std::string("| ") + reducer_name(red) + " |";
-            for (int i = 0; i < sizes; ++i)
-                md += " " +
-                      with_thesis(ours(r.start(red, i)), have && i < 4 ? t[red][i] : -1,
-                                  thesis_pattern) +
-                      " |";
-            md += "\n";
-        }
-        md += have ? "\nIn brackets: the thesis's number for its size in that column.\n\n" : "\n";
-    };
-    thesis_grid(
-        "Tables 5.1/5.2: k-means iterations", thesis ? thesis->kmeans_iterations : kNoTable,
-        [](const Start& st) { return std::to_string(st.kmeans.iterations); }, "%.0f");
-    thesis_grid(
-        "k-means seconds (Fig. 5.9)", kNoTable,
-        [](const Start& st) { return format("%.2f", st.kmeans.seconds); }, "%.2f");
-    thesis_grid(
-        "Tables 5.3/5.5: fuzzy k-means iterations", thesis ? thesis->fuzzy_iterations : kNoTable,
-        [](const Start& st) { return std::to_string(st.fuzzy.iterations); }, "%.0f");
-    thesis_grid(
-        "Tables 5.4/5.6: fuzzy k-means minutes", thesis ? thesis->fuzzy_minutes : kNoTable,
-        [](const Start& st) { return format("%.3f", st.fuzzy.seconds / 60); }, "%.2f");
-    {
-        Chart c{"fig-5.7-kmeans.png",
-                "Fig. 5.7: LL after k-means minus LL of the gbs start",
-                "model size k",
-                "LL - LL(gbs start), nats",
-                per_reducer(
-                    r, [&](const Start& st) { return st.kmeans.after - r.start(0, st.size).ll; }),
-                true,
-                false,
-                samplemap::LegendCorner::TopRight};
-        figure(c);
-        Chart c8{"fig-5.8-kmeans-ic.png",
-                 "Fig. 5.8: ic starts and their k-means results",
-                 "model size k",
-                 "LL, nats",
-                 {},
-                 true,
-                 false,
-                 samplemap::LegendCorner::BottomRight};
-        samplemap::ChartSeries a{"ic", {}, {}, {}}, b{"k-means(ic)", {}, {}, {}};
-        for (int i = 0; i < sizes; ++i) {
-            const Start& st = r.start(1, i);
-            a.points.emplace_back(static_cast<double>(st.model.size()), st.ll);
-            b.points.emplace_back(static_cast<double>(st.model.size()), st.kmeans.after);
-        }
-        c8.series = {a, b};
-        figure(c8);
-        figure(
-            Chart{"fig-5.9-kmeans-times.png", "Fig. 5.9: k-means execution times", "model size k",
-                  "seconds",
-                  per_reducer(r, [](const Start& st) { return std::max(st.kmeans.seconds, 1e-4); }),
-                  true, true, samplemap::LegendCorner::TopLeft});
-        figure(Chart{
-            "fig-5.10-fuzzy.png", "Fig. 5.10: LL after fuzzy k-means minus LL of the gbs start",
-            "model size k", "LL - LL(gbs start), nats",
-            per_reducer(r,
-                        [&](const Start& st) { return st.fuzzy.after - r.start(0, st.size).ll; }),
-            true, false, samplemap::LegendCorner::TopRight});
-        figure(
-            Chart{"fig-5.11-fuzzy-vs-kmeans.png", "Fig. 5.11: LL(fuzzy) - LL(k-means), same start",
-                  "model size k", "nats",
-                  per_reducer(r, [](const Start& st) { return st.fuzzy.after - st.kmeans.after; }),
-                  true, false, samplemap::LegendCorner::TopLeft});
-    }
-    md += format(
-        "Applied again to their own results (gbs, k = %zu): k-means %d iterations, gain "
-        "%.1f; fuzzy k-means %d iterations, gain %.1f.\n\n",
-        r.sizes.front(), r.kmeans_again.iterations, r.kmeans_again.gain(), r.fuzzy_again.iterations,
-        r.fuzzy_again.gain());
-
-    md += format(
-        "## 5. Simulated annealing (Sec. 5.4, Fig. 5.12-5.14)\n\n"
-        "From an fps model of %zu samples (seed 0) and from its k-means and fuzzy k-means "
-        "results; schedule α = 0.95, m = k = %zu, t_f = 0.05, t0 so that a mean worse "
-        "trial move is accepted with p0 = 37 %% (e^-1) or 1 %%; uniform proposal, seed 0. "
-        "\"LL at 110,000\" is the current model's LL at the last temperature step ending "
-        "by iteration 110,000 (Fig. 5.12's cut).\n\n",
-        r.sa_size, r.sa_size);
-    md +=
-        "| start | p0 | t0 | iterations | schedule (Eq. 4.24) | accepted | LL start | LL at "
-        "110,000 | "
-        "best LL | gain | lowest LL | s | µs/iteration |\n"
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-    for (const AnnealingRun& a : r.annealing) {
-        const auto& res = a.result;
-        md += format(
-            "| %s | %.0f %% | %.3f | %llu | %llu | %.1f %% | %.1f | %.1f | %.1f | %.1f | %.1f | "
-            "%.2f | %.1f |\n",
-            a.start.c_str(), 100 * a.acceptance, res.initial_temperature,
-            static_cast<unsigned long long>(res.iterations),
-            static_cast<unsigned long long>(schedule_length(res.initial_temperature, r.sa_size)),
-            100.0 * static_cast<double>(res.accepted) / std::max<double>(1, res.iterations),
-            res.initial_log_likelihood, a.at(110000), res.best_log_likelihood,
-            res.best_log_likelihood - res.initial_log_likelihood, a.lowest(), a.seconds,
-            1e6 * a.seconds / std::max<double>(1, res.iterations));
-    }
-    double worst = 0;
-    for (const AnnealingRun& a : r.annealing)
-        worst = std::max(
-            worst, std::abs(a.result.best_log_likelihood - a.fresh_ll) / std::abs(a.fresh_ll));
-    md += format(
-        "\nThe best models' LL tracked by the search agrees with a fresh evaluation to "
-        "%.0e relative or better.\n\n",
-        std::max(worst, 1e-15));
-    {
-        Chart c{"fig-5.13-annealing.png",
-                "Fig. 5.13/5.14: LL of the current model during annealing",
-                "iterations",
-                "LL, nats",
-                {},
-                false,
-                false,
-                samplemap::LegendCorner::BottomRight};
-        for (const AnnealingRun& a : r.annealing) {
-            samplemap::ChartSeries ser;
-            ser.label = a.start + format(", p0 = %.0f %%", 100 * a.acceptance);
-            ser.points = a.curve;
-            c.series.push_back(ser);
-        }
-        figure(c);
-    }
-
-    md += "## 6. Memory (Sec. 5.5, Fig. 5.15)\n\n";
-    md +=
-        "The counting grid of the thesis (hits and misses, 2 × 4 B per cell) over the samples' "
-        "bounding box, MRPT's COccupancyGridMap2D and OctoMap's OcTree with every scan "
-        "inserted, against a sample-based map (2 × 8 B per point), as `rawlog-reducer memory` "
-        "measures them. \"Break-even k\": the map size at which the map needs as much as the "
-        "counting grid.\n\n";
-    md +=
-        "| resolution, m | counting cells | counting grid MB | MRPT MB | OctoMap MB | gbs map MB | "
-        "break-even k |\n|---:|---:|---:|---:|---:|---:|---:|\n";
-    std::vector<MapMemory> maps;
-    for (std::size_t i = 0; i < r.grids.size(); ++i) {
-        const GridMemory& g = r.grids[i];
-        md += format("| %g | %llu | %.3f | %.3f | %.3f | %.3f | %.0f |\n", g.resolution,
-                     static_cast<unsigned long long>(g.counting.count()),
-                     g.counting_bytes() / kMegabyte, static_cast<double>(g.mrpt.bytes) / kMegabyte,
-                     static_cast<double>(g.octree.memory_bytes) / kMegabyte,
-                     static_cast<double>(r.sizes[i] * samplemap::kDoublePointBytes) / kMegabyte,
-                     g.counting_bytes() / static_cast<double>(samplemap::kDoublePointBytes));
-        MapMemory m;
-        m.path = format("gbs %g m", g.resolution);
-        m.points = r.sizes[i];
-        maps.push_back(m);
-    }
-    md += "\n";
-    rep.pngs.emplace_back("fig-5.15-memory.png",
-                          size_chart(r.grids, maps, r.n, samplemap::FigureFormat::Png));
-    md += "![Fig. 5.15: memory against map size](fig-5.15-memory.png)\n\n";
-
-    md += "## 7. Likelihood against σ (Fig. 2.3)\n\n";
-    md += format(
-        "Two models of k = %zu, gbs and fps (seed 0), and their k-means results, evaluated "
-        "at each σ.\n\n",
-        r.sizes.front());
-    md +=
-        "| σ, m | LL gbs | LL fps | \\|difference\\| / \\|LL gbs\\| | k-means gain from gbs | "
-        "k-means gain from fps |\n|---:|---:|---:|---:|---:|---:|\n";
-    for (std::size_t i = 0; i < r.sweep_sigmas.size(); ++i) {
-        const auto& v = r.sigma_ll[i];
-        md += format("| %g | %.1f | %.1f | %.4f | %.1f | %.1f |\n", r.sweep_sigmas[i], v[0], v[1],
-                     std::abs(v[0] - v[1]) / std::abs(v[0]), v[2] - v[0], v[3] - v[1]);
-    }
-    md += "\n";
-    {
-        Chart c{"fig-2.3-sigma.png",
-                "Fig. 2.3: LL of two models against sigma",
-                "sigma, m",
-                "LL, nats",
-                {},
-                true,
-                false,
-                samplemap::LegendCorner::BottomRight};
-        samplemap::ChartSeries a{"gbs", {}, {}, {}}, b{"fps", {}, {}, {}};
-        for (std::size_t i = 0; i < r.sweep_sigmas.size(); ++i) {
-            a.points.emplace_back(r.sweep_sigmas[i], r.sigma_ll[i][0]);
-            b.points.emplace_back(r.sweep_sigmas[i], r.sigma_ll[i][1]);
-        }
-        c.series = {a, b};
-        figure(c);
-    }
-
+/// The thesis's claims with our numbers and verdicts.
+void write_claims_table(ReportWriter& w) {
+    std::string& md = w.rep.markdown;
+    const Results& r = w.r;
+    const ThesisDataset* thesis = w.thesis;
     md += "## Thesis claims vs our measurements\n\n";
     md += "| # | thesis | claim | verdict | our numbers | why |\n|---:|---|---|---|---|---|\n";
     int number = 1;
@@ -452,7 +103,21 @@ Report write_report(const Results& r, const ExperimentPlan& plan, const Setting&
               markdown_escape_pipe(c.claim) + " | **" + verdict(c) + "** | " +
               markdown_escape_pipe(c.numbers) + " | " + markdown_escape_pipe(c.why) + " |\n";
     md += "\n";
-    return rep;
+}
+
+}  // namespace
+
+Report write_report(const Results& r, const ExperimentPlan& plan, const Setting& s,
+                    const ThesisDataset* thesis, const std::string& input_path,
+                    const std::string& command) {
+    ReportWriter w{r, plan, s, thesis, {}};
+    write_header(w, input_path, command);
+    write_reducer_sections(w);
+    write_optimiser_section(w);
+    write_annealing_section(w);
+    write_memory_and_sigma_sections(w);
+    write_claims_table(w);
+    return w.rep;
 }
 
 }  // namespace rawlog_reducer

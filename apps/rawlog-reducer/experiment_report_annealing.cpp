@@ -1,0 +1,71 @@
+#include "experiment_report_sections.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "experiment_charts.h"
+#include "experiment_statistics.h"
+#include "memory_figures.h"
+#include "printf_text.h"
+
+namespace rawlog_reducer {
+
+void write_annealing_section(ReportWriter& w) {
+    std::string& md = w.rep.markdown;
+    const Results& r = w.r;
+    const auto figure = [&w](const Chart& c) { w.figure(c); };
+
+    md += format(
+        "## 5. Simulated annealing (Sec. 5.4, Fig. 5.12-5.14)\n\n"
+        "From an fps model of %zu samples (seed 0) and from its k-means and fuzzy k-means "
+        "results; schedule α = 0.95, m = k = %zu, t_f = 0.05, t0 so that a mean worse "
+        "trial move is accepted with p0 = 37 %% (e^-1) or 1 %%; uniform proposal, seed 0. "
+        "\"LL at 110,000\" is the current model's LL at the last temperature step ending "
+        "by iteration 110,000 (Fig. 5.12's cut).\n\n",
+        r.sa_size, r.sa_size);
+    md +=
+        "| start | p0 | t0 | iterations | schedule (Eq. 4.24) | accepted | LL start | LL at "
+        "110,000 | "
+        "best LL | gain | lowest LL | s | µs/iteration |\n"
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const AnnealingRun& a : r.annealing) {
+        const auto& res = a.result;
+        md += format(
+            "| %s | %.0f %% | %.3f | %llu | %llu | %.1f %% | %.1f | %.1f | %.1f | %.1f | %.1f | "
+            "%.2f | %.1f |\n",
+            a.start.c_str(), 100 * a.acceptance, res.initial_temperature,
+            static_cast<unsigned long long>(res.iterations),
+            static_cast<unsigned long long>(schedule_length(res.initial_temperature, r.sa_size)),
+            100.0 * static_cast<double>(res.accepted) / std::max<double>(1, res.iterations),
+            res.initial_log_likelihood, a.at(110000), res.best_log_likelihood,
+            res.best_log_likelihood - res.initial_log_likelihood, a.lowest(), a.seconds,
+            1e6 * a.seconds / std::max<double>(1, res.iterations));
+    }
+    double worst = 0;
+    for (const AnnealingRun& a : r.annealing)
+        worst = std::max(
+            worst, std::abs(a.result.best_log_likelihood - a.fresh_ll) / std::abs(a.fresh_ll));
+    md += format(
+        "\nThe best models' LL tracked by the search agrees with a fresh evaluation to "
+        "%.0e relative or better.\n\n",
+        std::max(worst, 1e-15));
+    {
+        Chart c{"fig-5.13-annealing.png",
+                "Fig. 5.13/5.14: LL of the current model during annealing",
+                "iterations",
+                "LL, nats",
+                {},
+                false,
+                false,
+                samplemap::LegendCorner::BottomRight};
+        for (const AnnealingRun& a : r.annealing) {
+            samplemap::ChartSeries ser;
+            ser.label = a.start + format(", p0 = %.0f %%", 100 * a.acceptance);
+            ser.points = a.curve;
+            c.series.push_back(ser);
+        }
+        figure(c);
+    }
+}
+
+}  // namespace rawlog_reducer

@@ -1,0 +1,129 @@
+#include "experiment_report_sections.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "experiment_charts.h"
+#include "experiment_statistics.h"
+#include "memory_figures.h"
+#include "printf_text.h"
+
+namespace rawlog_reducer {
+
+void write_optimiser_section(ReportWriter& w) {
+    std::string& md = w.rep.markdown;
+    const Results& r = w.r;
+    const ExperimentPlan& plan = w.plan;
+    const ThesisDataset* thesis = w.thesis;
+    const int sizes = static_cast<int>(w.r.sizes.size());
+    const double sigma = w.s.options.sigma;
+    const auto figure = [&w](const Chart& c) { w.figure(c); };
+    const auto main_table = [&](int compare) {
+        md += format(
+            "| start | size | LL start | LL k-means | LL fuzzy | k-means gain | fuzzy gain |\n"
+            "|---|---:|---:|---:|---:|---:|---:|\n");
+        for (const Start& st : r.starts) {
+            const double ll0 =
+                compare < 0 ? st.ll : st.ll_compare[static_cast<std::size_t>(compare)];
+            const double km = compare < 0 ? st.kmeans.after
+                                          : st.kmeans_compare[static_cast<std::size_t>(compare)];
+            const double fz = compare < 0
+                                  ? st.fuzzy.after
+                                  : st.fuzzy_compare[static_cast<std::size_t>(compare)].after;
+            md +=
+                format("| %s | %zu | %.1f | %.1f | %.1f | %.1f | %.1f |\n",
+                       reducer_name(st.reducer), st.model.size(), ll0, km, fz, km - ll0, fz - ll0);
+        }
+        md += "\n";
+    };
+    md += "## 4. The main table: every start, k-means and fuzzy k-means (Fig. 5.7-5.11)\n\n";
+    md += format("### Table M: log-likelihood at σ = %g m\n\n", sigma);
+    main_table(-1);
+    for (std::size_t c = 0; c < plan.compare_sigmas.size(); ++c) {
+        md += format("### Table M at σ = %g m\n\n", plan.compare_sigmas[c]);
+        md +=
+            "The same starts and k-means models (k-means does not depend on σ) evaluated at this "
+            "σ; fuzzy k-means run again with this σ as its model.\n\n";
+        main_table(static_cast<int>(c));
+    }
+    const auto thesis_grid = [&](const char* title, const ThesisTable& t,
+                                 const std::function<std::string(const Start&)>& ours,
+                                 const char* thesis_pattern) {
+        md += std::string("### ") + title + "\n\n";
+        md += table_header(r, "start");
+        const bool have = thesis && t[0][0] >= 0;
+        for (int red = 0; red < kReducerCount; ++red) {
+            md += std::string("| ") + reducer_name(red) + " |";
+            for (int i = 0; i < sizes; ++i)
+                md += " " +
+                      with_thesis(ours(r.start(red, i)), have && i < 4 ? t[red][i] : -1,
+                                  thesis_pattern) +
+                      " |";
+            md += "\n";
+        }
+        md += have ? "\nIn brackets: the thesis's number for its size in that column.\n\n" : "\n";
+    };
+    thesis_grid(
+        "Tables 5.1/5.2: k-means iterations", thesis ? thesis->kmeans_iterations : kNoTable,
+        [](const Start& st) { return std::to_string(st.kmeans.iterations); }, "%.0f");
+    thesis_grid(
+        "k-means seconds (Fig. 5.9)", kNoTable,
+        [](const Start& st) { return format("%.2f", st.kmeans.seconds); }, "%.2f");
+    thesis_grid(
+        "Tables 5.3/5.5: fuzzy k-means iterations", thesis ? thesis->fuzzy_iterations : kNoTable,
+        [](const Start& st) { return std::to_string(st.fuzzy.iterations); }, "%.0f");
+    thesis_grid(
+        "Tables 5.4/5.6: fuzzy k-means minutes", thesis ? thesis->fuzzy_minutes : kNoTable,
+        [](const Start& st) { return format("%.3f", st.fuzzy.seconds / 60); }, "%.2f");
+    {
+        Chart c{"fig-5.7-kmeans.png",
+                "Fig. 5.7: LL after k-means minus LL of the gbs start",
+                "model size k",
+                "LL - LL(gbs start), nats",
+                per_reducer(
+                    r, [&](const Start& st) { return st.kmeans.after - r.start(0, st.size).ll; }),
+                true,
+                false,
+                samplemap::LegendCorner::TopRight};
+        figure(c);
+        Chart c8{"fig-5.8-kmeans-ic.png",
+                 "Fig. 5.8: ic starts and their k-means results",
+                 "model size k",
+                 "LL, nats",
+                 {},
+                 true,
+                 false,
+                 samplemap::LegendCorner::BottomRight};
+        samplemap::ChartSeries a{"ic", {}, {}, {}}, b{"k-means(ic)", {}, {}, {}};
+        for (int i = 0; i < sizes; ++i) {
+            const Start& st = r.start(1, i);
+            a.points.emplace_back(static_cast<double>(st.model.size()), st.ll);
+            b.points.emplace_back(static_cast<double>(st.model.size()), st.kmeans.after);
+        }
+        c8.series = {a, b};
+        figure(c8);
+        figure(
+            Chart{"fig-5.9-kmeans-times.png", "Fig. 5.9: k-means execution times", "model size k",
+                  "seconds",
+                  per_reducer(r, [](const Start& st) { return std::max(st.kmeans.seconds, 1e-4); }),
+                  true, true, samplemap::LegendCorner::TopLeft});
+        figure(Chart{
+            "fig-5.10-fuzzy.png", "Fig. 5.10: LL after fuzzy k-means minus LL of the gbs start",
+            "model size k", "LL - LL(gbs start), nats",
+            per_reducer(r,
+                        [&](const Start& st) { return st.fuzzy.after - r.start(0, st.size).ll; }),
+            true, false, samplemap::LegendCorner::TopRight});
+        figure(
+            Chart{"fig-5.11-fuzzy-vs-kmeans.png", "Fig. 5.11: LL(fuzzy) - LL(k-means), same start",
+                  "model size k", "nats",
+                  per_reducer(r, [](const Start& st) { return st.fuzzy.after - st.kmeans.after; }),
+                  true, false, samplemap::LegendCorner::TopLeft});
+    }
+    md += format(
+        "Applied again to their own results (gbs, k = %zu): k-means %d iterations, gain "
+        "%.1f; fuzzy k-means %d iterations, gain %.1f.\n\n",
+        r.sizes.front(), r.kmeans_again.iterations, r.kmeans_again.gain(), r.fuzzy_again.iterations,
+        r.fuzzy_again.gain());
+}
+
+}  // namespace rawlog_reducer
