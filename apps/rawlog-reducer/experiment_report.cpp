@@ -8,9 +8,18 @@
 
 namespace rawlog_reducer {
 
+ReportWriter::ReportWriter(const Results& results, const ExperimentPlan& experiment_plan,
+                           const Setting& setting, const ThesisDataset* thesis_dataset)
+    : r(results),
+      plan(experiment_plan),
+      s(setting),
+      thesis(thesis_dataset),
+      sizes(static_cast<int>(results.sizes.size())),
+      sigma(setting.options.sigma) {}
+
 void ReportWriter::figure(const Chart& c) {
     rep.pngs.emplace_back(c.file, chart_png(c));
-    rep.markdown += "![" + c.title + "](" + c.file + ")\n\n";
+    md += "![" + c.title + "](" + c.file + ")\n\n";
 }
 
 std::string with_thesis(const std::string& ours, double thesis, const char* pattern) {
@@ -41,14 +50,9 @@ std::string markdown_escape_pipe(std::string text) {
     return out;
 }
 
-/// The title, the command that regenerates the report, and the data and settings.
-void write_header(ReportWriter& w, const std::string& input_path, const std::string& command) {
-    std::string& md = w.rep.markdown;
-    const Results& r = w.r;
-    const ExperimentPlan& plan = w.plan;
-    const Setting& s = w.s;
-    const ThesisDataset* thesis = w.thesis;
-    const double sigma = w.s.options.sigma;
+}  // namespace
+
+void ReportWriter::write_header(const std::string& input_path, const std::string& command) {
     const std::string input_name = std::filesystem::path(input_path).filename().string();
 
     md += "# Thesis experiments (Chapter 5) on " + input_name + "\n\n";
@@ -90,11 +94,7 @@ void write_header(ReportWriter& w, const std::string& input_path, const std::str
     // Sec. 5.1
 }
 
-/// The thesis's claims with our numbers and verdicts.
-void write_claims_table(ReportWriter& w) {
-    std::string& md = w.rep.markdown;
-    const Results& r = w.r;
-    const ThesisDataset* thesis = w.thesis;
+void ReportWriter::write_claims_table() {
     md += "## Thesis claims vs our measurements\n\n";
     md += "| # | thesis | claim | verdict | our numbers | why |\n|---:|---|---|---|---|---|\n";
     int number = 1;
@@ -105,18 +105,16 @@ void write_claims_table(ReportWriter& w) {
     md += "\n";
 }
 
-}  // namespace
-
 Report write_report(const Results& r, const ExperimentPlan& plan, const Setting& s,
                     const ThesisDataset* thesis, const std::string& input_path,
                     const std::string& command) {
-    ReportWriter w{r, plan, s, thesis, {}};
-    write_header(w, input_path, command);
-    write_reducer_sections(w);
-    write_optimiser_section(w);
-    write_annealing_section(w);
-    write_memory_and_sigma_sections(w);
-    write_claims_table(w);
+    ReportWriter w(r, plan, s, thesis);
+    w.write_header(input_path, command);
+    w.write_reducer_sections();
+    w.write_optimiser_section();
+    w.write_annealing_section();
+    w.write_memory_and_sigma_sections();
+    w.write_claims_table();
     return w.rep;
 }
 

@@ -10,11 +10,7 @@
 
 namespace rawlog_reducer {
 
-void write_annealing_section(ReportWriter& w) {
-    std::string& md = w.rep.markdown;
-    const Results& r = w.r;
-    const auto figure = [&w](const Chart& c) { w.figure(c); };
-
+void ReportWriter::write_annealing_section() {
     md += format(
         "## 5. Simulated annealing (Sec. 5.4, Fig. 5.12-5.14)\n\n"
         "From an fps model of %zu samples (seed 0) and from its k-means and fuzzy k-means "

@@ -10,10 +10,7 @@
 
 namespace rawlog_reducer {
 
-void write_memory_and_sigma_sections(ReportWriter& w) {
-    std::string& md = w.rep.markdown;
-    const Results& r = w.r;
-    const auto figure = [&w](const Chart& c) { w.figure(c); };
+void ReportWriter::write_memory_and_sigma_sections() {
     md += "## 6. Memory (Sec. 5.5, Fig. 5.15)\n\n";
     md +=
         "The counting grid of the thesis (hits and misses, 2 × 4 B per cell) over the samples' "
@@ -39,7 +36,7 @@ void write_memory_and_sigma_sections(ReportWriter& w) {
         maps.push_back(m);
     }
     md += "\n";
-    w.rep.pngs.emplace_back("fig-5.15-memory.png",
+    rep.pngs.emplace_back("fig-5.15-memory.png",
                           size_chart(r.grids, maps, r.n, samplemap::FigureFormat::Png));
     md += "![Fig. 5.15: memory against map size](fig-5.15-memory.png)\n\n";
 

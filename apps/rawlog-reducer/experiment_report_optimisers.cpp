@@ -10,14 +10,7 @@
 
 namespace rawlog_reducer {
 
-void write_optimiser_section(ReportWriter& w) {
-    std::string& md = w.rep.markdown;
-    const Results& r = w.r;
-    const ExperimentPlan& plan = w.plan;
-    const ThesisDataset* thesis = w.thesis;
-    const int sizes = static_cast<int>(w.r.sizes.size());
-    const double sigma = w.s.options.sigma;
-    const auto figure = [&w](const Chart& c) { w.figure(c); };
+void ReportWriter::write_optimiser_section() {
     const auto main_table = [&](int compare) {
         md += format(
             "| start | size | LL start | LL k-means | LL fuzzy | k-means gain | fuzzy gain |\n"

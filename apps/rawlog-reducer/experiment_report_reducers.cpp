@@ -10,14 +10,7 @@
 
 namespace rawlog_reducer {
 
-void write_reducer_sections(ReportWriter& w) {
-    std::string& md = w.rep.markdown;
-    const Results& r = w.r;
-    const ExperimentPlan& plan = w.plan;
-    const ThesisDataset* thesis = w.thesis;
-    const int sizes = static_cast<int>(w.r.sizes.size());
-    const double sigma = w.s.options.sigma;
-    const auto figure = [&w](const Chart& c) { w.figure(c); };
+void ReportWriter::write_reducer_sections() {
     md += "## 1. Reference sizes (Sec. 5.1)\n\n";
     md +=
         "Grid-based sampling at four resolutions gives the reference sizes every other method "

@@ -1,5 +1,5 @@
-// The parts of the experiment report, one function a part, each appending its Markdown and
-// charts to the report in its order.
+// The parts of the experiment report, each written by one member of ReportWriter in a file of
+// its own, and the table headings they share.
 #pragma once
 
 #include <cstddef>
@@ -10,15 +10,39 @@
 
 namespace rawlog_reducer {
 
-/// What every part of the report reads, and the report it writes.
+/// The parts of the report, each appending its Markdown and charts in the report's order, and
+/// what they read.
 struct ReportWriter {
+    ReportWriter(const Results& results, const ExperimentPlan& experiment_plan,
+                 const Setting& setting, const ThesisDataset* thesis_dataset);
+    ReportWriter(const ReportWriter&) = delete;
+    ReportWriter& operator=(const ReportWriter&) = delete;
+
     const Results& r;
     const ExperimentPlan& plan;
     const Setting& s;
-    const ThesisDataset* thesis;
+    const ThesisDataset* thesis;  ///< nullptr: no thesis numbers beside ours
+    const int sizes;              ///< the reference sizes' count
+    const double sigma;           ///< σ of every likelihood
     Report rep;
+    std::string& md = rep.markdown;
+
     /// Adds the chart's PNG and its Markdown image.
     void figure(const Chart& c);
+
+    /// The title, the command that regenerates the report, and the data and settings.
+    void write_header(const std::string& input_path, const std::string& command);
+    /// Sec. 1-3: the reference sizes, the reducers' likelihoods (Fig. 5.3-5.4) and times
+    /// (Fig. 5.5-5.6).
+    void write_reducer_sections();
+    /// Sec. 4: every start with k-means and fuzzy k-means (Fig. 5.7-5.11, Tables 5.1-5.6).
+    void write_optimiser_section();
+    /// Sec. 5: simulated annealing (Fig. 5.12-5.14).
+    void write_annealing_section();
+    /// Sec. 6-7: memory (Fig. 5.15) and the likelihood against σ (Fig. 2.3).
+    void write_memory_and_sigma_sections();
+    /// The thesis's claims with our numbers and verdicts.
+    void write_claims_table();
 };
 
 /// "ours (thesis)" or "ours" when the thesis gives no number.
@@ -27,15 +51,5 @@ std::string with_thesis(const std::string& ours, double thesis, const char* patt
 std::string size_header(const Results& r, std::size_t i);
 /// A table heading with `first` and one column a reference size.
 std::string table_header(const Results& r, const std::string& first);
-
-/// Sec. 1-3: the reference sizes, the reducers' likelihoods (Fig. 5.3-5.4) and times
-/// (Fig. 5.5-5.6).
-void write_reducer_sections(ReportWriter& w);
-/// Sec. 4: every start with k-means and fuzzy k-means (Fig. 5.7-5.11, Tables 5.1-5.6).
-void write_optimiser_section(ReportWriter& w);
-/// Sec. 5: simulated annealing (Fig. 5.12-5.14).
-void write_annealing_section(ReportWriter& w);
-/// Sec. 6-7: memory (Fig. 5.15) and the likelihood against σ (Fig. 2.3).
-void write_memory_and_sigma_sections(ReportWriter& w);
 
 }  // namespace rawlog_reducer
