@@ -33,4 +33,17 @@ std::vector<samplemap::ChartSeries> per_reducer(const Results& r,
     return series;
 }
 
+std::vector<samplemap::ChartSeries> per_reducer_at_sizes(
+    const Results& r, const std::function<double(int reducer, int size)>& y) {
+    std::vector<samplemap::ChartSeries> series;
+    for (int reducer = 0; reducer < kReducerCount; ++reducer) {
+        samplemap::ChartSeries s;
+        s.label = reducer_name(reducer);
+        for (std::size_t i = 0; i < r.sizes.size(); ++i)
+            s.points.emplace_back(static_cast<double>(r.sizes[i]), y(reducer, static_cast<int>(i)));
+        series.push_back(s);
+    }
+    return series;
+}
+
 }  // namespace rawlog_reducer

@@ -25,4 +25,8 @@ std::string chart_png(const Chart& c);
 std::vector<samplemap::ChartSeries> per_reducer(const Results& r,
                                                 const std::function<double(const Start&)>& y);
 
+/// Series of `y(reducer, size index)` against the reference sizes, one per reducer.
+std::vector<samplemap::ChartSeries> per_reducer_at_sizes(
+    const Results& r, const std::function<double(int reducer, int size)>& y);
+
 }  // namespace rawlog_reducer

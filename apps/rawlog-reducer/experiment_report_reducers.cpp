@@ -59,14 +59,8 @@ void ReportWriter::write_reducer_sections() {
                 true,
                 false,
                 samplemap::LegendCorner::BottomRight};
-        for (int red = 0; red < kReducerCount; ++red) {
-            samplemap::ChartSeries ser;
-            ser.label = reducer_name(red);
-            for (int i = 0; i < sizes; ++i)
-                ser.points.emplace_back(static_cast<double>(r.sizes[static_cast<std::size_t>(i)]),
-                                        r.reducer_ll(red, i) - r.reducer_ll(0, i));
-            c.series.push_back(ser);
-        }
+        c.series = per_reducer_at_sizes(
+            r, [this](int red, int i) { return r.reducer_ll(red, i) - r.reducer_ll(0, i); });
         figure(c);
     }
     md += format("### Table S: ic and fps against the model size (Fig. 5.4), seeds: %d\n\n",
@@ -131,14 +125,8 @@ void ReportWriter::write_reducer_sections() {
                 true,
                 true,
                 samplemap::LegendCorner::TopLeft};
-        for (int red = 0; red < kReducerCount; ++red) {
-            samplemap::ChartSeries ser;
-            ser.label = reducer_name(red);
-            for (int i = 0; i < sizes; ++i)
-                ser.points.emplace_back(static_cast<double>(r.sizes[static_cast<std::size_t>(i)]),
-                                        std::max(r.reducer_seconds(red, i), 1e-4));
-            c.series.push_back(ser);
-        }
+        c.series = per_reducer_at_sizes(
+            r, [this](int red, int i) { return std::max(r.reducer_seconds(red, i), 1e-4); });
         figure(c);
     }
 
