@@ -134,6 +134,21 @@ TEST(BadInput, TruncatedSimplemap) {
     }
 }
 
+// MRPT's stream reader would stop at the cut with its exception dump on stderr, exit 0.
+TEST(BadInput, TruncatedUncompressedRawlog) {
+    const std::string path = samplemap::test::mrpt_dataset("localization_demo.rawlog");
+    SAMPLEMAP_REQUIRE_FILE(path);
+    const std::string bytes = samplemap::read_input_file(path);
+    for (double fraction : {0.2, 0.5, 0.99}) {
+        const auto cut =
+            write_file("cut.rawlog",
+                       bytes.substr(0, static_cast<std::size_t>(bytes.size() * fraction)))
+                .string();
+        expect_one_error_line(rawlog_reducer("info '" + cut + "' --accept-odometry"), cut,
+                              "truncated MRPT archive: object ");
+    }
+}
+
 TEST(BadInput, CorruptedSimplemap) {
     const std::string path = samplemap::test::mrpt_dataset("malaga-cs-fac-building.simplemap.gz");
     SAMPLEMAP_REQUIRE_FILE(path);

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <mrpt/io/CFileGZOutputStream.h>
+#include <mrpt/io/CMemoryStream.h>
 #include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
@@ -12,10 +13,14 @@
 #include <mrpt/poses/CPose3DPDF.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <iterator>
 
 #include "samplemap/geometry/projection.h"
+#include "samplemap/io/file_reader.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "test_data.h"
@@ -23,6 +28,7 @@
 namespace {
 
 using mrpt::poses::CPose2D;
+using samplemap::mrpt_adapter::parse_log;
 using samplemap::mrpt_adapter::read_log;
 using samplemap::mrpt_adapter::ReadOptions;
 
@@ -66,6 +72,62 @@ mrpt::obs::CActionCollection motion(const CPose2D& from, const CPose2D& to) {
     return actions;
 }
 
+// Where each top-level object of an (uncompressed) archive starts, as MRPT reads them, and
+// the end of the last one.
+std::vector<std::uint64_t> object_boundaries(const std::string& bytes) {
+    mrpt::io::CMemoryStream memory;
+    memory.assignMemoryNotOwn(bytes.data(), bytes.size());
+    auto archive = mrpt::serialization::archiveFrom(memory);
+    std::vector<std::uint64_t> starts{0};
+    while (memory.getPosition() < bytes.size()) {
+        archive.ReadObject();
+        starts.push_back(memory.getPosition());
+    }
+    return starts;
+}
+
+// Cuts the archive every `stride` bytes and next to every object boundary. A cut between two
+// objects is a shorter archive, which an object stream cannot tell from a whole one; every
+// other cut is refused, naming the file and the object it breaks.
+void expect_cuts_refused(const std::string& bytes, std::size_t stride) {
+    ReadOptions accept;
+    accept.accept_odometry = true;
+    const std::vector<std::uint64_t> starts = object_boundaries(bytes);
+    ASSERT_EQ(starts.back(), bytes.size());
+    std::vector<std::size_t> cuts;
+    for (std::size_t cut = 1; cut < bytes.size(); cut += stride)
+        cuts.push_back(cut);
+    for (const std::uint64_t start : starts)
+        for (const std::uint64_t cut : {start - 1, start + 1})
+            if (cut > 0 && cut < bytes.size()) cuts.push_back(cut);
+    std::size_t refused = 0, between = 0;
+    for (const std::size_t cut : cuts) {
+        // The object the cut falls in: the last that starts before it.
+        const auto next = std::upper_bound(starts.begin(), starts.end(), cut - 1);
+        const std::size_t object = static_cast<std::size_t>(next - starts.begin());
+        const std::uint64_t from = starts[object - 1];
+        if (*next == cut) {  // between objects: a shorter archive, read as such
+            ++between;
+            EXPECT_NO_THROW(parse_log(bytes.substr(0, cut), "cut.rawlog", accept)) << cut;
+            continue;
+        }
+        try {
+            parse_log(bytes.substr(0, cut), "cut.rawlog", accept);
+            ADD_FAILURE() << "a cut at byte " << cut << " of " << bytes.size() << " was accepted";
+        } catch (const samplemap::InputError& e) {
+            ++refused;
+            // A cut inside the first object's header leaves no recognisable archive.
+            if (cut < 64) continue;
+            EXPECT_EQ(std::string(e.what()),
+                      "cut.rawlog: truncated MRPT archive: object " + std::to_string(object) +
+                          " (from byte " + std::to_string(from) +
+                          ") runs past the end of the file (" + std::to_string(cut) + " bytes)");
+        }
+    }
+    EXPECT_EQ(refused + between, cuts.size());
+    EXPECT_GT(refused, 9 * cuts.size() / 10);
+}
+
 class RawlogLayouts : public ::testing::Test {
   protected:
     void SetUp() override {
@@ -85,6 +147,8 @@ class RawlogLayouts : public ::testing::Test {
         ASSERT_EQ(samples.size(), reference_.size());
         for (std::size_t i = 0; i < samples.size(); ++i)
             ASSERT_LT((samples.points[i] - reference_.points[i]).norm(), 1e-6) << i;
+        const std::string bytes = samplemap::read_input_file(path);
+        expect_cuts_refused(bytes, bytes.size() / 300);
     }
 
     std::vector<Keyframe> keyframes_;
@@ -143,6 +207,61 @@ TEST(MrptLogReader, SimplemapKeepsSensorPose) {
     EXPECT_DOUBLE_EQ(log.scans.front().sensor_pose.x, scan->sensorPose.x());
     EXPECT_DOUBLE_EQ(log.scans.front().sensor_pose.theta, scan->sensorPose.yaw());
     EXPECT_DOUBLE_EQ(log.scans.front().robot_pose.x, keyframes.front().pose.x());
+}
+
+// MRPT's demo rawlog (actions and sensory frames), uncompressed: every cut that is not between
+// two objects is refused. MRPT's own stream reader ends such a log at the cut, quietly but for
+// an exception dump on stderr, and the map then comes from fewer scans.
+TEST(MrptLogReader, EveryCutOfAnUncompressedRawlogIsRefused) {
+    const std::string path = samplemap::test::mrpt_dataset("localization_demo.rawlog");
+    SAMPLEMAP_REQUIRE_FILE(path);
+    expect_cuts_refused(samplemap::read_input_file(path), 17);
+}
+
+TEST(MrptLogReader, EveryCutOfAnUncompressedSimplemapIsRefused) {
+    SAMPLEMAP_REQUIRE_FILE(kMalaga);
+    const std::string bytes = samplemap::read_input_file(kMalaga);
+    ASSERT_EQ(object_boundaries(bytes).size(), 2u);  // one CSimpleMap
+    expect_cuts_refused(bytes, 211);
+}
+
+// Cuts of the gzipped files, the form MRPT writes, are refused by gunzip before any object.
+TEST(MrptLogReader, CutsOfGzippedArchivesAreRefused) {
+    for (const std::string name :
+         {"localization_demo.rawlog", "malaga-cs-fac-building.simplemap.gz"}) {
+        const std::string path = samplemap::test::mrpt_dataset(name);
+        SAMPLEMAP_REQUIRE_FILE(path);
+        std::ifstream in(path, std::ios::binary);
+        const std::string gz((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
+        const std::string cut_path = temp_path("cut.gz");
+        for (std::size_t cut = 3; cut < gz.size(); cut += gz.size() / 97) {
+            std::ofstream(cut_path, std::ios::binary) << gz.substr(0, cut);
+            ReadOptions accept;
+            accept.accept_odometry = true;
+            try {
+                read_log(cut_path, accept);
+                ADD_FAILURE() << name << " cut at byte " << cut << " was accepted";
+            } catch (const samplemap::InputError& e) {
+                EXPECT_EQ(std::string(e.what()), cut_path + ": truncated gzip file");
+            }
+        }
+    }
+}
+
+// Trailing bytes after a simplemap's one object are refused too: the file is not what it says.
+TEST(MrptLogReader, BytesAfterTheSimplemapAreRefused) {
+    SAMPLEMAP_REQUIRE_FILE(kMalaga);
+    const std::string bytes = samplemap::read_input_file(kMalaga);
+    try {
+        parse_log(bytes + "xyz", "long.simplemap");
+        ADD_FAILURE() << "accepted";
+    } catch (const samplemap::InputError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "long.simplemap: corrupt MRPT archive: 3 bytes follow the CSimpleMap that ends "
+                  "at byte " +
+                      std::to_string(bytes.size()));
+    }
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #include "samplemap/mrpt/log_reader.h"
 
-#include <mrpt/io/CMemoryStream.h>
+#include <mrpt/io/CStream.h>
 #include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CObservationOdometry.h>
@@ -8,8 +8,12 @@
 #include <mrpt/obs/CSensoryFrame.h>
 #include <mrpt/poses/CPose3DPDF.h>
 #include <mrpt/serialization/CArchive.h>
+#include <mrpt/serialization/CSerializable.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <new>
 #include <stdexcept>
 #include <utility>
@@ -100,9 +104,121 @@ class OdometryTrack {
     Pose2 pose_;
 };
 
-void read_simplemap(mrpt::serialization::CArchive& archive, ScanCollector& scans) {
+// MRPT exceptions nest every enclosing object's message and a stack trace; the user gets the
+// innermost message, on one line, with bytes of a corrupt file made printable.
+std::string innermost_message(const std::string& text) {
+    const std::size_t at = text.rfind("Message:");
+    if (at == std::string::npos) return text.substr(0, text.find('\n'));
+    const std::size_t start = text.find_first_not_of(' ', at + 8);
+    if (start == std::string::npos) return {};
+    std::string line = text.substr(start, text.find('\n', start) - start);
+    for (char& c : line)
+        if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) c = '?';
+    return line;
+}
+
+// The file's bytes as an MRPT stream whose reads are all or nothing. MRPT's archive fails
+// only a read that returns no byte at all, so a read cut short by the end of a truncated file
+// would leave the rest of a number unset, and a size read that way can ask for gigabytes;
+// here such a read returns nothing, which the archive reports as an exception.
+class WholeReads : public mrpt::io::CStream {
+  public:
+    explicit WholeReads(const std::string& bytes) : bytes_(bytes) {}
+
+    std::size_t Read(void* buffer, std::size_t count) override {
+        if (count > bytes_.size() - position_) {
+            cut_short_ = true;
+            return 0;
+        }
+        std::memcpy(buffer, bytes_.data() + position_, count);
+        position_ += count;
+        return count;
+    }
+    std::size_t Write(const void*, std::size_t) override { return 0; }
+    std::uint64_t Seek(std::int64_t offset, TSeekOrigin origin) override {
+        const std::int64_t base = origin == sFromBeginning ? 0
+                                  : origin == sFromCurrent
+                                      ? static_cast<std::int64_t>(position_)
+                                      : static_cast<std::int64_t>(bytes_.size());
+        position_ = static_cast<std::size_t>(
+            std::clamp<std::int64_t>(base + offset, 0, static_cast<std::int64_t>(bytes_.size())));
+        return position_;
+    }
+    std::uint64_t getTotalBytesCount() const override { return bytes_.size(); }
+    std::uint64_t getPosition() const override { return position_; }
+    /// A read asked for more bytes than were left.
+    bool cut_short() const { return cut_short_; }
+
+  private:
+    const std::string& bytes_;
+    std::size_t position_ = 0;
+    bool cut_short_ = false;
+};
+
+// The archive's top-level objects read one at a time, so that the whole file is accounted for:
+// MRPT's own rawlog readers (CRawlog::getActionObservationPairOrObservation and friends) end
+// the log quietly at the first object they cannot read, after dumping the exception on
+// stderr, which takes a cut file for a shorter log.
+class ObjectReader {
+  public:
+    ObjectReader(const std::string& bytes, const std::string& path) : path_(path), stream_(bytes) {}
+
+    bool at_end() const { return stream_.getPosition() >= stream_.getTotalBytesCount(); }
+
+    mrpt::serialization::CSerializable::Ptr next() {
+        mrpt::serialization::CSerializable::Ptr object;
+        read([&] { archive_ >> object; });
+        return object;
+    }
+    /// Reads the next object into `object`, which must be of the stored class.
+    template <class T>
+    void next_into(T& object) {
+        read([&] { archive_ >> object; });
+    }
+
+    /// The file holds nothing after the objects read so far.
+    void expect_end(const char* what) const {
+        if (at_end()) return;
+        throw InputError::at(
+            path_, "corrupt MRPT archive: " +
+                       std::to_string(stream_.getTotalBytesCount() - stream_.getPosition()) +
+                       " bytes follow the " + what + " that ends at byte " +
+                       std::to_string(stream_.getPosition()));
+    }
+
+  private:
+    template <class F>
+    void read(F&& read_one) {
+        const std::uint64_t from = stream_.getPosition();
+        const std::string where =
+            "object " + std::to_string(objects_ + 1) + " (from byte " + std::to_string(from) + ")";
+        try {
+            read_one();
+        } catch (const std::bad_alloc&) {
+            throw InputError::at(path_,
+                                 "corrupt MRPT archive: " + where + " claims implausible sizes");
+        } catch (const std::exception& e) {
+            // A cut file leaves its last object reading past the end of the data.
+            if (stream_.cut_short())
+                throw InputError::at(
+                    path_, "truncated MRPT archive: " + where + " runs past the end of the file (" +
+                               std::to_string(stream_.getTotalBytesCount()) + " bytes)");
+            throw InputError::at(
+                path_, "corrupt MRPT archive: " + where + ": " + innermost_message(e.what()));
+        }
+        ++objects_;
+    }
+
+    std::string path_;
+    WholeReads stream_;
+    mrpt::serialization::CArchiveStreamBase<WholeReads> archive_{stream_};
+    std::size_t objects_ = 0;
+};
+
+void read_simplemap(ObjectReader& reader, ScanCollector& scans) {
     mrpt::maps::CSimpleMap simplemap;
-    archive >> simplemap;
+    reader.next_into(simplemap);
+    reader.expect_end("CSimpleMap");
     for (std::size_t i = 0; i < simplemap.size(); ++i) {
         const auto [pose, frame] = simplemap.get(i);
         if (!pose || !frame) continue;
@@ -110,9 +226,10 @@ void read_simplemap(mrpt::serialization::CArchive& archive, ScanCollector& scans
     }
 }
 
-void read_rawlog_object(mrpt::serialization::CArchive& archive, ScanCollector& scans) {
+void read_rawlog_object(ObjectReader& reader, ScanCollector& scans) {
     mrpt::obs::CRawlog rawlog;
-    archive >> rawlog;
+    reader.next_into(rawlog);
+    reader.expect_end("CRawlog");
     OdometryTrack track(scans);
     for (std::size_t i = 0; i < rawlog.size(); ++i) {
         switch (rawlog.getType(i)) {
@@ -131,34 +248,20 @@ void read_rawlog_object(mrpt::serialization::CArchive& archive, ScanCollector& s
     }
 }
 
-void read_rawlog_stream(mrpt::serialization::CArchive& archive, ScanCollector& scans) {
+// The two stream layouts, read alike: actions move the odometry, sensory frames and
+// observations are taken in file order, other objects are skipped (as MRPT does).
+void read_rawlog_stream(ObjectReader& reader, ScanCollector& scans) {
     OdometryTrack track(scans);
-    mrpt::obs::CActionCollection::Ptr actions;
-    mrpt::obs::CSensoryFrame::Ptr frame;
-    mrpt::obs::CObservation::Ptr observation;
-    std::size_t entry = 0;
-    while (mrpt::obs::CRawlog::getActionObservationPairOrObservation(archive, actions, frame,
-                                                                     observation, entry)) {
-        if (observation) {
+    while (!reader.at_end()) {
+        const auto object = reader.next();
+        if (const auto actions = std::dynamic_pointer_cast<mrpt::obs::CActionCollection>(object))
+            track.on_action(*actions);
+        else if (const auto frame = std::dynamic_pointer_cast<mrpt::obs::CSensoryFrame>(object))
+            track.on_frame(*frame);
+        else if (const auto observation =
+                     std::dynamic_pointer_cast<mrpt::obs::CObservation>(object))
             track.on_observation(observation);
-        } else {
-            if (actions) track.on_action(*actions);
-            if (frame) track.on_frame(*frame);
-        }
     }
-}
-
-// MRPT exceptions nest every enclosing object's message and a stack trace; the user gets the
-// innermost message, on one line, with bytes of a corrupt file made printable.
-std::string innermost_message(const std::string& text) {
-    const std::size_t at = text.rfind("Message:");
-    if (at == std::string::npos) return text.substr(0, text.find('\n'));
-    const std::size_t start = text.find_first_not_of(' ', at + 8);
-    if (start == std::string::npos) return {};
-    std::string line = text.substr(start, text.find('\n', start) - start);
-    for (char& c : line)
-        if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) c = '?';
-    return line;
 }
 
 ScanLog read_mrpt(const std::string& bytes, const std::string& qualified_class,
@@ -170,22 +273,20 @@ ScanLog read_mrpt(const std::string& bytes, const std::string& qualified_class,
     const std::string first_class = qualified_class.substr(qualified_class.rfind(':') + 1);
     const bool simplemap = first_class == "CSimpleMap" || first_class == "CSensFrameProbSequence";
     log.format = simplemap ? "mrpt-simplemap" : "mrpt-rawlog";
-    mrpt::io::CMemoryStream memory;
-    memory.assignMemoryNotOwn(bytes.data(), bytes.size());
-    auto archive = mrpt::serialization::archiveFrom(memory);
+    ObjectReader reader(bytes, path);
     ScanCollector scans(log, options);
     try {
         if (simplemap)
-            read_simplemap(archive, scans);
+            read_simplemap(reader, scans);
         else if (first_class == "CRawlog")
-            read_rawlog_object(archive, scans);
+            read_rawlog_object(reader, scans);
         else
-            read_rawlog_stream(archive, scans);
-    } catch (const std::bad_alloc&) {
-        throw InputError::at(path, "corrupt MRPT archive (implausible sizes)");
+            read_rawlog_stream(reader, scans);
+    } catch (const InputError&) {
+        throw;
     } catch (const std::exception& e) {
-        throw InputError::at(path,
-                             "corrupt or truncated MRPT archive: " + innermost_message(e.what()));
+        // Objects that deserialised but cannot be used (e.g. an action MRPT cannot evaluate).
+        throw InputError::at(path, "corrupt MRPT archive: " + innermost_message(e.what()));
     }
     if (log.scans.empty())
         throw InputError::at(path,
