@@ -7,14 +7,15 @@
 //
 // What is compared, and why:
 //  - the .ini and the file take options without data; the CLI also learns, so it may refuse an
-//    accepted set for the data's sake: a size larger than the log's samples or a grid too
-//    fine for how far the data lie from its origin (learn() throws an OptionError for "size",
-//    "resolution" or "origin"; the CLI exits 2 naming that flag), or a max_range that leaves no
+//    accepted set for the data's sake: a size larger than the log's samples, a grid too
+//    fine for how far the data lie from its origin or one beyond the memory budget (learn()
+//    throws an OptionError for "size", "resolution", "origin" or "memory_budget_mb"; the CLI
+//    exits 2 naming that flag), or a max_range that leaves no
 //    sample (exit 1, "no samples"). Those outcomes are predicted by running learn() (and the
 //    projection) in-process with the options the .ini gave, and the CLI must match them.
 //  - now and then a set holds a key none of them knows (radiuss), which each names first.
-//  - threads is not recorded in files, so the file is compared with the .ini loaded without
-//    threads.
+//  - threads and memory_budget_mb are not recorded in files, so the file is compared with the
+//    .ini loaded without them.
 //  - values hold no blanks and none of the characters an .ini treats specially (; # $ @ //),
 //    since an .ini cannot carry them as they are; everything else is passed byte for byte.
 //  - for sets that run simulated annealing, an sa_iterations the options would accept is
@@ -156,6 +157,10 @@ const std::map<std::string, std::vector<std::string>>& candidates() {
           "99999999999999999999999", "-1", "1e3", "4.0", "x", ""}},
         // [0, 1024], whole
         {"threads", {"0", "1", "2", "1024", "1025", "-1", "18446744073709551616", "two", ""}},
+        // [1, 2^20] MiB, whole; 1 MiB is too little for some grids over the log
+        {"memory_budget_mb",
+         {"4096", "64", "100000", "1", "1048576", "0", "1048577", "-1", "18446744073709551616",
+          "1.5", "x", ""}},
     };
     return table;
 }
@@ -433,9 +438,10 @@ TEST(OptionAgreement, FlagsIniAndFilesAcceptAndRefuseAlike) {
 
         c.ini = load_ini(c.set);
         ASSERT_NE(c.ini.refused, std::optional<std::string>("?")) << c.ini.message;
-        OptionSet recorded_set;  // threads is not recorded in files
+        OptionSet recorded_set;  // threads and memory_budget_mb are not recorded in files
         for (const auto& pair : c.set)
-            if (pair.first != "threads") recorded_set.push_back(pair);
+            if (pair.first != "threads" && pair.first != "memory_budget_mb")
+                recorded_set.push_back(pair);
         const Outcome ini_recorded =
             recorded_set.size() == c.set.size() ? c.ini : load_ini(recorded_set);
         const Outcome file = load_file(recorded_set);

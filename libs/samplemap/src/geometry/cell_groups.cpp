@@ -16,9 +16,21 @@ namespace {
 constexpr double kDenseCellsPerSample = 8.0;
 constexpr double kDenseCellsFloor = 1 << 20;
 
+bool dense(std::size_t n, double cells) {
+    return cells <= std::max(kDenseCellsFloor, kDenseCellsPerSample * static_cast<double>(n));
+}
+
 }  // namespace
 
-CellGroups group_by_cell(const std::vector<Eigen::Vector2d>& points, const GridFrame& frame) {
+double group_by_cell_bytes(std::size_t n, double cells) {
+    const double per_point = sizeof(std::uint64_t) + sizeof(SampleIndex) + sizeof(Eigen::Vector2i) +
+                             sizeof(std::uint32_t);
+    const double table = dense(n, cells) ? 2 * sizeof(std::uint32_t) * (cells + 1) : 0.0;
+    return per_point * static_cast<double>(n) + table;
+}
+
+CellGroups group_by_cell(const std::vector<Eigen::Vector2d>& points, const GridFrame& frame,
+                         const MemoryBudget& memory) {
     if (!(frame.resolution > 0)) throw std::invalid_argument("grid resolution must be positive");
     CellGroups groups;
     groups.offsets.push_back(0);
@@ -33,12 +45,14 @@ CellGroups group_by_cell(const std::vector<Eigen::Vector2d>& points, const GridF
 
     const CellRange range = CellRange::spanning(lo_cell.cast<int>(), hi_cell.cast<int>());
     const std::size_t n = points.size();
+    const double cell_count = static_cast<double>(range.size());
+    memory.require(group_by_cell_bytes(n, cell_count),
+                   "the cell grid of " + std::to_string(n) + " samples");
     std::vector<std::uint64_t> keys(n);
     for (std::size_t i = 0; i < n; ++i)
         keys[i] = range.key(frame.cell_of(points[i]));
 
-    const double cell_count = static_cast<double>(range.size());
-    if (cell_count <= std::max(kDenseCellsFloor, kDenseCellsPerSample * static_cast<double>(n))) {
+    if (dense(n, cell_count)) {
         groups.members = BucketTable::by_key(keys, range.size()).items;
     } else {
         groups.members.resize(n);

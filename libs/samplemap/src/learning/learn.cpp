@@ -25,6 +25,7 @@ ReduceOptions reduce_options(const LearningOptions& o, const ProjectionOptions& 
     r.threshold = o.threshold;
     r.seed = o.seed;
     r.ranges = ranges;
+    r.memory = MemoryBudget::mebibytes(o.memory_budget_mb);
     return r;
 }
 
@@ -94,6 +95,8 @@ LearnedMap learn(const ScanLog& log, const LearningOptions& options,
         Reduction reduction;
         try {
             reduction = reduce(log, out.samples, r);
+        } catch (const MemoryBudgetError& e) {
+            throw OptionError("memory_budget_mb", std::string(e.what()) + "; raise it");
         } catch (const std::invalid_argument& e) {
             // gbs and ogs number their cells from the origin in 32-bit integers: an origin far
             // from the data, or a fine resolution, runs out of them. That is the options' fault

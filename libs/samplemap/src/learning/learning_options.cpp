@@ -77,29 +77,30 @@ Entry real(const char* key, Member member, Limits limits, const char* help, doub
 
 template <class T>
 Entry whole(const char* key, T LearningOptions::*member, std::uint64_t hi, const char* help,
-            std::uint64_t fallback) {
+            std::uint64_t fallback, std::uint64_t lo = 0) {
+    const std::string range = "from " + std::to_string(lo) + " to " + std::to_string(hi);
     Entry e;
     e.info = {key, "", "N",
-              std::string(help) + " (default " + std::to_string(fallback) + "; from 0 to " +
-                  std::to_string(hi) + ")",
+              std::string(help) + " (default " + std::to_string(fallback) + "; " + range + ")",
               true};
-    e.parse = [member, hi](LearningOptions& o, const std::string& text) {
+    e.parse = [member, hi, range](LearningOptions& o, const std::string& text) {
         const auto v = parse_whole(text);
         if (!v) throw BadText{"expected a whole number, got " + quoted_excerpt(text)};
         // Range is checked here as well as in problem(): a value must fit its type to be kept.
-        if (*v > hi) throw BadText{"must lie from 0 to " + std::to_string(hi)};
+        if (*v > hi) throw BadText{"must lie " + range};
         o.*member = static_cast<T>(*v);
     };
     e.format = [member](const LearningOptions& o) {
         return std::to_string(static_cast<std::uint64_t>(o.*member));
     };
-    e.problem = [member, hi](const LearningOptions& o) {
+    e.problem = [member, lo, hi, range](const LearningOptions& o) {
         const auto v = o.*member;
         bool negative = false;
         if constexpr (std::is_signed_v<T>) negative = v < 0;
-        return !negative && static_cast<std::uint64_t>(v) <= hi
+        return !negative && static_cast<std::uint64_t>(v) >= lo &&
+                       static_cast<std::uint64_t>(v) <= hi
                    ? std::string()
-                   : "must lie from 0 to " + std::to_string(hi);
+                   : "must lie " + range;
     };
     return e;
 }
@@ -252,6 +253,14 @@ const std::vector<Entry>& entries() {
                               "threads; 0 = all; results do not depend on it", 0);
         threads.info.recorded = false;
         t.push_back(threads);
+        Entry budget =
+            whole("memory_budget_mb", &LearningOptions::memory_budget_mb, std::uint64_t{1} << 20,
+                  "MiB the reducers' cell grids may take (beyond it ogs' cell bitmap and "
+                  "CSampleBasedMap's likelihood lattice are left out); a learning that needs "
+                  "more is refused; results do not depend on it",
+                  d.memory_budget_mb, 1);
+        budget.info.recorded = false;
+        t.push_back(budget);
         return t;
     }();
     return table;

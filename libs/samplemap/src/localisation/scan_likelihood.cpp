@@ -30,7 +30,7 @@ std::string ScanLikelihoodOptions::problem() const {
 }
 
 ScanLikelihood::ScanLikelihood(const std::vector<Eigen::Vector2d>& map_points,
-                               const ScanLikelihoodOptions& options)
+                               const ScanLikelihoodOptions& options, const MemoryBudget& memory)
     : options_(checked(options)), grid_(map_points, options.cutoff * options.sigma) {
     if (map_points.empty()) return;
     const double margin = options.cutoff * options.sigma;
@@ -45,16 +45,19 @@ ScanLikelihood::ScanLikelihood(const std::vector<Eigen::Vector2d>& map_points,
         2 * M_PI * options.sigma * options.sigma * (1 - exp_cut_ * (1 + cut_ + cut_ * cut_ / 2));
     component_scale_ = (1 - options.outlier_weight) / (k * kernel_mass);
     outlier_density_ = options.outlier_weight / area_;
-    if (options.lattice_step > 0) build_lattice(map_points, lo, hi);
+    if (options.lattice_step > 0) build_lattice(map_points, lo, hi, memory);
 }
 
 void ScanLikelihood::build_lattice(const std::vector<Eigen::Vector2d>& map_points,
-                                   const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+                                   const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
+                                   const MemoryBudget& memory) {
     const double step = options_.lattice_step * options_.sigma;
     const double nodes_x = std::floor((hi.x() - lo.x()) / step) + 2;  // in double: no overflow
     const double nodes_y = std::floor((hi.y() - lo.y()) / step) + 2;
     const double tiles = std::ceil(nodes_x / kTile) * std::ceil(nodes_y / kTile);
-    if (!(tiles <= static_cast<double>(kMaxLatticeTiles))) return;  // evaluate exactly
+    const double index_bytes = sizeof(std::uint32_t) * tiles;
+    if (!(tiles <= static_cast<double>(kMaxLatticeTiles)) || !memory.allows(index_bytes))
+        return;  // evaluate exactly
     lattice_step_ = step;
     lattice_origin_ = lo;
     nx_ = static_cast<int>(nodes_x);
@@ -82,11 +85,14 @@ void ScanLikelihood::build_lattice(const std::vector<Eigen::Vector2d>& map_point
             tile_offset_[t] = static_cast<std::uint32_t>(stored.size());
             stored.push_back(t);
         }
-    if (stored.size() * kTile * kTile > kMaxLatticeNodes) {  // evaluate exactly
+    const std::size_t nodes = stored.size() * kTile * kTile;
+    if (nodes > kMaxLatticeNodes ||
+        !memory.allows(index_bytes + sizeof(float) * static_cast<double>(nodes))) {
+        // evaluate exactly
         tile_offset_.clear();
         return;
     }
-    lattice_.resize(stored.size() * kTile * kTile);
+    lattice_.resize(nodes);
 #pragma omp parallel for schedule(dynamic) num_threads(thread_count(options_.threads))
     for (std::size_t n = 0; n < stored.size(); ++n) {
         const int ti = static_cast<int>(stored[n] % tiles_x_) * kTile;

@@ -216,7 +216,8 @@ const ScanLikelihood& CSampleBasedMap::likelihoodModel() const {
     std::lock_guard<std::mutex> lock(m_derived->mutex);
     Derived& d = *m_derived;
     if (!d.likelihood || !(d.likelihoodFor == likelihoodOptions)) {
-        d.likelihood.emplace(m_points, likelihoodOptions.mixture);
+        d.likelihood.emplace(m_points, likelihoodOptions.mixture,
+                             MemoryBudget::mebibytes(learningOptions.memory_budget_mb));
         d.likelihoodFor = likelihoodOptions;
     }
     return *d.likelihood;

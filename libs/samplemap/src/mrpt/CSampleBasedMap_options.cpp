@@ -111,9 +111,8 @@ void CSampleBasedMap::TLearningOptions::loadFromConfigFile(
 
 void CSampleBasedMap::TLearningOptions::saveToConfigFile(mrpt::config::CConfigFileBase& target,
                                                          const std::string& section) const {
-    for (const auto& [key, text] : recorded_learning_options(*this))
-        target.write(section, key, text);
-    target.write(section, "threads", learning_option_text(*this, "threads"));
+    for (const LearningOptionKey& k : learning_option_keys())
+        target.write(section, k.key, learning_option_text(*this, k.key));
 }
 
 void CSampleBasedMap::TLikelihoodOptions::loadFromConfigFile(

@@ -16,8 +16,9 @@ Model cell_representatives(const std::vector<Eigen::Vector2d>& points, const Cel
     return model;
 }
 
-Model grid_sampling(const std::vector<Eigen::Vector2d>& points, const GridFrame& frame) {
-    const CellGroups groups = group_by_cell(points, frame);
+Model grid_sampling(const std::vector<Eigen::Vector2d>& points, const GridFrame& frame,
+                    const MemoryBudget& memory) {
+    const CellGroups groups = group_by_cell(points, frame, memory);
     std::vector<std::size_t> all(groups.size());
     std::iota(all.begin(), all.end(), 0);
     return cell_representatives(points, groups, all);

@@ -21,7 +21,7 @@ constexpr std::uint32_t kUnassigned = std::numeric_limits<std::uint32_t>::max();
 // (no per-sample bookkeeping, whose scattered accesses cost more than the distances).
 class LiveGrid {
   public:
-    LiveGrid(const std::vector<Eigen::Vector2d>& points, double cell) {
+    LiveGrid(const std::vector<Eigen::Vector2d>& points, double cell, const MemoryBudget& memory) {
         const BoundingBox box = bounding_box(points);
         const Eigen::Vector2d extent = box.hi - box.lo;
         // Never more cells than ~4 per sample: a tiny radius over a large extent gets coarser
@@ -33,6 +33,13 @@ class LiveGrid {
                          static_cast<int>(CellGrid::cells_along(extent.y(), cell)));
         bx_ = (grid_.nx() + kBlock - 1) / kBlock;
         by_ = (grid_.ny() + kBlock - 1) / kBlock;
+        // Per sample: its slot, its coordinates, its cell key while bucketing, its cluster and
+        // at most one seed; per cell: its start and live count; per block: its live count.
+        const double per_sample = 4 * sizeof(std::uint32_t) + sizeof(Eigen::Vector2d);
+        memory.require(per_sample * n +
+                           2 * sizeof(std::uint32_t) * static_cast<double>(grid_.cell_count()) +
+                           sizeof(std::uint32_t) * static_cast<double>(bx_) * by_,
+                       "the cell grid of " + std::to_string(points.size()) + " samples");
 
         BucketTable table = BucketTable::of_points(grid_, points);
         start_ = std::move(table.start);
@@ -166,7 +173,7 @@ IncrementalClusteringResult incremental_clustering(const std::vector<Eigen::Vect
 
     // Cells of 2·r_max: fewest instructions in callgrind on the Radish logs (1.5–3 are within
     // a few per cent).
-    LiveGrid grid(points, 2.0 * options.max_radius);
+    LiveGrid grid(points, 2.0 * options.max_radius, options.memory);
     SampleIndex seed = options.first >= 0
                            ? static_cast<SampleIndex>(options.first)
                            : static_cast<SampleIndex>(std::mt19937_64(options.seed)() % n);

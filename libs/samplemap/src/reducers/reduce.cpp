@@ -24,7 +24,7 @@ Model run_with_parameter(const ScanLog& log, const SampleSet& samples, const Red
         case ReduceMethod::GridSampling: {
             GridFrame frame = o.frame;
             frame.resolution = parameter;
-            return grid_sampling(samples.points, frame);
+            return grid_sampling(samples.points, frame, o.memory);
         }
         case ReduceMethod::OccupancyGridSampling: {
             OccupancyGridSamplingOptions ogs;
@@ -32,12 +32,14 @@ Model run_with_parameter(const ScanLog& log, const SampleSet& samples, const Red
             ogs.frame.resolution = parameter;
             ogs.threshold = o.threshold;
             ogs.ranges = o.ranges;
+            ogs.memory = o.memory;
             return occupancy_grid_sampling(log, samples, ogs);
         }
         case ReduceMethod::IncrementalClustering: {
             IncrementalClusteringOptions ic;
             ic.max_radius = parameter;
             ic.seed = o.seed;
+            ic.memory = o.memory;
             return incremental_clustering(samples.points, ic).seeds;
         }
         case ReduceMethod::FarthestPoint:

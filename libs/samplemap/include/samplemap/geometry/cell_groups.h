@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "samplemap/geometry/memory_budget.h"
 #include "samplemap/types.h"
 
 namespace samplemap {
@@ -29,8 +30,15 @@ struct CellGroups {
 };
 
 /// Throws std::invalid_argument for a non-positive resolution or one so fine for the data's
-/// extent that cell indices would overflow.
-CellGroups group_by_cell(const std::vector<Eigen::Vector2d>& points, const GridFrame& frame);
+/// extent that cell indices would overflow, and MemoryBudgetError when the working memory
+/// (group_by_cell_bytes) exceeds `memory`.
+CellGroups group_by_cell(const std::vector<Eigen::Vector2d>& points, const GridFrame& frame,
+                         const MemoryBudget& memory = {});
+
+/// The bytes group_by_cell() holds at its peak for n points whose bounding box spans `cells`
+/// cells: 24 per point (cell keys, the order, the groups), and a counting table over the box
+/// when it is dense enough for one.
+double group_by_cell_bytes(std::size_t n, double cells);
 
 /// The member closest to the members' centre of mass (Eq. 3.1); the lowest index on ties.
 SampleIndex nearest_to_centroid(const std::vector<Eigen::Vector2d>& points,

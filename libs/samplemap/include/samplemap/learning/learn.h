@@ -63,7 +63,8 @@ const char* size_parameter_name(const std::optional<ReduceMethod>& reducer);
 /// Learns a map from `log` with `options` (checked by validate()). Data without samples gives
 /// an empty map. Throws OptionError for a size larger than the data and for a grid (gbs, ogs)
 /// whose cells, counted from the origin, would be too many for the data's extent (the key named
-/// is origin when one is set, else resolution), and std::invalid_argument
+/// is origin when one is set, else resolution), for a reducer's grid beyond the memory budget
+/// (memory_budget_mb), and std::invalid_argument
 /// when the data cannot be reduced (e.g. non-finite samples). The same log, options and seed
 /// give the same map bit for bit, for any thread count (sa_seconds aside).
 LearnedMap learn(const ScanLog& log, const LearningOptions& options,

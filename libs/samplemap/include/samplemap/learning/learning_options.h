@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "samplemap/geometry/memory_budget.h"
 #include "samplemap/optimisers/optimise.h"
 #include "samplemap/reducers/reduce.h"
 
@@ -60,6 +61,9 @@ struct LearningOptions {
     /// Threads for the reducers' and optimisers' parallel parts; 0 = all. Results do not depend
     /// on it, so it is never recorded in a map file.
     int threads = 0;
+    /// The memory budget (geometry/memory_budget.h) of the reducers' grids, MiB. Like threads,
+    /// not recorded: a map is the same under any budget that lets it be learned.
+    std::uint64_t memory_budget_mb = MemoryBudget::kDefaultMiB;
 };
 
 /// One option key: how it is written and what it means.
@@ -68,7 +72,7 @@ struct LearningOptionKey {
     std::string alias;  ///< another flag name the app accepts (historic), or empty
     std::string value;  ///< placeholder for help texts, e.g. "M"
     std::string help;   ///< one line: meaning, default and limits
-    bool recorded;      ///< written into .samplemap files (threads is not)
+    bool recorded;      ///< written into .samplemap files (threads and memory_budget_mb are not)
 };
 
 /// Every key, in the order help texts list them.

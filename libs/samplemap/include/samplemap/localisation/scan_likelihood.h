@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "samplemap/geometry/memory_budget.h"
 #include "samplemap/geometry/point_grid.h"
 #include "samplemap/types.h"
 
@@ -59,10 +60,11 @@ class ScanLikelihood {
 
     /// Throws std::invalid_argument when options.problem() is not empty. A lattice that would
     /// need more than kMaxLatticeTiles tiles over the bounding box (a stray point kilometres
-    /// away) or more than kMaxLatticeNodes stored nodes is not built: such a map is evaluated
-    /// exactly instead, never on a coarser lattice.
+    /// away), more than kMaxLatticeNodes stored nodes, or more bytes than `memory` allows is
+    /// not built: such a map is evaluated exactly instead (what the lattice approximates),
+    /// never on a coarser lattice.
     ScanLikelihood(const std::vector<Eigen::Vector2d>& map_points,
-                   const ScanLikelihoodOptions& options);
+                   const ScanLikelihoodOptions& options, const MemoryBudget& memory = {});
 
     /// Σ_j ln p(robot_pose ⊕ z_j) over the end-points z_j, given in the robot's frame.
     /// An empty map carries no information and gives 0.
@@ -106,7 +108,7 @@ class ScanLikelihood {
     double lattice_step_ = 0.0;
     int nx_ = 0, ny_ = 0, tiles_x_ = 0;
     void build_lattice(const std::vector<Eigen::Vector2d>& map_points, const Eigen::Vector2d& lo,
-                       const Eigen::Vector2d& hi);
+                       const Eigen::Vector2d& hi, const MemoryBudget& memory);
     double node(int i, int j) const;
 };
 

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "samplemap/geometry/memory_budget.h"
 #include "samplemap/types.h"
 
 namespace samplemap {
@@ -13,6 +14,7 @@ struct IncrementalClusteringOptions {
     /// The first seed; when absent, one drawn uniformly with `seed` (Alg. 3.3, line 2).
     std::int64_t first = -1;
     std::uint64_t seed = 0;
+    MemoryBudget memory;  ///< for the bucket grid
 };
 
 struct IncrementalClusteringResult {
@@ -24,7 +26,7 @@ struct IncrementalClusteringResult {
 /// the unassigned sample nearest the previous seed (the lowest index among equally near ones),
 /// until every sample is assigned. A bucket grid of side 2·r_max with a coarser level of blocks
 /// keeps both searches local. Throws std::invalid_argument for a non-positive radius or an
-/// out-of-range first seed.
+/// out-of-range first seed, MemoryBudgetError when the grid exceeds options.memory.
 IncrementalClusteringResult incremental_clustering(const std::vector<Eigen::Vector2d>& points,
                                                    const IncrementalClusteringOptions& options);
 

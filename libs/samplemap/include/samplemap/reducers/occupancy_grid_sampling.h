@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "samplemap/geometry/cell_groups.h"
+#include "samplemap/geometry/memory_budget.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/types.h"
 
@@ -13,6 +14,7 @@ struct OccupancyGridSamplingOptions {
     GridFrame frame;
     double threshold = 0.5;    ///< ψ: cells with p = hits / (hits + misses) >= ψ are kept
     ProjectionOptions ranges;  ///< the range filter the samples were projected with
+    MemoryBudget memory;       ///< for the cell grid, the tallies and the cell bitmap
 };
 
 /// Counting-model tallies for a set of cells.
@@ -24,9 +26,12 @@ struct CellCounts {
 /// the cell of its end-point a hit. A beam longer than ranges.max_range, or with no return,
 /// adds misses along its first max_range metres and no hit; beams of at most min_range add
 /// nothing. Only the given cells are tallied (in the given order), which keeps memory at
-/// O(cells) plus one bit per cell of their bounding box, whatever the resolution.
+/// O(cells) plus one bit per cell of their bounding box, whatever the resolution (the bitmap is
+/// left out when `memory` cannot hold it on top of `bytes_held`, the caller's own). Throws
+/// MemoryBudgetError when the tallies themselves exceed it.
 CellCounts count_hits_and_misses(const ScanLog& log, const std::vector<Eigen::Vector2i>& cells,
-                                 const GridFrame& frame, const ProjectionOptions& ranges);
+                                 const GridFrame& frame, const ProjectionOptions& ranges,
+                                 const MemoryBudget& memory = {}, double bytes_held = 0.0);
 
 /// Alg. 3.2: among the cells holding samples, those whose occupancy p (Eq. 3.2) reaches the
 /// threshold give their sample nearest the centre of mass, as in grid sampling. `samples`

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "samplemap/geometry/cell_groups.h"
+#include "samplemap/geometry/memory_budget.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/reducers/size_targeting.h"
 #include "samplemap/types.h"
@@ -31,6 +32,7 @@ struct ReduceOptions {
     double threshold = 0.5;    ///< ogs: ψ
     std::uint64_t seed = 0;    ///< ic, fps: chooses the first sample
     ProjectionOptions ranges;  ///< ogs: the range filter the samples were made with
+    MemoryBudget memory;       ///< gbs, ogs, ic: for their cell grids
     /// The wanted number of samples: fps takes it directly (and needs it); gbs, ogs and ic
     /// search their resolution or radius for it.
     std::optional<std::size_t> size;
@@ -46,7 +48,8 @@ struct Reduction {
 };
 
 /// Runs the chosen reducer on `samples` (= project(log, options.ranges)); `log` is only read
-/// by occupancy grid sampling. Throws std::invalid_argument for impossible options.
+/// by occupancy grid sampling. Throws std::invalid_argument for impossible options and
+/// MemoryBudgetError for a grid beyond options.memory.
 Reduction reduce(const ScanLog& log, const SampleSet& samples, const ReduceOptions& options);
 
 }  // namespace samplemap
