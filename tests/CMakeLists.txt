@@ -91,6 +91,37 @@ add_test(NAME PfLocalization.LoadedMapWithoutMapFile
 set_tests_properties(PfLocalization.LoadedMapWithoutMapFile PROPERTIES SKIP_RETURN_CODE 77
                      TIMEOUT 600)
 
+# A CSampleBasedMap that cannot be used never aborts (an exception in one of pf-localization's
+# threads) or hangs it: a learning refused by the memory budget leaves the map empty and runs
+# on with one line; a map_file with a NaN pose ends the run with one line.
+set(pf_program)
+if(SAMPLEMAP_PF_LOCALIZATION)
+  set(pf_program --pf-localization ${SAMPLEMAP_PF_LOCALIZATION})
+endif()
+add_test(NAME PfLocalization.RefusedLearningSaysSoInOneLine
+         COMMAND ${pf_dir}/run_pf_localization.sh --map ${pf_dir}/memory_budget_refusal.ini
+                 --preload $<TARGET_FILE:samplemap::samplemap>
+                 --work-dir ${CMAKE_CURRENT_BINARY_DIR}/pf_localization/budget_refusal
+                 --expect-error "CSampleBasedMap: cannot learn the map, it stays empty: memory_budget_mb: "
+                 ${pf_program})
+set_tests_properties(PfLocalization.RefusedLearningSaysSoInOneLine PROPERTIES
+                     SKIP_RETURN_CODE 77 TIMEOUT 600)
+add_executable(non_finite_pose_simplemap pf_localization/non_finite_pose_simplemap.cpp)
+target_link_libraries(non_finite_pose_simplemap PRIVATE mrpt::obs)
+samplemap_warnings(non_finite_pose_simplemap)
+set(nan_map ${CMAKE_CURRENT_BINARY_DIR}/pf_localization/nan-pose.simplemap)
+add_test(NAME PfLocalization.NonFiniteMapFileSaysSoInOneLine
+         COMMAND sh -c "[ -f \"$1\" ] || { echo \"SKIPPED: $1 not found\"; exit 77; }; mkdir -p \"$(dirname \"$2\")\" && \"$0\" \"$1\" \"$2\" && shift 2 && exec \"$@\""
+                 $<TARGET_FILE:non_finite_pose_simplemap>
+                 /usr/share/mrpt/datasets/localization_demo.simplemap.gz ${nan_map}
+                 ${pf_dir}/run_pf_localization.sh --map ${pf_dir}/sample_based_map.ini
+                 --map-file ${nan_map} --preload $<TARGET_FILE:samplemap::samplemap>
+                 --work-dir ${CMAKE_CURRENT_BINARY_DIR}/pf_localization/nan_pose
+                 --expect-error "CSampleBasedMap: cannot insert scan 1: robot pose is not finite"
+                 ${pf_program})
+set_tests_properties(PfLocalization.NonFiniteMapFileSaysSoInOneLine PROPERTIES
+                     SKIP_RETURN_CODE 77 TIMEOUT 600)
+
 # rawlog-edit -p loads the plugin, which registers the class its .samplemap archives hold.
 add_test(NAME RawlogEdit.PluginReadsMaps
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rawlog_edit/plugin_reads_maps.sh

@@ -3,16 +3,18 @@
 # reports the final pose estimate and how tightly the particles gather around it.
 #
 #   run_pf_localization.sh --map BLOCK.ini | --config FULL.ini  --work-dir DIR [--preload LIB.so]
-#                          [--data-dir DIR] [--pf-localization EXE] [--map-file none]
+#                          [--data-dir DIR] [--pf-localization EXE] [--map-file none|FILE]
 #                          [--max-spread-xy M]
 #                          [--max-spread-phi DEG] [--expect "X Y PHI_DEG" [--tolerance "M DEG"]]
+#                          [--expect-error TEXT]
 #
 # BLOCK.ini holds the [MetricMap] sections (points_map.ini, sample_based_map.ini); it is appended
 # to localization_demo.ini, whose @...@ paths are filled in here. FULL.ini is a complete
 # configuration used as it is (share/samplemap/pf-localization-demo.ini), run inside DIR. DIR is emptied first and then
 # holds config.ini, pf-localization.log and result.txt (one line: x y phi_deg spread_xy
 # spread_phi_deg particles seconds). --map-file none leaves map_file= of localization_demo.ini
-# empty, so pf-localization fills no map from the demo's simplemap. LIB.so is loaded into pf-localization with LD_PRELOAD,
+# empty, so pf-localization fills no map from the demo's simplemap; --map-file FILE gives it
+# FILE instead of the demo's simplemap. LIB.so is loaded into pf-localization with LD_PRELOAD,
 # which has no plugin option of its own.
 #
 # The data are found at run time: --data-dir, else $MRPT_DATASETS_DIR, else Debian's
@@ -24,12 +26,16 @@
 # spread_xy = sqrt(var x + var y) in m, spread_phi = the weighted deviation of the heading from
 # the mean heading, in degrees. Converged means both are within the limits (0.25 m, 5 degrees).
 # --expect also requires the final pose within --tolerance (default 0.3 m, 5 degrees) of X Y PHI.
+# --expect-error is for maps that cannot be used: the run must end by itself (any exit status,
+# but neither a signal such as SIGABRT nor the 300 s timeout), and its output must hold TEXT
+# on exactly one line and no "terminate called"; convergence is not asked for.
 # Exit status: 0 converged (and as expected), 1 otherwise or the run failed, 77 skipped.
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
 map_block="" full_config="" work_dir="" preload="" data_dir="${MRPT_DATASETS_DIR:-/usr/share/mrpt/datasets}"
 pf_exe="${PF_LOCALIZATION:-}" map_file_choice="" max_spread_xy=0.25 max_spread_phi=5 expect="" tolerance="0.3 5"
+expect_error=""
 
 # shellcheck source=script_support.sh
 source "$here/script_support.sh"
@@ -42,11 +48,12 @@ while (($#)); do
     --preload) preload=$2 ;;
     --data-dir) data_dir=$2 ;;
     --pf-localization) pf_exe=$2 ;;
-    --map-file) [[ $2 == none ]] || usage; map_file_choice=$2 ;;
+    --map-file) map_file_choice=$2 ;;
     --max-spread-xy) max_spread_xy=$2 ;;
     --max-spread-phi) max_spread_phi=$2 ;;
     --expect) expect=$2 ;;
     --tolerance) tolerance=$2 ;;
+    --expect-error) expect_error=$2 ;;
     *) usage ;;
     esac
     shift 2
@@ -62,10 +69,12 @@ if [[ -z $pf_exe ]]; then
 fi
 [[ -x $pf_exe ]] || skip "pf-localization '$pf_exe' is not an executable"
 map_file="$data_dir/localization_demo.simplemap.gz"
+[[ -z $map_file_choice || $map_file_choice == none ]] || map_file=$map_file_choice
 rawlog_file="$data_dir/localization_demo.rawlog"
 for f in "$map_file" "$rawlog_file"; do
     [[ -f $f ]] || skip "$f not found (Debian package mrpt-common, or set MRPT_DATASETS_DIR)"
 done
+map_file=$(cd "$(dirname "$map_file")" && pwd)/$(basename "$map_file")  # pf-localization runs in DIR
 if [[ -n $preload ]]; then
     [[ -f $preload ]] || fail "library to preload '$preload' not found"
     # LD_PRELOAD splits its value at spaces and colons.
@@ -105,6 +114,18 @@ rc=0
     exec timeout 300 "$pf_exe" "$config" </dev/null
 ) >"$log" 2>&1 || rc=$?
 seconds=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f", b - a }')
+if [[ -n $expect_error ]]; then
+    ((rc != 124)) || fail "pf-localization did not end within 300 s (log: $log)"
+    # A shell reports a program ended by signal N as status 128 + N; pf-localization's own
+    # error exit is 255.
+    ((rc <= 128 || rc == 255)) || fail "pf-localization ended by signal $((rc - 128)) (log: $log)"
+    ! grep -q 'terminate called' "$log" || fail "an exception escaped into a thread (log: $log)"
+    lines=$(grep -cF -- "$expect_error" "$log" || true)
+    ((lines == 1)) || fail "'$expect_error' is on $lines lines, not one (log: $log)"
+    echo "pf-localization ended with status $rc after ${seconds} s, saying:"
+    grep -F -- "$expect_error" "$log"
+    exit 0
+fi
 if ((rc != 0)); then
     tail -n 20 "$log" >&2
     fail "pf-localization exited with status $rc after ${seconds} s (log: $log)"
