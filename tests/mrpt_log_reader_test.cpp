@@ -118,6 +118,10 @@ void expect_cuts_refused(const std::string& bytes, std::size_t stride) {
             ++refused;
             // A cut inside the first object's header leaves no recognisable archive.
             if (cut < 64) continue;
+            // A simplemap or rawlog object cut short of what its entries need is refused on
+            // its count, before any entry is read.
+            const std::string by_count = "cut.rawlog: truncated or corrupt MRPT archive: the ";
+            if (object == 1 && std::string(e.what()).rfind(by_count, 0) == 0) continue;
             EXPECT_EQ(std::string(e.what()),
                       "cut.rawlog: truncated MRPT archive: object " + std::to_string(object) +
                           " (from byte " + std::to_string(from) +
@@ -247,6 +251,67 @@ TEST(MrptLogReader, CutsOfGzippedArchivesAreRefused) {
             }
         }
     }
+}
+
+// Where a CSimpleMap's or CRawlog's entry count lies: after the class name and the version
+// (1 byte, or 4 in files from before MRPT 0.5).
+std::size_t entry_count_offset(const std::string& bytes) {
+    const auto head = static_cast<unsigned char>(bytes[0]);
+    if (head & 0x80) return 1 + (head & 0x7f) + 1;
+    return 4 + static_cast<unsigned char>(bytes[0]) + 4;  // names are shorter than 256 bytes
+}
+
+std::uint32_t le32(const std::string& bytes, std::size_t at) {
+    std::uint32_t v = 0;
+    for (int i = 3; i >= 0; --i)
+        v = v << 8 | static_cast<unsigned char>(bytes[at + static_cast<std::size_t>(i)]);
+    return v;
+}
+
+void set_le32(std::string& bytes, std::size_t at, std::uint32_t v) {
+    for (std::size_t i = 0; i < 4; ++i)
+        bytes[at + i] = static_cast<char>(v >> (8 * i) & 0xff);
+}
+
+// MRPT makes room for all of a simplemap's or rawlog object's entries before it reads one, so
+// a corrupt count made it allocate (and fill) gigabytes, 21 GB for a 4 KB file the fuzzer
+// found. A count the rest of the file cannot hold is refused first: one just beyond what fits
+// (which MRPT alone would refuse later, as a cut file, after a small allocation), then 2^32 - 1.
+void expect_count_refused(std::string bytes, std::uint32_t count, const std::string& what) {
+    const std::size_t at = entry_count_offset(bytes);
+    ASSERT_EQ(le32(bytes, at), count) << "not the entry count";
+    const std::size_t after = bytes.size() - at - 4;
+    const std::uint32_t objects = what == "CSimpleMap" ? 2 : 1;
+    for (const std::uint64_t claimed : {after / (4 * objects) + 1, std::uint64_t{0xffffffff}}) {
+        set_le32(bytes, at, static_cast<std::uint32_t>(claimed));
+        ReadOptions accept;
+        accept.accept_odometry = true;
+        try {
+            parse_log(bytes, "count", accept);
+            ADD_FAILURE() << claimed << " entries accepted";
+        } catch (const samplemap::InputError& e) {
+            ASSERT_EQ(std::string(e.what()),
+                      "count: truncated or corrupt MRPT archive: the " + what + " claims " +
+                          std::to_string(claimed) + " entries, more than the " +
+                          std::to_string(after) + " bytes after its header can hold");
+        }
+    }
+}
+
+TEST(MrptLogReader, AnEntryCountTheFileCannotHoldIsRefused) {
+    SAMPLEMAP_REQUIRE_FILE(kMalaga);
+    expect_count_refused(samplemap::read_input_file(kMalaga), 99, "CSimpleMap");
+    const std::string demo = samplemap::test::mrpt_dataset("localization_demo.simplemap.gz");
+    SAMPLEMAP_REQUIRE_FILE(demo);
+    expect_count_refused(samplemap::read_input_file(demo), 72, "CSimpleMap");  // MRPT 0.x file
+    mrpt::obs::CRawlog rawlog;
+    for (const Keyframe& k : load_keyframes(kMalaga))
+        rawlog.insert(*k.frame);
+    mrpt::io::CMemoryStream buffer;
+    auto out = mrpt::serialization::archiveFrom(buffer);
+    out << rawlog;
+    const auto* data = static_cast<const char*>(buffer.getRawBufferData());
+    expect_count_refused(std::string(data, data + buffer.getTotalBytesCount()), 99, "CRawlog");
 }
 
 // Trailing bytes after a simplemap's one object are refused too: the file is not what it says.

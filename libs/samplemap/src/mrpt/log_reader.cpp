@@ -215,6 +215,32 @@ class ObjectReader {
     std::size_t objects_ = 0;
 };
 
+// A CSimpleMap or CRawlog object starts with its number of entries, after the object's header
+// (the class name, then its version: 1 byte, or 4 before MRPT 0.5), and MRPT makes room for
+// that many before it reads one: a corrupt count would ask for gigabytes. Every entry holds at
+// least `objects_per_entry` stored objects of at least 4 bytes each (name length, name,
+// version, end mark), so a count that the rest of the file cannot hold is refused first.
+void check_entry_count(const std::string& bytes, const std::string& path, const char* what,
+                       std::uint64_t objects_per_entry) {
+    const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(bytes[i]); };
+    const auto le32 = [&](std::size_t at) {
+        return std::uint64_t{byte(at)} | std::uint64_t{byte(at + 1)} << 8 |
+               std::uint64_t{byte(at + 2)} << 16 | std::uint64_t{byte(at + 3)} << 24;
+    };
+    if (bytes.size() < 4) return;
+    const bool compact = byte(0) & 0x80;
+    const std::uint64_t name = compact ? byte(0) & 0x7f : le32(0);
+    const std::uint64_t at = compact ? 1 + name + 1 : 4 + name + 4;
+    if (bytes.size() < at + 4) return;  // MRPT reports the cut
+    const std::uint64_t entries = le32(at);
+    const std::uint64_t room = (bytes.size() - at - 4) / (4 * objects_per_entry);
+    if (entries > room)
+        throw InputError::at(
+            path, "truncated or corrupt MRPT archive: the " + std::string(what) + " claims " +
+                      std::to_string(entries) + " entries, more than the " +
+                      std::to_string(bytes.size() - at - 4) + " bytes after its header can hold");
+}
+
 void read_simplemap(ObjectReader& reader, ScanCollector& scans) {
     mrpt::maps::CSimpleMap simplemap;
     reader.next_into(simplemap);
@@ -275,6 +301,8 @@ ScanLog read_mrpt(const std::string& bytes, const std::string& qualified_class,
     log.format = simplemap ? "mrpt-simplemap" : "mrpt-rawlog";
     ObjectReader reader(bytes, path);
     ScanCollector scans(log, options);
+    if (simplemap) check_entry_count(bytes, path, "CSimpleMap", 2);  // a pose and a frame each
+    if (first_class == "CRawlog") check_entry_count(bytes, path, "CRawlog", 1);
     try {
         if (simplemap)
             read_simplemap(reader, scans);
