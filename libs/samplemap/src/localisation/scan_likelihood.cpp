@@ -85,7 +85,7 @@ std::string ScanLikelihoodOptions::problem() const {
 }
 
 ScanLikelihood::ScanLikelihood(const std::vector<Eigen::Vector2d>& map_points,
-                               const ScanLikelihoodOptions& options)
+                               const ScanLikelihoodOptions& options, const MemoryBudget& memory)
     : options_(checked(options)) {
     if (map_points.empty()) return;
     empty_ = false;
@@ -103,13 +103,14 @@ ScanLikelihood::ScanLikelihood(const std::vector<Eigen::Vector2d>& map_points,
     outlier_density_ = options.outlier_weight / area_;
     log_floor_ = std::log(outlier_density_);
     PointGrid grid(map_points, margin);
-    if (options.lattice_step > 0) build_lattice(grid, map_points, lo, hi);
+    if (options.lattice_step > 0) build_lattice(grid, map_points, lo, hi, memory);
     if (!has_lattice()) grid_.emplace(std::move(grid));
 }
 
 void ScanLikelihood::build_lattice(const PointGrid& grid,
                                    const std::vector<Eigen::Vector2d>& map_points,
-                                   const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+                                   const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
+                                   const MemoryBudget& memory) {
     const double step = options_.lattice_step * options_.sigma;
     // Two nodes beyond [lo, hi] on every side, so that the 4 × 4 nodes around any point where
     // p is above the floor lie inside the lattice.
@@ -117,7 +118,9 @@ void ScanLikelihood::build_lattice(const PointGrid& grid,
     const double nodes_x = std::floor((hi.x() - lo.x()) / step) + 6;  // in double: no overflow
     const double nodes_y = std::floor((hi.y() - lo.y()) / step) + 6;
     const double tiles = std::ceil(nodes_x / kTile) * std::ceil(nodes_y / kTile);
-    if (!(tiles <= static_cast<double>(kMaxLatticeTiles))) return;  // evaluate exactly
+    const double index_bytes = sizeof(std::uint32_t) * tiles;
+    if (!(tiles <= static_cast<double>(kMaxLatticeTiles)) || !memory.allows(index_bytes))
+        return;  // evaluate exactly
     const int nx = static_cast<int>(nodes_x), ny = static_cast<int>(nodes_y);
     const int tiles_x = (nx + kTile - 1) / kTile, tiles_y = (ny + kTile - 1) / kTile;
 
@@ -147,7 +150,12 @@ void ScanLikelihood::build_lattice(const PointGrid& grid,
         } else {
             tile_offset[t] = kPadding;  // the floor tile
         }
-    if ((stored.size() + 1) * kTileNodes > kMaxLatticeNodes) return;  // evaluate exactly
+    // The codes, and the float values they are scaled from while the lattice is built.
+    const std::size_t nodes = (stored.size() + 1) * kTileNodes;
+    if (nodes > kMaxLatticeNodes ||
+        !memory.allows(index_bytes +
+                       (sizeof(std::uint16_t) + sizeof(float)) * static_cast<double>(nodes)))
+        return;  // evaluate exactly
 
     // ln p - ln(w / A) at every stored node, then scaled to 16 bits over its range.
     std::vector<float> excess(stored.size() * kTileNodes);

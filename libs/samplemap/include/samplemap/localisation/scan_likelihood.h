@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "samplemap/geometry/memory_budget.h"
 #include "samplemap/geometry/point_grid.h"
 #include "samplemap/types.h"
 
@@ -64,10 +65,11 @@ class ScanLikelihood {
 
     /// Throws std::invalid_argument when options.problem() is not empty. A lattice that would
     /// need more than kMaxLatticeTiles tiles over the bounding box (a stray point kilometres
-    /// away) or more than kMaxLatticeNodes stored nodes is not built: such a map is evaluated
-    /// exactly instead, never on a coarser lattice.
+    /// away), more than kMaxLatticeNodes stored nodes, or more bytes than `memory` allows is
+    /// not built: such a map is evaluated exactly instead (what the lattice approximates),
+    /// never on a coarser lattice.
     ScanLikelihood(const std::vector<Eigen::Vector2d>& map_points,
-                   const ScanLikelihoodOptions& options);
+                   const ScanLikelihoodOptions& options, const MemoryBudget& memory = {});
 
     /// Σ_j ln p(frame_pose ⊕ z_j) over the end-points z_j, given in the frame whose pose in
     /// the world is frame_pose (the robot's, or the sensor's). An empty map carries no
@@ -121,7 +123,8 @@ class ScanLikelihood {
     double last_x_ = 0, last_y_ = 0;  ///< nx - 3, ny - 3: a query needs nodes i-1 … i+2
     int tiles_x_ = 0;
     void build_lattice(const PointGrid& grid, const std::vector<Eigen::Vector2d>& map_points,
-                       const Eigen::Vector2d& lo, const Eigen::Vector2d& hi);
+                       const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
+                       const MemoryBudget& memory);
     /// (ln p - ln(w / A)) / code_scale, interpolated at q = (x - origin) / step; 0 outside the
     /// lattice.
     float lattice_code(double qx, double qy) const;
