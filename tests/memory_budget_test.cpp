@@ -109,11 +109,14 @@ TEST(MemoryBudget, ALatticeBeyondItIsNotBuiltAndTheMapIsEvaluatedExactly) {
     samplemap::ScanLikelihoodOptions o;
     const samplemap::ScanLikelihood lattice(points, o);
     ASSERT_TRUE(lattice.has_lattice());
-    ASSERT_GT(lattice.lattice_bytes(), std::size_t{256} << 10);
-    const samplemap::ScanLikelihood exact(points, o, MemoryBudget{256 << 10});
-    EXPECT_FALSE(exact.has_lattice());
+    // Half the lattice's own bytes cannot hold it.
+    const samplemap::ScanLikelihood refused(points, o, MemoryBudget{lattice.lattice_bytes() / 2});
+    EXPECT_FALSE(refused.has_lattice());
+    samplemap::ScanLikelihoodOptions exact_options = o;
+    exact_options.lattice_step = 0;  // the exact sum, as the map asked for it
+    const samplemap::ScanLikelihood exact(points, exact_options);
     for (const Eigen::Vector2d& q : random_points(50))
-        EXPECT_EQ(exact.log_density(q), lattice.exact_log_density(q));
+        EXPECT_EQ(refused.log_density(q), exact.log_density(q));
 }
 
 TEST(MemoryBudget, LearnNamesTheOptionToRaise) {
