@@ -119,7 +119,8 @@ int main() {
         const samplemap::Model start =
             samplemap::optimise(samples.points, fps, optimiser, options, report);
         const std::string name = std::string(samplemap::optimiser_name(optimiser)) + "(fps)";
-        std::printf("%s: %d iterations, %.1f s, LL %.1f -> %.1f\n", name.c_str(), report.iterations,
+        std::printf("%s: %llu iterations, %.1f s, LL %.1f -> %.1f\n", name.c_str(),
+                    static_cast<unsigned long long>(report.iterations),
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
                     report.log_likelihood_before, report.log_likelihood_after);
         compare(samples.points, start, name);
