@@ -30,24 +30,17 @@
 #include "samplemap/optimisers/fuzzy_kmeans.h"
 #include "samplemap/optimisers/kmeans.h"
 #include "samplemap/reducers/reduce.h"
+#include "text_lists.h"
 #include "tiled_log.h"
 
 namespace {
+
+using samplemap::bench::split;
 
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-std::vector<std::string> split(const std::string& text, char separator) {
-    std::vector<std::string> parts;
-    for (std::size_t start = 0; start <= text.size();) {
-        const std::size_t end = std::min(text.find(separator, start), text.size());
-        parts.push_back(text.substr(start, end - start));
-        start = end + 1;
-    }
-    return parts;
 }
 
 struct Settings {

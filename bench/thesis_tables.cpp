@@ -14,20 +14,9 @@
 #include "samplemap/mrpt/log_reader.h"
 #include "samplemap/optimisers/optimise.h"
 #include "samplemap/reducers/reduce.h"
+#include "text_lists.h"
 
-namespace {
-
-std::vector<std::string> split(const std::string& text, char separator) {
-    std::vector<std::string> parts;
-    for (std::size_t start = 0; start <= text.size();) {
-        const std::size_t end = std::min(text.find(separator, start), text.size());
-        parts.push_back(text.substr(start, end - start));
-        start = end + 1;
-    }
-    return parts;
-}
-
-}  // namespace
+using samplemap::bench::split;
 
 int main(int argc, char** argv) {
     if (argc < 3) {
