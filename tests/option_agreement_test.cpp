@@ -27,9 +27,7 @@
 //    that about a third of the sets is accepted.
 #include <gtest/gtest.h>
 #include <mrpt/config/CConfigFileMemory.h>
-#include <mrpt/io/CMemoryStream.h>
 #include <mrpt/maps/CMultiMetricMap.h>
-#include <mrpt/serialization/CArchive.h>
 
 #include <algorithm>
 #include <chrono>
@@ -45,6 +43,7 @@
 #include <vector>
 
 #include "cli_runner.h"
+#include "legacy_samplemap_archives.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/gzip.h"
@@ -293,36 +292,15 @@ Outcome load_ini(const OptionSet& set) {
     return outcome;
 }
 
-/// A version-2 archive (layout in CSampleBasedMap_files.cpp) of two points with `set`'s
-/// (key, value) strings, in the order drawn.
-std::string version_2_archive(const OptionSet& set) {
-    mrpt::io::CMemoryStream buffer;
-    auto out = mrpt::serialization::archiveFrom(buffer);
-    const std::string name = "samplemap::mrpt_adapter::CSampleBasedMap";
-    out << static_cast<std::int8_t>(name.size() | 0x80);
-    out.WriteBuffer(name.data(), name.size());
-    out << static_cast<std::uint8_t>(2);
-    out << static_cast<std::uint64_t>(2) << 1.5 << -2.25 << 0.1 << 0.2;  // points
-    out << static_cast<std::uint32_t>(set.size());
-    for (const auto& [key, value] : set)
-        out << key << value;
-    out << std::string("hand-made.log") << static_cast<std::uint64_t>(2);  // input
-    const CSampleBasedMap::TLikelihoodOptions likelihood;
-    out << likelihood.mixture.sigma << likelihood.mixture.cutoff
-        << likelihood.mixture.outlier_weight << static_cast<std::uint32_t>(likelihood.decimation)
-        << likelihood.mixture.lattice_step;
-    // report: parameter, reducer runs, no optimiser stages, log-likelihood, squared error
-    out << 0.05 << static_cast<std::int32_t>(1) << static_cast<std::uint32_t>(0) << -1.0 << 0.0;
-    out << static_cast<std::uint8_t>(0x88);  // MRPT's end-of-object flag
-    const auto* data = static_cast<const char*>(buffer.getRawBufferData());
-    return std::string(data, data + buffer.getTotalBytesCount());
-}
-
 /// "FILE: corrupt .samplemap: option KEY: problem" -> KEY.
 Outcome load_file(const OptionSet& set) {
     Outcome outcome;
+    samplemap::test::Version2Contents contents;
+    contents.options = set;
     const std::string path =
-        write_file("options.samplemap", samplemap::gzip_compress(version_2_archive(set))).string();
+        write_file("options.samplemap",
+                   samplemap::gzip_compress(samplemap::test::version_2_archive(contents)))
+            .string();
     try {
         CSampleBasedMap map;
         map.loadFromFile(path);

@@ -17,6 +17,7 @@
 #include <optional>
 
 #include "cli_runner.h"
+#include "legacy_samplemap_archives.h"
 #include "metric_maps_from_ini.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/gzip.h"
@@ -38,6 +39,7 @@ mrpt::maps::CSimpleMap load_simplemap(const std::string& path) {
     return simplemap;
 }
 
+using samplemap::test::binary_options_archive;
 using samplemap::test::error_of;
 using samplemap::test::maps_from_ini;
 
@@ -278,35 +280,6 @@ TEST_F(SampleMapFiles, SaveAndLoadGiveTheSameMap) {
     expect_same_map(map, *copy);
 }
 
-/// Writes the version-0 layout by hand: the map and its learning, no likelihood options; or the
-/// version-1 layout, the same followed by `likelihood`.
-std::string binary_options_archive(
-    const std::vector<Eigen::Vector2d>& points,
-    const std::optional<CSampleBasedMap::TLikelihoodOptions>& likelihood = std::nullopt) {
-    mrpt::io::CMemoryStream buffer;
-    auto out = mrpt::serialization::archiveFrom(buffer);
-    const std::string name = "samplemap::mrpt_adapter::CSampleBasedMap";
-    out << static_cast<std::int8_t>(name.size() | 0x80);
-    out.WriteBuffer(name.data(), name.size());
-    out << static_cast<std::uint8_t>(likelihood ? 1 : 0);
-    out << static_cast<std::uint64_t>(points.size());
-    for (const auto& p : points)
-        out << p.x() << p.y();
-    out << 0.05;                                                    // sigma
-    out << std::string("gbs") << 0.1 << 0.0 << 0.0 << 0.05 << 0.5;  // reducer, res, origin, r, ψ
-    out << std::string("") << static_cast<std::uint32_t>(1) << std::string("kmeans");
-    out << 0.01 << static_cast<std::uint64_t>(0) << 10.0 << static_cast<std::int32_t>(0);
-    out << std::string("old.log") << static_cast<std::uint64_t>(1234);
-    if (likelihood)
-        out << likelihood->mixture.sigma << likelihood->mixture.cutoff
-            << likelihood->mixture.outlier_weight
-            << static_cast<std::uint32_t>(likelihood->decimation)
-            << likelihood->mixture.lattice_step;
-    out << static_cast<std::uint8_t>(0x88);  // MRPT's end-of-object flag
-    const auto* data = static_cast<const char*>(buffer.getRawBufferData());
-    return std::string(data, data + buffer.getTotalBytesCount());
-}
-
 std::string gzipped(const std::string& raw) {
     return samplemap::gzip_compress(raw);
 }
@@ -339,29 +312,19 @@ TEST_F(SampleMapFiles, LoadsTheVersion1Layout) {
     EXPECT_TRUE(map.learningReport().stages.empty());
 }
 
-/// Writes the version-2 layout by hand: options as (key, value) text, and the report with
-/// int32 iterations per optimiser stage.
+/// A version-2 file: options as (key, value) text, and the report with int32 iterations per
+/// optimiser stage.
 std::string version_2_archive(std::int32_t sa_iterations) {
-    mrpt::io::CMemoryStream buffer;
-    auto out = mrpt::serialization::archiveFrom(buffer);
-    const std::string name = "samplemap::mrpt_adapter::CSampleBasedMap";
-    out << static_cast<std::int8_t>(name.size() | 0x80);
-    out.WriteBuffer(name.data(), name.size());
-    out << static_cast<std::uint8_t>(2);
-    out << static_cast<std::uint64_t>(2) << 1.5 << -2.25 << 0.1 << 0.2;
-    out << static_cast<std::uint32_t>(2) << std::string("sigma") << std::string("0.07")
-        << std::string("optimisers") << std::string("sa");
-    out << std::string("v2.log") << static_cast<std::uint64_t>(99);
-    const CSampleBasedMap::TLikelihoodOptions likelihood;
-    out << likelihood.mixture.sigma << likelihood.mixture.cutoff
-        << likelihood.mixture.outlier_weight << static_cast<std::uint32_t>(likelihood.decimation)
-        << likelihood.mixture.lattice_step;
-    out << 0.25 << static_cast<std::int32_t>(3) << static_cast<std::uint32_t>(1)
-        << std::string("sa") << sa_iterations << -100.5 << -90.25;
-    out << -90.25 << 0.001;
-    out << static_cast<std::uint8_t>(0x88);  // MRPT's end-of-object flag
-    const auto* data = static_cast<const char*>(buffer.getRawBufferData());
-    return std::string(data, data + buffer.getTotalBytesCount());
+    samplemap::test::Version2Contents contents;
+    contents.options = {{"sigma", "0.07"}, {"optimisers", "sa"}};
+    contents.input_name = "v2.log";
+    contents.input_scans = 99;
+    contents.parameter = 0.25;
+    contents.reducer_runs = 3;
+    contents.stages = {{"sa", sa_iterations, -100.5, -90.25}};
+    contents.log_likelihood = -90.25;
+    contents.squared_error = 0.001;
+    return samplemap::test::version_2_archive(contents);
 }
 
 TEST_F(SampleMapFiles, LoadsTheVersion2LayoutWithItsInt32Iterations) {
