@@ -18,16 +18,13 @@ namespace {
 
 using Floats4 = float __attribute__((vector_size(16)));
 
-/// Four consecutive lattice codes as floats, each from `here` or, from lane kTile - column on,
-/// from `beyond` (the same row's continuation in the next tile).
+/// Four consecutive lattice codes as floats, lane c from `here` or, when column + c reaches the
+/// next tile, from `beyond` (the same row's continuation there).
 class FourCodes {
   public:
-    explicit FourCodes(int column) {
-        for (int c = 0; c < 4; ++c)
-            beyond_[c] = column + c >= 8 ? 0xffff : 0;
+    explicit FourCodes(int column) : column_(column) {
 #if defined(__SSE2__)
-        std::memcpy(&mask_, beyond_, sizeof beyond_);
-        mask_ = _mm_move_epi64(mask_);
+        mask_ = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(kBeyond[column]));
 #endif
     }
     Floats4 operator()(const std::uint16_t* here, const std::uint16_t* beyond) const {
@@ -42,13 +39,17 @@ class FourCodes {
 #else
         Floats4 out;
         for (int c = 0; c < 4; ++c)
-            out[c] = beyond_[c] ? beyond[c] : here[c];
+            out[c] = kBeyond[column_][c] ? beyond[c] : here[c];
         return out;
 #endif
     }
 
   private:
-    std::uint16_t beyond_[8] = {};
+    /// Row `column`: all ones in the lanes c with column + c >= 8.
+    alignas(16) static constexpr std::uint16_t kBeyond[8][4] = {
+        {0, 0, 0, 0}, {0, 0, 0, 0},      {0, 0, 0, 0},           {0, 0, 0, 0},
+        {0, 0, 0, 0}, {0, 0, 0, 0xffff}, {0, 0, 0xffff, 0xffff}, {0, 0xffff, 0xffff, 0xffff}};
+    int column_;
 #if defined(__SSE2__)
     __m128i mask_;
 #endif
@@ -64,12 +65,11 @@ const ScanLikelihoodOptions& checked(const ScanLikelihoodOptions& options) {
 /// cubic through the node values with central-difference slopes. It reproduces quadratics,
 /// which is what ln p is across a wall (-d²/2σ² plus a constant), and needs no prefiltering,
 /// so the nodes hold ln p itself and each tile can be computed on its own.
-void catmull_rom_weights(float t, float w[4]) {
-    const float t2 = t * t, t3 = t2 * t;
-    w[0] = 0.5f * (-t3 + 2 * t2 - t);
-    w[1] = 0.5f * (3 * t3 - 5 * t2 + 2);
-    w[2] = 0.5f * (-3 * t3 + 4 * t2 + t);
-    w[3] = 0.5f * (t3 - t2);
+Floats4 catmull_rom_weights(float t) {
+    constexpr Floats4 a = {-0.5f, 1.5f, -1.5f, 0.5f}, b = {1, -2.5f, 2, -0.5f},
+                      c = {-0.5f, 0, 0.5f, 0}, d = {0, 1, 0, 0};
+    const Floats4 t4 = {t, t, t, t};
+    return ((a * t4 + b) * t4 + c) * t4 + d;
 }
 
 }  // namespace
@@ -186,15 +186,17 @@ void ScanLikelihood::build_lattice(const PointGrid& grid,
     tiles_x_ = tiles_x;
 }
 
-float ScanLikelihood::lattice_code(double qx, double qy) const {
+inline float ScanLikelihood::lattice_code(double qx, double qy) const {
     // Beyond the lattice p is the floor (also for NaN: no map point is near).
     if (!(qx >= 1 && qy >= 1 && qx < last_x_ && qy < last_y_)) return 0;
     const int i = static_cast<int>(qx), j = static_cast<int>(qy);
     // The 4 × 4 nodes i-1 … i+2, j-1 … j+2, row by row, at most two tiles each way. Each row
-    // is read as 8 codes from its left tile (where the four start) and 8 from its right tile
+    // is read as 4 codes from its left tile (where the four start) and 4 from its right tile
     // (as if that row ran on to the left), and each node taken from the one it lies in; codes_
     // is padded so that both reads stay inside it. The columns are side by side in vectors
-    // (GCC and Clang vector extensions: SSE on x86-64, plain code elsewhere).
+    // (GCC and Clang vector extensions: SSE on x86-64, plain code elsewhere). Far from the map
+    // all four tiles are the shared floor tile, read like any other: a test for it would cost
+    // more in mispredicted branches than the reads it saves.
     constexpr int kMask = kTile - 1;
     const int tx = (i - 1) >> kTileBits, ty = (j - 1) >> kTileBits;
     const int tx1 = (i + 2) >> kTileBits, ty1 = (j + 2) >> kTileBits;
@@ -207,13 +209,9 @@ float ScanLikelihood::lattice_code(double qx, double qy) const {
         across[lower] =
             static_cast<std::ptrdiff_t>(tile_offset_[row + tx1]) - tile_offset_[row + tx] - kTile;
     }
-    if (left[0] == left[1] && across[0] == across[1] &&
-        left[0] - column == codes_.data() + kPadding && across[0] == -kTile)
-        return 0;  // all four tiles are the floor tile: far from every map point
     const FourCodes pick(column);
-    float wx[4], wy[4];
-    catmull_rom_weights(static_cast<float>(qx - i), wx);
-    catmull_rom_weights(static_cast<float>(qy - j), wy);
+    const Floats4 wx = catmull_rom_weights(static_cast<float>(qx - i));
+    const Floats4 wy = catmull_rom_weights(static_cast<float>(qy - j));
     Floats4 columns = {0, 0, 0, 0};
     for (int r = 0; r < 4; ++r) {
         const int m = j - 1 + r;
@@ -221,8 +219,8 @@ float ScanLikelihood::lattice_code(double qx, double qy) const {
         const std::uint16_t* p = left[lower] + ((m & kMask) << kTileBits);
         columns += wy[r] * pick(p, p + across[lower]);
     }
-    const float sum =
-        wx[0] * columns[0] + wx[1] * columns[1] + wx[2] * columns[2] + wx[3] * columns[3];
+    const Floats4 terms = wx * columns;
+    const float sum = (terms[0] + terms[1]) + (terms[2] + terms[3]);
     return std::max(0.0f, sum);  // the cubic may undershoot; p never falls below the floor
 }
 
