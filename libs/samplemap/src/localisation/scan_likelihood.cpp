@@ -221,7 +221,13 @@ inline float ScanLikelihood::lattice_code(double qx, double qy) const {
     }
     const Floats4 terms = wx * columns;
     const float sum = (terms[0] + terms[1]) + (terms[2] + terms[3]);
-    return std::max(0.0f, sum);  // the cubic may undershoot; p never falls below the floor
+    // The cubic may undershoot; p never falls below the floor. As a max instruction, not a
+    // branch: the sign of the sum is anyone's guess off the true pose.
+#if defined(__SSE2__)
+    return _mm_cvtss_f32(_mm_max_ss(_mm_set_ss(sum), _mm_setzero_ps()));
+#else
+    return std::max(0.0f, sum);
+#endif
 }
 
 double ScanLikelihood::log_density(const Eigen::Vector2d& x) const {

@@ -234,27 +234,34 @@ std::size_t CSampleBasedMap::localisationModelBytes() const {
 
 namespace {
 
-/// The unit vectors, in the sensor's frame, of the beams a scan's likelihood reads (every
-/// decimation-th). MRPT spreads a scan's N beams evenly over its aperture (getScanAngle), so
-/// they depend on N, the aperture and the direction alone, which stay the same scan after scan:
-/// kept per thread for the last fan seen, so that a particle costs no sines and cosines.
+/// The beams a scan's likelihood reads (every decimation-th), in the robot's frame: an
+/// end-point is origin + range · direction. MRPT spreads a scan's N beams evenly over its
+/// aperture (getScanAngle), so they depend on N, the aperture, the direction and the sensor's
+/// pose alone, which stay the same scan after scan: kept per thread for the last fan seen, so
+/// that a particle costs one sine and cosine, of its own heading.
 struct BeamFan {
     std::size_t beams = 0, step = 0;
     float aperture = 0;
     bool rightToLeft = false;
+    Pose2 sensor;
+    Eigen::Vector2d origin = Eigen::Vector2d::Zero();
     std::vector<Eigen::Vector2d> directions;
 
     void fit(const mrpt::obs::CObservation2DRangeScan& scan, std::size_t decimation) {
+        const Pose2 on_robot = to_pose2(scan.sensorPose);
         if (beams == scan.getScanSize() && step == decimation && aperture == scan.aperture &&
-            rightToLeft == scan.rightToLeft)
+            rightToLeft == scan.rightToLeft && sensor.x == on_robot.x && sensor.y == on_robot.y &&
+            sensor.theta == on_robot.theta)
             return;
         beams = scan.getScanSize();
         step = decimation;
         aperture = scan.aperture;
         rightToLeft = scan.rightToLeft;
+        sensor = on_robot;
+        origin = {sensor.x, sensor.y};
         directions.clear();
         for (std::size_t i = 0; i < beams; i += step) {
-            const double angle = scan.getScanAngle(i);
+            const double angle = sensor.theta + scan.getScanAngle(i);
             directions.emplace_back(std::cos(angle), std::sin(angle));
         }
     }
@@ -272,8 +279,8 @@ double CSampleBasedMap::scanLogLikelihood(const mrpt::obs::CObservation2DRangeSc
     if (beams == 0) return model.log_likelihood(nullptr, 0, {});
     const Eigen::Vector2d* directions = fan.directions.data();
     const float* ranges = &scan.getScanRange(0);  // MRPT keeps them in one vector
-    const Pose2 sensor = compose(to_pose2(robotPose), to_pose2(scan.sensorPose));
-    // The end-points in the sensor's frame, a chunk at a time on the stack.
+    const Pose2 robot = to_pose2(robotPose);
+    // The end-points in the robot's frame, a chunk at a time on the stack.
     constexpr std::size_t kChunk = 64;
     Eigen::Vector2d chunk[kChunk];
     std::size_t count = 0;
@@ -281,13 +288,13 @@ double CSampleBasedMap::scanLogLikelihood(const mrpt::obs::CObservation2DRangeSc
     for (std::size_t i = 0, beam = 0; i < beams; i += step, ++beam) {
         const double range = ranges[i];
         if (!(range > 0 && std::isfinite(range) && scan.getScanRangeValidity(i))) continue;
-        chunk[count++] = range * directions[beam];
+        chunk[count++] = fan.origin + range * directions[beam];
         if (count == kChunk) {
-            total += model.log_likelihood(chunk, count, sensor);
+            total += model.log_likelihood(chunk, count, robot);
             count = 0;
         }
     }
-    return total + model.log_likelihood(chunk, count, sensor);
+    return total + model.log_likelihood(chunk, count, robot);
 }
 
 double CSampleBasedMap::internal_computeObservationLikelihood(

@@ -6,10 +6,6 @@
 
 namespace samplemap::mrpt_adapter {
 
-Pose2 to_pose2(const mrpt::poses::CPose3D& pose) {
-    return {pose.x(), pose.y(), pose.yaw()};
-}
-
 Scan to_scan(const mrpt::obs::CObservation2DRangeScan& observation, const Pose2& robot_pose) {
     Scan scan;
     scan.robot_pose = robot_pose;

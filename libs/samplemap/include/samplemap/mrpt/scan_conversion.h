@@ -9,7 +9,10 @@
 namespace samplemap::mrpt_adapter {
 
 /// The planar part of an MRPT pose (x, y, yaw); pitch and roll are dropped, as the maps are 2-D.
-Pose2 to_pose2(const mrpt::poses::CPose3D& pose);
+/// Inline: a particle filter converts a pose for every particle.
+inline Pose2 to_pose2(const mrpt::poses::CPose3D& pose) {
+    return {pose.x(), pose.y(), pose.yaw()};
+}
 
 /// One MRPT 2-D laser scan taken with the robot at `robot_pose`. Beams MRPT marks invalid
 /// become Scan::kNoReturn; bearings follow CObservation2DRangeScan::getScanAngle.
