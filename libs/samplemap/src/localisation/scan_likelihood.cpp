@@ -200,24 +200,26 @@ inline float ScanLikelihood::lattice_code(double qx, double qy) const {
     constexpr int kMask = kTile - 1;
     const int tx = (i - 1) >> kTileBits, ty = (j - 1) >> kTileBits;
     const int tx1 = (i + 2) >> kTileBits, ty1 = (j + 2) >> kTileBits;
-    const int column = (i - 1) & kMask;
-    const std::uint16_t* left[2];
-    std::ptrdiff_t across[2];
-    for (int lower = 0; lower < 2; ++lower) {
-        const std::size_t row = static_cast<std::size_t>(lower ? ty1 : ty) * tiles_x_;
-        left[lower] = codes_.data() + tile_offset_[row + tx] + column;
-        across[lower] =
-            static_cast<std::ptrdiff_t>(tile_offset_[row + tx1]) - tile_offset_[row + tx] - kTile;
-    }
+    const int column = (i - 1) & kMask, row = (j - 1) & kMask;
+    // Rows r < upper_rows of the four lie in the upper tiles, the others in the lower ones (the
+    // same tiles when the four do not cross); row r starts at upper_start or lower_start
+    // + r · kTile in codes_, and its part in the right-hand tile `across` codes further on.
+    const int upper_rows = kTile - row;
+    const std::uint32_t* upper = &tile_offset_[static_cast<std::size_t>(ty) * tiles_x_];
+    const std::uint32_t* lower = &tile_offset_[static_cast<std::size_t>(ty1) * tiles_x_];
+    const std::ptrdiff_t upper_start = std::ptrdiff_t{upper[tx]} + column + row * kTile;
+    const std::ptrdiff_t lower_start = std::ptrdiff_t{lower[tx]} + column - upper_rows * kTile;
+    const std::ptrdiff_t upper_across = std::ptrdiff_t{upper[tx1]} - upper[tx] - kTile;
+    const std::ptrdiff_t lower_across = std::ptrdiff_t{lower[tx1]} - lower[tx] - kTile;
+    const std::uint16_t* codes = codes_.data();
     const FourCodes pick(column);
     const Floats4 wx = catmull_rom_weights(static_cast<float>(qx - i));
     const Floats4 wy = catmull_rom_weights(static_cast<float>(qy - j));
     Floats4 columns = {0, 0, 0, 0};
     for (int r = 0; r < 4; ++r) {
-        const int m = j - 1 + r;
-        const int lower = (m >> kTileBits) - ty;
-        const std::uint16_t* p = left[lower] + ((m & kMask) << kTileBits);
-        columns += wy[r] * pick(p, p + across[lower]);
+        const bool below = r >= upper_rows;
+        const std::uint16_t* p = codes + (below ? lower_start : upper_start) + r * kTile;
+        columns += wy[r] * pick(p, p + (below ? lower_across : upper_across));
     }
     const Floats4 terms = wx * columns;
     const float sum = (terms[0] + terms[1]) + (terms[2] + terms[3]);

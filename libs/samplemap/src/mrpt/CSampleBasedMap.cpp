@@ -277,7 +277,9 @@ double CSampleBasedMap::scanLogLikelihood(const mrpt::obs::CObservation2DRangeSc
     fan.fit(scan, step);
     const std::size_t beams = fan.beams;
     if (beams == 0) return model.log_likelihood(nullptr, 0, {});
+    // Copied out of the thread-local fan: the compiler would look its address up per beam.
     const Eigen::Vector2d* directions = fan.directions.data();
+    const Eigen::Vector2d origin = fan.origin;
     const float* ranges = &scan.getScanRange(0);  // MRPT keeps them in one vector
     const Pose2 robot = to_pose2(robotPose);
     // The end-points in the robot's frame, a chunk at a time on the stack.
@@ -288,7 +290,7 @@ double CSampleBasedMap::scanLogLikelihood(const mrpt::obs::CObservation2DRangeSc
     for (std::size_t i = 0, beam = 0; i < beams; i += step, ++beam) {
         const double range = ranges[i];
         if (!(range > 0 && std::isfinite(range) && scan.getScanRangeValidity(i))) continue;
-        chunk[count++] = fan.origin + range * directions[beam];
+        chunk[count++] = origin + range * directions[beam];
         if (count == kChunk) {
             total += model.log_likelihood(chunk, count, robot);
             count = 0;
