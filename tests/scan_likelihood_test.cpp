@@ -148,6 +148,27 @@ TEST(ScanLikelihood, SumsTheEndPointsAtTheRobotPose) {
     EXPECT_NEAR(likelihood.log_likelihood(end_points, pose), expected, 1e-9);
 }
 
+TEST(ScanLikelihood, SumsAnyNumberOfEndPointsAsTheirDensitiesOneByOne) {
+    // log_likelihood reads the lattice four end-points at a time and the rest one by one; every
+    // count, with end-points on and off the lattice, must give the densities' sum.
+    std::mt19937 rng(11);
+    const std::vector<Eigen::Vector2d> map = test::uniform_points(rng, 500, 0, 10);
+    const ScanLikelihood likelihood(map, {});
+    ASSERT_TRUE(likelihood.has_lattice());
+    std::vector<Eigen::Vector2d> end_points = test::uniform_points(rng, 42, -4, 4);
+    end_points.insert(end_points.begin() + 2, Eigen::Vector2d(1e3, 0));  // far off the lattice
+    const Pose2 pose{4.0, 5.0, -0.3};
+    double expected = 0;
+    for (std::size_t count = 0; count <= end_points.size(); ++count) {
+        EXPECT_NEAR(likelihood.log_likelihood(end_points.data(), count, pose), expected, 1e-9)
+            << count << " end-points";
+        if (count == end_points.size()) break;
+        const Eigen::Vector2d& z = end_points[count];
+        const Pose2 world = compose(pose, Pose2{z.x(), z.y(), 0.0});
+        expected += likelihood.log_density({world.x, world.y});
+    }
+}
+
 TEST(ScanLikelihood, AnEndPointFarFromTheMapCostsExactlyTheOutlierFloor) {
     const std::vector<Eigen::Vector2d> map = {{0, 0}, {1, 0}, {0, 1}};
     ScanLikelihoodOptions options;

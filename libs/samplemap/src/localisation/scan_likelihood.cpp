@@ -72,6 +72,18 @@ Floats4 catmull_rom_weights(float t) {
     return ((a * t4 + b) * t4 + c) * t4 + d;
 }
 
+/// A lattice code from its four terms, clamped at 0: the cubic may undershoot, and p never
+/// falls below the floor. As a max instruction, not a branch: the sign of the sum is anyone's
+/// guess off the true pose.
+float clamped_sum(const float terms[4]) {
+    const float sum = (terms[0] + terms[2]) + (terms[1] + terms[3]);
+#if defined(__SSE2__)
+    return _mm_cvtss_f32(_mm_max_ss(_mm_set_ss(sum), _mm_setzero_ps()));
+#else
+    return std::max(0.0f, sum);
+#endif
+}
+
 }  // namespace
 
 std::string ScanLikelihoodOptions::problem() const {
@@ -186,9 +198,12 @@ void ScanLikelihood::build_lattice(const PointGrid& grid,
     tiles_x_ = tiles_x;
 }
 
-inline float ScanLikelihood::lattice_code(double qx, double qy) const {
+inline void ScanLikelihood::lattice_terms(double qx, double qy, float terms[4]) const {
     // Beyond the lattice p is the floor (also for NaN: no map point is near).
-    if (!(qx >= 1 && qy >= 1 && qx < last_x_ && qy < last_y_)) return 0;
+    if (!(qx >= 1 && qy >= 1 && qx < last_x_ && qy < last_y_)) {
+        std::fill(terms, terms + 4, 0.0f);
+        return;
+    }
     const int i = static_cast<int>(qx), j = static_cast<int>(qy);
     // The 4 × 4 nodes i-1 … i+2, j-1 … j+2, row by row, at most two tiles each way. Each row
     // is read as 4 codes from its left tile (where the four start) and 4 from its right tile
@@ -216,27 +231,25 @@ inline float ScanLikelihood::lattice_code(double qx, double qy) const {
     const Floats4 wx = catmull_rom_weights(static_cast<float>(qx - i));
     const Floats4 wy = catmull_rom_weights(static_cast<float>(qy - j));
     Floats4 columns = {0, 0, 0, 0};
+    // Selected by a mask, not a branch: where the four rows cross is anyone's guess.
+    const std::ptrdiff_t to_lower_start = lower_start - upper_start;
+    const std::ptrdiff_t to_lower_across = lower_across - upper_across;
     for (int r = 0; r < 4; ++r) {
-        const bool below = r >= upper_rows;
-        const std::uint16_t* p = codes + (below ? lower_start : upper_start) + r * kTile;
-        columns += wy[r] * pick(p, p + (below ? lower_across : upper_across));
+        const std::ptrdiff_t below = -std::ptrdiff_t{r >= upper_rows};  // all ones or zero
+        const std::uint16_t* p = codes + upper_start + (to_lower_start & below) + r * kTile;
+        columns += wy[r] * pick(p, p + upper_across + (to_lower_across & below));
     }
-    const Floats4 terms = wx * columns;
-    const float sum = (terms[0] + terms[1]) + (terms[2] + terms[3]);
-    // The cubic may undershoot; p never falls below the floor. As a max instruction, not a
-    // branch: the sign of the sum is anyone's guess off the true pose.
-#if defined(__SSE2__)
-    return _mm_cvtss_f32(_mm_max_ss(_mm_set_ss(sum), _mm_setzero_ps()));
-#else
-    return std::max(0.0f, sum);
-#endif
+    const Floats4 weighted = wx * columns;
+    std::memcpy(terms, &weighted, sizeof weighted);
 }
 
 double ScanLikelihood::log_density(const Eigen::Vector2d& x) const {
     if (empty_) return 0;
     if (has_lattice()) {
         const Eigen::Vector2d q = (x - lattice_origin_) * inverse_step_;
-        return log_floor_ + code_scale_ * lattice_code(q.x(), q.y());
+        float terms[4];
+        lattice_terms(q.x(), q.y(), terms);
+        return log_floor_ + code_scale_ * clamped_sum(terms);
     }
     return std::log(density(*grid_, x));
 }
@@ -283,10 +296,38 @@ double ScanLikelihood::log_likelihood(const Eigen::Vector2d* end_points, std::si
     const double k = inverse_step_;
     const double ax = (frame_pose.x - lattice_origin_.x()) * k, cx = c * k, sx = s * k;
     const double ay = (frame_pose.y - lattice_origin_.y()) * k;
-    double codes = 0;
-    for (std::size_t n = 0; n < count; ++n) {
+    const auto terms_of = [&](std::size_t n, float terms[4]) {
         const Eigen::Vector2d& z = end_points[n];
-        codes += lattice_code(ax + cx * z.x() - sx * z.y(), ay + sx * z.x() + cx * z.y());
+        lattice_terms(ax + cx * z.x() - sx * z.y(), ay + sx * z.x() + cx * z.y(), terms);
+    };
+    double codes = 0;
+    std::size_t n = 0;
+#if defined(__SSE2__)
+    // Four end-points at a time: their terms transposed and summed together, clamped by one
+    // max, in the order clamped_sum adds them, so each end-point's code is the one log_density
+    // sees.
+    __m128d pair = _mm_setzero_pd();
+    for (; n + 4 <= count; n += 4) {
+        alignas(16) float t[4][4];
+        for (int b = 0; b < 4; ++b)
+            terms_of(n + b, t[b]);
+        const __m128 t0 = _mm_load_ps(t[0]), t1 = _mm_load_ps(t[1]);
+        const __m128 t2 = _mm_load_ps(t[2]), t3 = _mm_load_ps(t[3]);
+        const __m128 s01 = _mm_add_ps(_mm_unpacklo_ps(t0, t1), _mm_unpackhi_ps(t0, t1));
+        const __m128 s23 = _mm_add_ps(_mm_unpacklo_ps(t2, t3), _mm_unpackhi_ps(t2, t3));
+        const __m128 sums = _mm_max_ps(_mm_add_ps(_mm_movelh_ps(s01, s23), _mm_movehl_ps(s23, s01)),
+                                       _mm_setzero_ps());
+        pair = _mm_add_pd(pair,
+                          _mm_add_pd(_mm_cvtps_pd(sums), _mm_cvtps_pd(_mm_movehl_ps(sums, sums))));
+    }
+    alignas(16) double halves[2];
+    _mm_store_pd(halves, pair);
+    codes = halves[0] + halves[1];
+#endif
+    for (; n < count; ++n) {
+        float terms[4];
+        terms_of(n, terms);
+        codes += clamped_sum(terms);
     }
     return static_cast<double>(count) * log_floor_ + code_scale_ * codes;
 }

@@ -125,9 +125,9 @@ class ScanLikelihood {
     void build_lattice(const PointGrid& grid, const std::vector<Eigen::Vector2d>& map_points,
                        const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
                        const MemoryBudget& memory);
-    /// (ln p - ln(w / A)) / code_scale, interpolated at q = (x - origin) / step; 0 outside the
-    /// lattice.
-    float lattice_code(double qx, double qy) const;
+    /// The bicubic at q = (x - origin) / step in four terms, one per column of nodes, whose sum
+    /// is (ln p - ln(w / A)) / code_scale before the clamp at 0; all 0 outside the lattice.
+    void lattice_terms(double qx, double qy, float terms[4]) const;
 };
 
 }  // namespace samplemap
