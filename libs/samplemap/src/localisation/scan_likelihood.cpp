@@ -22,9 +22,11 @@ using Floats4 = float __attribute__((vector_size(16)));
 /// next tile, from `beyond` (the same row's continuation there).
 class FourCodes {
   public:
-    explicit FourCodes(int column) : column_(column) {
+    explicit FourCodes(int column) {
 #if defined(__SSE2__)
         mask_ = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(kBeyond[column]));
+#else
+        column_ = column;
 #endif
     }
     Floats4 operator()(const std::uint16_t* here, const std::uint16_t* beyond) const {
@@ -49,9 +51,10 @@ class FourCodes {
     alignas(16) static constexpr std::uint16_t kBeyond[8][4] = {
         {0, 0, 0, 0}, {0, 0, 0, 0},      {0, 0, 0, 0},           {0, 0, 0, 0},
         {0, 0, 0, 0}, {0, 0, 0, 0xffff}, {0, 0, 0xffff, 0xffff}, {0, 0xffff, 0xffff, 0xffff}};
-    int column_;
 #if defined(__SSE2__)
     __m128i mask_;
+#else
+    int column_;
 #endif
 };
 
