@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -65,6 +67,138 @@ FuzzyKMeansOptions fixed_iterations(double sigma, int iterations) {
     options.epsilon = 0.0;  // never below: runs max_iterations
     options.max_iterations = iterations;
     return options;
+}
+
+/// Fuzzy k-means with the stopping rule per part, plainly: every E-step over all n·k terms with
+/// std::exp (exact EM as exact_em), the credits of Alg. 4.2's truncation (the terms of at least
+/// e^(−c²/2) times the nearest one), the parts the credits link (union-find over the running
+/// means), a stopped part woken when a sample credits it together with a running mean or another
+/// stopped part, and each running part stopped when none of its means moved by epsilon.
+struct PerPartResult {
+    Points means;
+    int iterations = 0;
+};
+
+PerPartResult per_part_em(const Points& data, Points means, double sigma, double cutoff,
+                          double epsilon, int max_iterations) {
+    const std::size_t k = means.size();
+    const double inv = 1.0 / (2 * sigma * sigma), min_weight = std::exp(-0.5 * cutoff * cutoff);
+    constexpr std::size_t kRunning = std::numeric_limits<std::size_t>::max();
+    std::vector<std::size_t> part(k, kRunning);  // kRunning or the lowest index of the stopped part
+    std::vector<std::size_t> parent(k);
+    const auto root = [&](std::size_t j) {
+        while (parent[j] != j)
+            j = parent[j];
+        return j;
+    };
+    std::vector<double> p(k), shift(k, 0.0);
+    PerPartResult r;
+    while (r.iterations < max_iterations) {
+        std::vector<Eigen::Vector3d> sums(k, Eigen::Vector3d::Zero());
+        for (std::size_t j = 0; j < k; ++j)
+            parent[j] = j;
+        for (const Eigen::Vector2d& x : data) {
+            double nearest = std::numeric_limits<double>::infinity();
+            for (std::size_t j = 0; j < k; ++j) {
+                p[j] = (x - means[j]).squaredNorm();
+                nearest = std::min(nearest, p[j]);
+            }
+            double eta = 0.0;
+            for (double& pj : p) {
+                pj = std::exp(-(pj - nearest) * inv);
+                eta += pj;
+            }
+            std::vector<std::size_t> credited;
+            for (std::size_t j = 0; j < k; ++j)
+                if (p[j] >= min_weight) {
+                    credited.push_back(j);
+                    sums[j] += (p[j] / eta) * Eigen::Vector3d(1.0, x.x(), x.y());
+                }
+            std::vector<std::size_t> stopped;
+            bool running = false;
+            for (const std::size_t j : credited) {
+                if (part[j] == kRunning)
+                    running = true;
+                else
+                    stopped.push_back(part[j]);
+            }
+            std::sort(stopped.begin(), stopped.end());
+            stopped.erase(std::unique(stopped.begin(), stopped.end()), stopped.end());
+            if (!stopped.empty() && (running || stopped.size() > 1))
+                for (std::size_t& q : part)
+                    if (std::binary_search(stopped.begin(), stopped.end(), q)) q = kRunning;
+            for (const std::size_t j : credited) {
+                const std::size_t a = root(j), b = root(credited.front());
+                parent[std::max(a, b)] = std::min(a, b);
+            }
+        }
+        if (r.iterations > 0) {  // the parts of this E-step; the shifts of the last M-step
+            std::vector<double> part_shift(k, 0.0);
+            for (std::size_t j = 0; j < k; ++j)
+                if (part[j] == kRunning)
+                    part_shift[root(j)] = std::max(part_shift[root(j)], shift[j]);
+            bool running = false;
+            for (std::size_t j = 0; j < k; ++j)
+                if (part[j] == kRunning) {
+                    if (part_shift[root(j)] < epsilon)
+                        part[j] = root(j);
+                    else
+                        running = true;
+                }
+            if (!running) break;
+        }
+        for (std::size_t j = 0; j < k; ++j) {
+            shift[j] = 0.0;
+            if (part[j] != kRunning || sums[j].x() == 0.0) continue;
+            const Eigen::Vector2d updated = sums[j].tail<2>() / sums[j].x();
+            shift[j] = (updated - means[j]).norm();
+            means[j] = updated;
+        }
+        ++r.iterations;
+    }
+    r.means = std::move(means);
+    return r;
+}
+
+/// The samples of `points` within `radius` of `centre`.
+Points within(const Points& points, const Eigen::Vector2d& centre, double radius) {
+    Points out;
+    for (const Eigen::Vector2d& p : points)
+        if ((p - centre).norm() <= radius) out.push_back(p);
+    return out;
+}
+
+/// `points` turned by `angle` about the origin and moved by `shift`.
+Points moved(const Points& points, double angle, const Eigen::Vector2d& shift) {
+    const Eigen::Rotation2Dd turn(angle);
+    Points out;
+    for (const Eigen::Vector2d& p : points)
+        out.push_back(turn * p + shift);
+    return out;
+}
+
+/// Alg. 4.2 with its global stopping rule (line 17) taken literally: the iterations of a run
+/// that never stops (epsilon 0), up to the first in which no mean at all moved by epsilon.
+FuzzyKMeansResult global_rule(const Points& data, const Points& initial,
+                              FuzzyKMeansOptions options) {
+    struct Stop {};
+    const double epsilon = options.epsilon;
+    int stop = 0;
+    options.epsilon = 0.0;
+    options.progress = [&](int iteration, double, double shift) {
+        if (shift < epsilon) {
+            stop = iteration;
+            throw Stop{};
+        }
+    };
+    try {
+        fuzzy_kmeans(data, initial, options);
+    } catch (const Stop&) {
+    }
+    EXPECT_GT(stop, 0) << "no stop within " << options.max_iterations << " iterations";
+    options.progress = nullptr;
+    options.max_iterations = stop;
+    return fuzzy_kmeans(data, initial, options);
 }
 
 // One component per cluster, 11 m apart: every posterior is 1 (or exactly 0, beyond the
@@ -262,13 +396,124 @@ TEST(FuzzyKMeans, StopsWhenNoMeanMovesByEpsilon) {
         EXPECT_GE(shifts[t], options.epsilon) << "iteration " << t + 1;
     EXPECT_LT(shifts.back(), options.epsilon);
 
-    // The same run cut one iteration short: its means are those before the last update.
-    FuzzyKMeansOptions shorter = fixed_iterations(options.sigma, r.iterations - 1);
+    // The same run cut one iteration short: its means are those before the last update (of the
+    // parts that were still running then; the others had stopped in both runs).
+    FuzzyKMeansOptions shorter = options;
+    shorter.progress = nullptr;
+    shorter.max_iterations = r.iterations - 1;
     const FuzzyKMeansResult before = fuzzy_kmeans(data, initial, shorter);
     EXPECT_FALSE(before.converged);
     EXPECT_DOUBLE_EQ(max_distance(r.means, before.means), shifts.back());
     EXPECT_EQ(std::vector<double>(r.log_likelihood.begin(), r.log_likelihood.end() - 1),
               before.log_likelihood);
+}
+
+// The fast path skips the samples of stopped parts while no running mean can reach them, keeps
+// their terms for the log-likelihood, and wakes parts that meet again: on a real log of many
+// parts, the same means and iterations as the plain per-part EM above (which evaluates all
+// terms of every sample in every iteration), and the log-likelihood of the exact evaluation.
+TEST(FuzzyKMeans, PerPartRuleAgreesWithThePlainOne) {
+    for (const char* log : {"seattle", "intel"}) {
+        SCOPED_TRACE(log);
+        SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log(log));
+        const Points& all = samplemap::test::carmen_samples(log);
+        const Points data = samplemap::test::every_nth(all, all.size() / 5000);
+        const Points initial = samplemap::test::every_nth(data, 10, 3);
+        FuzzyKMeansOptions options;
+        options.epsilon = 1e-3;
+        const FuzzyKMeansResult fast = fuzzy_kmeans(data, initial, options);
+        ASSERT_TRUE(fast.converged);
+        EXPECT_LT(fast.sample_evaluations, data.size() * (fast.iterations + 1u));  // parts stopped
+        const PerPartResult plain = per_part_em(data, initial, options.sigma, fast.cutoff,
+                                                options.epsilon, options.max_iterations);
+        EXPECT_EQ(fast.iterations, plain.iterations);
+        EXPECT_LE(max_distance(fast.means, plain.means), 1e-6);
+        const double exact = samplemap::log_likelihood_exact(data, fast.means, options.sigma);
+        EXPECT_NEAR(fast.log_likelihood.back(), exact, 1e-9 * std::abs(exact));
+    }
+}
+
+/// Pieces of real logs, each a single part (every mean shares samples with the others,
+/// transitively): the samples within 2.5 m of a sample in the middle of the log.
+struct Piece {
+    Points data;
+    Points initial;
+};
+
+Piece piece(const char* log) {
+    const Points& all = samplemap::test::carmen_samples(log);
+    Piece p;
+    p.data = within(all, all[all.size() / 2], 2.5);
+    p.data = samplemap::test::every_nth(p.data, std::max<std::size_t>(p.data.size() / 2500, 1));
+    p.initial = samplemap::test::every_nth(p.data, 12, 5);
+    return p;
+}
+
+/// σ wide enough that every mean of a piece shares samples with its neighbours.
+FuzzyKMeansOptions piece_options() {
+    FuzzyKMeansOptions options;
+    options.sigma = 0.2;
+    options.epsilon = 2e-3;
+    return options;
+}
+
+// Where all the means form one part, the rule per part is Alg. 4.2's global rule, bit for bit:
+// no sample is skipped before the last iteration.
+TEST(FuzzyKMeans, OnOnePartTheRuleIsTheGlobalOne) {
+    for (const char* log : {"intel", "seattle"}) {
+        SCOPED_TRACE(log);
+        SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log(log));
+        const Piece p = piece(log);
+        FuzzyKMeansOptions options = piece_options();
+        const FuzzyKMeansResult r = fuzzy_kmeans(p.data, p.initial, options);
+        ASSERT_TRUE(r.converged);
+        EXPECT_GE(r.iterations, 5);
+        EXPECT_EQ(r.sample_evaluations, p.data.size() * (r.iterations + 1u));
+        const FuzzyKMeansResult global = global_rule(p.data, p.initial, options);
+        EXPECT_EQ(r.iterations, global.iterations);
+        EXPECT_EQ(r.means, global.means);
+        EXPECT_EQ(r.log_likelihood, global.log_likelihood);
+    }
+}
+
+// Parts that share no sample are independent EMs: in one run, each stops when the global rule
+// would stop it alone, and from then on its samples are not evaluated. Three pieces far apart
+// (one turned), each alone under the global rule with the same cutoff, against their union.
+TEST(FuzzyKMeans, EachPartStopsAsItWouldAlone) {
+    SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log("intel"));
+    SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log("seattle"));
+    Piece intel = piece("intel"), seattle = piece("seattle");
+    Piece turned;
+    turned.data = moved(intel.data, 0.3, {0.0, 500.0});
+    turned.initial = moved(intel.initial, 0.3, {0.0, 500.0});
+    seattle.data = moved(seattle.data, 0.0, {500.0, 0.0});
+    seattle.initial = moved(seattle.initial, 0.0, {500.0, 0.0});
+    Points data, initial;
+    for (const Piece* p : std::initializer_list<const Piece*>{&intel, &seattle, &turned}) {
+        data.insert(data.end(), p->data.begin(), p->data.end());
+        initial.insert(initial.end(), p->initial.begin(), p->initial.end());
+    }
+    FuzzyKMeansOptions options = piece_options();
+    const FuzzyKMeansResult together = fuzzy_kmeans(data, initial, options);
+    ASSERT_TRUE(together.converged);
+
+    options.cutoff = together.cutoff;
+    std::size_t first = 0, evaluations = 0;
+    int iterations = 0;
+    for (const Piece* p : std::initializer_list<const Piece*>{&intel, &seattle, &turned}) {
+        const FuzzyKMeansResult alone = global_rule(p->data, p->initial, options);
+        const Points part(
+            together.means.begin() + static_cast<std::ptrdiff_t>(first),
+            together.means.begin() + static_cast<std::ptrdiff_t>(first + p->initial.size()));
+        EXPECT_LE(max_distance(part, alone.means), 1e-9) << "piece from mean " << first;
+        EXPECT_GT(max_distance(part, p->initial), 1e-3);  // the means did move
+        first += p->initial.size();
+        evaluations += p->data.size() * (alone.iterations + 1u);
+        iterations = std::max(iterations, alone.iterations);
+    }
+    EXPECT_EQ(together.iterations, iterations);
+    EXPECT_EQ(together.sample_evaluations, evaluations);
+    EXPECT_LT(together.sample_evaluations, data.size() * (together.iterations + 1u));
 }
 
 }  // namespace

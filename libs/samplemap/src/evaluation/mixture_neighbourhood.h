@@ -145,6 +145,7 @@ struct MixtureTerms {
 
     std::size_t count = 0;
     double sum = 0.0;
+    double nearest = 0.0;  ///< d*², the squared distance to the nearest model point
     std::vector<std::uint32_t> index;
     std::vector<double> weight;  ///< squared distances while gathering, then the weights
 };
@@ -196,8 +197,12 @@ class MixtureNeighbourhood {
             sum += near[t];
         terms.count = count;
         terms.sum = sum;
+        terms.nearest = nearest;
         return std::log(sum) - nearest * inv_two_variance_;
     }
+
+    /// cσ, metres: the terms of the points farther than √(d*² + (cσ)²) of x are below e^(−c²/2).
+    double reach() const { return reach_; }
 
   private:
     double reach_;             ///< cσ

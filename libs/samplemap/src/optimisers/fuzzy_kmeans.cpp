@@ -7,6 +7,8 @@
 #include <stdexcept>
 
 #include "evaluation/mixture_neighbourhood.h"
+#include "samplemap/geometry/bounding_box.h"
+#include "samplemap/geometry/point_grid.h"
 #include "thread_count.h"
 
 namespace samplemap {
@@ -20,9 +22,20 @@ constexpr const char* kWho = "fuzzy k-means";
 /// touches, listed once per chunk, stay few against its samples' terms.
 constexpr std::size_t kChunkSize = 2048;
 
+/// The part of a mean or a sample that still iterates; a stopped part is named by its lowest
+/// mean index.
+constexpr std::uint32_t kRunning = std::numeric_limits<std::uint32_t>::max();
+constexpr std::uint32_t kNoSlot = std::numeric_limits<std::uint32_t>::max();
+
+/// Relative widening of the distances that decide whether a sample of a stopped part may have
+/// come to credit a running mean: rounding can only make it evaluate a sample it could skip.
+constexpr double kLoosen = 1e-6;
+
 /// One component's statistics over some samples (Eq. 4.21): (Σ_i P(ω_j|x_i), Σ_i P(ω_j|x_i)·x_i).
 struct Moment {
     std::uint32_t component = 0;
+    std::uint32_t linked =
+        0;  ///< a component that shares samples with it, transitively, in the chunk
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
 };
 
@@ -30,42 +43,121 @@ struct Moment {
 struct ChunkSums {
     double log_sum = 0.0;  ///< Σ_i ln Σ_j e^(−|x_i − μ_j|²/2σ²), without the normaliser
     std::vector<Moment> moments;  ///< the components its samples reach, in order of first reach
+    /// Stopped parts that one of its samples credits together with a running mean or another
+    /// stopped part: they are no longer independent of the rest.
+    std::vector<std::uint32_t> woken;
+    std::size_t evaluated = 0;  ///< samples whose terms it computed
 };
 
-constexpr std::uint32_t kNoSlot = std::numeric_limits<std::uint32_t>::max();
+/// The stopping rule per independent part. Two means share a sample if the sample credits both
+/// (both lie within the cutoff of it); the parts are the classes of the transitive closure. As
+/// the expected complete-data log-likelihood and the posteriors of one part depend on its own
+/// samples and means only, EM on the union is EM on each part, and each part stops by Alg. 4.2's
+/// rule on its own means. A stopped part's means stay, and its samples are skipped (their terms
+/// kept for the log-likelihood) while no running mean can be within their cutoff radius.
+struct PartState {
+    PartState(std::size_t n, std::size_t k)
+        : mean_part(k, kRunning),
+          sample_part(n, kRunning),
+          sample_mean(n, 0),
+          evaluate(n, 1),
+          term(n, 0.0),
+          reach(n, 0.0),
+          deadline(n, 0.0) {}
+
+    std::vector<std::uint32_t> mean_part;  ///< per mean, kRunning or its stopped part
+    std::vector<std::uint32_t>
+        sample_part;  ///< per sample, kRunning or the stopped part it credits
+    std::vector<std::uint32_t> sample_mean;  ///< per sample, a mean it credited when last evaluated
+    std::vector<std::uint8_t> evaluate;      ///< per sample, whether this E-step computes its terms
+    std::vector<double> term;                ///< per sample, its log-sum when last evaluated
+    /// Per sample, √(d*² + (cσ)²) when last evaluated, widened: a mean beyond it got no credit,
+    /// and none will while d* stays (a sample of a stopped part keeps its nearest mean).
+    std::vector<double> reach;
+    /// Per sample of a stopped part, the drift at which a running mean may have come within its
+    /// reach (Hamerly-style bound, as in kmeans.cpp).
+    std::vector<double> deadline;
+    double drift = 0.0;  ///< Σ over the iterations of the largest move of a running mean
+};
 
 /// One thread's working memory, sized for the whole model.
 struct Scratch {
-    explicit Scratch(std::size_t k) : terms(k), slot(k, kNoSlot) {}
+    explicit Scratch(std::size_t k) : terms(k), slot(k, kNoSlot), parent(k) {}
 
     detail::MixtureTerms terms;
-    std::vector<std::uint32_t> slot;  ///< per component, its entry in the chunk's moments
+    std::vector<std::uint32_t> slot;    ///< per component, its entry in the chunk's moments
+    std::vector<std::uint32_t> parent;  ///< per entry, union-find over the chunk's moments
+
+    std::uint32_t root(std::uint32_t s) {
+        while (parent[s] != s)
+            s = parent[s] = parent[parent[s]];
+        return s;
+    }
 };
 
-/// Posteriors (Eq. 4.20) and their sums for samples [begin, end), crediting the terms of at
-/// least min_weight only. Each component's sums follow the samples' order, whichever thread
-/// runs the chunk.
+/// Posteriors (Eq. 4.20) and their sums for the samples of [begin, end) marked for evaluation,
+/// crediting the terms of at least min_weight only; the log-sum of the others as last computed.
+/// Each component's sums follow the samples' order, whichever thread runs the chunk.
 void expect_chunk(const std::vector<Eigen::Vector2d>& data, std::size_t begin, std::size_t end,
-                  const detail::MixtureNeighbourhood& mixture, double min_weight, Scratch& scratch,
-                  ChunkSums& out) {
+                  const detail::MixtureNeighbourhood& mixture, double min_weight, PartState& parts,
+                  Scratch& scratch, ChunkSums& out) {
     const detail::MixtureTerms& terms = scratch.terms;
+    const double reach2 = mixture.reach() * mixture.reach();
     out.moments.clear();
+    out.woken.clear();
+    out.evaluated = 0;
     double log_sum = 0.0;
     for (std::size_t i = begin; i < end; ++i) {
-        log_sum += mixture.log_sum<true>(data[i], scratch.terms);
+        if (!parts.evaluate[i]) {
+            log_sum += parts.term[i];
+            continue;
+        }
+        ++out.evaluated;
+        const double term = mixture.log_sum<true>(data[i], scratch.terms);
+        parts.term[i] = term;
+        log_sum += term;
+        parts.reach[i] = std::sqrt(terms.nearest + reach2) * (1 + kLoosen);
         // The terms share the factor that the anchoring took out, so their ratio to their sum is
         // the posterior.
         const double inverse_sum = 1.0 / terms.sum;
         const Eigen::Vector3d x(1.0, data[i].x(), data[i].y());
+        std::uint32_t first = kNoSlot, stopped = kRunning;
+        bool running = false, two_stopped = false;
         for (std::size_t t = 0; t < terms.count; ++t) {
             if (!(terms.weight[t] >= min_weight)) continue;
             const std::uint32_t j = terms.index[t];
             if (scratch.slot[j] == kNoSlot) {
-                scratch.slot[j] = static_cast<std::uint32_t>(out.moments.size());
-                out.moments.push_back({j, Eigen::Vector3d::Zero()});
+                const auto s = static_cast<std::uint32_t>(out.moments.size());
+                scratch.slot[j] = s;
+                scratch.parent[s] = s;
+                out.moments.push_back({j, j, Eigen::Vector3d::Zero()});
             }
-            out.moments[scratch.slot[j]].sum += (terms.weight[t] * inverse_sum) * x;
+            const std::uint32_t s = scratch.slot[j];
+            out.moments[s].sum += (terms.weight[t] * inverse_sum) * x;
+            if (first == kNoSlot) {
+                first = s;
+                parts.sample_mean[i] = j;
+            } else {
+                const std::uint32_t a = scratch.root(first), b = scratch.root(s);
+                scratch.parent[std::max(a, b)] = std::min(a, b);
+            }
+            const std::uint32_t part = parts.mean_part[j];
+            if (part == kRunning)
+                running = true;
+            else if (stopped == kRunning)
+                stopped = part;
+            else if (part != stopped)
+                two_stopped = true;
         }
+        if (stopped != kRunning && (running || two_stopped)) {
+            for (std::size_t t = 0; t < terms.count; ++t)
+                if (terms.weight[t] >= min_weight && parts.mean_part[terms.index[t]] != kRunning)
+                    out.woken.push_back(parts.mean_part[terms.index[t]]);
+        }
+        parts.sample_part[i] = running || two_stopped ? kRunning : stopped;
+    }
+    for (Moment& m : out.moments) {
+        m.linked = out.moments[scratch.root(scratch.slot[m.component])].component;
     }
     for (const Moment& m : out.moments)
         scratch.slot[m.component] = kNoSlot;
@@ -75,10 +167,8 @@ void expect_chunk(const std::vector<Eigen::Vector2d>& data, std::size_t begin, s
 /// The E-step: fills one ChunkSums per chunk and returns LL(D|Θ) of `means`, the fast
 /// log-likelihood (Eq. 2.7 with the 2-D normaliser) from the same terms.
 double expectation(const std::vector<Eigen::Vector2d>& data,
-                   const std::vector<Eigen::Vector2d>& means, double sigma, double cutoff,
-                   int threads, std::vector<ChunkSums>& chunks) {
-    // Rebuilt each iteration: the means moved.
-    const detail::MixtureNeighbourhood mixture(means, sigma, cutoff);
+                   const detail::MixtureNeighbourhood& mixture, double sigma, double cutoff,
+                   std::size_t k, int threads, PartState& parts, std::vector<ChunkSums>& chunks) {
     // e^(−c²/2): the terms of the components within the cutoff, not those of the extra
     // candidates beyond it. At least 1e-300, above the e^−700 at which the fast exp clamps, so
     // that no term it could not resolve is credited even for a huge c.
@@ -86,31 +176,138 @@ double expectation(const std::vector<Eigen::Vector2d>& data,
     const std::size_t chunk_count = chunks.size();
 #pragma omp parallel num_threads(threads)
     {
-        Scratch scratch(means.size());
+        Scratch scratch(k);
 #pragma omp for schedule(dynamic)
         for (std::size_t c = 0; c < chunk_count; ++c)
             expect_chunk(data, c * kChunkSize, std::min(data.size(), (c + 1) * kChunkSize), mixture,
-                         min_weight, scratch, chunks[c]);
+                         min_weight, parts, scratch, chunks[c]);
     }
     double log_sum = 0.0;
     for (const ChunkSums& chunk : chunks)
         log_sum += chunk.log_sum;
-    return log_sum + static_cast<double>(data.size()) * detail::log_normaliser(sigma, means.size());
+    return log_sum + static_cast<double>(data.size()) * detail::log_normaliser(sigma, k);
 }
 
-/// The M-step, Eq. 4.21, from the chunks' sums added in chunk order. Returns the largest
-/// distance a mean moved.
-double maximisation(const std::vector<ChunkSums>& chunks, std::vector<Eigen::Vector2d>& means) {
+/// Marks the samples of the next E-step: those of running parts, and those of stopped parts
+/// that a running mean may have come within reach of (checked against a grid over the running
+/// means once the drift since the last check could have closed the gap).
+void mark_evaluations(const std::vector<Eigen::Vector2d>& data,
+                      const std::vector<Eigen::Vector2d>& means, int threads, PartState& parts) {
+    const std::size_t n = data.size();
+    std::vector<Eigen::Vector2d> running;
+    for (std::size_t j = 0; j < means.size(); ++j)
+        if (parts.mean_part[j] == kRunning) running.push_back(means[j]);
+    bool any_due = false;
+    for (std::size_t i = 0; i < n && !any_due; ++i)
+        any_due = parts.sample_part[i] != kRunning && !(parts.drift < parts.deadline[i]);
+    const PointGrid grid(any_due ? running : std::vector<Eigen::Vector2d>{},
+                         cell_size_for(running, 2.0));
+    const double drift = parts.drift;
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (std::size_t i = 0; i < n; ++i) {
+        parts.evaluate[i] = parts.sample_part[i] == kRunning;
+        if (parts.evaluate[i] || drift < parts.deadline[i]) continue;
+        const double d = grid.empty() ? std::numeric_limits<double>::infinity()
+                                      : std::sqrt(grid.nearest(data[i]).squared_distance);
+        if (d > parts.reach[i]) {
+            parts.deadline[i] = drift + (d - parts.reach[i]) * (1 - kLoosen);
+        } else {
+            parts.evaluate[i] = 1;
+            parts.deadline[i] = -std::numeric_limits<double>::infinity();
+        }
+    }
+}
+
+/// Wakes the stopped parts that the last E-step found linked to the rest: their means run
+/// again, their samples are evaluated, and every bound of a stopped sample is checked afresh (it
+/// did not count the woken means). Returns whether any part woke.
+bool wake(const std::vector<ChunkSums>& chunks, PartState& parts) {
+    std::vector<std::uint32_t> woken;
+    for (const ChunkSums& chunk : chunks)
+        woken.insert(woken.end(), chunk.woken.begin(), chunk.woken.end());
+    if (woken.empty()) return false;
+    std::sort(woken.begin(), woken.end());
+    woken.erase(std::unique(woken.begin(), woken.end()), woken.end());
+    const auto is_woken = [&](std::uint32_t part) {
+        return part != kRunning && std::binary_search(woken.begin(), woken.end(), part);
+    };
+    for (std::uint32_t& part : parts.mean_part)
+        if (is_woken(part)) part = kRunning;
+    for (std::size_t i = 0; i < parts.sample_part.size(); ++i) {
+        if (is_woken(parts.sample_part[i])) parts.sample_part[i] = kRunning;
+        parts.deadline[i] = -std::numeric_limits<double>::infinity();
+    }
+    return true;
+}
+
+/// Alg. 4.2, line 17, per part: stops each running part none of whose means moved by epsilon
+/// or more in the last M-step, with the parts as the last E-step's credits link them. Returns
+/// whether any mean still runs.
+bool stop_parts(const std::vector<ChunkSums>& chunks, const std::vector<double>& shift,
+                double epsilon, int threads, PartState& parts) {
+    const std::size_t k = shift.size();
+    std::vector<std::uint32_t> parent(k);
+    for (std::size_t j = 0; j < k; ++j)
+        parent[j] = static_cast<std::uint32_t>(j);
+    const auto root = [&](std::uint32_t j) {
+        while (parent[j] != j)
+            j = parent[j] = parent[parent[j]];
+        return j;
+    };
+    for (const ChunkSums& chunk : chunks)
+        for (const Moment& m : chunk.moments) {
+            if (parts.mean_part[m.component] != kRunning) continue;  // a stopped part's own
+            const std::uint32_t a = root(m.component), b = root(m.linked);
+            parent[std::max(a, b)] = std::min(a, b);
+        }
+    std::vector<double> part_shift(k, 0.0);
+    for (std::size_t j = 0; j < k; ++j)
+        if (parts.mean_part[j] == kRunning) {
+            const std::uint32_t r = root(static_cast<std::uint32_t>(j));
+            part_shift[r] = std::max(part_shift[r], shift[j]);
+        }
+    bool stopped_any = false, running = false;
+    for (std::size_t j = 0; j < k; ++j) {
+        if (parts.mean_part[j] != kRunning) continue;
+        const std::uint32_t r = root(static_cast<std::uint32_t>(j));
+        if (part_shift[r] < epsilon) {
+            parts.mean_part[j] = r;
+            stopped_any = true;
+        } else {
+            running = true;
+        }
+    }
+    if (stopped_any) {
+        const auto n = static_cast<std::ptrdiff_t>(parts.sample_part.size());
+#pragma omp parallel for schedule(static) num_threads(threads)
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            if (parts.sample_part[i] != kRunning) continue;
+            const std::uint32_t part = parts.mean_part[parts.sample_mean[i]];
+            if (part == kRunning) continue;
+            parts.sample_part[i] = part;
+            parts.deadline[i] = -std::numeric_limits<double>::infinity();
+        }
+    }
+    return running;
+}
+
+/// The M-step, Eq. 4.21, for the running means, from the chunks' sums added in chunk order.
+/// Sets each mean's shift and returns the largest.
+double maximisation(const std::vector<ChunkSums>& chunks, const PartState& parts,
+                    std::vector<Eigen::Vector2d>& means, std::vector<double>& shift) {
     std::vector<Eigen::Vector3d> total(means.size(), Eigen::Vector3d::Zero());
     for (const ChunkSums& chunk : chunks)
         for (const Moment& m : chunk.moments)
             total[m.component] += m.sum;
     double max_shift2 = 0.0;
     for (std::size_t j = 0; j < means.size(); ++j) {
+        shift[j] = 0.0;
         const double weight = total[j].x();
-        if (weight == 0.0) continue;  // no sample credited it
+        if (parts.mean_part[j] != kRunning || weight == 0.0) continue;  // stopped; no credit
         const Eigen::Vector2d updated = total[j].tail<2>() / weight;
-        max_shift2 = std::max(max_shift2, (updated - means[j]).squaredNorm());
+        const double shift2 = (updated - means[j]).squaredNorm();
+        shift[j] = std::sqrt(shift2);
+        max_shift2 = std::max(max_shift2, shift2);
         means[j] = updated;
     }
     return std::sqrt(max_shift2);
@@ -131,24 +328,42 @@ FuzzyKMeansResult fuzzy_kmeans(const std::vector<Eigen::Vector2d>& data,
     if (options.threads < 0)
         throw std::invalid_argument("fuzzy k-means: threads must not be negative");
     const int threads = thread_count(options.threads);
+    const std::size_t k = initial_means.size();
 
     FuzzyKMeansResult result;
     result.means = std::move(initial_means);
     result.cutoff = cutoff;
     std::vector<ChunkSums> chunks((data.size() + kChunkSize - 1) / kChunkSize);
+    PartState parts(data.size(), k);
+    std::vector<double> shift(k, 0.0);
+    // Again while the E-step finds a stopped part linked to the rest (rare): the woken part's
+    // samples must be credited before the next M-step.
     const auto expect = [&] {
-        result.log_likelihood.push_back(
-            expectation(data, result.means, options.sigma, cutoff, threads, chunks));
+        for (;;) {
+            // Rebuilt each time: the means moved.
+            const detail::MixtureNeighbourhood mixture(result.means, options.sigma, cutoff);
+            const double log_likelihood =
+                expectation(data, mixture, options.sigma, cutoff, k, threads, parts, chunks);
+            for (const ChunkSums& chunk : chunks)
+                result.sample_evaluations += chunk.evaluated;
+            if (!wake(chunks, parts)) {
+                result.log_likelihood.push_back(log_likelihood);
+                return;
+            }
+            mark_evaluations(data, result.means, threads, parts);
+        }
     };
     expect();
     while (result.iterations < options.max_iterations) {
-        const double shift = maximisation(chunks, result.means);
+        const double max_shift = maximisation(chunks, parts, result.means, shift);
+        parts.drift += max_shift;
         ++result.iterations;
+        mark_evaluations(data, result.means, threads, parts);
         expect();
         if (options.progress)
-            options.progress(result.iterations, result.log_likelihood.back(), shift);
-        // Alg. 4.2, line 17: a mean "changes" if it moved by epsilon or more.
-        if (shift < options.epsilon) {
+            options.progress(result.iterations, result.log_likelihood.back(), max_shift);
+        // Alg. 4.2, line 17, for each part: a mean "changes" if it moved by epsilon or more.
+        if (!stop_parts(chunks, shift, options.epsilon, threads, parts)) {
             result.converged = true;
             break;
         }

@@ -39,6 +39,9 @@ struct FuzzyKMeansResult {
     /// log-likelihood with the cutoff below (equal to log_likelihood()'s up to rounding).
     std::vector<double> log_likelihood;
     double cutoff = 0.0;  ///< the c used
+    /// Samples whose terms the E-steps computed, summed over them: n·(iterations + 1) while one
+    /// part runs, less once parts have stopped.
+    std::size_t sample_evaluations = 0;
 };
 
 /// EM from the given means. The E-step computes the posteriors P(ω_j|x_i) of Eq. 4.20 from
