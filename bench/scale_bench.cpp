@@ -8,6 +8,8 @@
 // Steps: gbs, ogs, ic and fps each reduce to k = 3 % of the samples (the size search of
 // reduce.h; "evals" counts reducer runs); kmeans and fuzzy start from the gbs model of that
 // size (written by the gbs step), with the library's defaults (fuzzy: σ = 5 cm, ε = 1 cm).
+// Fuzzy k-means stops each independent part on its own (each copy of the log is at least one),
+// so its row also gives the full E-steps that its sample evaluations amount to.
 //
 // Usage: scale_bench [--samples N,...] [--steps gbs,ogs,ic,fps,kmeans,fuzzy] [--threads T]
 //                    [--seed S]      (defaults: 1000000,10000000; all steps; all threads; 0)
@@ -58,7 +60,10 @@ struct StepResult {
     double seconds = 0.0;
     std::size_t n = 0;
     std::size_t k = 0;
-    int count = 0;                ///< reducer runs, or optimiser iterations
+    int count = 0;  ///< reducer runs, or optimiser iterations
+    /// fuzzy k-means: the samples its E-steps evaluated over n, the number of full E-steps they
+    /// amount to (iterations + 1 if no part stopped early)
+    double full_passes = 0.0;
     double cpu_seconds = 0.0;     ///< of the step, all threads
     double setup_peak_mib = 0.0;  ///< peak resident set before the step
 };
@@ -132,7 +137,11 @@ StepResult run_step(const Settings& s) {
         samplemap::FuzzyKMeansOptions o;
         o.threads = s.threads;
         r.k = initial.size();
-        r.count = samplemap::fuzzy_kmeans(samples.points, initial, o).iterations;
+        const samplemap::FuzzyKMeansResult fuzzy =
+            samplemap::fuzzy_kmeans(samples.points, initial, o);
+        r.count = fuzzy.iterations;
+        r.full_passes =
+            static_cast<double>(fuzzy.sample_evaluations) / static_cast<double>(samples.size());
     } else if (s.step != "setup") {
         const auto method = samplemap::parse_reduce_method(s.step);
         if (!method) throw std::runtime_error("unknown step " + s.step);
@@ -199,8 +208,9 @@ ChildRun run_child(const Settings& s, const std::string& step, std::size_t n) {
                                  ")");
     ChildRun run;
     StepResult& r = run.result;
-    if (std::sscanf(text.c_str(), "%lf %lf %lf %lf %zu %zu %d", &r.setup_seconds, &r.setup_peak_mib,
-                    &r.seconds, &r.cpu_seconds, &r.n, &r.k, &r.count) != 7)
+    if (std::sscanf(text.c_str(), "%lf %lf %lf %lf %zu %zu %d %lf", &r.setup_seconds,
+                    &r.setup_peak_mib, &r.seconds, &r.cpu_seconds, &r.n, &r.k, &r.count,
+                    &r.full_passes) != 8)
         throw std::runtime_error("step " + step + ": unreadable result '" + text + "'");
     run.peak_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;  // KiB on Linux
     return run;
@@ -240,8 +250,8 @@ int main(int argc, char** argv) {
         Settings s = parse(argc, argv);
         if (!s.step.empty()) {
             const StepResult r = run_step(s);
-            std::printf("%.6f %.3f %.6f %.6f %zu %zu %d\n", r.setup_seconds, r.setup_peak_mib,
-                        r.seconds, r.cpu_seconds, r.n, r.k, r.count);
+            std::printf("%.6f %.3f %.6f %.6f %zu %zu %d %.6f\n", r.setup_seconds, r.setup_peak_mib,
+                        r.seconds, r.cpu_seconds, r.n, r.k, r.count, r.full_passes);
             return 0;
         }
         char model_file[] = "/tmp/scale_bench_model_XXXXXX";
@@ -270,6 +280,9 @@ int main(int argc, char** argv) {
                 else if (step != "setup")
                     std::printf("  %.2f s (cpu %.2f s) per reducer run", r.seconds / runs,
                                 r.cpu_seconds / runs);
+                if (step == "fuzzy")
+                    std::printf(" (%.1f full E-steps, cpu %.1f ms each)", r.full_passes,
+                                1e3 * r.cpu_seconds / std::max(r.full_passes, 1.0));
                 if (step == "kmeans") kmeans = r;
                 if (step == "fuzzy" && kmeans.seconds > 0.0)
                     std::printf(", %.1fx k-means (cpu %.1fx)", r.seconds / kmeans.seconds,

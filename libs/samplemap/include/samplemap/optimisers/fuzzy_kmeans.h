@@ -12,12 +12,14 @@ namespace samplemap {
 struct FuzzyKMeansOptions {
     /// σ of the Gaussians, metres.
     double sigma = 0.05;
-    /// Stop after the first iteration in which no mean moved by epsilon or more (Alg. 4.2,
-    /// line 17), metres. The default, 1 cm = σ/5 at the default σ, is where EM's gain has
-    /// mostly been made: on intel from grid sampling (k = 6,969) it stops after 119 iterations
-    /// with 91 % of the log-likelihood gain of running to 0.1 mm (4,903 iterations; 1 mm: 1,093
-    /// iterations, 99 %). EM creeps where the Gaussians overlap; the thesis's 18 iterations
-    /// (Table 5.3) match ε ≈ 4 cm. 0 runs max_iterations.
+    /// Each part of the model (see fuzzy_kmeans()) stops after the first iteration in which none
+    /// of its means moved by epsilon or more (Alg. 4.2, line 17, applied to the part), metres;
+    /// the run ends when every part has stopped. The default, 1 cm = σ/5 at the default σ, is
+    /// where EM's gain has mostly been made: on intel from grid sampling (k = 6,969), under one
+    /// rule for all means, it stopped after 119 iterations with 91 % of the log-likelihood gain
+    /// of running to 0.1 mm (4,903 iterations; 1 mm: 1,093 iterations, 99 %). EM creeps where
+    /// the Gaussians overlap; the thesis's 18 iterations (Table 5.3) match ε ≈ 4 cm. 0 runs
+    /// max_iterations.
     double epsilon = 0.01;
     /// Iterations at most: on large maps the budget that ends a run (see epsilon). The
     /// pipeline's key fuzzy_iterations (learning_options.h).
@@ -27,14 +29,14 @@ struct FuzzyKMeansOptions {
     /// 0 = all the threads OpenMP offers. The result is the same, bit for bit, for any value.
     int threads = 0;
     /// If set, called after each iteration with (iteration, log-likelihood of the new means,
-    /// largest distance a mean moved in it).
+    /// largest distance a mean of a running part moved in it).
     std::function<void(int, double, double)> progress;
 };
 
 struct FuzzyKMeansResult {
     std::vector<Eigen::Vector2d> means;  ///< not snapped to samples (see snapping.h)
-    int iterations = 0;                  ///< EM iterations run (mean updates)
-    bool converged = false;              ///< stopped by epsilon, not by max_iterations
+    int iterations = 0;                  ///< EM iterations run (mean updates of the last part)
+    bool converged = false;              ///< every part stopped by epsilon, not by max_iterations
     /// LL(D|Θ) of the initial means and after each iteration (iterations + 1 values), the fast
     /// log-likelihood with the cutoff below (equal to log_likelihood()'s up to rounding).
     std::vector<double> log_likelihood;
@@ -54,13 +56,25 @@ struct FuzzyKMeansResult {
 /// keeps its place: exact EM would move it by posteriors below e^(−c²/2), which the truncation
 /// does not resolve (nor, far enough away, does std::exp).
 ///
+/// Parts: two means are linked when a sample credits both; the parts are the classes of the
+/// links, transitively, in the last E-step. A part's posteriors and updates depend on its own
+/// samples and means only, so EM on the whole is EM on each part, and each part stops by the
+/// rule of `epsilon` on its own means, as it would alone: a building's map does not wait for
+/// the slowest mean elsewhere in the log. Where all means form one part this is Alg. 4.2's
+/// global rule, bit for bit. A stopped part's means stay; its samples are not evaluated again
+/// (their log-likelihood terms are kept) while a bound on the moves of the running means shows
+/// that none can have come within their cutoff radius; a stopped part that comes to share a
+/// sample with a running mean or another stopped part runs again, its samples evaluated anew
+/// in the same iteration.
+///
 /// Per iteration, the truncation moves a mean of total posterior weight W by at most about
 /// e^(−c²/2)·(n/W + k) times the extent of the data (the omitted posteriors, and the error of
 /// the others' normaliser): with the automatic c, about 1e-12·(n/(kW) + 1) of it.
 ///
 /// The data are split into chunks of a fixed size, whose sums are added in chunk order, so the
 /// thread count does not change any result. O(n·m) per iteration for m components near a
-/// sample, instead of the O(nk) of Alg. 4.2. Throws std::invalid_argument for an empty model,
+/// sample, instead of the O(nk) of Alg. 4.2, over the samples of running parts only; O(n)
+/// memory besides. Throws std::invalid_argument for an empty model,
 /// a non-finite point, and options out of range (σ <= 0, cutoff or epsilon negative or not
 /// finite, max_iterations or threads negative).
 FuzzyKMeansResult fuzzy_kmeans(const std::vector<Eigen::Vector2d>& data,
