@@ -1,5 +1,6 @@
 // Fuzzy k-means (Alg. 4.2, Eq. 4.20-4.21): hand examples, exact EM on subsets of real logs,
-// EM's monotone log-likelihood, independence of the thread count, and the stopping rule.
+// EM's monotone log-likelihood, independence of the thread count, and the stopping rule per
+// independent part against Alg. 4.2's global rule and a plain per-part EM.
 #include "samplemap/optimisers/fuzzy_kmeans.h"
 
 #include <gtest/gtest.h>
@@ -375,6 +376,26 @@ TEST(FuzzyKMeans, SameResultForAnyThreadCount) {
         const FuzzyKMeansResult r = fuzzy_kmeans(data, initial, options);
         EXPECT_EQ(r.means, one.means) << threads << " threads";
         EXPECT_EQ(r.log_likelihood, one.log_likelihood) << threads << " threads";
+    }
+}
+
+// Parts stop, are skipped and wake in the same iterations for any thread count.
+TEST(FuzzyKMeans, SamePartsStopForAnyThreadCount) {
+    SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log("seattle"));
+    const Points data = samplemap::test::every_nth(samplemap::test::carmen_samples("seattle"), 4);
+    const Points initial = samplemap::test::every_nth(data, 20, 1);
+    FuzzyKMeansOptions options;
+    options.epsilon = 2e-3;
+    options.threads = 1;
+    const FuzzyKMeansResult one = fuzzy_kmeans(data, initial, options);
+    ASSERT_TRUE(one.converged);
+    ASSERT_LT(one.sample_evaluations, data.size() * (one.iterations + 1u));  // parts stopped
+    for (const int threads : {2, 3}) {
+        options.threads = threads;
+        const FuzzyKMeansResult r = fuzzy_kmeans(data, initial, options);
+        EXPECT_EQ(r.means, one.means) << threads << " threads";
+        EXPECT_EQ(r.log_likelihood, one.log_likelihood) << threads << " threads";
+        EXPECT_EQ(r.sample_evaluations, one.sample_evaluations) << threads << " threads";
     }
 }
 
