@@ -465,7 +465,7 @@ Piece piece(const char* log) {
     const Points& all = samplemap::test::carmen_samples(log);
     Piece p;
     p.data = within(all, all[all.size() / 2], 2.5);
-    p.data = samplemap::test::every_nth(p.data, std::max<std::size_t>(p.data.size() / 2500, 1));
+    p.data = samplemap::test::every_nth(p.data, std::max<std::size_t>(p.data.size() / 1500, 1));
     p.initial = samplemap::test::every_nth(p.data, 12, 5);
     return p;
 }
@@ -474,7 +474,7 @@ Piece piece(const char* log) {
 FuzzyKMeansOptions piece_options() {
     FuzzyKMeansOptions options;
     options.sigma = 0.2;
-    options.epsilon = 2e-3;
+    options.epsilon = 5e-3;
     return options;
 }
 

@@ -214,7 +214,7 @@ const std::vector<Entry>& entries() {
                  return o.optimisers.size() <= 64 ? std::string() : "more than 64 optimisers";
              }});
         t.push_back(real("epsilon", &LearningOptions::epsilon, {1e-9, 1e3, false, false, "m"},
-                         "fuzzy: stop when no mean moves this far", d.epsilon));
+                         "fuzzy: stop each part when none of its means moves this far", d.epsilon));
         t.push_back(whole("fuzzy_iterations", &LearningOptions::fuzzy_iterations, 1000000,
                           "fuzzy: iterations at most, a budget for large maps, where some mean "
                           "creeps by epsilon for hundreds of iterations",

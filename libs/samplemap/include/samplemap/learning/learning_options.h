@@ -48,7 +48,7 @@ struct LearningOptions {
     /// starting from the one given.
     std::string size;
     std::vector<Optimiser> optimisers;  ///< applied in order after the reducer
-    double epsilon = 0.01;              ///< fuzzy: stop when no mean moves this far, metres
+    double epsilon = 0.01;              ///< fuzzy: stop a part when no mean of it moves this far, m
     int fuzzy_iterations = 1000;        ///< fuzzy: iterations at most, whatever epsilon
     /// Simulated annealing's schedule (Sec. 4.2.1, 5.4), proposal and budgets.
     double sa_cooling = 0.95;

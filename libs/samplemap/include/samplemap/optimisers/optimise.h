@@ -21,7 +21,7 @@ const char* optimiser_name(Optimiser optimiser);
 struct OptimiseOptions {
     double sigma = 0.05;          ///< σ of the mixture (Eq. 2.7): fuzzy k-means' model, and the
                                   ///< likelihood that is reported
-    double epsilon = 0.01;        ///< fuzzy k-means: stop when no mean moves this far (metres)
+    double epsilon = 0.01;        ///< fuzzy k-means: stop a part when no mean of it moves this far
     int fuzzy_iterations = 1000;  ///< fuzzy k-means: iterations at most
     /// Simulated annealing's schedule, proposal, budget and seed (its sigma is the one above).
     AnnealingOptions annealing;
