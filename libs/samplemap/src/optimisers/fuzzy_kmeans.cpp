@@ -80,6 +80,21 @@ struct PartState {
     double drift = 0.0;  ///< Σ over the iterations of the largest move of a running mean
 };
 
+/// The root of s in a union-find forest of parent links, halving the path on the way.
+std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t s) {
+    while (parent[s] != s)
+        s = parent[s] = parent[parent[s]];
+    return s;
+}
+
+/// Joins the classes of a and b under the lower root, so that a class's root, its lowest
+/// member, does not depend on the order of the unions.
+void unite(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint32_t b) {
+    a = find_root(parent, a);
+    b = find_root(parent, b);
+    parent[std::max(a, b)] = std::min(a, b);
+}
+
 /// One thread's working memory, sized for the whole model.
 struct Scratch {
     explicit Scratch(std::size_t k) : terms(k), slot(k, kNoSlot), parent(k) {}
@@ -87,12 +102,6 @@ struct Scratch {
     detail::MixtureTerms terms;
     std::vector<std::uint32_t> slot;    ///< per component, its entry in the chunk's moments
     std::vector<std::uint32_t> parent;  ///< per entry, union-find over the chunk's moments
-
-    std::uint32_t root(std::uint32_t s) {
-        while (parent[s] != s)
-            s = parent[s] = parent[parent[s]];
-        return s;
-    }
 };
 
 /// Posteriors (Eq. 4.20) and their sums for the samples of [begin, end) marked for evaluation,
@@ -138,8 +147,7 @@ void expect_chunk(const std::vector<Eigen::Vector2d>& data, std::size_t begin, s
                 first = s;
                 parts.sample_mean[i] = j;
             } else {
-                const std::uint32_t a = scratch.root(first), b = scratch.root(s);
-                scratch.parent[std::max(a, b)] = std::min(a, b);
+                unite(scratch.parent, first, s);
             }
             const std::uint32_t part = parts.mean_part[j];
             if (part == kRunning)
@@ -156,9 +164,8 @@ void expect_chunk(const std::vector<Eigen::Vector2d>& data, std::size_t begin, s
         }
         parts.sample_part[i] = running || two_stopped ? kRunning : stopped;
     }
-    for (Moment& m : out.moments) {
-        m.linked = out.moments[scratch.root(scratch.slot[m.component])].component;
-    }
+    for (Moment& m : out.moments)
+        m.linked = out.moments[find_root(scratch.parent, scratch.slot[m.component])].component;
     for (const Moment& m : out.moments)
         scratch.slot[m.component] = kNoSlot;
     out.log_sum = log_sum;
@@ -249,27 +256,23 @@ bool stop_parts(const std::vector<ChunkSums>& chunks, const std::vector<double>&
     std::vector<std::uint32_t> parent(k);
     for (std::size_t j = 0; j < k; ++j)
         parent[j] = static_cast<std::uint32_t>(j);
-    const auto root = [&](std::uint32_t j) {
-        while (parent[j] != j)
-            j = parent[j] = parent[parent[j]];
-        return j;
+    const auto root = [&](std::size_t j) {
+        return find_root(parent, static_cast<std::uint32_t>(j));
     };
     for (const ChunkSums& chunk : chunks)
-        for (const Moment& m : chunk.moments) {
-            if (parts.mean_part[m.component] != kRunning) continue;  // a stopped part's own
-            const std::uint32_t a = root(m.component), b = root(m.linked);
-            parent[std::max(a, b)] = std::min(a, b);
-        }
+        for (const Moment& m : chunk.moments)
+            if (parts.mean_part[m.component] == kRunning)  // not a stopped part's own
+                unite(parent, m.component, m.linked);
     std::vector<double> part_shift(k, 0.0);
     for (std::size_t j = 0; j < k; ++j)
         if (parts.mean_part[j] == kRunning) {
-            const std::uint32_t r = root(static_cast<std::uint32_t>(j));
+            const std::uint32_t r = root(j);
             part_shift[r] = std::max(part_shift[r], shift[j]);
         }
     bool stopped_any = false, running = false;
     for (std::size_t j = 0; j < k; ++j) {
         if (parts.mean_part[j] != kRunning) continue;
-        const std::uint32_t r = root(static_cast<std::uint32_t>(j));
+        const std::uint32_t r = root(j);
         if (part_shift[r] < epsilon) {
             parts.mean_part[j] = r;
             stopped_any = true;
