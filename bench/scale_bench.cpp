@@ -11,9 +11,7 @@
 // Fuzzy k-means stops each independent part on its own (each copy of the log is at least one),
 // so its row also gives the full E-steps that its sample evaluations amount to.
 //
-// Usage: scale_bench [--samples N,...] [--steps gbs,ogs,ic,fps,kmeans,fuzzy] [--threads T]
-//                    [--seed S]      (defaults: 1000000,10000000; all steps; all threads; 0)
-// The log is read from $SAMPLEMAP_DATA_DIR/carmen (default ../shared/datasets, as bench/run).
+// Usage and defaults: scale_bench --help.
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -24,6 +22,7 @@
 #include <exception>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -216,10 +215,20 @@ ChildRun run_child(const Settings& s, const std::string& step, std::size_t n) {
     return run;
 }
 
-Settings parse(int argc, char** argv) {
+constexpr const char* usage =
+    "Usage: scale_bench [--samples N,...] [--steps gbs,ogs,ic,fps,kmeans,fuzzy] [--threads T]\n"
+    "                   [--seed S]\n"
+    "Takes tiled copies of intel (from $SAMPLEMAP_DATA_DIR/carmen, default ../shared/datasets)\n"
+    "of N samples through each step in a process of its own and prints its wall and CPU time and\n"
+    "peak resident memory. Defaults: --samples 1000000,10000000, every step, all threads, seed "
+    "0.\n";
+
+/// Empty when the program should print `usage` and stop.
+std::optional<Settings> parse(int argc, char** argv) {
     Settings s;
     for (int a = 1; a < argc; ++a) {
         const std::string arg = argv[a];
+        if (arg == "--help" || arg == "-h") return std::nullopt;
         if (a + 1 >= argc) throw std::runtime_error("missing value after " + arg);
         const std::string value = argv[++a];
         if (arg == "--samples") {
@@ -237,7 +246,7 @@ Settings parse(int argc, char** argv) {
         } else if (arg == "--model-file") {
             s.model_file = value;
         } else {
-            throw std::runtime_error("unknown argument " + arg);
+            throw std::runtime_error("unknown argument " + arg + " (see --help)");
         }
     }
     return s;
@@ -247,7 +256,12 @@ Settings parse(int argc, char** argv) {
 
 int main(int argc, char** argv) {
     try {
-        Settings s = parse(argc, argv);
+        const std::optional<Settings> settings = parse(argc, argv);
+        if (!settings) {
+            std::fputs(usage, stdout);
+            return 0;
+        }
+        Settings s = *settings;
         if (!s.step.empty()) {
             const StepResult r = run_step(s);
             std::printf("%.6f %.3f %.6f %.6f %zu %zu %d %.6f\n", r.setup_seconds, r.setup_peak_mib,
