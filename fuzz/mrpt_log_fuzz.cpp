@@ -1,6 +1,9 @@
 // Our reader of MRPT rawlogs and simplemaps on arbitrary bytes (seeded with real archives):
-// a log of checked scans, or InputError. MRPT 2.5's own deserialisers can crash on some
-// corrupt archives; such a crash inside MRPT is reported, not hidden.
+// a log of checked scans, or InputError. MRPT 2.5's own deserialisers crash or allocate what
+// a corrupt size asks on some archives; they run in the reader's child process, so that is an
+// InputError too. The budget stays below the fuzzer's malloc limit (its -rss_limit_mb), which
+// would otherwise report the child's allocation as the input's. Coverage is counted in this
+// process only: MRPT's code, run in the child, adds none.
 #include <cstdlib>
 
 #include "fuzz_input.h"
@@ -11,6 +14,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     samplemap::mrpt_adapter::ReadOptions options;
     options.accept_odometry = true;
+    options.memory = samplemap::MemoryBudget::mebibytes(1024);
     try {
         const samplemap::ScanLog log = samplemap::mrpt_adapter::parse_log(
             samplemap::fuzz::bytes_of(data, size), "fuzz", options);

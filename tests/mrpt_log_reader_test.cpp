@@ -13,13 +13,17 @@
 #include <mrpt/poses/CPose3DPDF.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include <sys/wait.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iterator>
 
 #include "cli_runner.h"
+#include "hostile_mrpt.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/input_error.h"
@@ -327,6 +331,101 @@ TEST(MrptLogReader, BytesAfterTheSimplemapAreRefused) {
                   "long.simplemap: corrupt MRPT archive: 3 bytes follow the CSimpleMap that ends "
                   "at byte " +
                       std::to_string(bytes.size()));
+    }
+}
+
+// The stored class name of the object that starts at `at` (MRPT 2's one-byte length).
+std::string class_at(const std::string& bytes, std::size_t at) {
+    return bytes.substr(at + 1, static_cast<unsigned char>(bytes[at]) & 0x7f);
+}
+
+// The start of the first object stored under the class name `name` (its length byte).
+std::size_t object_start(const std::string& bytes, const std::string& name) {
+    return bytes.find(static_cast<char>(0x80 | name.size()) + name);
+}
+
+// MRPT's deserialisers run in a child process: the one that crashes ends there, and the
+// reader names the object; no child is left behind.
+TEST(MrptLogReader, ACrashInMrptsDeserialiserIsAnInputError) {
+    const std::string bytes =
+        samplemap::test::with_null_pose_change(samplemap::test::small_rawlog());
+    ReadOptions accept;
+    accept.accept_odometry = true;
+    try {
+        parse_log(bytes, "crash.rawlog", accept);
+        ADD_FAILURE() << "accepted";
+    } catch (const samplemap::InputError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "crash.rawlog: corrupt MRPT archive: MRPT's deserialiser crashed (SIGSEGV) in "
+                  "object 1 (class " +
+                      class_at(bytes, 0) + ", from byte 0)");
+    }
+    errno = 0;
+    EXPECT_EQ(::waitpid(-1, nullptr, WNOHANG), -1);
+    EXPECT_EQ(errno, ECHILD) << "a child was left";
+}
+
+// A scan size MRPT would make room for, beyond the memory budget, ends the child's decoding:
+// 10^8 beams take 500 MB (ranges and validity flags) of a 256 MiB budget.
+TEST(MrptLogReader, AScanBeyondTheMemoryBudgetIsAnInputError) {
+    const std::string bytes =
+        samplemap::test::with_scan_size(samplemap::test::small_rawlog(), 100'000'000);
+    ReadOptions accept;
+    accept.accept_odometry = true;
+    accept.memory = samplemap::MemoryBudget::mebibytes(256);
+    const std::size_t frame =
+        object_start(bytes, "mrpt::obs::CSensoryFrame");  // as MRPT 2 names it
+    ASSERT_NE(frame, std::string::npos);
+    try {
+        parse_log(bytes, "huge-scan.rawlog", accept);
+        ADD_FAILURE() << "accepted";
+    } catch (const samplemap::InputError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "huge-scan.rawlog: MRPT's deserialiser would need more memory than the budget "
+                  "of 256 MiB in object 2 (class " +
+                      class_at(bytes, frame) + ", from byte " + std::to_string(frame) +
+                      "): a corrupt size, or raise the memory budget");
+    }
+    // The same scan fits a budget of 2 GiB, and the file is then refused as what it is: a
+    // scan that runs past the end.
+    accept.memory = samplemap::MemoryBudget::mebibytes(2048);
+    try {
+        parse_log(bytes, "huge-scan.rawlog", accept);
+        ADD_FAILURE() << "accepted";
+    } catch (const samplemap::InputError& e) {
+        EXPECT_EQ(
+            std::string(e.what()).rfind("huge-scan.rawlog: truncated MRPT archive: object 2", 0),
+            0u)
+            << e.what();
+    }
+}
+
+// The child's scans are the scans: read in the child or in this process, the same numbers.
+TEST(MrptLogReader, DecodingInAChildGivesTheSameLog) {
+    const std::string demo = samplemap::test::mrpt_dataset("localization_demo.rawlog");
+    SAMPLEMAP_REQUIRE_FILE(kMalaga);
+    SAMPLEMAP_REQUIRE_FILE(demo);
+    for (const std::string& path : {kMalaga, demo}) {
+        ReadOptions isolated, in_process;
+        isolated.accept_odometry = in_process.accept_odometry = true;
+        in_process.isolate_mrpt_decoding = false;
+        const samplemap::ScanLog a = read_log(path, isolated), b = read_log(path, in_process);
+        EXPECT_EQ(a.source, b.source);
+        EXPECT_EQ(a.format, b.format);
+        EXPECT_EQ(a.warnings, b.warnings);
+        ASSERT_EQ(a.scans.size(), b.scans.size());
+        ASSERT_GT(a.scans.size(), 0u);
+        for (std::size_t i = 0; i < a.scans.size(); ++i) {
+            const samplemap::Scan &s = a.scans[i], &t = b.scans[i];
+            EXPECT_EQ(s.angles, t.angles) << i;
+            EXPECT_EQ(s.ranges, t.ranges) << i;
+            for (const auto& [p, q] :
+                 {std::pair{s.robot_pose, t.robot_pose}, std::pair{s.sensor_pose, t.sensor_pose}}) {
+                EXPECT_EQ(p.x, q.x) << i;
+                EXPECT_EQ(p.y, q.y) << i;
+                EXPECT_EQ(p.theta, q.theta) << i;
+            }
+        }
     }
 }
 

@@ -65,6 +65,7 @@ set(mrpt_sources
   src/mrpt/CSampleBasedMap.cpp
   src/mrpt/CSampleBasedMap_files.cpp
   src/mrpt/CSampleBasedMap_options.cpp
+  src/mrpt/isolated_decoding.cpp
   src/mrpt/log_reader.cpp
   src/mrpt/odometry_rawlog.cpp
   src/mrpt/scan_alignment.cpp

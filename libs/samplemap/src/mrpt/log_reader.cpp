@@ -18,6 +18,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "mrpt/isolated_decoding.h"
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/io/log_format.h"
@@ -35,10 +36,7 @@ constexpr double kPi = 3.14159265358979323846;
 // like carmen2simplemap's import of 180° FLASER scans.
 class ScanCollector {
   public:
-    ScanCollector(ScanLog& log, const ReadOptions& options) : log_(log), options_(options) {
-        if (options.aperture && !(*options.aperture > 0.0 && *options.aperture <= 2.0 * kPi))
-            throw std::invalid_argument("ReadOptions::aperture must lie in (0, 2 pi]");
-    }
+    ScanCollector(ScanLog& log, const ReadOptions& options) : log_(log), options_(options) {}
 
     void add(const CObservation2DRangeScan& observation, const Pose2& robot) {
         if (options_.aperture) {
@@ -161,7 +159,8 @@ class WholeReads : public mrpt::io::CStream {
 // stderr, which takes a cut file for a shorter log.
 class ObjectReader {
   public:
-    ObjectReader(const std::string& bytes, const std::string& path) : path_(path), stream_(bytes) {}
+    ObjectReader(const std::string& bytes, const std::string& path, DecodeProgress& progress)
+        : bytes_(bytes), path_(path), stream_(bytes), progress_(progress) {}
 
     bool at_end() const { return stream_.getPosition() >= stream_.getTotalBytesCount(); }
 
@@ -187,16 +186,39 @@ class ObjectReader {
     }
 
   private:
+    // The stored class name at `at`: its length (one byte with the high bit set, or four
+    // before MRPT 0.5), then its characters.
+    std::string class_at(std::uint64_t at) const {
+        if (at >= bytes_.size()) return "?";
+        const auto first = static_cast<unsigned char>(bytes_[at]);
+        std::uint64_t length = first & 0x7f, start = at + 1;
+        if (!(first & 0x80)) {
+            if (bytes_.size() - at < 4) return "?";
+            std::uint32_t stored = 0;
+            std::memcpy(&stored, bytes_.data() + at, 4);
+            length = stored;
+            start = at + 4;
+        }
+        return printable_excerpt(std::string_view(bytes_).substr(
+            start, std::min<std::uint64_t>(length, bytes_.size() - start)));
+    }
+
+    // Reads one object, telling `progress_` which, so that a child killed while MRPT reads it
+    // can name it; MRPT's failures become InputError here, but bad_alloc, which depends on
+    // the memory allowed, goes to the caller.
     template <class F>
     void read(F&& read_one) {
         const std::uint64_t from = stream_.getPosition();
+        const std::string name = class_at(from);
+        progress_.object = objects_ + 1;
+        progress_.from_byte = from;
+        std::snprintf(progress_.class_name, sizeof progress_.class_name, "%s", name.c_str());
         const std::string where =
             "object " + std::to_string(objects_ + 1) + " (from byte " + std::to_string(from) + ")";
         try {
             read_one();
         } catch (const std::bad_alloc&) {
-            throw InputError::at(path_,
-                                 "corrupt MRPT archive: " + where + " claims implausible sizes");
+            throw;
         } catch (const std::exception& e) {
             // A cut file leaves its last object reading past the end of the data.
             if (stream_.cut_short())
@@ -209,8 +231,10 @@ class ObjectReader {
         ++objects_;
     }
 
+    const std::string& bytes_;
     std::string path_;
     WholeReads stream_;
+    DecodeProgress& progress_;
     mrpt::serialization::CArchiveStreamBase<WholeReads> archive_{stream_};
     std::size_t objects_ = 0;
 };
@@ -292,35 +316,59 @@ void read_rawlog_stream(ObjectReader& reader, ScanCollector& scans) {
 
 ScanLog read_mrpt(const std::string& bytes, const std::string& qualified_class,
                   const std::string& path, const ReadOptions& options) {
-    ScanLog log;
-    log.source = path;
+    if (options.aperture && !(*options.aperture > 0.0 && *options.aperture <= 2.0 * kPi))
+        throw std::invalid_argument("ReadOptions::aperture must lie in (0, 2 pi]");
     // MRPT 2 writes "mrpt::maps::CSimpleMap", older versions "CSimpleMap", and older still
     // "CSensFrameProbSequence".
     const std::string first_class = qualified_class.substr(qualified_class.rfind(':') + 1);
     const bool simplemap = first_class == "CSimpleMap" || first_class == "CSensFrameProbSequence";
-    log.format = simplemap ? "mrpt-simplemap" : "mrpt-rawlog";
-    ObjectReader reader(bytes, path);
-    ScanCollector scans(log, options);
     if (simplemap) check_entry_count(bytes, path, "CSimpleMap", 2);  // a pose and a frame each
     if (first_class == "CRawlog") check_entry_count(bytes, path, "CRawlog", 1);
-    try {
-        if (simplemap)
-            read_simplemap(reader, scans);
-        else if (first_class == "CRawlog")
-            read_rawlog_object(reader, scans);
-        else
-            read_rawlog_stream(reader, scans);
-    } catch (const InputError&) {
-        throw;
-    } catch (const std::exception& e) {
-        // Objects that deserialised but cannot be used (e.g. an action MRPT cannot evaluate).
-        throw InputError::at(path, "corrupt MRPT archive: " + innermost_message(e.what()));
+    // Where MRPT's deserialisers run: in the child when isolated.
+    const auto decode = [&](DecodeProgress& progress) {
+        ScanLog log;
+        log.source = path;
+        log.format = simplemap ? "mrpt-simplemap" : "mrpt-rawlog";
+        ObjectReader reader(bytes, path, progress);
+        ScanCollector scans(log, options);
+        try {
+            if (simplemap)
+                read_simplemap(reader, scans);
+            else if (first_class == "CRawlog")
+                read_rawlog_object(reader, scans);
+            else
+                read_rawlog_stream(reader, scans);
+        } catch (const InputError&) {
+            throw;
+        } catch (const std::bad_alloc&) {
+            throw;
+        } catch (const std::exception& e) {
+            // Objects that deserialised but cannot be used (e.g. an action MRPT cannot
+            // evaluate).
+            throw InputError::at(path, "corrupt MRPT archive: " + innermost_message(e.what()));
+        }
+        scans.finish();
+        return log;
+    };
+    ScanLog log;
+    if (options.isolate_mrpt_decoding) {
+        // A minute, and a second per MiB: MRPT decodes tens of MiB a second.
+        const double seconds = 60.0 + static_cast<double>(bytes.size() >> 20);
+        log = decode_in_child(decode, {options.memory.bytes, seconds}, path);
+    } else {
+        DecodeProgress progress;
+        try {
+            log = decode(progress);
+        } catch (const std::bad_alloc&) {
+            throw InputError::at(path,
+                                 "corrupt MRPT archive: MRPT's deserialiser ran out of memory " +
+                                     decoding_position(progress));
+        }
     }
     if (log.scans.empty())
         throw InputError::at(path,
                              "no 2-D laser scans (CObservation2DRangeScan) in this " + log.format);
     check_scans(log);
-    scans.finish();
     if (!simplemap && !options.accept_odometry)
         throw InputError::at(path,
                              "rawlog poses come from odometry only, so its scans are not "

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "samplemap/geometry/memory_budget.h"
 #include "samplemap/io/carmen_reader.h"
 #include "samplemap/io/file_reader.h"
 #include "samplemap/types.h"
@@ -24,6 +25,18 @@ struct ReadOptions {
     /// read with π gives the CARMEN log's samples. CARMEN logs state their own field of view
     /// and ignore it.
     std::optional<double> aperture;
+    /// MRPT files only. MRPT 2.5's deserialisers trust the sizes a file states (a flipped byte
+    /// can ask for gigabytes) and some crash on a corrupt file, so they run in a child process
+    /// (fork) that may add at most `memory` to the address space and take a minute plus a
+    /// second per MiB; a crash, refused memory or timeout there is an InputError naming the
+    /// object being read, and MRPT's exception dumps are discarded. The child uses malloc
+    /// (which glibc keeps usable after fork) and MRPT's class registry: a program whose other
+    /// threads may be inside MRPT's registry (registering or deserialising classes) while it
+    /// reads should read before starting them, or set this to false and accept MRPT's
+    /// behaviour in-process.
+    bool isolate_mrpt_decoding = true;
+    /// The budget of MRPT's decoding (the one memory budget, LearningOptions::memory_budget_mb).
+    MemoryBudget memory;
 };
 
 /// Reads a CARMEN log (.log/.clf), an MRPT rawlog (any of its three layouts) or an MRPT
