@@ -8,6 +8,7 @@
 #include <mrpt/serialization/CArchive.h>
 
 #include "cli_runner.h"
+#include "hostile_mrpt.h"
 #include "samplemap/io/file_reader.h"
 #include "test_data.h"
 
@@ -157,6 +158,78 @@ TEST(BadInput, CorruptedSimplemap) {
         bytes[i] = static_cast<char>(0xff);
     const auto bad = write_file("corrupt.simplemap", bytes).string();
     expect_one_error_line(rawlog_reducer("info '" + bad + "'"), bad, "MRPT archive");
+}
+
+// MRPT 2.5's deserialisers dereference a null pointer on one corrupt field and allocate what a
+// corrupt size asks for; they run in a child process, so every command that reads a log
+// (through the one reader) gives one line naming the object, exit 1 and no output file, and
+// MRPT's exception dumps stay out of sight.
+void expect_every_command_refuses(const std::string& name, const std::string& bytes,
+                                  const std::string& what) {
+    const std::string path = write_file(name, bytes).string();
+    const fs::path out = scratch_dir() / "out";
+    const std::string p = "'" + path + "' ";
+    for (const std::string& arguments :
+         {"info " + p + "--accept-odometry", "info " + p + "--accept-odometry --json",
+          "reduce " + p + "--accept-odometry -o '" + (out / "map.samplemap").string() + "'",
+          "reduce " + p + "--align icp -o '" + (out / "icp.samplemap").string() + "'",
+          "size " + p + "--accept-odometry --csv '" + (out / "size.csv").string() + "'",
+          "memory " + p + "--accept-odometry --out '" + out.string() + "'",
+          "evaluate " + p + "--accept-odometry '" + (out / "none.samplemap").string() + "'",
+          "experiment " + p + "--accept-odometry --out '" + out.string() + "'"}) {
+        SCOPED_TRACE(arguments);
+        expect_one_error_line(rawlog_reducer(arguments), path, what);
+        EXPECT_FALSE(fs::exists(out)) << "an output was written";
+    }
+}
+
+TEST(BadInput, RawlogThatCrashesMrpt) {
+    expect_every_command_refuses(
+        "crash.rawlog", samplemap::test::with_null_pose_change(samplemap::test::small_rawlog()),
+        "corrupt MRPT archive: MRPT's deserialiser crashed (SIGSEGV) in object 1 (class ");
+}
+
+TEST(BadInput, RawlogThatAsksMrptForGigabytes) {
+    // 0xf0000000 beams: 15 GiB of ranges and 3.75 GiB of validity flags.
+    expect_every_command_refuses(
+        "huge-scan.rawlog",
+        samplemap::test::with_scan_size(samplemap::test::small_rawlog(), 0xf0000000u),
+        "MRPT's deserialiser would need more memory than the budget of 4096 MiB in object 2 "
+        "(class ");
+}
+
+// A memory budget too small for the data is a usage error of --memory-budget-mb wherever it
+// is met: info's occupied-area grid, a reducer's grid, the decoding of an MRPT file (an input
+// error there, since a corrupt size looks the same).
+TEST(BadUsage, MemoryBudgetTooSmall) {
+    const std::string intel = samplemap::test::carmen_log("intel");
+    SAMPLEMAP_REQUIRE_FILE(intel);
+    const std::string out = (scratch_dir() / "map.samplemap").string();
+    for (const std::string& arguments :
+         {"info '" + intel + "' --memory-budget-mb 1",
+          "reduce '" + intel + "' --reducer gbs --resolution 0.01 -o '" + out +
+              "' --memory-budget-mb 1"}) {
+        SCOPED_TRACE(arguments);
+        const CliResult run = rawlog_reducer(arguments);
+        EXPECT_EQ(run.exit_code, 2) << run.err;
+        EXPECT_TRUE(run.out.empty()) << run.out;
+        EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << run.err;
+        EXPECT_NE(run.err.find(": --memory-budget-mb: "), std::string::npos) << run.err;
+        EXPECT_NE(run.err.find("more than the memory budget of 1 MiB; raise it"), std::string::npos)
+            << run.err;
+    }
+    EXPECT_FALSE(fs::exists(out));
+    // The MRPT decoding takes the same budget: 10^7 beams (50 MB) fit 4096 MiB, and the file is
+    // then refused for what it is, a scan that runs past the end, but not 16 MiB.
+    const auto rawlog =
+        write_file("big-scan.rawlog",
+                   samplemap::test::with_scan_size(samplemap::test::small_rawlog(), 10'000'000))
+            .string();
+    expect_one_error_line(
+        rawlog_reducer("info '" + rawlog + "' --accept-odometry --memory-budget-mb 16"), rawlog,
+        "MRPT's deserialiser would need more memory than the budget of 16 MiB in object 2");
+    expect_one_error_line(rawlog_reducer("info '" + rawlog + "' --accept-odometry"), rawlog,
+                          "truncated MRPT archive: object 2");
 }
 
 TEST(BadUsage, UnknownOptionAndMissingInput) {

@@ -70,12 +70,8 @@ samplemap::LearningOptions LearningFlags::options() const {
     std::vector<std::pair<std::string, std::string>> texts;
     for (const auto& [key, text] : text_)
         if (given(key)) texts.emplace_back(key, text);
-    try {
-        samplemap::set_learning_options(options, texts);
-        samplemap::validate(options);
-    } catch (const samplemap::OptionError& e) {
-        throw UsageError(flag_of(e.key()) + ": " + e.problem());
-    }
+    samplemap::set_learning_options(options, texts);  // OptionError: a usage error (main)
+    samplemap::validate(options);
     return options;
 }
 
@@ -154,17 +150,20 @@ std::string InputFlags::read() const {
     return samplemap::read_input_file(path, static_cast<std::size_t>(max_input_mb * (1 << 20)));
 }
 
-LoadedInput load_input(const InputFlags& input, double max_range,
+LoadedInput load_input(const InputFlags& input, const samplemap::LearningOptions& options,
                        const samplemap::ProgressCallback& progress) {
-    return load_input(input, input.read(), max_range, progress);
+    return load_input(input, input.read(), options, progress);
 }
 
-LoadedInput load_input(const InputFlags& input, const std::string& bytes, double max_range,
+LoadedInput load_input(const InputFlags& input, const std::string& bytes,
+                       const samplemap::LearningOptions& options,
                        const samplemap::ProgressCallback& progress) {
+    const double max_range = options.max_range;
     LoadedInput loaded;
     samplemap::mrpt_adapter::ReadOptions read_options;
     const bool align = input.align == "icp";
     read_options.accept_odometry = input.accept_odometry || align;
+    read_options.memory = samplemap::MemoryBudget::mebibytes(options.memory_budget_mb);
     if (input.aperture_degrees) read_options.aperture = *input.aperture_degrees * M_PI / 180.0;
     loaded.log = samplemap::mrpt_adapter::parse_log(bytes, input.path, read_options);
     for (const std::string& warning : loaded.log.warnings)

@@ -44,7 +44,8 @@ class LearningFlags {
   public:
     /// Adds a flag for each of `keys` (every key when empty) to `command`.
     void add_to(CLI::App& command, const std::vector<std::string>& keys = {});
-    /// The defaults with every flag given applied, validated; UsageError naming the flag.
+    /// The defaults with every flag given applied, validated; OptionError naming the key (main
+    /// reports it as a usage error of its flag).
     samplemap::LearningOptions options() const;
     /// Whether the flag of `key` was given.
     bool given(const std::string& key) const;
@@ -87,12 +88,14 @@ struct LoadedInput {
 };
 
 /// Reads the log, prints the reader's warnings on stderr, aligns it when --align asks (showing
-/// `progress`), and projects it (Eq. 2.1) with `max_range`. Throws InputError for bad input and
-/// for data without a single sample.
-LoadedInput load_input(const InputFlags& input, double max_range,
+/// `progress`), and projects it (Eq. 2.1) with the options' max_range; MRPT files are decoded
+/// within the options' memory budget. Throws InputError for bad input and for data without a
+/// single sample.
+LoadedInput load_input(const InputFlags& input, const samplemap::LearningOptions& options,
                        const samplemap::ProgressCallback& progress = {});
 /// The same from the input's bytes, already read.
-LoadedInput load_input(const InputFlags& input, const std::string& bytes, double max_range,
+LoadedInput load_input(const InputFlags& input, const std::string& bytes,
+                       const samplemap::LearningOptions& options,
                        const samplemap::ProgressCallback& progress = {});
 
 /// Warns on stderr (not an error: a map may be compared with other data on purpose) when a

@@ -1,5 +1,6 @@
 // The sub-commands of rawlog-reducer, each added to the application with its flags and a
-// callback that runs it. Bad input surfaces as samplemap::InputError, bad usage as UsageError.
+// callback that runs it. Bad input surfaces as samplemap::InputError, bad usage as UsageError,
+// or as samplemap::OptionError or MemoryBudgetError from the learning options.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -78,7 +78,7 @@ std::size_t real_samples(const std::vector<Eigen::Vector2d>& map,
 
 void run_evaluate(const EvaluateFlags& flags) {
     const samplemap::LearningOptions options = flags.learning.options();
-    const LoadedInput input = load_input(flags.input, options.max_range);
+    const LoadedInput input = load_input(flags.input, options);
     const LoadedMap map = load_map(flags.map, input);
     const std::vector<double> sigmas = flags.sigmas.empty() ? std::vector{map.sigma} : flags.sigmas;
     const std::vector<Eigen::Vector2d>& data = input.samples.points;
@@ -136,7 +136,7 @@ void add_evaluate_command(CLI::App& app) {
     command->footer(kEvaluateDescription);
     flags->input.add_to(*command);
     command->add_option("MAP", flags->map, "the map: .samplemap, .ply, .pcd or .txt")->required();
-    flags->learning.add_to(*command, {"max_range"});
+    flags->learning.add_to(*command, {"max_range", "memory_budget_mb"});
     add_reals(*command, "--sigma", flags->sigmas, 1e-4, 1e3,
               "standard deviations of the mixture, metres (a .samplemap's own by default)");
     add_reals(*command, "--alpha", flags->alphas, 1e-6, 1e9,

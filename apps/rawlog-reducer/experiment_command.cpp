@@ -80,7 +80,7 @@ void run_experiment_command(const ExperimentFlags& flags) {
     const std::string report_path = (dir / "report.md").string();
     check_outputs(flags.input.path, {report_path});
 
-    const LoadedInput input = load_input(flags.input, options.max_range);
+    const LoadedInput input = load_input(flags.input, options);
     if (flags.plan.sa_size < 2 || flags.plan.sa_size > input.samples.size() / 2)
         throw UsageError(
             format("--sa-size: must lie from 2 to half the %zu samples", input.samples.size()));
@@ -121,7 +121,8 @@ void add_experiment_command(CLI::App& app) {
         "experiment", "the thesis's Chapter 5 experiments on one log, as a Markdown report");
     command->footer(kExperimentDescription);
     flags->input.add_to(*command);
-    flags->learning.add_to(*command, {"sigma", "max_range", "epsilon", "sa_iterations", "threads"});
+    flags->learning.add_to(*command, {"sigma", "max_range", "epsilon", "sa_iterations", "threads",
+                                      "memory_budget_mb"});
     command->add_option("--out", flags->out, "write report.md and its PNG charts into DIR")
         ->type_name("DIR")
         ->required();

@@ -116,9 +116,10 @@ void run_info(const InfoFlags& flags) {
         print_map(flags.input.path, bytes, flags.json);
         return;
     }
-    const LoadedInput input = load_input(flags.input, bytes, options.max_range);
+    const LoadedInput input = load_input(flags.input, bytes, options);
     samplemap::DatasetStatsOptions stats_options;
     stats_options.cell_size = flags.cell_size;
+    stats_options.memory = samplemap::MemoryBudget::mebibytes(options.memory_budget_mb);
     const samplemap::DatasetStats stats =
         samplemap::dataset_stats(input.log, input.samples, stats_options);
     print_log(input.log, stats, options.max_range, flags.json);
@@ -132,7 +133,7 @@ void add_info_command(CLI::App& app) {
         "info", "describe a log (Appendix A: scans, samples, size, area) or a map");
     command->footer(kInfoDescription);
     flags->input.add_to(*command);
-    flags->learning.add_to(*command, {"max_range"});
+    flags->learning.add_to(*command, {"max_range", "memory_budget_mb"});
     add_real(*command, "--cell-size", flags->cell_size, 1e-3, 1e3,
              "cell size of the occupied-area grid, metres");
     command->add_flag("--json", flags->json, "print one JSON object instead of text");

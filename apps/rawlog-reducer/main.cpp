@@ -1,7 +1,8 @@
 // rawlog-reducer: learns sample-based maps from aligned 2-D laser logs.
 //
 // Exit status: 0 done, 1 bad input or output (one line naming the file), 2 bad usage (one line
-// naming the flag), 3 an internal error.
+// naming the flag: also an option the data cannot meet, such as a memory budget too small for
+// it), 3 an internal error.
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -10,6 +11,7 @@
 #include "commands.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/io/output_files.h"
+#include "samplemap/learning/learning_options.h"
 
 namespace {
 
@@ -62,6 +64,11 @@ int main(int argc, char** argv) {
         return usage_error(app, e.what());
     } catch (const rawlog_reducer::UsageError& e) {
         return usage_error(app, e.what());
+    } catch (const samplemap::OptionError& e) {
+        return usage_error(app, rawlog_reducer::flag_of(e.key()) + ": " + e.problem());
+    } catch (const samplemap::MemoryBudgetError& e) {
+        return usage_error(
+            app, rawlog_reducer::flag_of("memory_budget_mb") + ": " + e.what() + "; raise it");
     } catch (const samplemap::InputError& e) {
         std::fprintf(stderr, "rawlog-reducer: error: %s\n", e.what());
         return 1;

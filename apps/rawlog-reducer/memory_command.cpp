@@ -316,7 +316,7 @@ void run_memory(MemoryFlags& flags) {
     for (const std::string& map : flags.maps)
         check_outputs(map, outputs);
 
-    const LoadedInput input = load_input(flags.input, options.max_range);
+    const LoadedInput input = load_input(flags.input, options);
     const samplemap::BoundingBox box = samplemap::bounding_box(input.samples.points);
     const samplemap::BoundingBox reach = reach_box(input.log, box, options.max_range);
     std::vector<GridMemory> grids(flags.resolutions.size());
@@ -382,7 +382,7 @@ void add_memory_command(CLI::App& app) {
         "memory", "memory of sample-based maps against occupancy grids (Sec. 5.5, Fig. 5.15)");
     command->footer(kMemoryDescription);
     flags->input.add_to(*command);
-    flags->learning.add_to(*command, {"max_range"});
+    flags->learning.add_to(*command, {"max_range", "memory_budget_mb"});
     add_reals(*command, "--resolutions", flags->resolutions, 1e-3, 100,
               "grid cell sizes, metres; at most 2^28 cells where the scans reach");
     command->add_option("--maps", flags->maps, "sample-based maps (.samplemap) to compare")

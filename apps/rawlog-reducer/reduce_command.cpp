@@ -121,13 +121,8 @@ void run_reduce(const ReduceFlags& flags) {
 
     const auto start = Clock::now();
     const samplemap::ProgressCallback progress = progress_printer(flags.quiet);
-    const LoadedInput input = load_input(flags.input, options.max_range, progress);
-    samplemap::LearnedMap learned;
-    try {
-        learned = samplemap::learn(input.log, options, progress);
-    } catch (const samplemap::OptionError& e) {
-        throw UsageError(flag_of(e.key()) + ": " + e.problem());
-    }
+    const LoadedInput input = load_input(flags.input, options, progress);
+    const samplemap::LearnedMap learned = samplemap::learn(input.log, options, progress);
 
     samplemap::mrpt_adapter::CSampleBasedMap map;
     map.setLearnedMap(learned, options,

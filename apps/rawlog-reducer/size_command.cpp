@@ -74,7 +74,7 @@ void run_size(const SizeFlags& flags) {
         if (!path.empty()) outputs.push_back(path);
     check_outputs(flags.input.path, outputs);
 
-    const LoadedInput input = load_input(flags.input, options.max_range);
+    const LoadedInput input = load_input(flags.input, options);
     const std::size_t n = input.samples.size();
     const auto max_size = samplemap::parse_map_size(flags.max_size, n);
     if (!max_size)
@@ -142,7 +142,7 @@ void add_size_command(CLI::App& app) {
         app.add_subcommand("size", "how many samples a map should have (BIC, Sec. 2.2)");
     command->footer(kSizeDescription);
     flags->input.add_to(*command);
-    flags->learning.add_to(*command, {"max_range", "seed"});
+    flags->learning.add_to(*command, {"max_range", "seed", "memory_budget_mb"});
     add_reals(*command, "--alpha", flags->alphas, 1e-6, 1e9, "scaling factors of E, 1/m^2");
     command
         ->add_option("--max-size", flags->max_size,

@@ -33,7 +33,7 @@ DatasetStats dataset_stats(const ScanLog& log, const SampleSet& samples,
     stats.max_corner = box.hi;
     GridFrame frame;
     frame.resolution = options.cell_size;
-    stats.occupied_cells = group_by_cell(samples.points, frame).size();
+    stats.occupied_cells = group_by_cell(samples.points, frame, options.memory).size();
     return stats;
 }
 

@@ -44,6 +44,7 @@ OptimiseOptions optimise_options(const LearningOptions& o) {
     a.max_iterations = o.sa_iterations;
     a.max_seconds = o.sa_seconds;
     a.seed = o.seed;
+    a.memory = MemoryBudget::mebibytes(o.memory_budget_mb);
     return r;
 }
 
@@ -126,7 +127,11 @@ LearnedMap learn(const ScanLog& log, const LearningOptions& options,
             };
         const auto stage_start = std::chrono::steady_clock::now();
         OptimiseReport r;
-        out.model = optimise(out.samples.points, out.model, optimiser, o, r);
+        try {
+            out.model = optimise(out.samples.points, out.model, optimiser, o, r);
+        } catch (const MemoryBudgetError& e) {  // the annealer's spatial order
+            throw OptionError("memory_budget_mb", std::string(e.what()) + "; raise it");
+        }
         report.stages.push_back({optimiser, r.iterations, r.log_likelihood_before,
                                  r.log_likelihood_after, seconds_since(stage_start)});
         if (progress) progress({stage, "", true});

@@ -172,12 +172,13 @@ struct SpatialOrder {
     std::vector<SampleIndex> original;
 };
 
-SpatialOrder spatial_order(const std::vector<Eigen::Vector2d>& samples, double cell_size) {
+SpatialOrder spatial_order(const std::vector<Eigen::Vector2d>& samples, double cell_size,
+                           const MemoryBudget& memory) {
     SpatialOrder order;
     if (samples.empty()) return order;
     // Row-major cells from the bounding box's corner, each by increasing index.
     const CellGroups groups =
-        group_by_cell(samples, GridFrame{cell_size, bounding_box(samples).lo});
+        group_by_cell(samples, GridFrame{cell_size, bounding_box(samples).lo}, memory);
     order.original = groups.members;
     order.points.reserve(samples.size());
     for (const SampleIndex s : order.original)
@@ -215,8 +216,8 @@ class Annealer {
     Annealer(const Annealer&) = delete;
     Annealer& operator=(const Annealer&) = delete;
     Annealer(const std::vector<Eigen::Vector2d>& samples, const Model& initial, double sigma,
-             double cutoff)
-        : order_(spatial_order(samples, sample_cell(sigma, cutoff))),
+             double cutoff, const MemoryBudget& memory)
+        : order_(spatial_order(samples, sample_cell(sigma, cutoff), memory)),
           points_(order_.points),
           inv_two_variance_(1.0 / (2.0 * sigma * sigma)),
           reach2_(cutoff * sigma * cutoff * sigma),
@@ -525,7 +526,7 @@ AnnealingResult simulated_annealing(const std::vector<Eigen::Vector2d>& samples,
     check(samples, initial, options);
     const std::size_t k = initial.size();
     const double cutoff = detail::resolve_cutoff(options.cutoff, k, kWho);
-    Annealer state(samples, initial, options.sigma, cutoff);
+    Annealer state(samples, initial, options.sigma, cutoff, options.memory);
     Random random(options.seed);
     const std::size_t m = options.steps_per_temperature > 0 ? options.steps_per_temperature : k;
     const double local_radius =

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 
+#include "samplemap/geometry/memory_budget.h"
 #include "samplemap/types.h"
 
 namespace samplemap {
@@ -11,6 +12,7 @@ struct DatasetStatsOptions {
     /// Cell size of the grid that measures the occupied area (Appendix A uses 5 cm). The grid
     /// is anchored at the world origin: cells are [i·r, (i+1)·r) × [j·r, (j+1)·r).
     double cell_size = 0.05;
+    MemoryBudget memory;  ///< for that grid
 };
 
 struct DatasetStats {

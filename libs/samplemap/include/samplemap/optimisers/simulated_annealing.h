@@ -15,6 +15,7 @@
 #include <functional>
 #include <vector>
 
+#include "samplemap/geometry/memory_budget.h"
 #include "samplemap/types.h"
 
 namespace samplemap {
@@ -58,6 +59,7 @@ struct AnnealingOptions {
     /// models of Sec. 5.4 (fps, k = 4500 on Sieg Hall: 0.07 m between nearest neighbours).
     double local_radius = 0.0;
     std::uint64_t seed = 0;
+    MemoryBudget memory;  ///< for the cell grid that puts the samples in spatial order
     /// Called after each temperature step with (iterations so far, that step's temperature,
     /// the log-likelihood of the current model).
     std::function<void(std::uint64_t iteration, double temperature, double log_likelihood)>
