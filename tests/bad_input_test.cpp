@@ -219,15 +219,16 @@ TEST(BadUsage, MemoryBudgetTooSmall) {
             << run.err;
     }
     EXPECT_FALSE(fs::exists(out));
-    // The MRPT decoding takes the same budget: 10^7 beams (50 MB) fit 4096 MiB, and the file is
-    // then refused for what it is, a scan that runs past the end, but not 16 MiB.
+    // The MRPT decoding takes the same budget (beyond what the file's own size needs): 10^8
+    // beams (500 MB) fit 4096 MiB, and the file is then refused for what it is, a scan that runs
+    // past the end, but not 64 MiB.
     const auto rawlog =
         write_file("big-scan.rawlog",
-                   samplemap::test::with_scan_size(samplemap::test::small_rawlog(), 10'000'000))
+                   samplemap::test::with_scan_size(samplemap::test::small_rawlog(), 100'000'000))
             .string();
     expect_one_error_line(
-        rawlog_reducer("info '" + rawlog + "' --accept-odometry --memory-budget-mb 16"), rawlog,
-        "MRPT's deserialiser would need more memory than the budget of 16 MiB in object 2");
+        rawlog_reducer("info '" + rawlog + "' --accept-odometry --memory-budget-mb 64"), rawlog,
+        "MRPT's deserialiser would need more memory than the budget of 64 MiB in object 2");
     expect_one_error_line(rawlog_reducer("info '" + rawlog + "' --accept-odometry"), rawlog,
                           "truncated MRPT archive: object 2");
 }

@@ -295,7 +295,7 @@ std::string decoding_position(const DecodeProgress& p) {
 InputError out_of_memory(const std::string& path, const DecodeLimits& limits,
                          const DecodeProgress& progress) {
     return InputError::at(path, "MRPT's deserialiser would need more memory than the budget of " +
-                                    std::to_string(limits.memory_bytes >> 20) + " MiB " +
+                                    std::to_string(limits.budget_bytes >> 20) + " MiB " +
                                     decoding_position(progress) +
                                     ": a corrupt size, or raise the memory budget");
 }
@@ -315,7 +315,8 @@ ScanLog decode_in_child(const std::function<ScanLog(DecodeProgress&)>& decode,
     Descriptor result_in(pipe_fds[0]), result_out(pipe_fds[1]);
     const Descriptor output(::memfd_create("mrpt-decoder-output", MFD_CLOEXEC));
     if (output.get() < 0) throw std::runtime_error("cannot capture the MRPT decoder's output");
-    const rlim_t address_space = address_space_in_use() + limits.memory_bytes;
+    const rlim_t address_space =
+        address_space_in_use() + limits.budget_bytes + limits.content_bytes;
     const auto deadline =
         std::chrono::steady_clock::now() +
         std::chrono::milliseconds(static_cast<long long>(std::ceil(limits.seconds * 1000)));

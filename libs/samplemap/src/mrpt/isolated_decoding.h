@@ -27,9 +27,13 @@ struct DecodeProgress {
 std::string decoding_position(const DecodeProgress& progress);
 
 struct DecodeLimits {
-    /// Address space the child may add to what the parent already holds (RLIMIT_AS, set
-    /// relative to the parent's, so that a sanitizer's reserved shadow does not count).
-    std::uint64_t memory_bytes = 0;
+    /// The memory budget: address space the child may add, beyond `content_bytes`, to what
+    /// the parent already holds (RLIMIT_AS, set relative to the parent's, so that a
+    /// sanitizer's reserved shadow does not count).
+    std::uint64_t budget_bytes = 0;
+    /// What decoding the file itself needs, which the budget does not count (as it counts
+    /// no log: the input limit bounds that).
+    std::uint64_t content_bytes = 0;
     double seconds = 0;  ///< wall-clock time, after which the child is killed
 };
 

@@ -352,9 +352,13 @@ ScanLog read_mrpt(const std::string& bytes, const std::string& qualified_class,
     };
     ScanLog log;
     if (options.isolate_mrpt_decoding) {
-        // A minute, and a second per MiB: MRPT decodes tens of MiB a second.
-        const double seconds = 60.0 + static_cast<double>(bytes.size() >> 20);
-        log = decode_in_child(decode, {options.memory.bytes, seconds}, path);
+        // A legitimate file needs a few times its size, held by MRPT's objects, our scans and
+        // their copy sent back (a beam: 5 bytes stored, 16 in a Scan): 16 times and 64 MiB
+        // for the runtime. A minute, and a second per MiB: MRPT decodes tens of MiB a second.
+        const DecodeLimits limits{options.memory.bytes,
+                                  (std::uint64_t{64} << 20) + 16 * bytes.size(),
+                                  60.0 + static_cast<double>(bytes.size() >> 20)};
+        log = decode_in_child(decode, limits, path);
     } else {
         DecodeProgress progress;
         try {

@@ -27,13 +27,13 @@ struct ReadOptions {
     std::optional<double> aperture;
     /// MRPT files only. MRPT 2.5's deserialisers trust the sizes a file states (a flipped byte
     /// can ask for gigabytes) and some crash on a corrupt file, so they run in a child process
-    /// (fork) that may add at most `memory` to the address space and take a minute plus a
-    /// second per MiB; a crash, refused memory or timeout there is an InputError naming the
-    /// object being read, and MRPT's exception dumps are discarded. The child uses malloc
-    /// (which glibc keeps usable after fork) and MRPT's class registry: a program whose other
-    /// threads may be inside MRPT's registry (registering or deserialising classes) while it
-    /// reads should read before starting them, or set this to false and accept MRPT's
-    /// behaviour in-process.
+    /// (fork) that may add at most `memory` to the address space beyond what the file's own
+    /// content needs (64 MiB and 16 bytes per byte) and take a minute plus a second per MiB; a
+    /// crash, refused memory or timeout there is an InputError naming the object being read, and
+    /// MRPT's exception dumps are discarded. The child uses malloc (which glibc keeps usable after
+    /// fork) and MRPT's class registry: a program whose other threads may be inside MRPT's registry
+    /// (registering or deserialising classes) while it reads should read before starting them, or
+    /// set this to false and accept MRPT's behaviour in-process.
     bool isolate_mrpt_decoding = true;
     /// The budget of MRPT's decoding (the one memory budget, LearningOptions::memory_budget_mb).
     MemoryBudget memory;
