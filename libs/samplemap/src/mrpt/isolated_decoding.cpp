@@ -283,14 +283,6 @@ class Descriptor {
     int fd_;
 };
 
-}  // namespace
-
-std::string decoding_position(const DecodeProgress& p) {
-    if (p.object == 0) return "before its first object";
-    return "in object " + std::to_string(p.object) + " (class " + p.class_name + ", from byte " +
-           std::to_string(p.from_byte) + ")";
-}
-
 // A legitimate file may need more than a small budget, so this is not called corrupt.
 InputError out_of_memory(const std::string& path, const DecodeLimits& limits,
                          const DecodeProgress& progress) {
@@ -298,6 +290,14 @@ InputError out_of_memory(const std::string& path, const DecodeLimits& limits,
                                     std::to_string(limits.budget_bytes >> 20) + " MiB " +
                                     decoding_position(progress) +
                                     ": a corrupt size, or raise the memory budget");
+}
+
+}  // namespace
+
+std::string decoding_position(const DecodeProgress& p) {
+    if (p.object == 0) return "before its first object";
+    return "in object " + std::to_string(p.object) + " (class " + p.class_name + ", from byte " +
+           std::to_string(p.from_byte) + ")";
 }
 
 ScanLog decode_in_child(const std::function<ScanLog(DecodeProgress&)>& decode,
