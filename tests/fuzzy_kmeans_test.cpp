@@ -27,6 +27,23 @@ using samplemap::FuzzyKMeansOptions;
 using samplemap::FuzzyKMeansResult;
 using Points = std::vector<Eigen::Vector2d>;
 
+/// Sets p[j] to p(x|ω_j) relative to the largest of them, exp(−(d_j² − d*²)·inv) with d* the
+/// distance to the nearest mean, and returns η(x) relative to the same term (their sum).
+double relative_densities(const Eigen::Vector2d& x, const Points& means, double inv,
+                          std::vector<double>& p) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < means.size(); ++j) {
+        p[j] = (x - means[j]).squaredNorm();
+        nearest = std::min(nearest, p[j]);
+    }
+    double eta = 0.0;
+    for (double& pj : p) {
+        pj = std::exp(-(pj - nearest) * inv);
+        eta += pj;
+    }
+    return eta;
+}
+
 /// Alg. 4.2 with all n·k terms and std::exp, for `iterations` mean updates. Each sample's η_i is
 /// taken relative to its largest term, which cancels in P(ω_j|x_i) = p(x_i|ω_j)/η_i (Eq. 4.20)
 /// and keeps η_i from underflowing; a mean whose posteriors all underflow keeps its place.
@@ -36,16 +53,7 @@ Points exact_em(const Points& data, Points means, double sigma, int iterations) 
     for (int iteration = 0; iteration < iterations; ++iteration) {
         std::vector<Eigen::Vector3d> sums(means.size(), Eigen::Vector3d::Zero());
         for (const Eigen::Vector2d& x : data) {
-            double nearest = std::numeric_limits<double>::infinity();
-            for (std::size_t j = 0; j < means.size(); ++j) {
-                p[j] = (x - means[j]).squaredNorm();
-                nearest = std::min(nearest, p[j]);
-            }
-            double eta = 0.0;
-            for (double& pj : p) {
-                pj = std::exp(-(pj - nearest) * inv);
-                eta += pj;
-            }
+            const double eta = relative_densities(x, means, inv, p);
             for (std::size_t j = 0; j < means.size(); ++j)
                 sums[j] += (p[j] / eta) * Eigen::Vector3d(1.0, x.x(), x.y());
         }
@@ -99,16 +107,7 @@ PerPartResult per_part_em(const Points& data, Points means, double sigma, double
         for (std::size_t j = 0; j < k; ++j)
             parent[j] = j;
         for (const Eigen::Vector2d& x : data) {
-            double nearest = std::numeric_limits<double>::infinity();
-            for (std::size_t j = 0; j < k; ++j) {
-                p[j] = (x - means[j]).squaredNorm();
-                nearest = std::min(nearest, p[j]);
-            }
-            double eta = 0.0;
-            for (double& pj : p) {
-                pj = std::exp(-(pj - nearest) * inv);
-                eta += pj;
-            }
+            const double eta = relative_densities(x, means, inv, p);
             std::vector<std::size_t> credited;
             for (std::size_t j = 0; j < k; ++j)
                 if (p[j] >= min_weight) {
