@@ -47,7 +47,8 @@ void put_text(std::string& out, const std::string& text) {
 }
 void put_doubles(std::string& out, const std::vector<double>& values) {
     put_u64(out, values.size());
-    out.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(double));
+    if (!values.empty())  // an empty vector's data() may be null
+        out.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(double));
 }
 void put_pose(std::string& out, const Pose2& p) {
     for (const double v : {p.x, p.y, p.theta})
@@ -100,6 +101,7 @@ class Decoder {
     }
     void take(void* to, std::size_t n) {
         if (n > bytes_.size() - at_) fail();
+        if (n == 0) return;  // `to` may be an empty vector's null data()
         std::memcpy(to, bytes_.data() + at_, n);
         at_ += n;
     }
