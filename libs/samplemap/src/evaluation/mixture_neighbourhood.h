@@ -23,8 +23,8 @@
 
 namespace samplemap::detail {
 
-/// e^t for t <= 0, within 3 ulp of std::exp (tests/exp_of_non_positive_test.cpp) and measured 30%
-/// faster than it here: half of the fast evaluation's time goes to these. t = (j + f)·ln 2 / 256
+/// e^t for t <= 0, within 3 ulp of std::exp (tests/exp_of_non_positive_test.cpp) and faster
+/// than it, in the innermost loop of the fast evaluation. t = (j + f)·ln 2 / 256
 /// with integer j and |f| <= 1/2; e^t = 2^(j / 256) · e^(f·ln 2 / 256), the first factor a table
 /// entry scaled by a power of two, the second a Taylor polynomial of degree 4 (truncation below
 /// 1e-16 for |f·ln 2 / 256| <= 0.00136). Arguments below −700 are taken as −700: such a term, at
@@ -107,7 +107,7 @@ class ExpOfNonPositive {
 };
 
 /// The least of values[0, count), +inf if none. Four running minima instead of one, which
-/// would wait on each comparison in turn (measured: 4% of the fast evaluation).
+/// would wait on each comparison in turn.
 inline double minimum(const double* values, std::size_t count) {
     double lane[4];
     std::fill(lane, lane + 4, std::numeric_limits<double>::infinity());
@@ -160,7 +160,7 @@ class MixtureNeighbourhood {
     /// ln Σ_j e^(−|x − μ_j|²/2σ²) over the model points within √(d*² + (cσ)²) of x (and maybe a
     /// few more, which only make it more exact), computed as −d*²/2σ² + ln(terms.sum). Finite
     /// for any finite x. Sets terms.count, terms.sum and the weights; the indices only if
-    /// kKeepTerms (storing them costs the log-likelihood, which needs none, 5%).
+    /// kKeepTerms (the log-likelihood needs none, and storing them costs time).
     template <bool kKeepTerms>
     double log_sum(const Eigen::Vector2d& x, MixtureTerms& terms) const {
         // Candidates: the model points in the cells around x, a superset of those within the
@@ -189,8 +189,8 @@ class MixtureNeighbourhood {
                                      });
         }
         // Anchored at the nearest point, whose term is e^0 = 1: the sum is >= 1. The terms first,
-        // two at a time, then their sum in order: the same bits as one loop over both, and on
-        // intel from a 5 cm grid-sampling map 20 % fewer instructions in fuzzy k-means' E-step.
+        // two at a time, then their sum in order: the same bits as one loop over both, in fewer
+        // instructions.
         exp_of_.apply_in_place(near, count, nearest, inv_two_variance_);
         double sum = 0.0;
         for (std::size_t t = 0; t < count; ++t)

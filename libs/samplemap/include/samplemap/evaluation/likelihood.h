@@ -47,10 +47,11 @@ struct LogLikelihood {
 };
 
 /// Eq. 2.7 (with the 2-D normaliser) from the model points near each sample only, found with
-/// a PointGrid over the model: O(n·m) for m model points near a sample (about 30 on intel)
-/// instead of O(nk), and within error_bound of log_likelihood_exact(). Single-threaded and
-/// deterministic: the result depends on the inputs only. Throws std::invalid_argument for sigma <=
-/// 0 (or not finite), a negative or non-finite cutoff, an empty model and a non-finite point.
+/// a PointGrid over the model: O(n·m) for m model points near a sample instead of O(nk), and
+/// within error_bound of log_likelihood_exact(). Runs on options.threads threads, summing fixed
+/// chunks of samples in chunk order: the result depends on the inputs only, bit for bit, whatever
+/// the thread count. Throws std::invalid_argument for sigma <= 0 (or not finite), a negative or
+/// non-finite cutoff, an empty model and a non-finite point.
 LogLikelihood log_likelihood(const std::vector<Eigen::Vector2d>& data,
                              const std::vector<Eigen::Vector2d>& model,
                              const LikelihoodOptions& options = {});

@@ -20,8 +20,7 @@ constexpr std::size_t kFloatPointBytes = 2 * sizeof(float);
 constexpr std::size_t kCountingCellBytes = 2 * sizeof(std::uint32_t);
 
 /// The largest grid the memory comparison builds: 2^28 cells (268 million; 256 MiB of MRPT's
-/// 1-byte cells, 2 GiB for a tally of 8 B per cell), far above any building at 1 cm (intel's
-/// box is 8.5 million cells there).
+/// 1-byte cells, 2 GiB for a tally of 8 B per cell), far above a building's box at 1 cm.
 constexpr std::uint64_t kMaxGridCells = std::uint64_t{1} << 28;
 
 /// The cells of side `resolution` that cover a box from its lower corner: ⌊w/r⌋ + 1 by

@@ -20,7 +20,8 @@ class MemoryBudgetError : public std::length_error {
 };
 
 struct MemoryBudget {
-    /// 4 GiB: a sixth of a 24 GB machine, and ten times what 10^7 samples need in any grid.
+    /// 4 GiB: well above what the grids of building-sized logs need, and within an ordinary
+    /// machine's memory.
     static constexpr std::uint64_t kDefaultMiB = 4096;
     std::uint64_t bytes = kDefaultMiB << 20;
 

@@ -7,7 +7,7 @@
 namespace samplemap {
 
 /// The most bytes one input may hold, before and after gunzip: 2 GiB, far above any real 2-D
-/// log (intel's is 24 MB) and well inside this class of machine's memory, so a gzip bomb or
+/// log and well inside this class of machine's memory, so a gzip bomb or
 /// /dev/zero is an error instead of an exhausted memory.
 constexpr std::size_t kDefaultMaxInputBytes = std::size_t{2} << 30;
 

@@ -59,8 +59,9 @@ struct LearningOptions {
     std::uint64_t sa_iterations = 0;  ///< 0 = the schedule's own length
     double sa_seconds = 0.0;          ///< wall-time budget; 0 = none (then reproducible)
     std::uint64_t seed = 0;           ///< ic, fps, sa
-    /// Threads for the reducers' and optimisers' parallel parts; 0 = all. Results do not depend
-    /// on it, so it is never recorded in a map file.
+    /// Threads for the parallel loops of k-means, fuzzy k-means and the log-likelihood (the
+    /// reducers and annealing run on one); 0 = all. Results do not depend on it, so it is never
+    /// recorded in a map file.
     int threads = 0;
     /// The memory budget (geometry/memory_budget.h) of the reducers' grids, MiB. Like threads,
     /// not recorded: a map is the same under any budget that lets it be learned.

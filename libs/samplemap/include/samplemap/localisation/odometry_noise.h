@@ -20,9 +20,9 @@
 // rot1′ + rot2′). Two refinements over the book, both for steps that are not driving: the
 // fold (as in ROS's amcl) keeps a step backwards from being charged as a half turn, and
 // t_min (amcl: 1 cm; here 5 cm) treats short steps as turns on the spot. The poses are the
-// laser's, which is off the robot's turning axis (on intel a turn on the spot moves it 5-15 cm
-// sideways); the decomposition would read a short sideways step as a quarter turn, a drive
-// and a quarter turn back, with the rotation noise of both quarter turns.
+// laser's, which is off the robot's turning axis (a turn on the spot moves it sideways); the
+// decomposition would read a short sideways step as a quarter turn, a drive and a quarter turn
+// back, with the rotation noise of both quarter turns.
 #pragma once
 
 #include <algorithm>

@@ -29,7 +29,7 @@ struct ScanLikelihoodOptions {
     /// Components reach cutoff · σ and no farther; beyond it a Gaussian is below
     /// e^(-cutoff²/2) of its peak (0.03 % at the default 4). Where the last component ends, ln p
     /// bends from the wall's slope onto the floor; at 4σ that bend is gentle enough for the
-    /// lattice (at 3σ its worst error on intel is five times larger: 0.5 nats at σ = 0.05 m).
+    /// lattice to follow (at 3σ its worst error grows: docs/results.md).
     double cutoff = 4.0;
     /// w in p(z) = (1 - w) · mixture(z) + w / A: the share of end-points explained by no map
     /// point (people, clutter, a changed door), at the density of a uniform spread over the
@@ -39,9 +39,9 @@ struct ScanLikelihoodOptions {
     /// Spacing of a precomputed lattice of ln p, in units of σ, read by bicubic (Catmull-Rom)
     /// interpolation: a beam then costs sixteen 16-bit lookups and no logarithm instead of a
     /// neighbourhood sum. Only tiles near map points are stored; everywhere else ln p is the
-    /// floor. At the default σ/2, on intel's real end-points, ln p is off by 0.001–0.003 nats
-    /// on average and 0.1 at worst (σ = 0.05–0.20 m, measured by the tests). 0 evaluates every
-    /// end-point exactly.
+    /// floor. At the default σ/2 the tests hold ln p on intel's real end-points within 0.005
+    /// nats of the exact value on average and 0.2 at worst (σ = 0.05–0.20 m). 0 evaluates
+    /// every end-point exactly.
     double lattice_step = 0.5;
     int threads = 0;  ///< building the lattice; 0 = all; the values do not depend on it
 

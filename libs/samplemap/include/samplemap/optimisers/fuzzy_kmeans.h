@@ -14,12 +14,9 @@ struct FuzzyKMeansOptions {
     double sigma = 0.05;
     /// Each part of the model (see fuzzy_kmeans()) stops after the first iteration in which none
     /// of its means moved by epsilon or more (Alg. 4.2, line 17, applied to the part), metres;
-    /// the run ends when every part has stopped. The default, 1 cm = σ/5 at the default σ, is
-    /// where EM's gain has mostly been made: on intel from grid sampling (k = 6,969), under one
-    /// rule for all means, it stopped after 119 iterations with 91 % of the log-likelihood gain
-    /// of running to 0.1 mm (4,903 iterations; 1 mm: 1,093 iterations, 99 %). EM creeps where
-    /// the Gaussians overlap; the thesis's 18 iterations (Table 5.3) match ε ≈ 4 cm. 0 runs
-    /// max_iterations.
+    /// the run ends when every part has stopped. The default, 1 cm = σ/5 at the default σ,
+    /// stops where most of EM's gain has been made (docs/results.md); past it EM creeps where
+    /// the Gaussians overlap. 0 runs max_iterations.
     double epsilon = 0.01;
     /// Iterations at most: on large maps the budget that ends a run (see epsilon). The
     /// pipeline's key fuzzy_iterations (learning_options.h).

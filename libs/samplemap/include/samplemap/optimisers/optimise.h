@@ -25,7 +25,7 @@ struct OptimiseOptions {
     int fuzzy_iterations = 1000;  ///< fuzzy k-means: iterations at most
     /// Simulated annealing's schedule, proposal, budget and seed (its sigma is the one above).
     AnnealingOptions annealing;
-    int threads = 0;  ///< 0 = all hardware threads; results identical for any value
+    int threads = 0;  ///< 0 = all OpenMP offers; results identical for any value
     /// Called after each iteration with (iteration, a short status such as "12 changed").
     std::function<void(std::uint64_t, const std::string&)> progress;
 };

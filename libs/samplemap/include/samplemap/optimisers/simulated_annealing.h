@@ -26,9 +26,8 @@ enum class AnnealingProposal {
     Uniform,
     /// b uniform over the samples outside the model within local_radius of a: a local
     /// rearrangement, whose ΔLL is smaller and less often very negative. When there is no
-    /// such sample, b is drawn as for Uniform. In the setting of Sec. 5.4 it ends lower than
-    /// Uniform in as many iterations (bench/annealing_bench.cpp): a model point crosses the map
-    /// only in many small steps.
+    /// such sample, b is drawn as for Uniform. A model point then crosses the map only in many
+    /// small steps; bench/annealing_bench.cpp compares the two in the setting of Sec. 5.4.
     Local
 };
 
@@ -56,7 +55,7 @@ struct AnnealingOptions {
     double max_seconds = 0.0;
     AnnealingProposal proposal = AnnealingProposal::Uniform;
     /// Local: the search radius for b around a, metres; 0 = 4σ, a few times the spacing of the
-    /// models of Sec. 5.4 (fps, k = 4500 on Sieg Hall: 0.07 m between nearest neighbours).
+    /// models of Sec. 5.4.
     double local_radius = 0.0;
     std::uint64_t seed = 0;
     MemoryBudget memory;  ///< for the cell grid that puts the samples in spatial order
@@ -86,9 +85,8 @@ struct AnnealingResult {
 /// enter, each sum kept anchored at its nearest model point: a sum that loses its anchor is
 /// recomputed from scratch, others gain or lose one term in place. So the tracked LL is within
 /// the fast likelihood's error bound n·ln(1 + k·e^(−c²/2)) of the exact one, as
-/// samplemap::log_likelihood is (with the automatic cutoff: 1e-12 nats per sample); on Sieg Hall
-/// the two agree to 1e-14 relative after the whole schedule. The running sum is recomputed from
-/// the cached per-sample sums after every temperature step.
+/// samplemap::log_likelihood is (with the automatic cutoff: 1e-12 nats per sample). The running
+/// sum is recomputed from the cached per-sample sums after every temperature step.
 ///
 /// All randomness comes from one std::mt19937_64 seeded with `seed`; its integers and reals
 /// are drawn by fixed formulas rather than the standard distributions, so the draws do not
