@@ -99,6 +99,17 @@ std::string ScanLikelihoodOptions::problem() const {
     return "";
 }
 
+std::string MapLikelihoodOptions::problem() const {
+    if (decimation < 1 || decimation > 100000) return "decimation: must lie between 1 and 100000";
+    return mixture.problem();
+}
+
+bool MapLikelihoodOptions::operator==(const MapLikelihoodOptions& o) const {
+    return mixture.sigma == o.mixture.sigma && mixture.cutoff == o.mixture.cutoff &&
+           mixture.outlier_weight == o.mixture.outlier_weight &&
+           mixture.lattice_step == o.mixture.lattice_step && decimation == o.decimation;
+}
+
 ScanLikelihood::ScanLikelihood(const std::vector<Eigen::Vector2d>& map_points,
                                const ScanLikelihoodOptions& options, const MemoryBudget& memory)
     : options_(checked(options)) {

@@ -128,11 +128,6 @@ void CSampleBasedMap::TLikelihoodOptions::loadFromConfigFile(
     s.check(problem());
 }
 
-std::string CSampleBasedMap::TLikelihoodOptions::problem() const {
-    if (decimation < 1 || decimation > 100000) return "decimation: must lie between 1 and 100000";
-    return mixture.problem();
-}
-
 void CSampleBasedMap::TLikelihoodOptions::saveToConfigFile(mrpt::config::CConfigFileBase& target,
                                                            const std::string& section) const {
     target.write(section, "sigma", round_trip_decimal(mixture.sigma));
@@ -140,12 +135,6 @@ void CSampleBasedMap::TLikelihoodOptions::saveToConfigFile(mrpt::config::CConfig
     target.write(section, "outlier_weight", round_trip_decimal(mixture.outlier_weight));
     target.write(section, "decimation", std::to_string(decimation));
     target.write(section, "lattice_step", round_trip_decimal(mixture.lattice_step));
-}
-
-bool CSampleBasedMap::TLikelihoodOptions::operator==(const TLikelihoodOptions& o) const {
-    return mixture.sigma == o.mixture.sigma && mixture.cutoff == o.mixture.cutoff &&
-           mixture.outlier_weight == o.mixture.outlier_weight &&
-           mixture.lattice_step == o.mixture.lattice_step && decimation == o.decimation;
 }
 
 // --- the map definition: what `[MetricMap] CSampleBasedMap_count=N` creates -------------------

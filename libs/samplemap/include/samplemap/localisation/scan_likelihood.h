@@ -55,6 +55,18 @@ struct ScanLikelihoodOptions {
     std::string problem() const;
 };
 
+/// How a localiser uses a learned map: the mixture and how many beams of a scan it reads. A
+/// map file records it; CSampleBasedMap reads it from its .ini's _likelihoodOpts section.
+struct MapLikelihoodOptions {
+    ScanLikelihoodOptions mixture;
+    unsigned decimation = 10;  ///< use every n-th beam of a scan
+
+    /// Empty when the options can be used, else the first problem as "key: what is wrong".
+    std::string problem() const;
+    /// Equal in every value a map file records (the thread count is not one).
+    bool operator==(const MapLikelihoodOptions& other) const;
+};
+
 /// The model of one map: a lattice when the options ask for one (the points are then not
 /// kept), else a bucket grid over the points for exact sums. Evaluations are const and
 /// thread-safe.

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "samplemap/io/map_file.h"
 #include "samplemap/learning/learn.h"
 #include "samplemap/localisation/scan_likelihood.h"
 #include "samplemap/mrpt/register_classes.h"
@@ -97,28 +98,19 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
         }
     };
 
-    /// The observation model for localisation (see ScanLikelihoodOptions).
-    struct TLikelihoodOptions : public mrpt::config::CLoadableOptions {
-        ScanLikelihoodOptions mixture;
-        unsigned decimation = 10;  ///< use every n-th beam of a scan
-
+    /// The observation model for localisation (samplemap::MapLikelihoodOptions) as MRPT
+    /// loadable options.
+    struct TLikelihoodOptions : public mrpt::config::CLoadableOptions, public MapLikelihoodOptions {
+        TLikelihoodOptions() = default;
+        TLikelihoodOptions(const MapLikelihoodOptions& options) : MapLikelihoodOptions(options) {}
         void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
                                 const std::string& section) override;
         void saveToConfigFile(mrpt::config::CConfigFileBase& target,
                               const std::string& section) const override;
-        /// Empty when the options can be used, else the first problem as "key: what is wrong".
-        std::string problem() const;
-        bool operator==(const TLikelihoodOptions& other) const;
     };
 
     /// What the points were learned from.
-    struct TInputFingerprint {
-        std::string name;           ///< the log's file name, or what inserted the scans
-        std::uint64_t samples = 0;  ///< samples in the data the map was learned from
-        bool operator==(const TInputFingerprint& other) const {
-            return name == other.name && samples == other.samples;
-        }
-    };
+    using TInputFingerprint = samplemap::InputFingerprint;
 
     /// What inserting observations does to a loaded map.
     enum class TLoadedMapInsertion {
@@ -162,7 +154,11 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     /// files without the timings. Empty stages and zeros for a map given by setPoints().
     const LearningReport& learningReport() const;
 
-    /// The .samplemap file: this map as a gzipped MRPT archive.
+    /// The map's content as the core stores it (samplemap/io/map_file.h); learns first if
+    /// scans are waiting.
+    samplemap::StoredMap toStoredMap() const;
+    /// The .samplemap file (samplemap::map_file_bytes(toStoredMap())): this map as a gzipped
+    /// MRPT archive.
     std::string toFileBytes() const;
     /// Writes toFileBytes() to a temporary file beside `path`, then renames it into place.
     /// Throws OutputError naming the file.
@@ -245,6 +241,8 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     void learnIfPendingLocked() const;
     const ScanLikelihood& likelihoodModel() const;
     const PointGrid& pointGrid() const;
+    /// Takes `map` as loaded content from `source` (named in messages).
+    void setStoredMap(StoredMap map, const std::string& source);
     /// Back to the loaded points, or to none for a map that is not loaded.
     void resetToLoadedLocked() const;
 

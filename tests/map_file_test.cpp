@@ -1,0 +1,201 @@
+// The core's .samplemap codec (io/map_file.h) against MRPT's archive of CSampleBasedMap: the
+// same bytes both ways, today's layout written field by field with MRPT's own operators, and
+// the older layouts read without MRPT.
+#include "samplemap/io/map_file.h"
+
+#include <gtest/gtest.h>
+#include <mrpt/io/CMemoryStream.h>
+#include <mrpt/serialization/CArchive.h>
+
+#include <string>
+
+#include "cli_runner.h"
+#include "legacy_samplemap_archives.h"
+#include "samplemap/io/file_reader.h"
+#include "samplemap/io/gzip.h"
+#include "samplemap/io/input_error.h"
+#include "samplemap/mrpt/CSampleBasedMap.h"
+#include "samplemap/optimisers/optimise.h"
+
+namespace {
+
+using samplemap::StoredMap;
+using samplemap::mrpt_adapter::CSampleBasedMap;
+
+StoredMap example_map() {
+    StoredMap map;
+    map.points = {{1.5, -2.25}, {0.1, 0.2}, {1e-17, 3e5}};
+    map.learning.sigma = 0.07;
+    map.learning.reducer = samplemap::ReduceMethod::IncrementalClustering;
+    map.learning.size = "5%";
+    map.learning.optimisers = {samplemap::Optimiser::KMeans, samplemap::Optimiser::Annealing};
+    map.learning.seed = 42;
+    map.input = {"example.log", 1234};
+    map.likelihood.mixture.sigma = 0.25;
+    map.likelihood.decimation = 4;
+    map.likelihood.mixture.lattice_step = 0.125;
+    map.report.samples = 1234;
+    map.report.parameter = 0.08;
+    map.report.reducer_runs = 5;
+    map.report.stages = {
+        {samplemap::Optimiser::KMeans, 17, -200.5, -150.25, 0.0},
+        {samplemap::Optimiser::Annealing, 5'000'000'000'123, -150.25, -149.0, 0.0}};
+    map.report.log_likelihood = -149.0;
+    map.report.squared_error = 0.003;
+    return map;
+}
+
+void expect_same(const StoredMap& a, const StoredMap& b) {
+    EXPECT_EQ(a.points, b.points);  // bit for bit
+    EXPECT_TRUE(samplemap::same_recorded_options(a.learning, b.learning));
+    EXPECT_EQ(a.input, b.input);
+    EXPECT_EQ(a.likelihood, b.likelihood);
+    EXPECT_EQ(a.report.samples, b.report.samples);
+    EXPECT_EQ(a.report.parameter, b.report.parameter);
+    EXPECT_EQ(a.report.reducer_runs, b.report.reducer_runs);
+    ASSERT_EQ(a.report.stages.size(), b.report.stages.size());
+    for (std::size_t i = 0; i < a.report.stages.size(); ++i) {
+        EXPECT_EQ(a.report.stages[i].optimiser, b.report.stages[i].optimiser);
+        EXPECT_EQ(a.report.stages[i].iterations, b.report.stages[i].iterations);
+        EXPECT_EQ(a.report.stages[i].log_likelihood_before,
+                  b.report.stages[i].log_likelihood_before);
+        EXPECT_EQ(a.report.stages[i].log_likelihood_after, b.report.stages[i].log_likelihood_after);
+    }
+    EXPECT_EQ(a.report.log_likelihood, b.report.log_likelihood);
+    EXPECT_EQ(a.report.squared_error, b.report.squared_error);
+}
+
+std::string gunzipped(const std::string& gzip) {
+    const auto path = samplemap::test::write_file("gunzip.gz", gzip);
+    return samplemap::read_input_file(path.string());
+}
+
+/// Version 3 as the layout describes it, written with MRPT's archive operators: the reference
+/// the core's encoder is held to.
+std::string version_3_archive(const StoredMap& map) {
+    mrpt::io::CMemoryStream buffer;
+    auto out = mrpt::serialization::archiveFrom(buffer);
+    samplemap::test::begin_sample_map_object(out, 3);
+    out << static_cast<std::uint64_t>(map.points.size());
+    for (const auto& p : map.points)
+        out << p.x() << p.y();
+    const auto options = samplemap::recorded_learning_options(map.learning);
+    out << static_cast<std::uint32_t>(options.size());
+    for (const auto& [key, value] : options)
+        out << key << value;
+    out << map.input.name << map.input.samples;
+    samplemap::test::write_likelihood_options(out, map.likelihood);
+    out << map.report.parameter << static_cast<std::int32_t>(map.report.reducer_runs)
+        << static_cast<std::uint32_t>(map.report.stages.size());
+    for (const auto& stage : map.report.stages)
+        out << std::string(samplemap::optimiser_name(stage.optimiser)) << stage.iterations
+            << stage.log_likelihood_before << stage.log_likelihood_after;
+    out << map.report.log_likelihood << map.report.squared_error;
+    return samplemap::test::end_sample_map_object(out, buffer);
+}
+
+std::string mrpt_archive_of(const CSampleBasedMap& map) {
+    mrpt::io::CMemoryStream buffer;
+    mrpt::serialization::archiveFrom(buffer) << map;
+    const auto* data = static_cast<const char*>(buffer.getRawBufferData());
+    return std::string(data, data + buffer.getTotalBytesCount());
+}
+
+TEST(MapFile, TheCoreWritesTheVersion3LayoutByteForByte) {
+    const StoredMap map = example_map();
+    const std::string file = samplemap::map_file_bytes(map);
+    EXPECT_EQ(static_cast<unsigned char>(file[0]), 0x1f);  // gzip
+    EXPECT_EQ(gunzipped(file), version_3_archive(map));
+}
+
+TEST(MapFile, MrptsArchiveOfTheMapIsTheCoresFile) {
+    CSampleBasedMap mrpt_map;
+    mrpt_map.setPoints({}, {});
+    const StoredMap map = example_map();
+    mrpt_map.loadFromData(gunzipped(samplemap::map_file_bytes(map)), "example.samplemap");
+    expect_same(mrpt_map.toStoredMap(), map);
+    // MRPT writes what the core writes, and the core reads what MRPT writes.
+    const std::string archive = mrpt_archive_of(mrpt_map);
+    EXPECT_EQ(archive, gunzipped(samplemap::map_file_bytes(map)));
+    expect_same(samplemap::parse_map_file(archive, "mrpt.samplemap"), map);
+
+    // MRPT's archive reads the core's bytes into a CSampleBasedMap.
+    const std::string core = gunzipped(samplemap::map_file_bytes(map));
+    mrpt::io::CMemoryStream stream;
+    stream.assignMemoryNotOwn(core.data(), core.size());
+    CSampleBasedMap read;
+    mrpt::serialization::archiveFrom(stream) >> read;
+    expect_same(read.toStoredMap(), map);
+}
+
+TEST(MapFile, TheCoreReadsTheOlderLayouts) {
+    const std::vector<Eigen::Vector2d> points = {{1.5, -2.25}, {0.1, 0.2}};
+    const StoredMap v0 =
+        samplemap::parse_map_file(samplemap::test::binary_options_archive(points), "v0");
+    EXPECT_EQ(v0.points, points);
+    EXPECT_EQ(v0.learning.resolution, 0.1);
+    EXPECT_EQ(v0.input, (samplemap::InputFingerprint{"old.log", 1234}));
+    EXPECT_EQ(v0.likelihood, samplemap::MapLikelihoodOptions());
+
+    CSampleBasedMap::TLikelihoodOptions likelihood;
+    likelihood.decimation = 7;
+    const StoredMap v1 = samplemap::parse_map_file(
+        samplemap::test::binary_options_archive(points, likelihood), "v1");
+    EXPECT_EQ(v1.likelihood, likelihood);
+    EXPECT_TRUE(v1.report.stages.empty());
+
+    samplemap::test::Version2Contents contents;
+    contents.options = {{"sigma", "0.07"}, {"optimisers", "sa"}};
+    contents.stages = {{"sa", 2'000'000'000, -100.5, -90.25}};
+    const StoredMap v2 =
+        samplemap::parse_map_file(samplemap::test::version_2_archive(contents), "v2");
+    EXPECT_EQ(v2.learning.sigma, 0.07);
+    ASSERT_EQ(v2.report.stages.size(), 1u);
+    EXPECT_EQ(v2.report.stages[0].iterations, 2'000'000'000u);
+    EXPECT_EQ(v2.report.samples, contents.input_scans);
+}
+
+TEST(MapFile, WritesAndReadsFilesAtomically) {
+    const StoredMap map = example_map();
+    const auto path = samplemap::test::scratch_dir() / "example.samplemap";
+    samplemap::write_map_file(path.string(), map);
+    expect_same(samplemap::read_map_file(path.string()), map);
+    // rawlog-reducer (the MRPT side) reads the core's file.
+    const samplemap::test::CliResult info =
+        samplemap::test::rawlog_reducer("info " + samplemap::test::shell_quoted(path.string()));
+    ASSERT_EQ(info.exit_code, 0) << info.err;
+    EXPECT_NE(info.out.find("5000000000123 iterations"), std::string::npos) << info.out;
+}
+
+std::string error_of(const std::string& bytes) {
+    try {
+        samplemap::parse_map_file(bytes, "bad.samplemap");
+    } catch (const samplemap::InputError& e) {
+        return e.what();
+    }
+    return "(loaded)";
+}
+
+TEST(MapFile, RefusesAMissingEndFlagTrailingBytesAndOtherFiles) {
+    const std::string raw = gunzipped(samplemap::map_file_bytes(example_map()));
+    EXPECT_EQ(error_of(raw.substr(0, raw.size() - 1)),
+              "bad.samplemap: corrupt .samplemap: truncated");
+    std::string no_flag = raw;
+    no_flag.back() = 'x';
+    EXPECT_EQ(error_of(no_flag),
+              "bad.samplemap: corrupt .samplemap: no end-of-object flag after "
+              "the map, at byte " +
+                  std::to_string(raw.size() - 1));
+    EXPECT_EQ(error_of(raw + "more"),
+              "bad.samplemap: corrupt .samplemap: 4 bytes follow the map "
+              "that ends at byte " +
+                  std::to_string(raw.size()));
+    EXPECT_EQ(error_of(raw.substr(0, 1 + samplemap::kMapFileClass.size())),
+              "bad.samplemap: corrupt .samplemap: truncated");
+    EXPECT_EQ(error_of("FLASER 0\n"),
+              "bad.samplemap: not a .samplemap file (no CSampleBasedMap archive)");
+    EXPECT_FALSE(samplemap::is_map_file_data("FLASER 0\n"));
+    EXPECT_TRUE(samplemap::is_map_file_data(raw));
+}
+
+}  // namespace
