@@ -1,5 +1,5 @@
-// The exports `reduce` writes beside the map: PLY, text, a picture (PNG, SVG or PDF) and an
-// mrpt::opengl scene.
+// The exports `reduce` writes beside the map: PLY, text (samplemap/io/point_file_writer.h), a
+// picture (PNG, SVG or PDF) and an mrpt::opengl scene.
 #pragma once
 
 #include <string>
@@ -10,12 +10,6 @@
 #include "samplemap/types.h"
 
 namespace rawlog_reducer {
-
-/// Binary little-endian PLY: double x, y, z (= 0); uint scan, beam, sample.
-std::string ply_bytes(const samplemap::SampleSet& samples, const samplemap::Model& model);
-
-/// "x y" per line.
-std::string xy_text(const samplemap::SampleSet& samples, const samplemap::Model& model);
 
 /// A top-down picture in `format`: every sample in light grey, the map's samples as dark dots,
 /// north up, with axes in metres and a scale bar (samplemap::map_picture).

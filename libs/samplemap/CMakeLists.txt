@@ -25,6 +25,7 @@ set(core_sources
   src/io/number_text.cpp
   src/io/output_files.cpp
   src/io/point_file_reader.cpp
+  src/io/point_file_writer.cpp
   src/io/scan_checks.cpp
   src/geometry/cell_groups.cpp
   src/geometry/point_grid.cpp

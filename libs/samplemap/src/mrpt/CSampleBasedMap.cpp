@@ -16,6 +16,7 @@
 #include "samplemap/geometry/point_grid.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/output_files.h"
+#include "samplemap/io/point_file_writer.h"
 #include "samplemap/io/scan_checks.h"
 #include "samplemap/mrpt/scan_conversion.h"
 #include "samplemap/output/map_picture.h"
@@ -332,11 +333,7 @@ std::string CSampleBasedMap::asString() const {
 
 void CSampleBasedMap::saveMetricMapRepresentationToFile(const std::string& prefix) const {
     const std::vector<Eigen::Vector2d>& p = points();
-    std::ostringstream text;
-    text.precision(17);
-    for (const Eigen::Vector2d& x : p)
-        text << x.x() << ' ' << x.y() << '\n';
-    write_files_atomically({{prefix + "_points.txt", text.str()},
+    write_files_atomically({{prefix + "_points.txt", xy_text(p)},
                             {prefix + ".png", map_picture({}, p)},
                             {prefix + ".samplemap", toFileBytes()}});
 }
