@@ -21,6 +21,7 @@ set(core_sources
   src/io/file_reader.cpp
   src/io/gzip.cpp
   src/io/log_format.cpp
+  src/io/log_reader.cpp
   src/io/map_file.cpp
   src/io/number_text.cpp
   src/io/output_files.cpp

@@ -389,22 +389,14 @@ ScanLog read_log(const std::string& path, const ReadOptions& options) {
 
 ScanLog parse_log(const std::string& bytes, const std::string& path, const ReadOptions& options) {
     const DetectedFormat detected = detect_format(bytes);
-    switch (detected.format) {
-        case LogFormat::Carmen: {
-            ScanLog log = parse_carmen(bytes, path, options.carmen);
-            if (options.aperture)
-                log.warnings.push_back(
-                    path +
-                    ": a CARMEN log states its own field of view; the "
-                    "aperture given (--fix-aperture) applies to MRPT files only");
-            return log;
-        }
-        case LogFormat::MrptArchive:
-            return read_mrpt(bytes, detected.first_class, path, options);
-        case LogFormat::Unknown:
-            break;
-    }
-    throw InputError::at(path, "not a CARMEN log, MRPT rawlog or MRPT simplemap");
+    if (detected.format == LogFormat::MrptArchive)
+        return read_mrpt(bytes, detected.first_class, path, options);
+    ScanLog log = samplemap::parse_log(bytes, path, options);  // CARMEN, or the core's refusal
+    if (options.aperture)
+        log.warnings.push_back(path +
+                               ": a CARMEN log states its own field of view; the "
+                               "aperture given (--fix-aperture) applies to MRPT files only");
+    return log;
 }
 
 }  // namespace samplemap::mrpt_adapter

@@ -1,23 +1,21 @@
-// Reading any supported log into aligned scans: CARMEN text logs and MRPT's files.
+// Reading any supported log into aligned scans: MRPT's files here, CARMEN text logs by the
+// core's reader (samplemap/io/log_reader.h).
 #pragma once
 
 #include <optional>
 #include <string>
 
 #include "samplemap/geometry/memory_budget.h"
-#include "samplemap/io/carmen_reader.h"
-#include "samplemap/io/file_reader.h"
+#include "samplemap/io/log_reader.h"
 #include "samplemap/types.h"
 
 namespace samplemap::mrpt_adapter {
 
-struct ReadOptions {
-    CarmenOptions carmen;
+/// The core's options (CARMEN's, the input budget) and MRPT's.
+struct ReadOptions : LogReadOptions {
     /// MRPT rawlogs only carry odometry, so their scans are not aligned and a map built from
     /// them is smeared. They are refused unless this is set.
     bool accept_odometry = false;
-    /// The most bytes the file may hold, before and after gunzip.
-    std::size_t max_input_bytes = kDefaultMaxInputBytes;
     /// MRPT scans only: the aperture (radians) their beams spread over, replacing the one each
     /// CObservation2DRangeScan stores, for files written with a wrong one. The beams are laid
     /// out as CARMEN lays out this field of view (carmen_laser_angles: 1° steps from −90° for
