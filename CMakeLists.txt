@@ -52,8 +52,6 @@ configure_package_config_file(cmake/samplemapConfig.cmake.in
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/samplemap)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/samplemapConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
-install(EXPORT samplemapTargets NAMESPACE samplemap::
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/samplemap)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/samplemapConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/samplemapConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/samplemap)

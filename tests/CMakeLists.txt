@@ -43,6 +43,15 @@ add_test(NAME InstalledPackage.IniConsumerGetsTheMapLinkedAsNeeded
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/ini_consumer
                  -DCHECK=ini -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(InstalledPackage.IniConsumerGetsTheMapLinkedAsNeeded PROPERTIES TIMEOUT 600)
+# A project using only samplemap::core configures, builds and runs where MRPT cannot be found:
+# it learns a map from a CARMEN log, writes it, reads it back, and loads no MRPT library.
+add_test(NAME InstalledPackage.CoreConsumerWithoutMrpt
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/core_consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/core_consumer
+                 -DINPUT=${SAMPLEMAP_TEST_DATA_DIR}/carmen/aces-corrected.log.gz
+                 -DCHECK=core -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+set_tests_properties(InstalledPackage.CoreConsumerWithoutMrpt PROPERTIES TIMEOUT 600)
 
 # Stock pf-localization on MRPT's localization_demo (tests/pf_localization), on MRPT's points
 # map. The dataset has no ground truth; the expected pose is where MRPT's own demo configuration

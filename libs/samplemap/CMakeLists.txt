@@ -88,10 +88,20 @@ target_sources(samplemap_mrpt INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_DATADIR}/samplemap/keep_samplemap_linked.cpp>)
 install(FILES interface/keep_samplemap_linked.cpp DESTINATION ${CMAKE_INSTALL_DATADIR}/samplemap)
 
-install(TARGETS samplemap_core samplemap_output samplemap_mrpt EXPORT samplemapTargets
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# One export set per package component (core, output, samplemap), so that
+# find_package(samplemap COMPONENTS core) loads core's targets and needs none of MRPT.
+foreach(component core output samplemap)
+  set(target samplemap_${component})
+  if(component STREQUAL "samplemap")
+    set(target samplemap_mrpt)
+  endif()
+  install(TARGETS ${target} EXPORT samplemap_${component}Targets
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(EXPORT samplemap_${component}Targets NAMESPACE samplemap::
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/samplemap)
+endforeach()
 # Only the public API: the headers under include/ (src/ keeps the private ones).
 install(DIRECTORY include/samplemap DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   FILES_MATCHING PATTERN "*.h")
