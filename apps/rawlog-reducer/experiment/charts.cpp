@@ -1,6 +1,4 @@
-#include "experiment_charts.h"
-
-#include "experiment_thesis.h"
+#include "experiment/charts.h"
 
 namespace rawlog_reducer {
 
@@ -21,11 +19,11 @@ std::string chart_png(const Chart& c) {
 std::vector<samplemap::ChartSeries> per_reducer(const Results& r,
                                                 const std::function<double(const Start&)>& y) {
     std::vector<samplemap::ChartSeries> series;
-    for (int reducer = 0; reducer < kReducerCount; ++reducer) {
+    for (const ReducerResults& red : r.reducers) {
         samplemap::ChartSeries s;
-        s.label = reducer_name(reducer);
+        s.label = samplemap::reduce_method_name(red.reducer);
         for (std::size_t i = 0; i < r.sizes.size(); ++i) {
-            const Start& st = r.start(reducer, static_cast<int>(i));
+            const Start& st = r.start(red.reducer, i);
             s.points.emplace_back(static_cast<double>(st.model.size()), y(st));
         }
         series.push_back(s);
@@ -34,13 +32,13 @@ std::vector<samplemap::ChartSeries> per_reducer(const Results& r,
 }
 
 std::vector<samplemap::ChartSeries> per_reducer_at_sizes(
-    const Results& r, const std::function<double(int reducer, int size)>& y) {
+    const Results& r, const std::function<double(const ReducerResults&, std::size_t size)>& y) {
     std::vector<samplemap::ChartSeries> series;
-    for (int reducer = 0; reducer < kReducerCount; ++reducer) {
+    for (const ReducerResults& red : r.reducers) {
         samplemap::ChartSeries s;
-        s.label = reducer_name(reducer);
+        s.label = samplemap::reduce_method_name(red.reducer);
         for (std::size_t i = 0; i < r.sizes.size(); ++i)
-            s.points.emplace_back(static_cast<double>(r.sizes[i]), y(reducer, static_cast<int>(i)));
+            s.points.emplace_back(static_cast<double>(r.sizes[i]), y(red, i));
         series.push_back(s);
     }
     return series;

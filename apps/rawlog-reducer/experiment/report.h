@@ -6,8 +6,8 @@
 #include <utility>
 #include <vector>
 
-#include "experiment_measurements.h"
-#include "experiment_thesis.h"
+#include "experiment/measurements.h"
+#include "experiment/thesis.h"
 
 namespace rawlog_reducer {
 

@@ -1,14 +1,15 @@
-#include "experiment_report_sections.h"
+#include "experiment/report_sections.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "experiment_charts.h"
-#include "experiment_statistics.h"
+#include "experiment/charts.h"
 #include "memory_figures.h"
 #include "printf_text.h"
 
 namespace rawlog_reducer {
+
+using samplemap::ReduceMethod;
 
 void ReportWriter::write_optimiser_section() {
     const auto main_table = [&](int compare) {
@@ -23,9 +24,9 @@ void ReportWriter::write_optimiser_section() {
             const double fz = compare < 0
                                   ? st.fuzzy.after
                                   : st.fuzzy_compare[static_cast<std::size_t>(compare)].after;
-            md +=
-                format("| %s | %zu | %.1f | %.1f | %.1f | %.1f | %.1f |\n",
-                       reducer_name(st.reducer), st.model.size(), ll0, km, fz, km - ll0, fz - ll0);
+            md += format("| %s | %zu | %.1f | %.1f | %.1f | %.1f | %.1f |\n",
+                         samplemap::reduce_method_name(st.reducer), st.model.size(), ll0, km, fz,
+                         km - ll0, fz - ll0);
         }
         md += "\n";
     };
@@ -44,37 +45,41 @@ void ReportWriter::write_optimiser_section() {
                                  const char* thesis_pattern) {
         md += std::string("### ") + title + "\n\n";
         md += table_header(r, "start");
-        const bool have = thesis && t[0][0] >= 0;
-        for (int red = 0; red < kReducerCount; ++red) {
-            md += std::string("| ") + reducer_name(red) + " |";
-            for (int i = 0; i < sizes; ++i)
+        const bool have = thesis && !t.empty();
+        for (const ReducerResults& red : r.reducers) {
+            md += std::string("| ") + samplemap::reduce_method_name(red.reducer) + " |";
+            for (std::size_t i = 0; i < r.sizes.size(); ++i)
                 md += " " +
-                      with_thesis(ours(r.start(red, i)), have && i < 4 ? t[red][i] : -1,
-                                  thesis_pattern) +
+                      with_thesis(ours(r.start(red.reducer, i)),
+                                  have ? thesis_number(t, red.reducer, i) : -1, thesis_pattern) +
                       " |";
             md += "\n";
         }
         md += have ? "\nIn brackets: the thesis's number for its size in that column.\n\n" : "\n";
     };
     thesis_grid(
-        "Tables 5.1/5.2: k-means iterations", thesis ? thesis->kmeans_iterations : kNoTable,
+        "Tables 5.1/5.2: k-means iterations", thesis ? thesis->kmeans_iterations : ThesisTable{},
         [](const Start& st) { return std::to_string(st.kmeans.iterations); }, "%.0f");
     thesis_grid(
-        "k-means seconds (Fig. 5.9)", kNoTable,
+        "k-means seconds (Fig. 5.9)", ThesisTable{},
         [](const Start& st) { return format("%.2f", st.kmeans.seconds); }, "%.2f");
     thesis_grid(
-        "Tables 5.3/5.5: fuzzy k-means iterations", thesis ? thesis->fuzzy_iterations : kNoTable,
+        "Tables 5.3/5.5: fuzzy k-means iterations",
+        thesis ? thesis->fuzzy_iterations : ThesisTable{},
         [](const Start& st) { return std::to_string(st.fuzzy.iterations); }, "%.0f");
     thesis_grid(
-        "Tables 5.4/5.6: fuzzy k-means minutes", thesis ? thesis->fuzzy_minutes : kNoTable,
+        "Tables 5.4/5.6: fuzzy k-means minutes", thesis ? thesis->fuzzy_minutes : ThesisTable{},
         [](const Start& st) { return format("%.3f", st.fuzzy.seconds / 60); }, "%.2f");
     {
         Chart c{"fig-5.7-kmeans.png",
                 "Fig. 5.7: LL after k-means minus LL of the gbs start",
                 "model size k",
                 "LL - LL(gbs start), nats",
-                per_reducer(
-                    r, [&](const Start& st) { return st.kmeans.after - r.start(0, st.size).ll; }),
+                per_reducer(r,
+                            [&](const Start& st) {
+                                return st.kmeans.after -
+                                       r.start(ReduceMethod::GridSampling, st.size).ll;
+                            }),
                 true,
                 false,
                 samplemap::LegendCorner::TopRight};
@@ -88,8 +93,8 @@ void ReportWriter::write_optimiser_section() {
                  false,
                  samplemap::LegendCorner::BottomRight};
         samplemap::ChartSeries a{"ic", {}, {}, {}}, b{"k-means(ic)", {}, {}, {}};
-        for (int i = 0; i < sizes; ++i) {
-            const Start& st = r.start(1, i);
+        for (std::size_t i = 0; i < r.sizes.size(); ++i) {
+            const Start& st = r.start(ReduceMethod::IncrementalClustering, i);
             a.points.emplace_back(static_cast<double>(st.model.size()), st.ll);
             b.points.emplace_back(static_cast<double>(st.model.size()), st.kmeans.after);
         }
@@ -104,7 +109,9 @@ void ReportWriter::write_optimiser_section() {
             "fig-5.10-fuzzy.png", "Fig. 5.10: LL after fuzzy k-means minus LL of the gbs start",
             "model size k", "LL - LL(gbs start), nats",
             per_reducer(r,
-                        [&](const Start& st) { return st.fuzzy.after - r.start(0, st.size).ll; }),
+                        [&](const Start& st) {
+                            return st.fuzzy.after - r.start(ReduceMethod::GridSampling, st.size).ll;
+                        }),
             true, false, samplemap::LegendCorner::TopRight});
         figure(
             Chart{"fig-5.11-fuzzy-vs-kmeans.png", "Fig. 5.11: LL(fuzzy) - LL(k-means), same start",

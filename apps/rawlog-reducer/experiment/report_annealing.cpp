@@ -1,11 +1,9 @@
-#include "experiment_report_sections.h"
+#include "experiment/report_sections.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "experiment_charts.h"
-#include "experiment_statistics.h"
-#include "memory_figures.h"
+#include "experiment/charts.h"
 #include "printf_text.h"
 
 namespace rawlog_reducer {
@@ -31,7 +29,7 @@ void ReportWriter::write_annealing_section() {
             "%.2f | %.1f |\n",
             a.start.c_str(), 100 * a.acceptance, res.initial_temperature,
             static_cast<unsigned long long>(res.iterations),
-            static_cast<unsigned long long>(schedule_length(res.initial_temperature, r.sa_size)),
+            static_cast<unsigned long long>(a.schedule_length),
             100.0 * static_cast<double>(res.accepted) / std::max<double>(1, res.iterations),
             res.initial_log_likelihood, a.at(110000), res.best_log_likelihood,
             res.best_log_likelihood - res.initial_log_likelihood, a.lowest(), a.seconds,

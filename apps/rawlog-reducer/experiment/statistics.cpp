@@ -1,4 +1,4 @@
-#include "experiment_statistics.h"
+#include "experiment/statistics.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "experiment_measurements.h"
-#include "experiment_thesis.h"
+#include "experiment/results.h"
+#include "experiment/thesis.h"
 
 namespace rawlog_reducer {
 

@@ -1,9 +1,9 @@
-#include "experiment_report.h"
+#include "experiment/report.h"
 
 #include <filesystem>
 
-#include "experiment_claims.h"
-#include "experiment_report_sections.h"
+#include "experiment/claims.h"
+#include "experiment/report_sections.h"
 #include "printf_text.h"
 
 namespace rawlog_reducer {
@@ -14,7 +14,6 @@ ReportWriter::ReportWriter(const Results& results, const ExperimentPlan& experim
       plan(experiment_plan),
       s(setting),
       thesis(thesis_dataset),
-      sizes(static_cast<int>(results.sizes.size())),
       sigma(setting.options.sigma) {}
 
 void ReportWriter::figure(const Chart& c) {
@@ -33,12 +32,24 @@ std::string size_header(const Results& r, std::size_t i) {
 }
 
 std::string table_header(const Results& r, const std::string& first) {
-    std::string h = "| " + first + " |", rule = "|---|";
-    for (std::size_t i = 0; i < r.sizes.size(); ++i) {
+    std::string h = "| " + first + " |";
+    for (std::size_t i = 0; i < r.sizes.size(); ++i)
         h += " " + size_header(r, i) + " |";
+    return h + "\n|---|" + right_aligned_cells(r.sizes.size()) + "\n";
+}
+
+std::string reducer_cells(const Results& r, const std::string& suffix) {
+    std::string cells;
+    for (const ReducerResults& red : r.reducers)
+        cells += std::string(" ") + samplemap::reduce_method_name(red.reducer) + suffix + " |";
+    return cells;
+}
+
+std::string right_aligned_cells(std::size_t columns) {
+    std::string rule;
+    for (std::size_t i = 0; i < columns; ++i)
         rule += "---:|";
-    }
-    return h + "\n" + rule + "\n";
+    return rule;
 }
 
 namespace {

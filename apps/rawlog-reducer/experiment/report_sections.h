@@ -5,8 +5,8 @@
 #include <cstddef>
 #include <string>
 
-#include "experiment_charts.h"
-#include "experiment_report.h"
+#include "experiment/charts.h"
+#include "experiment/report.h"
 
 namespace rawlog_reducer {
 
@@ -22,7 +22,6 @@ struct ReportWriter {
     const ExperimentPlan& plan;
     const Setting& s;
     const ThesisDataset* thesis;  ///< nullptr: no thesis numbers beside ours
-    const int sizes;              ///< the reference sizes' count
     const double sigma;           ///< σ of every likelihood
     Report rep;
     std::string& md = rep.markdown;
@@ -51,5 +50,9 @@ std::string with_thesis(const std::string& ours, double thesis, const char* patt
 std::string size_header(const Results& r, std::size_t i);
 /// A table heading with `first` and one column a reference size.
 std::string table_header(const Results& r, const std::string& first);
+/// One heading cell a reducer, in the results' order: " gbs<suffix> | ic<suffix> |" …
+std::string reducer_cells(const Results& r, const std::string& suffix);
+/// `columns` right-aligned cells of a table's rule: "---:|---:|" …
+std::string right_aligned_cells(std::size_t columns);
 
 }  // namespace rawlog_reducer

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "experiment_measurements.h"
+#include "experiment/results.h"
 #include "samplemap/output/line_chart.h"
 
 namespace rawlog_reducer {
@@ -27,6 +27,6 @@ std::vector<samplemap::ChartSeries> per_reducer(const Results& r,
 
 /// Series of `y(reducer, size index)` against the reference sizes, one per reducer.
 std::vector<samplemap::ChartSeries> per_reducer_at_sizes(
-    const Results& r, const std::function<double(int reducer, int size)>& y);
+    const Results& r, const std::function<double(const ReducerResults&, std::size_t size)>& y);
 
 }  // namespace rawlog_reducer

@@ -1,10 +1,9 @@
-#include "experiment_report_sections.h"
+#include "experiment/report_sections.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "experiment_charts.h"
-#include "experiment_statistics.h"
+#include "experiment/charts.h"
 #include "memory_figures.h"
 #include "printf_text.h"
 
@@ -49,9 +48,10 @@ void ReportWriter::write_memory_and_sigma_sections() {
         "| σ, m | LL gbs | LL fps | \\|difference\\| / \\|LL gbs\\| | k-means gain from gbs | "
         "k-means gain from fps |\n|---:|---:|---:|---:|---:|---:|\n";
     for (std::size_t i = 0; i < r.sweep_sigmas.size(); ++i) {
-        const auto& v = r.sigma_ll[i];
-        md += format("| %g | %.1f | %.1f | %.4f | %.1f | %.1f |\n", r.sweep_sigmas[i], v[0], v[1],
-                     std::abs(v[0] - v[1]) / std::abs(v[0]), v[2] - v[0], v[3] - v[1]);
+        const SigmaPoint& v = r.sigma_ll[i];
+        md += format("| %g | %.1f | %.1f | %.4f | %.1f | %.1f |\n", r.sweep_sigmas[i], v.gbs, v.fps,
+                     std::abs(v.gbs - v.fps) / std::abs(v.gbs), v.kmeans_gbs - v.gbs,
+                     v.kmeans_fps - v.fps);
     }
     md += "\n";
     {
@@ -65,8 +65,8 @@ void ReportWriter::write_memory_and_sigma_sections() {
                 samplemap::LegendCorner::BottomRight};
         samplemap::ChartSeries a{"gbs", {}, {}, {}}, b{"fps", {}, {}, {}};
         for (std::size_t i = 0; i < r.sweep_sigmas.size(); ++i) {
-            a.points.emplace_back(r.sweep_sigmas[i], r.sigma_ll[i][0]);
-            b.points.emplace_back(r.sweep_sigmas[i], r.sigma_ll[i][1]);
+            a.points.emplace_back(r.sweep_sigmas[i], r.sigma_ll[i].gbs);
+            b.points.emplace_back(r.sweep_sigmas[i], r.sigma_ll[i].fps);
         }
         c.series = {a, b};
         figure(c);
