@@ -73,8 +73,8 @@ double max_distance(const Points& a, const Points& b) {
 FuzzyKMeansOptions fixed_iterations(double sigma, int iterations) {
     FuzzyKMeansOptions options;
     options.sigma = sigma;
-    options.epsilon = 0.0;  // never below: runs max_iterations
-    options.max_iterations = iterations;
+    options.epsilon = 0.0;  // never below: runs `iterations`
+    options.iterations = iterations;
     return options;
 }
 
@@ -195,9 +195,9 @@ FuzzyKMeansResult global_rule(const Points& data, const Points& initial,
         fuzzy_kmeans(data, initial, options);
     } catch (const Stop&) {
     }
-    EXPECT_GT(stop, 0) << "no stop within " << options.max_iterations << " iterations";
+    EXPECT_GT(stop, 0) << "no stop within " << options.iterations << " iterations";
     options.progress = nullptr;
-    options.max_iterations = stop;
+    options.iterations = stop;
     return fuzzy_kmeans(data, initial, options);
 }
 
@@ -255,7 +255,7 @@ TEST(FuzzyKMeans, EdgeCasesAndBadInput) {
     EXPECT_EQ(empty.log_likelihood, std::vector<double>(2, 0.0));
     // No iterations: the initial means and their log-likelihood.
     FuzzyKMeansOptions none;
-    none.max_iterations = 0;
+    none.iterations = 0;
     const FuzzyKMeansResult zero = fuzzy_kmeans({{0.1, 0.0}}, model, none);
     EXPECT_EQ(zero.means, model);
     EXPECT_EQ(zero.iterations, 0);
@@ -283,7 +283,7 @@ TEST(FuzzyKMeans, EdgeCasesAndBadInput) {
         EXPECT_THROW(fuzzy_kmeans(data, model, with([&](auto& o) { o.cutoff = bad; })),
                      std::invalid_argument);
     }
-    EXPECT_THROW(fuzzy_kmeans(data, model, with([](auto& o) { o.max_iterations = -1; })),
+    EXPECT_THROW(fuzzy_kmeans(data, model, with([](auto& o) { o.iterations = -1; })),
                  std::invalid_argument);
     EXPECT_THROW(fuzzy_kmeans(data, model, with([](auto& o) { o.threads = -1; })),
                  std::invalid_argument);
@@ -344,7 +344,7 @@ TEST(FuzzyKMeans, LogLikelihoodNeverDecreases) {
         const Points initial = samplemap::test::every_nth(data, 20, 7);
         int calls = 0;
         FuzzyKMeansOptions options;
-        options.max_iterations = 60;
+        options.iterations = 60;
         options.progress = [&](int iteration, double, double) { EXPECT_EQ(iteration, ++calls); };
         const FuzzyKMeansResult r = fuzzy_kmeans(data, initial, options);
         ASSERT_EQ(r.log_likelihood.size(), static_cast<std::size_t>(r.iterations) + 1);
@@ -420,7 +420,7 @@ TEST(FuzzyKMeans, StopsWhenNoMeanMovesByEpsilon) {
     // parts that were still running then; the others had stopped in both runs).
     FuzzyKMeansOptions shorter = options;
     shorter.progress = nullptr;
-    shorter.max_iterations = r.iterations - 1;
+    shorter.iterations = r.iterations - 1;
     const FuzzyKMeansResult before = fuzzy_kmeans(data, initial, shorter);
     EXPECT_FALSE(before.converged);
     EXPECT_DOUBLE_EQ(max_distance(r.means, before.means), shifts.back());
@@ -445,7 +445,7 @@ TEST(FuzzyKMeans, PerPartRuleAgreesWithThePlainOne) {
         ASSERT_TRUE(fast.converged);
         EXPECT_LT(fast.sample_evaluations, data.size() * (fast.iterations + 1u));  // parts stopped
         const PerPartResult plain = per_part_em(data, initial, options.sigma, fast.cutoff,
-                                                options.epsilon, options.max_iterations);
+                                                options.epsilon, options.iterations);
         EXPECT_EQ(fast.iterations, plain.iterations);
         EXPECT_LE(max_distance(fast.means, plain.means), 1e-6);
         const double exact = samplemap::log_likelihood_exact(data, fast.means, options.sigma);

@@ -41,7 +41,7 @@ Model brute_force_ic(const Points& points, double r_max, samplemap::SampleIndex 
 
 samplemap::IncrementalClusteringResult ic(const Points& points, double r, std::int64_t first) {
     IncrementalClusteringOptions o;
-    o.max_radius = r;
+    o.radius = r;
     o.first = first;
     return samplemap::incremental_clustering(points, o);
 }
@@ -87,7 +87,7 @@ TEST(IncrementalClustering, MatchesBruteForceOnRandomPoints) {
 TEST(IncrementalClustering, SameSeedSameMap) {
     const Points points = {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {7, 1}, {9, 9}};
     IncrementalClusteringOptions o;
-    o.max_radius = 1.5;
+    o.radius = 1.5;
     o.seed = 99;
     const auto a = samplemap::incremental_clustering(points, o);
     EXPECT_EQ(a.seeds, samplemap::incremental_clustering(points, o).seeds);

@@ -132,7 +132,7 @@ TEST_P(KMeansRealData, ErrorFallsAndLikelihoodRisesEveryIteration) {
     const int iterations = samplemap::kmeans(data, initial).iterations;
     for (int t = 1; t <= iterations; ++t) {
         samplemap::KMeansOptions o;
-        o.max_iterations = t;
+        o.iterations = t;
         const Points means = samplemap::kmeans(data, initial, o).means;
         const double sse_t = samplemap::squared_error(data, means);
         const double ll_t = samplemap::log_likelihood(data, means).value;

@@ -119,7 +119,7 @@ TEST(SimulatedAnnealing, SeattleTrackedLikelihoodsMatchFreshEvaluation) {
     for (const AnnealingProposal proposal :
          {AnnealingProposal::Uniform, AnnealingProposal::Local}) {
         AnnealingOptions o;
-        o.max_iterations = 4000;
+        o.iterations = 4000;
         o.proposal = proposal;
         const AnnealingResult r = samplemap::simulated_annealing(s.samples, s.fps, o);
         EXPECT_EQ(r.iterations, 4000u);
@@ -134,7 +134,7 @@ TEST(SimulatedAnnealing, SeattleSameSeedSameModelOtherSeedOtherModel) {
     SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log("seattle"));
     const Seattle& s = seattle();
     AnnealingOptions o;
-    o.max_iterations = 2000;
+    o.iterations = 2000;
     o.seed = 7;
     const AnnealingResult first = samplemap::simulated_annealing(s.samples, s.fps, o);
     const AnnealingResult again = samplemap::simulated_annealing(s.samples, s.fps, o);
@@ -160,11 +160,11 @@ TEST(SimulatedAnnealing, EveryMoveMatchesExactLikelihood) {
         AnnealingOptions o;
         o.proposal = proposal;
         o.initial_temperature = 300.0;  // accepts most moves, and rejects some
-        o.steps_per_temperature = 1000;
+        o.steps = 1000;
         o.seed = 5;
         std::uint64_t accepted = 0;
         for (std::uint64_t moves = 1; moves <= 150; ++moves) {
-            o.max_iterations = moves;
+            o.iterations = moves;
             const AnnealingResult r = samplemap::simulated_annealing(samples, initial, o);
             ASSERT_EQ(r.iterations, moves);
             const double exact = exact_log_likelihood(samples, r.final_model, o.sigma);
@@ -192,9 +192,9 @@ TEST(SimulatedAnnealing, SumsThatLoseTheirAnchorKeepTheirSmallTerms) {
     AnnealingOptions o;
     o.cutoff = 12.0;
     o.initial_temperature = 50.0;
-    o.steps_per_temperature = 1000;
+    o.steps = 1000;
     for (std::uint64_t moves = 1; moves <= 200; ++moves) {
-        o.max_iterations = moves;
+        o.iterations = moves;
         const AnnealingResult r = samplemap::simulated_annealing(samples, initial, o);
         const double exact = exact_log_likelihood(samples, r.final_model, o.sigma);
         ASSERT_NEAR(r.final_log_likelihood, exact, 1e-9) << moves;
@@ -208,7 +208,7 @@ TEST(SimulatedAnnealing, SmallCutoffStaysWithinTruncationBound) {
     const Model initial = initial_in_first_clusters();
     AnnealingOptions o;
     o.cutoff = 3.0;
-    o.steps_per_temperature = 50;
+    o.steps = 50;
     const AnnealingResult r = samplemap::simulated_annealing(samples, initial, o);
     const double bound = static_cast<double>(samples.size()) *
                          std::log1p(static_cast<double>(initial.size()) * std::exp(-4.5));
@@ -241,7 +241,7 @@ TEST(SimulatedAnnealing, FindsTheOptimumOfTwoClusters) {
     add_disc(samples, rng, {0.0, 0.0}, 0.15, 20);
     add_disc(samples, rng, {5.0, 0.0}, 0.15, 20);
     AnnealingOptions o;
-    o.steps_per_temperature = 100;
+    o.steps = 100;
     const Model initial = {3, 17};
     const AnnealingResult r = samplemap::simulated_annealing(samples, initial, o);
     expect_valid_model(r.best, 2, samples.size());
@@ -263,7 +263,7 @@ TEST(SimulatedAnnealing, ScheduleLengthFollowsEq424) {
     o.initial_temperature = 1.0;
     o.cooling = 0.5;
     o.final_temperature = 0.1;
-    o.steps_per_temperature = 7;
+    o.steps = 7;
     std::vector<double> temperatures;
     std::vector<std::uint64_t> iterations;
     o.progress = [&](std::uint64_t iteration, double temperature, double) {
@@ -273,19 +273,42 @@ TEST(SimulatedAnnealing, ScheduleLengthFollowsEq424) {
     const AnnealingResult r =
         samplemap::simulated_annealing(samples, initial_in_first_clusters(), o);
     EXPECT_EQ(r.iterations, 28u);
+    EXPECT_EQ(samplemap::schedule_length(1.0, 12, o), 28u);
+    o.steps = 0;  // m = k = 12
+    EXPECT_EQ(samplemap::schedule_length(1.0, 12, o), 48u);
     EXPECT_EQ(r.initial_temperature, 1.0);
     EXPECT_EQ(temperatures, (std::vector<double>{1.0, 0.5, 0.25, 0.125}));
     EXPECT_EQ(iterations, (std::vector<std::uint64_t>{7, 14, 21, 28}));
+}
+
+// schedule_length() follows the annealer's own temperatures: a run with t0 chosen from its
+// trial moves, m = k, makes exactly that many moves; a schedule that never ends is refused.
+TEST(SimulatedAnnealing, ScheduleLengthIsTheMovesOfAWholeRun) {
+    const Points samples = clusters_with_outliers();
+    const Model initial = initial_in_first_clusters();
+    AnnealingOptions o;
+    const AnnealingResult r = samplemap::simulated_annealing(samples, initial, o);
+    EXPECT_GT(r.iterations, initial.size());
+    EXPECT_EQ(samplemap::schedule_length(r.initial_temperature, initial.size(), o), r.iterations);
+    EXPECT_EQ(samplemap::schedule_length(o.final_temperature / 2, initial.size(), o), 0u);
+
+    o.steps = std::numeric_limits<std::size_t>::max() / 2;
+    EXPECT_EQ(samplemap::schedule_length(1.0, 1, o), std::numeric_limits<std::uint64_t>::max());
+    o.cooling = 1.0;
+    EXPECT_THROW(samplemap::schedule_length(1.0, 1, o), std::invalid_argument);
+    o.cooling = 0.5;
+    EXPECT_THROW(samplemap::schedule_length(std::numeric_limits<double>::infinity(), 1, o),
+                 std::invalid_argument);
 }
 
 // t0 = mean worse ΔLL / ln(1/p0) over the same trial moves, whatever p0.
 TEST(SimulatedAnnealing, InitialTemperatureScalesWithAcceptance) {
     const Points samples = clusters_with_outliers();
     AnnealingOptions o;
-    o.max_iterations = 1;
+    o.iterations = 1;
     const double t_e =
         samplemap::simulated_annealing(samples, initial_in_first_clusters(), o).initial_temperature;
-    o.initial_acceptance = 0.01;
+    o.acceptance = 0.01;
     const double t_greedy =
         samplemap::simulated_annealing(samples, initial_in_first_clusters(), o).initial_temperature;
     EXPECT_GT(t_e, 0.0);
@@ -296,7 +319,7 @@ TEST(SimulatedAnnealing, StopsAtTheTimeBudget) {
     const Points samples = clusters_with_outliers();
     const Model initial = initial_in_first_clusters();
     AnnealingOptions o;
-    o.max_seconds = 1e-9;
+    o.seconds = 1e-9;
     const AnnealingResult r = samplemap::simulated_annealing(samples, initial, o);
     EXPECT_EQ(r.iterations, 0u);
     EXPECT_EQ(r.best, initial);
@@ -325,7 +348,7 @@ TEST(SimulatedAnnealing, RejectsInvalidInput) {
              [](AnnealingOptions& o) { o.cooling = 1.0; },
              [](AnnealingOptions& o) { o.final_temperature = 0.0; },
              [](AnnealingOptions& o) { o.initial_temperature = -1.0; },
-             [](AnnealingOptions& o) { o.initial_acceptance = 1.0; },
+             [](AnnealingOptions& o) { o.acceptance = 1.0; },
              [](AnnealingOptions& o) { o.local_radius = -1.0; }}) {
         AnnealingOptions o;
         edit(o);

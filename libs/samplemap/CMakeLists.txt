@@ -47,6 +47,7 @@ set(core_sources
   src/optimisers/snapping.cpp
   src/learning/learn.cpp
   src/learning/learning_options.cpp
+  src/learning/stage_options.cpp
   src/localisation/scan_likelihood.cpp)
 samplemap_library(samplemap_core core samplemap-core ${core_sources})
 target_include_directories(samplemap_core PUBLIC

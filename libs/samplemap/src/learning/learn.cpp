@@ -7,45 +7,13 @@
 #include "samplemap/evaluation/likelihood.h"
 #include "samplemap/evaluation/squared_error.h"
 #include "samplemap/geometry/projection.h"
-#include "samplemap/reducers/size_targeting.h"
+#include "samplemap/learning/stage_options.h"
 
 namespace samplemap {
 namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-ReduceOptions reduce_options(const LearningOptions& o, const ProjectionOptions& ranges) {
-    ReduceOptions r;
-    r.method = *o.reducer;
-    r.frame.resolution = o.resolution;
-    r.frame.origin = o.origin;
-    r.radius = o.radius;
-    r.threshold = o.threshold;
-    r.seed = o.seed;
-    r.ranges = ranges;
-    r.memory = MemoryBudget::mebibytes(o.memory_budget_mb);
-    return r;
-}
-
-OptimiseOptions optimise_options(const LearningOptions& o) {
-    OptimiseOptions r;
-    r.sigma = o.sigma;
-    r.epsilon = o.epsilon;
-    r.fuzzy_iterations = o.fuzzy_iterations;
-    r.threads = o.threads;
-    AnnealingOptions& a = r.annealing;
-    a.cooling = o.sa_cooling;
-    a.steps_per_temperature = o.sa_steps;
-    a.final_temperature = o.sa_final_temperature;
-    a.initial_acceptance = o.sa_acceptance;
-    a.proposal = o.sa_proposal;
-    a.max_iterations = o.sa_iterations;
-    a.max_seconds = o.sa_seconds;
-    a.seed = o.seed;
-    a.memory = MemoryBudget::mebibytes(o.memory_budget_mb);
-    return r;
 }
 
 }  // namespace
@@ -65,26 +33,19 @@ LearnedMap learn(const ScanLog& log, const LearningOptions& options,
                  const ProgressCallback& progress) {
     validate(options);
     const auto start = std::chrono::steady_clock::now();
-    const ProjectionOptions ranges{0.0, options.max_range};
     LearnedMap out;
-    out.samples = project(log, ranges);
+    out.samples = project(log, projection_options(options));
     LearningReport& report = out.report;
     const std::size_t n = out.samples.size();
     report.samples = n;
     if (n == 0) return out;
 
-    if (!options.size.empty()) {
-        report.target_size = parse_map_size(options.size, n);
-        if (*report.target_size > n)
-            throw OptionError("size", "asks for " + std::to_string(*report.target_size) +
-                                          " samples but the data has only " + std::to_string(n));
-    }
+    report.target_size = target_size(options, n);
     if (!options.reducer) {
         out.model.resize(n);
         std::iota(out.model.begin(), out.model.end(), SampleIndex{0});
     } else {
-        ReduceOptions r = reduce_options(options, ranges);
-        r.size = report.target_size;
+        ReduceOptions r = reduce_options(options, n);
         const char* stage = reduce_method_name(*options.reducer);
         if (progress && r.size)
             r.progress = [&](int run, double parameter, std::size_t size) {
@@ -139,10 +100,8 @@ LearnedMap learn(const ScanLog& log, const LearningOptions& options,
 
     if (!out.model.empty()) {
         const std::vector<Eigen::Vector2d> points = out.points();
-        LikelihoodOptions l;
-        l.sigma = options.sigma;
-        l.threads = options.threads;
-        report.log_likelihood = log_likelihood(out.samples.points, points, l).value;
+        report.log_likelihood =
+            log_likelihood(out.samples.points, points, likelihood_options(options)).value;
         report.squared_error = squared_error(out.samples.points, points);
     }
     report.seconds = seconds_since(start);

@@ -326,8 +326,8 @@ FuzzyKMeansResult fuzzy_kmeans(const std::vector<Eigen::Vector2d>& data,
     const double cutoff = detail::resolve_cutoff(options.cutoff, initial_means.size(), kWho);
     if (!(std::isfinite(options.epsilon) && options.epsilon >= 0.0))
         throw std::invalid_argument("fuzzy k-means: epsilon must be finite and non-negative");
-    if (options.max_iterations < 0)
-        throw std::invalid_argument("fuzzy k-means: max_iterations must not be negative");
+    if (options.iterations < 0)
+        throw std::invalid_argument("fuzzy k-means: iterations must not be negative");
     if (options.threads < 0)
         throw std::invalid_argument("fuzzy k-means: threads must not be negative");
     const int threads = thread_count(options.threads);
@@ -357,7 +357,7 @@ FuzzyKMeansResult fuzzy_kmeans(const std::vector<Eigen::Vector2d>& data,
         }
     };
     expect();
-    while (result.iterations < options.max_iterations) {
+    while (result.iterations < options.iterations) {
         const double max_shift = maximisation(chunks, parts, result.means, shift);
         parts.drift += max_shift;
         ++result.iterations;

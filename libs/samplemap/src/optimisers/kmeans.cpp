@@ -42,7 +42,7 @@ KMeansResult kmeans(const std::vector<Eigen::Vector2d>& data, std::vector<Eigen:
     std::vector<Eigen::Vector2d> sums(k);
     std::vector<std::size_t> counts(k);
     std::vector<double> moved(k), half_gap(k);
-    while (result.iterations < options.max_iterations) {
+    while (result.iterations < options.iterations) {
         // Eq. 4.17, summed in sample order so that it matches the plain loop to the bit.
         std::fill(sums.begin(), sums.end(), Eigen::Vector2d::Zero());
         std::fill(counts.begin(), counts.end(), 0);

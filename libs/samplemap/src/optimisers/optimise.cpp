@@ -2,13 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "enum_names.h"
-#include "samplemap/evaluation/likelihood.h"
-#include "samplemap/optimisers/fuzzy_kmeans.h"
-#include "samplemap/optimisers/kmeans.h"
 #include "samplemap/optimisers/snapping.h"
 
 namespace samplemap {
@@ -18,11 +15,8 @@ constexpr detail::EnumName<Optimiser> kOptimiserNames[] = {
     {Optimiser::KMeans, "kmeans"}, {Optimiser::Fuzzy, "fuzzy"}, {Optimiser::Annealing, "sa"}};
 
 double model_log_likelihood(const std::vector<Eigen::Vector2d>& samples, const Model& model,
-                            double sigma, int threads) {
-    LikelihoodOptions o;
-    o.sigma = sigma;
-    o.threads = threads;
-    return log_likelihood(samples, model_points(samples, model), o).value;
+                            const LikelihoodOptions& options) {
+    return log_likelihood(samples, model_points(samples, model), options).value;
 }
 
 }  // namespace
@@ -37,13 +31,11 @@ const char* optimiser_name(Optimiser optimiser) {
 
 Model optimise(const std::vector<Eigen::Vector2d>& samples, const Model& model, Optimiser optimiser,
                const OptimiseOptions& options, OptimiseReport& report) {
-    report.log_likelihood_before =
-        model_log_likelihood(samples, model, options.sigma, options.threads);
+    report.log_likelihood_before = model_log_likelihood(samples, model, options.likelihood);
     std::vector<Eigen::Vector2d> means;
     switch (optimiser) {
         case Optimiser::KMeans: {
-            KMeansOptions k;
-            k.threads = options.threads;
+            KMeansOptions k = options.kmeans;
             if (options.progress)
                 k.progress = [&](int iteration, std::size_t changed) {
                     options.progress(static_cast<std::uint64_t>(iteration),
@@ -55,11 +47,7 @@ Model optimise(const std::vector<Eigen::Vector2d>& samples, const Model& model, 
             break;
         }
         case Optimiser::Fuzzy: {
-            FuzzyKMeansOptions f;
-            f.sigma = options.sigma;
-            f.epsilon = options.epsilon;
-            f.max_iterations = options.fuzzy_iterations;
-            f.threads = options.threads;
+            FuzzyKMeansOptions f = options.fuzzy;
             if (options.progress)
                 f.progress = [&](int iteration, double ll, double shift) {
                     char status[96];
@@ -74,25 +62,20 @@ Model optimise(const std::vector<Eigen::Vector2d>& samples, const Model& model, 
         }
         case Optimiser::Annealing: {
             AnnealingOptions a = options.annealing;
-            a.sigma = options.sigma;
             const auto start = std::chrono::steady_clock::now();
+            std::optional<std::uint64_t> planned;  // the moves this run will make
             if (options.progress)
                 a.progress = [&](std::uint64_t iteration, double temperature, double ll) {
-                    // The schedule is geometric, so the temperature steps left are known:
-                    // ⌈log_α(t_f / t)⌉ of m moves each (Eq. 4.24).
-                    const double m = static_cast<double>(
-                        a.steps_per_temperature > 0 ? a.steps_per_temperature : model.size());
-                    const double steps_left =
-                        std::max(0.0, std::ceil(std::log(a.final_temperature / temperature) /
-                                                std::log(a.cooling)) -
-                                          1.0);
+                    // The first call follows the first temperature step, at t0.
+                    if (!planned) {
+                        planned = schedule_length(temperature, model.size(), a);
+                        if (a.iterations > 0) planned = std::min(*planned, a.iterations);
+                    }
                     const double elapsed =
                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
                             .count();
-                    double moves_left = steps_left * m;
-                    if (a.max_iterations > 0)
-                        moves_left =
-                            std::min(moves_left, static_cast<double>(a.max_iterations - iteration));
+                    const double moves_left =
+                        static_cast<double>(*planned > iteration ? *planned - iteration : 0);
                     const double eta = elapsed / static_cast<double>(iteration) * moves_left;
                     char status[128];
                     std::snprintf(status, sizeof(status),
@@ -107,8 +90,7 @@ Model optimise(const std::vector<Eigen::Vector2d>& samples, const Model& model, 
         }
     }
     Model snapped = snap_to_distinct_samples(samples, means);
-    report.log_likelihood_after =
-        model_log_likelihood(samples, snapped, options.sigma, options.threads);
+    report.log_likelihood_after = model_log_likelihood(samples, snapped, options.likelihood);
     return snapped;
 }
 

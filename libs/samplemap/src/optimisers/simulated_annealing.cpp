@@ -496,6 +496,17 @@ class Annealer {
     double delta_ = 0.0;  ///< its ΔLL
 };
 
+void check_initial_temperature(double t0) {
+    if (!(t0 >= 0.0 && std::isfinite(t0)))
+        throw bad_input("the initial temperature must be finite and non-negative");
+}
+
+void check_schedule(const AnnealingOptions& o) {
+    if (!(o.cooling > 0.0 && o.cooling < 1.0)) throw bad_input("cooling must lie in (0, 1)");
+    if (!(o.final_temperature > 0.0 && std::isfinite(o.final_temperature)))
+        throw bad_input("the final temperature must be positive and finite");
+}
+
 void check(const std::vector<Eigen::Vector2d>& samples, const Model& initial,
            const AnnealingOptions& o) {
     detail::inverse_two_variance(o.sigma, kWho);
@@ -506,16 +517,13 @@ void check(const std::vector<Eigen::Vector2d>& samples, const Model& initial,
         if (seen[s]++) throw bad_input("the model holds a sample twice");
     }
     detail::check_points(samples, model_points(samples, initial), kWho);
-    if (!(o.cooling > 0.0 && o.cooling < 1.0)) throw bad_input("cooling must lie in (0, 1)");
-    if (!(o.final_temperature > 0.0 && std::isfinite(o.final_temperature)))
-        throw bad_input("the final temperature must be positive and finite");
-    if (!(o.initial_temperature >= 0.0 && std::isfinite(o.initial_temperature)))
-        throw bad_input("the initial temperature must be finite and non-negative");
-    if (!(o.initial_acceptance > 0.0 && o.initial_acceptance < 1.0))
+    check_schedule(o);
+    check_initial_temperature(o.initial_temperature);
+    if (!(o.acceptance > 0.0 && o.acceptance < 1.0))
         throw bad_input("the initial acceptance must lie in (0, 1)");
     if (!(o.local_radius >= 0.0 && std::isfinite(o.local_radius)))
         throw bad_input("the local radius must be finite and non-negative");
-    if (!(o.max_seconds >= 0.0)) throw bad_input("max_seconds must be non-negative");
+    if (!(o.seconds >= 0.0)) throw bad_input("seconds must be non-negative");
 }
 
 }  // namespace
@@ -528,7 +536,7 @@ AnnealingResult simulated_annealing(const std::vector<Eigen::Vector2d>& samples,
     const double cutoff = detail::resolve_cutoff(options.cutoff, k, kWho);
     Annealer state(samples, initial, options.sigma, cutoff, options.memory);
     Random random(options.seed);
-    const std::size_t m = options.steps_per_temperature > 0 ? options.steps_per_temperature : k;
+    const std::size_t m = options.steps > 0 ? options.steps : k;
     const double local_radius =
         options.local_radius > 0.0 ? options.local_radius : kLocalRadius * options.sigma;
     // Alg. 4.3, line 3: a uniform model sample, and a sample outside the model.
@@ -559,17 +567,17 @@ AnnealingResult simulated_annealing(const std::vector<Eigen::Vector2d>& samples,
             }
         }
         // e^(−mean/t0) = p0.
-        t = count > 0 ? worse / static_cast<double>(count) / -std::log(options.initial_acceptance)
+        t = count > 0 ? worse / static_cast<double>(count) / -std::log(options.acceptance)
                       : options.final_temperature;
         if (!std::isfinite(t)) throw bad_input("the trial moves give no finite temperature");
     }
     result.initial_temperature = t;
 
     const auto out_of_budget = [&] {
-        return (options.max_iterations > 0 && result.iterations >= options.max_iterations) ||
-               (options.max_seconds > 0.0 && result.iterations % kClockInterval == 0 &&
+        return (options.iterations > 0 && result.iterations >= options.iterations) ||
+               (options.seconds > 0.0 && result.iterations % kClockInterval == 0 &&
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >=
-                    options.max_seconds);
+                    options.seconds);
     };
     // The best model is copied only when the search leaves it for a worse one.
     bool at_best = true;
@@ -610,6 +618,20 @@ AnnealingResult simulated_annealing(const std::vector<Eigen::Vector2d>& samples,
     result.final_model = state.original(state.slots());
     result.final_log_likelihood = state.log_likelihood();
     return result;
+}
+
+std::uint64_t schedule_length(double initial_temperature, std::size_t model_size,
+                              const AnnealingOptions& options) {
+    check_initial_temperature(initial_temperature);
+    check_schedule(options);
+    const std::uint64_t m = options.steps > 0 ? options.steps : model_size;
+    const std::uint64_t most = std::numeric_limits<std::uint64_t>::max();
+    std::uint64_t moves = 0;
+    for (double t = initial_temperature; t >= options.final_temperature; t *= options.cooling) {
+        if (moves > most - m) return most;
+        moves += m;
+    }
+    return moves;
 }
 
 }  // namespace samplemap

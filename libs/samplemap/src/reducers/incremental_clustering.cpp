@@ -164,7 +164,7 @@ class LiveGrid {
 
 IncrementalClusteringResult incremental_clustering(const std::vector<Eigen::Vector2d>& points,
                                                    const IncrementalClusteringOptions& options) {
-    if (!(options.max_radius > 0))
+    if (!(options.radius > 0))
         throw std::invalid_argument("incremental clustering: radius must be positive");
     const std::size_t n = points.size();
     if (options.first >= static_cast<std::int64_t>(n))
@@ -175,14 +175,14 @@ IncrementalClusteringResult incremental_clustering(const std::vector<Eigen::Vect
 
     // Cells of 2·r_max: fewest instructions in callgrind on the Radish logs (1.5–3 are within
     // a few per cent).
-    LiveGrid grid(points, 2.0 * options.max_radius, options.memory);
+    LiveGrid grid(points, 2.0 * options.radius, options.memory);
     SampleIndex seed = options.first >= 0
                            ? static_cast<SampleIndex>(options.first)
                            : static_cast<SampleIndex>(std::mt19937_64(options.seed)() % n);
     while (seed != kUnassigned) {
         const auto cluster = static_cast<std::uint32_t>(result.seeds.size());
         result.seeds.push_back(seed);
-        seed = grid.absorb_then_nearest(points[seed], options.max_radius,
+        seed = grid.absorb_then_nearest(points[seed], options.radius,
                                         [&](SampleIndex i) { result.cluster_of[i] = cluster; });
     }
     return result;

@@ -37,7 +37,7 @@ Model run_with_parameter(const ScanLog& log, const SampleSet& samples, const Red
         }
         case ReduceMethod::IncrementalClustering: {
             IncrementalClusteringOptions ic;
-            ic.max_radius = parameter;
+            ic.radius = parameter;
             ic.seed = o.seed;
             ic.memory = o.memory;
             return incremental_clustering(samples.points, ic).seeds;

@@ -19,11 +19,11 @@ struct FuzzyKMeansOptions {
     /// rule for all means, it stopped after 119 iterations with 91 % of the log-likelihood gain
     /// of running to 0.1 mm (4,903 iterations; 1 mm: 1,093 iterations, 99 %). EM creeps where
     /// the Gaussians overlap; the thesis's 18 iterations (Table 5.3) match ε ≈ 4 cm. 0 runs
-    /// max_iterations.
+    /// `iterations`.
     double epsilon = 0.01;
     /// Iterations at most: on large maps the budget that ends a run (see epsilon). The
     /// pipeline's key fuzzy_iterations (learning_options.h).
-    int max_iterations = 1000;
+    int iterations = 1000;
     /// c in units of σ, as LikelihoodOptions::cutoff: 0 chooses it as log_likelihood() does.
     double cutoff = 0.0;
     /// 0 = all the threads OpenMP offers. The result is the same, bit for bit, for any value.
@@ -36,7 +36,7 @@ struct FuzzyKMeansOptions {
 struct FuzzyKMeansResult {
     std::vector<Eigen::Vector2d> means;  ///< not snapped to samples (see snapping.h)
     int iterations = 0;                  ///< EM iterations run (mean updates of the last part)
-    bool converged = false;              ///< every part stopped by epsilon, not by max_iterations
+    bool converged = false;              ///< every part stopped by epsilon, not by `iterations`
     /// LL(D|Θ) of the initial means and after each iteration (iterations + 1 values), the fast
     /// log-likelihood with the cutoff below (equal to log_likelihood()'s up to rounding).
     std::vector<double> log_likelihood;
@@ -76,7 +76,7 @@ struct FuzzyKMeansResult {
 /// sample, instead of the O(nk) of Alg. 4.2, over the samples of running parts only; O(n)
 /// memory besides. Throws std::invalid_argument for an empty model,
 /// a non-finite point, and options out of range (σ <= 0, cutoff or epsilon negative or not
-/// finite, max_iterations or threads negative).
+/// finite, iterations or threads negative).
 FuzzyKMeansResult fuzzy_kmeans(const std::vector<Eigen::Vector2d>& data,
                                std::vector<Eigen::Vector2d> initial_means,
                                const FuzzyKMeansOptions& options = {});

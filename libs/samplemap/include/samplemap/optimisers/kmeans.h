@@ -11,8 +11,8 @@
 namespace samplemap {
 
 struct KMeansOptions {
-    int max_iterations = 10000;  ///< a safety net; Lloyd's iteration always converges
-    int threads = 0;             ///< 0 = all hardware threads; results identical for any value
+    int iterations = 10000;  ///< at most: a safety net; Lloyd's iteration always converges
+    int threads = 0;         ///< 0 = all hardware threads; results identical for any value
     /// Called after each iteration with (iteration, assignments changed).
     std::function<void(int, std::size_t)> progress;
 };

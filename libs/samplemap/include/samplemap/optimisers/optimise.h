@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "samplemap/evaluation/likelihood.h"
+#include "samplemap/optimisers/fuzzy_kmeans.h"
+#include "samplemap/optimisers/kmeans.h"
 #include "samplemap/optimisers/simulated_annealing.h"
 #include "samplemap/types.h"
 
@@ -18,15 +21,17 @@ enum class Optimiser { KMeans, Fuzzy, Annealing };
 std::optional<Optimiser> parse_optimiser(const std::string& name);
 const char* optimiser_name(Optimiser optimiser);
 
+/// Each optimiser's own options; optimise_options() (learning/stage_options.h) sets all of them
+/// from one LearningOptions, so that they share its σ and threads.
 struct OptimiseOptions {
-    double sigma = 0.05;          ///< σ of the mixture (Eq. 2.7): fuzzy k-means' model, and the
-                                  ///< likelihood that is reported
-    double epsilon = 0.01;        ///< fuzzy k-means: stop a part when no mean of it moves this far
-    int fuzzy_iterations = 1000;  ///< fuzzy k-means: iterations at most
-    /// Simulated annealing's schedule, proposal, budget and seed (its sigma is the one above).
+    KMeansOptions kmeans;
+    FuzzyKMeansOptions fuzzy;
     AnnealingOptions annealing;
-    int threads = 0;  ///< 0 = all hardware threads; results identical for any value
-    /// Called after each iteration with (iteration, a short status such as "12 changed").
+    /// The log-likelihood reported before and after k-means and fuzzy k-means, and before
+    /// annealing (which reports its own best one).
+    LikelihoodOptions likelihood;
+    /// Called after each iteration with (iteration, a short status such as "12 changed"); it
+    /// replaces the optimisers' own progress callbacks.
     std::function<void(std::uint64_t, const std::string&)> progress;
 };
 

@@ -32,28 +32,30 @@ enum class AnnealingProposal {
     Local
 };
 
+/// Options named by the pipeline's keys (learning_options.h) carry that key's name without its
+/// sa_ prefix; annealing_options() (learning/stage_options.h) sets them from those keys.
 struct AnnealingOptions {
     double sigma = 0.05;  ///< σ of the likelihood, metres (Eq. 2.7)
     /// c in units of σ, as LikelihoodOptions::cutoff: each sample's sum spans the model points
     /// within √(d*² + (cσ)²) of it. 0 = chosen as the fast likelihood chooses it.
     double cutoff = 0.0;
-    double cooling = 0.95;                  ///< α in (0, 1): t <- α·t every m evaluations
-    std::size_t steps_per_temperature = 0;  ///< m; 0 = k, the model size (Sec. 5.4)
-    double final_temperature = 0.05;        ///< t_f > 0, nats (Sec. 5.4)
+    double cooling = 0.95;  ///< α in (0, 1): t <- α·t every m evaluations
+    std::size_t steps = 0;  ///< m, moves per temperature; 0 = k, the model size (Sec. 5.4)
+    double final_temperature = 0.05;  ///< t_f > 0, nats (Sec. 5.4)
     /// t0 in nats; 0 = chosen so that a trial move of mean worsening is accepted with
-    /// probability initial_acceptance: t0 = mean(−ΔLL over the worse trial moves) / ln(1/p0).
+    /// probability `acceptance`: t0 = mean(−ΔLL over the worse trial moves) / ln(1/p0).
     /// If no trial move is worse, t0 = t_f (one greedy temperature step).
     double initial_temperature = 0.0;
     /// p0 in (0, 1). The thesis's e^-1 (Sec. 5.4: t0 = the mean ΔLL, "approximately 37%"); its
     /// greedier run (Fig. 5.14) used 0.01.
-    double initial_acceptance = 0.36787944117144233;
+    double acceptance = 0.36787944117144233;
     /// Moves drawn from the initial model (and not applied) to choose t0; 0 = max(m, 100), the
     /// evaluations of one temperature step, the "first iterations" the thesis observed.
     std::size_t trial_moves = 0;
-    std::uint64_t max_iterations = 0;  ///< stop after this many; 0 = the schedule's own length
+    std::uint64_t iterations = 0;  ///< stop after this many moves; 0 = the schedule's length
     /// Stop after this much wall time (checked every 64 iterations); 0 = no budget. The result
     /// then depends on the machine's speed, not only on the seed.
-    double max_seconds = 0.0;
+    double seconds = 0.0;
     AnnealingProposal proposal = AnnealingProposal::Uniform;
     /// Local: the search radius for b around a, metres; 0 = 4σ, a few times the spacing of the
     /// models of Sec. 5.4 (fps, k = 4500 on Sieg Hall: 0.07 m between nearest neighbours).
@@ -93,10 +95,18 @@ struct AnnealingResult {
 /// All randomness comes from one std::mt19937_64 seeded with `seed`; its integers and reals
 /// are drawn by fixed formulas rather than the standard distributions, so the draws do not
 /// depend on the standard library. The same inputs give the same result bit for bit (without
-/// max_seconds); across platforms only as far as their std::log agrees. Single-threaded. Throws
+/// `seconds`); across platforms only as far as their std::log agrees. Single-threaded. Throws
 /// std::invalid_argument for invalid options, an empty model, repeated or out-of-range indices and
 /// non-finite samples.
 AnnealingResult simulated_annealing(const std::vector<Eigen::Vector2d>& samples,
                                     const Model& initial, const AnnealingOptions& options = {});
+
+/// The length of the schedule from `initial_temperature` (Eq. 4.24): m moves at each of the
+/// temperatures t0, α·t0, α²·t0, … while t >= t_f, computed by the same products as
+/// simulated_annealing(), so a run that can move and meets no budget (`iterations`,
+/// `seconds`) evaluates exactly this many; m = `steps`, or `model_size` when that is 0.
+/// Saturates at the largest std::uint64_t. O(temperature steps).
+std::uint64_t schedule_length(double initial_temperature, std::size_t model_size,
+                              const AnnealingOptions& options);
 
 }  // namespace samplemap

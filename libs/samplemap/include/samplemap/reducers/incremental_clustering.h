@@ -10,7 +10,7 @@
 namespace samplemap {
 
 struct IncrementalClusteringOptions {
-    double max_radius = 0.05;  ///< r_max, metres: a sample joins a seed's cluster within it
+    double radius = 0.05;  ///< r_max, metres: a sample joins a seed's cluster within it
     /// The first seed; when absent, one drawn uniformly with `seed` (Alg. 3.3, line 2).
     std::int64_t first = -1;
     std::uint64_t seed = 0;

@@ -1,0 +1,88 @@
+#include "samplemap/learning/stage_options.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace samplemap {
+
+ProjectionOptions projection_options(const LearningOptions& options) {
+    ProjectionOptions p;
+    p.min_range = 0.0;
+    p.max_range = options.max_range;
+    return p;
+}
+
+std::optional<std::size_t> target_size(const LearningOptions& options, std::size_t samples) {
+    if (options.size.empty()) return std::nullopt;
+    const std::optional<std::size_t> size = parse_map_size(options.size, samples);
+    if (!size) validate(options);  // refuses the text in the option table's words
+    if (!size) throw std::logic_error("target_size: a size validate() accepts but cannot parse");
+    if (*size > samples)
+        throw OptionError("size", "asks for " + std::to_string(*size) +
+                                      " samples but the data has only " + std::to_string(samples));
+    return size;
+}
+
+ReduceOptions reduce_options(const LearningOptions& options, std::size_t samples) {
+    if (!options.reducer)
+        throw std::invalid_argument("reduce_options: reducer none keeps every sample");
+    ReduceOptions r;
+    r.method = *options.reducer;
+    r.frame.resolution = options.resolution;
+    r.frame.origin = options.origin;
+    r.radius = options.radius;
+    r.threshold = options.threshold;
+    r.seed = options.seed;
+    r.ranges = projection_options(options);
+    r.memory = MemoryBudget::mebibytes(options.memory_budget_mb);
+    r.size = target_size(options, samples);
+    return r;
+}
+
+KMeansOptions kmeans_options(const LearningOptions& options) {
+    KMeansOptions k;
+    k.threads = options.threads;
+    return k;
+}
+
+FuzzyKMeansOptions fuzzy_kmeans_options(const LearningOptions& options) {
+    FuzzyKMeansOptions f;
+    f.sigma = options.sigma;
+    f.epsilon = options.epsilon;
+    f.iterations = options.fuzzy_iterations;
+    f.threads = options.threads;
+    return f;
+}
+
+AnnealingOptions annealing_options(const LearningOptions& options) {
+    AnnealingOptions a;
+    a.sigma = options.sigma;
+    a.cooling = options.sa_cooling;
+    a.steps = options.sa_steps;
+    a.final_temperature = options.sa_final_temperature;
+    a.acceptance = options.sa_acceptance;
+    a.proposal = options.sa_proposal;
+    a.iterations = options.sa_iterations;
+    a.seconds = options.sa_seconds;
+    a.seed = options.seed;
+    a.memory = MemoryBudget::mebibytes(options.memory_budget_mb);
+    return a;
+}
+
+LikelihoodOptions likelihood_options(const LearningOptions& options) {
+    LikelihoodOptions l;
+    l.sigma = options.sigma;
+    l.threads = options.threads;
+    return l;
+}
+
+OptimiseOptions optimise_options(const LearningOptions& options) {
+    OptimiseOptions o;
+    o.kmeans = kmeans_options(options);
+    o.fuzzy = fuzzy_kmeans_options(options);
+    o.annealing = annealing_options(options);
+    o.likelihood = likelihood_options(options);
+    return o;
+}
+
+}  // namespace samplemap
