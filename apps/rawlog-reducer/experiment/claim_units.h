@@ -11,6 +11,13 @@
 
 namespace rawlog_reducer {
 
+using samplemap::ReduceMethod;
+/// The reducers as the claims name them.
+constexpr ReduceMethod kGbs = ReduceMethod::GridSampling;
+constexpr ReduceMethod kIc = ReduceMethod::IncrementalClustering;
+constexpr ReduceMethod kFps = ReduceMethod::FarthestPoint;
+constexpr ReduceMethod kOgs = ReduceMethod::OccupancyGridSampling;
+
 /// One claim judged on the results; nullopt where it does not apply (its dataset is another).
 using ClaimUnit = std::optional<Claim> (*)(const Results& r, const ThesisDataset* thesis);
 

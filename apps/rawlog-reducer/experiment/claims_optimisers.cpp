@@ -9,12 +9,6 @@
 namespace rawlog_reducer {
 namespace {
 
-using samplemap::ReduceMethod;
-constexpr ReduceMethod kGbs = ReduceMethod::GridSampling;
-constexpr ReduceMethod kIc = ReduceMethod::IncrementalClustering;
-constexpr ReduceMethod kFps = ReduceMethod::FarthestPoint;
-constexpr ReduceMethod kOgs = ReduceMethod::OccupancyGridSampling;
-
 /// The reducer whose start at `size` scores highest by `score` (the first of the thesis's order
 /// on ties).
 ReduceMethod argmax_at(const Results& r, std::size_t size,

@@ -8,12 +8,6 @@
 namespace rawlog_reducer {
 namespace {
 
-using samplemap::ReduceMethod;
-constexpr ReduceMethod kGbs = ReduceMethod::GridSampling;
-constexpr ReduceMethod kIc = ReduceMethod::IncrementalClustering;
-constexpr ReduceMethod kFps = ReduceMethod::FarthestPoint;
-constexpr ReduceMethod kOgs = ReduceMethod::OccupancyGridSampling;
-
 const char* name(ReduceMethod reducer) {
     return samplemap::reduce_method_name(reducer);
 }
