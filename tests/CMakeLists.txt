@@ -12,7 +12,9 @@ set(SAMPLEMAP_TEST_DATA_DIR "${default_data_dir}" CACHE PATH "Folder holding car
 
 file(GLOB test_sources CONFIGURE_DEPENDS *_test.cpp)
 add_executable(samplemap_tests ${test_sources})
-target_link_libraries(samplemap_tests PRIVATE samplemap::samplemap samplemap::output ZLIB::ZLIB
+# rawlog_reducer_experiment: its stage runs are compared with learn() (experiment_stages_test).
+target_link_libraries(samplemap_tests PRIVATE rawlog_reducer_experiment samplemap::samplemap
+  samplemap::output ZLIB::ZLIB
   PkgConfig::CAIRO EXPAT::EXPAT GTest::gtest_main nlohmann_json::nlohmann_json ${OCTOMAP_LIBRARIES}
   mrpt::slam)
 target_include_directories(samplemap_tests SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

@@ -204,4 +204,30 @@ TEST_F(ExperimentCli, RefusesAnUnknownThesisDatasetBeforeWriting) {
     EXPECT_FALSE(exists(out / "report.md"));
 }
 
+TEST_F(ExperimentCli, RefusesAMemoryBudgetTooSmallAsReduceDoes) {
+    // The experiment's first stage is gbs at its coarsest resolution; reduce with those options
+    // is refused for the budget, and so is the experiment, in the same words, before writing.
+    const std::string seattle = samplemap::test::carmen_log("seattle");
+    const auto out = scratch_dir() / "budget";
+    const auto experiment = rawlog_reducer(
+        "experiment " + shell_quoted(seattle) + " --out " + shell_quoted(out.string()) +
+        " --resolutions 0.2,0.1 --seeds 1 --memory-budget-mb 1 --quiet");
+    const auto reduce =
+        rawlog_reducer("reduce " + shell_quoted(seattle) +
+                       " --reducer gbs --resolution 0.2 --memory-budget-mb 1 -o " +
+                       shell_quoted((scratch_dir() / "budget.samplemap").string()) + " --quiet");
+    EXPECT_EQ(experiment.exit_code, 2) << experiment.err;
+    EXPECT_EQ(reduce.exit_code, 2) << reduce.err;
+    EXPECT_NE(experiment.err.find("--memory-budget-mb: "), std::string::npos) << experiment.err;
+    // "rawlog-reducer COMMAND: PROBLEM (see rawlog-reducer COMMAND --help)"
+    const auto problem = [](std::string err, const std::string& command) {
+        const std::string name = "rawlog-reducer " + command;
+        for (std::size_t at; (at = err.find(name)) != std::string::npos;)
+            err.replace(at, name.size(), "COMMAND");
+        return err;
+    };
+    EXPECT_EQ(problem(experiment.err, "experiment"), problem(reduce.err, "reduce"));
+    EXPECT_FALSE(exists(out / "report.md"));
+}
+
 }  // namespace

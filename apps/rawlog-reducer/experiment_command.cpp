@@ -26,12 +26,23 @@ from every start (Fig. 5.7-5.11, Tables 5.1-5.6); simulated annealing from an fp
 --sa-size samples and from its k-means and fuzzy results, with the thesis's schedule for
 p0 = 37 % and 1 % (Fig. 5.12-5.14); the memory of maps and grids (Fig. 5.15); the likelihood of
 two models against sigma (Fig. 2.3); and the thesis's claims with our verdicts. --thesis names
-the thesis's dataset whose numbers the tables show beside ours. The report is the same for
-the same input and flags, timings aside.)";
+the thesis's dataset whose numbers the tables show beside ours. Every stage runs with the
+learning options given, checked as reduce checks them (a budget the data cannot meet is refused
+in the same words); the experiment sets only what it varies: the reducer, its resolution or
+size, the seeds (from --seed up), sigma and p0. The report is the same for the same input and
+flags, timings aside.)";
+
+/// The learning options the experiment takes from the user: all but those it varies itself
+/// (reducer, size, resolution, optimisers, sa_acceptance). sigma comes first in the command
+/// it records, threads and the memory budget never (results do not depend on them).
+const std::vector<std::string> kLearningKeys = {
+    "sigma",       "sa_iterations",    "epsilon",    "max_range", "radius",
+    "threshold",   "fuzzy_iterations", "sa_cooling", "sa_steps",  "sa_final_temperature",
+    "sa_proposal", "sa_seconds",       "seed",       "threads",   "memory_budget_mb"};
 
 struct ExperimentFlags {
     InputFlags input;
-    LearningFlags learning;  // sigma, max_range, epsilon, sa_iterations, threads
+    LearningFlags learning;  // kLearningKeys
     std::string out;
     std::string thesis;
     ExperimentPlan plan;
@@ -57,11 +68,13 @@ std::string command_text(const ExperimentFlags& flags, const samplemap::Learning
     text += " --resolutions " + list(flags.plan.resolutions);
     text += " --compare-sigmas " + list(flags.plan.compare_sigmas);
     text += " --sa-size " + std::to_string(flags.plan.sa_size);
-    if (o.sa_iterations) text += " --sa-iterations " + std::to_string(o.sa_iterations);
-    if (o.epsilon != samplemap::LearningOptions{}.epsilon)
-        text += " --epsilon " + samplemap::round_trip_decimal(o.epsilon);
-    if (o.max_range != samplemap::LearningOptions{}.max_range)
-        text += " --max-range " + samplemap::round_trip_decimal(o.max_range);
+    const samplemap::LearningOptions defaults;
+    for (const std::string& key : kLearningKeys) {
+        if (key == "sigma" || key == "threads" || key == "memory_budget_mb") continue;
+        const std::string value = samplemap::learning_option_text(o, key);
+        if (value != samplemap::learning_option_text(defaults, key))
+            text += " " + flag_of(key) + " " + value;
+    }
     return text;
 }
 
@@ -121,8 +134,7 @@ void add_experiment_command(CLI::App& app) {
         "experiment", "the thesis's Chapter 5 experiments on one log, as a Markdown report");
     command->footer(kExperimentDescription);
     flags->input.add_to(*command);
-    flags->learning.add_to(*command, {"sigma", "max_range", "epsilon", "sa_iterations", "threads",
-                                      "memory_budget_mb"});
+    flags->learning.add_to(*command, kLearningKeys);
     command->add_option("--out", flags->out, "write report.md and its PNG charts into DIR")
         ->type_name("DIR")
         ->required();

@@ -11,6 +11,7 @@
 #include "printf_text.h"
 #include "samplemap/evaluation/likelihood.h"
 #include "samplemap/evaluation/memory.h"
+#include "samplemap/learning/stage_options.h"
 
 namespace rawlog_reducer {
 
@@ -22,11 +23,11 @@ void Setting::say(const std::string& what) const {
 }
 
 double Setting::log_likelihood(const samplemap::Model& model, double sigma) const {
-    samplemap::LikelihoodOptions o;
+    samplemap::LearningOptions o = options;
     o.sigma = sigma;
-    o.threads = options.threads;
     return samplemap::log_likelihood(samples->points,
-                                     samplemap::model_points(samples->points, model), o)
+                                     samplemap::model_points(samples->points, model),
+                                     samplemap::likelihood_options(o))
         .value;
 }
 

@@ -86,12 +86,13 @@ void ReportWriter::write_header(const std::string& input_path, const std::string
         "k-means gains the thesis reports for intel (Sec. 5.2) are reproduced on intel (the "
         "last claim of the intel report); Fig. 2.3 below shows how the comparisons move with "
         "σ.\n";
+    const auto seed = static_cast<unsigned long long>(s.options.seed);
     md += format(
         "* Log-likelihoods use the 2-D normaliser (Eq. 2.7 minus n·ln(√(2π)σ)); "
         "differences between models are those of Eq. 2.7.\n"
-        "* Seeds: ic and fps seeds 0-%d (Fig. 5.3-5.4 average them; the optimisers start "
-        "from seed 0); annealing seed 0. fuzzy k-means ε = %g m. Annealing budget: %s.\n",
-        plan.seeds - 1, s.options.epsilon,
+        "* Seeds: ic and fps seeds %llu-%llu (Fig. 5.3-5.4 average them; the optimisers start "
+        "from seed %llu); annealing seed %llu. fuzzy k-means ε = %g m. Annealing budget: %s.\n",
+        seed, seed + static_cast<unsigned long long>(plan.seeds) - 1, seed, seed, s.options.epsilon,
         s.options.sa_iterations
             ? format("%llu iterations", static_cast<unsigned long long>(s.options.sa_iterations))
                   .c_str()

@@ -9,14 +9,19 @@
 namespace rawlog_reducer {
 
 void ReportWriter::write_annealing_section() {
+    const auto seed = static_cast<unsigned long long>(s.options.seed);
     md += format(
         "## 5. Simulated annealing (Sec. 5.4, Fig. 5.12-5.14)\n\n"
-        "From an fps model of %zu samples (seed 0) and from its k-means and fuzzy k-means "
-        "results; schedule α = 0.95, m = k = %zu, t_f = 0.05, t0 so that a mean worse "
-        "trial move is accepted with p0 = 37 %% (e^-1) or 1 %%; uniform proposal, seed 0. "
+        "From an fps model of %zu samples (seed %llu) and from its k-means and fuzzy k-means "
+        "results; schedule α = %g, m = %s, t_f = %g, t0 so that a mean worse "
+        "trial move is accepted with p0 = 37 %% (e^-1) or 1 %%; %s proposal, seed %llu. "
         "\"LL at 110,000\" is the current model's LL at the last temperature step ending "
         "by iteration 110,000 (Fig. 5.12's cut).\n\n",
-        r.sa_size, r.sa_size);
+        r.sa_size, seed, s.options.sa_cooling,
+        s.options.sa_steps ? std::to_string(s.options.sa_steps).c_str()
+                           : format("k = %zu", r.sa_size).c_str(),
+        s.options.sa_final_temperature,
+        samplemap::learning_option_text(s.options, "sa_proposal").c_str(), seed);
     md +=
         "| start | p0 | t0 | iterations | schedule (Eq. 4.24) | accepted | LL start | LL at "
         "110,000 | "

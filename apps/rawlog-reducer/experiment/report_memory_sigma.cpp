@@ -41,9 +41,9 @@ void ReportWriter::write_memory_and_sigma_sections() {
 
     md += "## 7. Likelihood against σ (Fig. 2.3)\n\n";
     md += format(
-        "Two models of k = %zu, gbs and fps (seed 0), and their k-means results, evaluated "
+        "Two models of k = %zu, gbs and fps (seed %llu), and their k-means results, evaluated "
         "at each σ.\n\n",
-        r.sizes.front());
+        r.sizes.front(), static_cast<unsigned long long>(s.options.seed));
     md +=
         "| σ, m | LL gbs | LL fps | \\|difference\\| / \\|LL gbs\\| | k-means gain from gbs | "
         "k-means gain from fps |\n|---:|---:|---:|---:|---:|---:|\n";

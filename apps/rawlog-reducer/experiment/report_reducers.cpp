@@ -109,9 +109,10 @@ void ReportWriter::write_reducer_sections() {
     }
 
     md += "## 3. Reducer execution times (Fig. 5.5, 5.6)\n\n";
-    md +=
-        "Seconds of one run at the parameter found (ic, fps: seed 0); the size search "
-        "(reducer runs) is shown apart.\n\n";
+    md += format(
+        "Seconds of one run at the parameter found (ic, fps: seed %llu); the size search "
+        "(reducer runs) is shown apart.\n\n",
+        static_cast<unsigned long long>(s.options.seed));
     md += "| reference size |" + reducer_cells(r, " s") +
           " ic search (runs) | ogs search (runs) |\n|---:|" +
           right_aligned_cells(r.reducers.size() + 2) + "\n";
