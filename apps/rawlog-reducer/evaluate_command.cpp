@@ -12,6 +12,7 @@
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/io/point_file_reader.h"
+#include "samplemap/learning/stage_options.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 
 namespace rawlog_reducer {
@@ -86,9 +87,10 @@ void run_evaluate(const EvaluateFlags& flags) {
 
     std::vector<samplemap::LogLikelihood> likelihoods;
     for (const double sigma : sigmas) {
-        samplemap::LikelihoodOptions likelihood_options;
-        likelihood_options.sigma = sigma;
-        likelihoods.push_back(samplemap::log_likelihood(data, map.points, likelihood_options));
+        samplemap::LearningOptions at_sigma = options;
+        at_sigma.sigma = sigma;
+        likelihoods.push_back(
+            samplemap::log_likelihood(data, map.points, samplemap::likelihood_options(at_sigma)));
     }
     const double error = samplemap::squared_error(data, map.points);
     const std::size_t real = real_samples(map.points, data);
