@@ -13,6 +13,7 @@
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/io/number_text.h"
+#include "samplemap/learning/stage_options.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "samplemap/mrpt/scan_alignment.h"
 
@@ -163,20 +164,20 @@ LoadedInput load_input(const InputFlags& input, const std::string& bytes,
     samplemap::mrpt_adapter::ReadOptions read_options;
     const bool align = input.align == "icp";
     read_options.accept_odometry = input.accept_odometry || align;
-    read_options.memory = samplemap::MemoryBudget::mebibytes(options.memory_budget_mb);
+    read_options.memory = samplemap::memory_budget(options);
     if (input.aperture_degrees) read_options.aperture = *input.aperture_degrees * M_PI / 180.0;
     loaded.log = samplemap::mrpt_adapter::parse_log(bytes, input.path, read_options);
     for (const std::string& warning : loaded.log.warnings)
         std::fprintf(stderr, "rawlog-reducer: warning: %s\n", warning.c_str());
     if (align) {
         samplemap::mrpt_adapter::IcpAlignmentOptions align_options;
-        align_options.range.max_range = max_range;
+        align_options.range = samplemap::projection_options(options);
         samplemap::mrpt_adapter::AlignedLog aligned =
             samplemap::mrpt_adapter::align_scans_icp(loaded.log, align_options, progress);
         loaded.log = std::move(aligned.log);
         loaded.icp_rejected = aligned.icp_rejected;
     }
-    loaded.samples = samplemap::project(loaded.log, {0.0, max_range});
+    loaded.samples = samplemap::project(loaded.log, samplemap::projection_options(options));
     if (loaded.samples.empty())
         throw samplemap::InputError::at(input.path, "no samples: no reading with 0 < d <= " +
                                                         samplemap::round_trip_decimal(max_range) +

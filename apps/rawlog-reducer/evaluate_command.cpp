@@ -12,6 +12,7 @@
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/io/point_file_reader.h"
+#include "samplemap/learning/stage_options.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 
 namespace rawlog_reducer {
@@ -44,7 +45,8 @@ struct EvaluateFlags {
 struct LoadedMap {
     std::vector<Eigen::Vector2d> points;
     std::string format;
-    double sigma = 0.05;  ///< the learning σ of a .samplemap, else the library's default
+    /// The learning σ of a .samplemap, else the default options'.
+    double sigma = samplemap::LearningOptions{}.sigma;
 };
 
 LoadedMap load_map(const std::string& path, const LoadedInput& input) {
@@ -86,9 +88,10 @@ void run_evaluate(const EvaluateFlags& flags) {
 
     std::vector<samplemap::LogLikelihood> likelihoods;
     for (const double sigma : sigmas) {
-        samplemap::LikelihoodOptions likelihood_options;
-        likelihood_options.sigma = sigma;
-        likelihoods.push_back(samplemap::log_likelihood(data, map.points, likelihood_options));
+        samplemap::LearningOptions at_sigma = options;
+        at_sigma.sigma = sigma;
+        likelihoods.push_back(
+            samplemap::log_likelihood(data, map.points, samplemap::likelihood_options(at_sigma)));
     }
     const double error = samplemap::squared_error(data, map.points);
     const std::size_t real = real_samples(map.points, data);

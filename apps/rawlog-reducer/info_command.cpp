@@ -6,6 +6,7 @@
 #include "commands.h"
 #include "samplemap/evaluation/dataset_stats.h"
 #include "samplemap/geometry/bounding_box.h"
+#include "samplemap/learning/stage_options.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 
 namespace rawlog_reducer {
@@ -119,7 +120,7 @@ void run_info(const InfoFlags& flags) {
     const LoadedInput input = load_input(flags.input, bytes, options);
     samplemap::DatasetStatsOptions stats_options;
     stats_options.cell_size = flags.cell_size;
-    stats_options.memory = samplemap::MemoryBudget::mebibytes(options.memory_budget_mb);
+    stats_options.memory = samplemap::memory_budget(options);
     const samplemap::DatasetStats stats =
         samplemap::dataset_stats(input.log, input.samples, stats_options);
     print_log(input.log, stats, options.max_range, flags.json);

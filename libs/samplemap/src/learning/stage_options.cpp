@@ -5,6 +5,10 @@
 
 namespace samplemap {
 
+MemoryBudget memory_budget(const LearningOptions& options) {
+    return MemoryBudget::mebibytes(options.memory_budget_mb);
+}
+
 ProjectionOptions projection_options(const LearningOptions& options) {
     ProjectionOptions p;
     p.min_range = 0.0;
@@ -34,7 +38,7 @@ ReduceOptions reduce_options(const LearningOptions& options, std::size_t samples
     r.threshold = options.threshold;
     r.seed = options.seed;
     r.ranges = projection_options(options);
-    r.memory = MemoryBudget::mebibytes(options.memory_budget_mb);
+    r.memory = memory_budget(options);
     r.size = target_size(options, samples);
     return r;
 }
@@ -65,7 +69,7 @@ AnnealingOptions annealing_options(const LearningOptions& options) {
     a.iterations = options.sa_iterations;
     a.seconds = options.sa_seconds;
     a.seed = options.seed;
-    a.memory = MemoryBudget::mebibytes(options.memory_budget_mb);
+    a.memory = memory_budget(options);
     return a;
 }
 

@@ -17,6 +17,7 @@
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/output_files.h"
 #include "samplemap/io/scan_checks.h"
+#include "samplemap/learning/stage_options.h"
 #include "samplemap/mrpt/scan_conversion.h"
 #include "samplemap/output/map_picture.h"
 
@@ -221,8 +222,7 @@ const ScanLikelihood& CSampleBasedMap::likelihoodModel() const {
     learnIfPendingLocked();
     Derived& d = *m_derived;
     if (!d.likelihood || !(d.likelihoodFor == likelihoodOptions)) {
-        d.likelihood.emplace(m_points, likelihoodOptions.mixture,
-                             MemoryBudget::mebibytes(learningOptions.memory_budget_mb));
+        d.likelihood.emplace(m_points, likelihoodOptions.mixture, memory_budget(learningOptions));
         d.likelihoodFor = likelihoodOptions;
     }
     return *d.likelihood;

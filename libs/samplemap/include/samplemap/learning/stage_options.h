@@ -18,6 +18,9 @@
 
 namespace samplemap {
 
+/// memory_budget_mb: the one budget of every grid, lattice and decoding (memory_budget.h).
+MemoryBudget memory_budget(const LearningOptions& options);
+
 /// Which readings become samples (Eq. 2.1): 0 < d <= max_range.
 ProjectionOptions projection_options(const LearningOptions& options);
 
