@@ -45,7 +45,8 @@ struct EvaluateFlags {
 struct LoadedMap {
     std::vector<Eigen::Vector2d> points;
     std::string format;
-    double sigma = 0.05;  ///< the learning σ of a .samplemap, else the library's default
+    /// The learning σ of a .samplemap, else the default options'.
+    double sigma = samplemap::LearningOptions{}.sigma;
 };
 
 LoadedMap load_map(const std::string& path, const LoadedInput& input) {
