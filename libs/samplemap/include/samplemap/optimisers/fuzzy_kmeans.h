@@ -16,11 +16,11 @@ struct FuzzyKMeansOptions {
     /// of its means moved by epsilon or more (Alg. 4.2, line 17, applied to the part), metres;
     /// the run ends when every part has stopped. The default, 1 cm = σ/5 at the default σ,
     /// stops where most of EM's gain has been made (docs/results.md); past it EM creeps where
-    /// the Gaussians overlap. 0 runs max_iterations.
+    /// the Gaussians overlap. 0 runs `iterations`.
     double epsilon = 0.01;
     /// Iterations at most: on large maps the budget that ends a run (see epsilon). The
     /// pipeline's key fuzzy_iterations (learning_options.h).
-    int max_iterations = 1000;
+    int iterations = 1000;
     /// c in units of σ, as LikelihoodOptions::cutoff: 0 chooses it as log_likelihood() does.
     double cutoff = 0.0;
     /// 0 = all the threads OpenMP offers. The result is the same, bit for bit, for any value.
@@ -33,7 +33,7 @@ struct FuzzyKMeansOptions {
 struct FuzzyKMeansResult {
     std::vector<Eigen::Vector2d> means;  ///< not snapped to samples (see snapping.h)
     int iterations = 0;                  ///< EM iterations run (mean updates of the last part)
-    bool converged = false;              ///< every part stopped by epsilon, not by max_iterations
+    bool converged = false;              ///< every part stopped by epsilon, not by `iterations`
     /// LL(D|Θ) of the initial means and after each iteration (iterations + 1 values), the fast
     /// log-likelihood with the cutoff below (equal to log_likelihood()'s up to rounding).
     std::vector<double> log_likelihood;
@@ -73,7 +73,7 @@ struct FuzzyKMeansResult {
 /// sample, instead of the O(nk) of Alg. 4.2, over the samples of running parts only; O(n)
 /// memory besides. Throws std::invalid_argument for an empty model,
 /// a non-finite point, and options out of range (σ <= 0, cutoff or epsilon negative or not
-/// finite, max_iterations or threads negative).
+/// finite, iterations or threads negative).
 FuzzyKMeansResult fuzzy_kmeans(const std::vector<Eigen::Vector2d>& data,
                                std::vector<Eigen::Vector2d> initial_means,
                                const FuzzyKMeansOptions& options = {});

@@ -1,9 +1,9 @@
-#include "experiment_report.h"
+#include "experiment/report.h"
 
 #include <filesystem>
 
-#include "experiment_claims.h"
-#include "experiment_report_sections.h"
+#include "experiment/claims.h"
+#include "experiment/report_sections.h"
 #include "printf_text.h"
 
 namespace rawlog_reducer {
@@ -14,7 +14,6 @@ ReportWriter::ReportWriter(const Results& results, const ExperimentPlan& experim
       plan(experiment_plan),
       s(setting),
       thesis(thesis_dataset),
-      sizes(static_cast<int>(results.sizes.size())),
       sigma(setting.options.sigma) {}
 
 void ReportWriter::figure(const Chart& c) {
@@ -33,12 +32,24 @@ std::string size_header(const Results& r, std::size_t i) {
 }
 
 std::string table_header(const Results& r, const std::string& first) {
-    std::string h = "| " + first + " |", rule = "|---|";
-    for (std::size_t i = 0; i < r.sizes.size(); ++i) {
+    std::string h = "| " + first + " |";
+    for (std::size_t i = 0; i < r.sizes.size(); ++i)
         h += " " + size_header(r, i) + " |";
+    return h + "\n|---|" + right_aligned_cells(r.sizes.size()) + "\n";
+}
+
+std::string reducer_cells(const Results& r, const std::string& suffix) {
+    std::string cells;
+    for (const ReducerResults& red : r.reducers)
+        cells += std::string(" ") + samplemap::reduce_method_name(red.reducer) + suffix + " |";
+    return cells;
+}
+
+std::string right_aligned_cells(std::size_t columns) {
+    std::string rule;
+    for (std::size_t i = 0; i < columns; ++i)
         rule += "---:|";
-    }
-    return h + "\n" + rule + "\n";
+    return rule;
 }
 
 namespace {
@@ -75,12 +86,13 @@ void ReportWriter::write_header(const std::string& input_path, const std::string
         "k-means gains the thesis reports for intel (Sec. 5.2) are reproduced on intel (the "
         "last claim of the intel report); Fig. 2.3 below shows how the comparisons move with "
         "σ.\n";
+    const auto seed = static_cast<unsigned long long>(s.options.seed);
     md += format(
         "* Log-likelihoods use the 2-D normaliser (Eq. 2.7 minus n·ln(√(2π)σ)); "
         "differences between models are those of Eq. 2.7.\n"
-        "* Seeds: ic and fps seeds 0-%d (Fig. 5.3-5.4 average them; the optimisers start "
-        "from seed 0); annealing seed 0. fuzzy k-means ε = %g m. Annealing budget: %s.\n",
-        plan.seeds - 1, s.options.epsilon,
+        "* Seeds: ic and fps seeds %llu-%llu (Fig. 5.3-5.4 average them; the optimisers start "
+        "from seed %llu); annealing seed %llu. fuzzy k-means ε = %g m. Annealing budget: %s.\n",
+        seed, seed + static_cast<unsigned long long>(plan.seeds) - 1, seed, seed, s.options.epsilon,
         s.options.sa_iterations
             ? format("%llu iterations", static_cast<unsigned long long>(s.options.sa_iterations))
                   .c_str()
