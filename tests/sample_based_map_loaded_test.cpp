@@ -1,13 +1,14 @@
 // A learned map loaded into MRPT stays the map: created from .ini text with file=, filled and
 // cleared as pf-localization fills its maps, it keeps the file's points (or, with
-// on_insert=append, adds what it learns to them). Also the points-map accessors and the
-// .samplemap that saveMetricMapRepresentationToFile() writes.
+// on_insert=append, adds the points it learns that it does not hold yet). Also the points-map
+// accessors and the .samplemap that saveMetricMapRepresentationToFile() writes.
 #include <gtest/gtest.h>
 #include <mrpt/maps/CMultiMetricMap.h>
 #include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/obs/CSensoryFrame.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "cli_runner.h"
@@ -88,26 +89,55 @@ TEST_F(CSampleBasedMapLoaded, SurviveFillingAndClearingAsPfLocalizationDoesIt) {
     EXPECT_EQ(closed.mapByClass<CSampleBasedMap>()->points(), learned.points());
 }
 
-TEST_F(CSampleBasedMapLoaded, AppendLearnsTheInsertedScansAndAddsTheirPoints) {
+TEST_F(CSampleBasedMapLoaded, AppendingTheMapsOwnScansAddsNoPoint) {
+    // As pf-localization fills its maps from map_file=: clear(), then every frame inserted.
     auto maps = maps_from_ini(ini_with_file(path, "on_insert=append\n"));
     const auto map = maps.mapByClass<CSampleBasedMap>();
     ASSERT_TRUE(map);
     ASSERT_EQ(map->loadedMapInsertion, CSampleBasedMap::TLoadedMapInsertion::Append);
     maps.loadFromProbabilisticPosesAndObservations(simplemap);
     EXPECT_TRUE(map->hasPendingScans());
-
-    // What the loaded pipeline learns from the same scans on a map that was not loaded.
-    CSampleBasedMap fresh;
-    fresh.learningOptions = map->learningOptions;
-    fresh.loadFromProbabilisticPosesAndObservations(simplemap);
-    std::vector<Eigen::Vector2d> expected = learned.points();
-    expected.insert(expected.end(), fresh.points().begin(), fresh.points().end());
-    EXPECT_EQ(map->points(), expected);
-    EXPECT_EQ(map->input().samples, learned.input().samples + fresh.input().samples);
+    // The same scans learn the same points, each already in the map.
+    EXPECT_EQ(map->size(), learned.size());
+    EXPECT_EQ(map->points(), learned.points());
+    EXPECT_EQ(map->input().samples, 2 * learned.input().samples);  // it saw the data twice
 
     maps.clear();  // the inserted scans go, the loaded points stay
     EXPECT_FALSE(map->hasPendingScans());
     EXPECT_EQ(map->points(), learned.points());
+}
+
+TEST_F(CSampleBasedMapLoaded, AppendAddsThePointsNewScansLearnAndOnlyThose) {
+    // A map learned from the first half of the frames, then appended all of them.
+    mrpt::maps::CSimpleMap first_half;
+    for (std::size_t i = 0; i < simplemap.size() / 2; ++i) {
+        const auto& [pose, frame] = simplemap.get(i);
+        first_half.insert(pose, frame);
+    }
+    CSampleBasedMap half;
+    half.learningOptions = learned.learningOptions;
+    half.loadFromProbabilisticPosesAndObservations(first_half);
+    const std::string half_path = (dir / "half.samplemap").string();
+    half.saveToFile(half_path);
+
+    auto maps = maps_from_ini(ini_with_file(half_path, "on_insert=append\n"));
+    const auto map = maps.mapByClass<CSampleBasedMap>();
+    ASSERT_TRUE(map);
+    maps.loadFromProbabilisticPosesAndObservations(simplemap);
+
+    // The loaded points, then those the whole log learns (learned) that equal none of them.
+    std::vector<Eigen::Vector2d> expected = half.points();
+    std::size_t already_held = 0;
+    for (const Eigen::Vector2d& p : learned.points()) {
+        const bool held =
+            std::find(half.points().begin(), half.points().end(), p) != half.points().end();
+        already_held += held;
+        if (!held) expected.push_back(p);
+    }
+    EXPECT_GT(already_held, 0u);                       // the shared half adds nothing
+    EXPECT_GT(expected.size(), half.points().size());  // the other half adds points
+    EXPECT_EQ(map->points(), expected);
+    EXPECT_EQ(map->input().samples, half.input().samples + learned.input().samples);
 }
 
 TEST_F(CSampleBasedMapLoaded, LoadFromFileMakesALoadedMapAndSetPointsOneThatIsNot) {

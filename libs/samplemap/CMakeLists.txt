@@ -26,6 +26,7 @@ set(core_sources
   src/io/point_file_reader.cpp
   src/io/scan_checks.cpp
   src/geometry/cell_groups.cpp
+  src/geometry/distinct_points.cpp
   src/geometry/point_grid.cpp
   src/geometry/projection.cpp
   src/evaluation/dataset_stats.cpp

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "samplemap/geometry/bounding_box.h"
+#include "samplemap/geometry/distinct_points.h"
 #include "samplemap/geometry/point_grid.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/output_files.h"
@@ -105,8 +106,14 @@ void CSampleBasedMap::learnLocked() const {
     m_points = learned.points();
     m_input = {m_scans.source, learned.samples.size()};
     m_report = std::move(learned.report);
-    if (m_loaded) {  // on_insert=append: the loaded points first, then the learned ones
-        m_points.insert(m_points.begin(), m_loaded->points.begin(), m_loaded->points.end());
+    if (m_loaded) {
+        // on_insert=append: the loaded points first, then the learned ones the map does not
+        // hold yet. Learned points are real samples, so the same scans inserted again (MRPT's
+        // apps fill every map from their simplemap, often the map's own) learn the very same
+        // points: exact duplicates, which a set of distinct samples holds once.
+        std::vector<Eigen::Vector2d> learned_points = std::move(m_points);
+        m_points = m_loaded->points;
+        append_new_points(m_points, learned_points);
         m_input = {m_loaded->input.name + " + " + m_scans.source,
                    m_loaded->input.samples + learned.samples.size()};
     }

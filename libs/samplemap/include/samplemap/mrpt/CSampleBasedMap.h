@@ -56,8 +56,11 @@ namespace samplemap::mrpt_adapter {
 ///   - with loadedMapInsertion Ignore (the default; .ini `on_insert=ignore`) insertions are
 ///     ignored: insertObservation() returns false, and the first one says so on stderr;
 ///   - with Append (`on_insert=append`) the inserted scans are learned with the map's own
-///     pipeline (learningOptions, as loaded) and the points learned from them are added to the
-///     loaded ones.
+///     pipeline (learningOptions, as loaded) and the points learned from them that the map
+///     does not hold yet are added to the loaded ones. "Holds" is exact equality of the
+///     coordinates: the points are real samples, so the same scans inserted again (the map's
+///     own simplemap) learn the very same points and add none, while a point a new scan puts
+///     a millimetre from a held one is new data and is added.
 /// setPoints() and setLearnedMap() make a map that is not loaded.
 ///
 /// ICP: determineMatching2D() pairs the points of a points map (a scan's, say) with this map's
