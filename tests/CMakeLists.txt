@@ -95,7 +95,8 @@ set_tests_properties(PfLocalization.LoadedMapWithoutMapFile PROPERTIES SKIP_RETU
 
 # A CSampleBasedMap that cannot be used never aborts (an exception in one of pf-localization's
 # threads) or hangs it: a learning refused by the memory budget leaves the map empty and runs
-# on with one line; a map_file with a NaN pose ends the run with one line.
+# on with one line (and the empty map's own notice); a map_file with a NaN pose ends the run
+# with one line.
 set(pf_program)
 if(SAMPLEMAP_PF_LOCALIZATION)
   set(pf_program --pf-localization ${SAMPLEMAP_PF_LOCALIZATION})
@@ -107,6 +108,16 @@ add_test(NAME PfLocalization.RefusedLearningSaysSoInOneLine
                  --expect-error "CSampleBasedMap: cannot learn the map, it stays empty: memory_budget_mb: "
                  ${pf_program})
 set_tests_properties(PfLocalization.RefusedLearningSaysSoInOneLine PROPERTIES
+                     SKIP_RETURN_CODE 77 TIMEOUT 600)
+# A map with nothing to localise on (no file=, no map_file= to learn from) says so once; the
+# run goes on (MRPT has no way to hear of it) and ends by itself.
+add_test(NAME PfLocalization.EmptyMapSaysSoInOneLine
+         COMMAND ${pf_dir}/run_pf_localization.sh --map ${pf_dir}/sample_based_map.ini
+                 --map-file none --preload $<TARGET_FILE:samplemap::samplemap>
+                 --work-dir ${CMAKE_CURRENT_BINARY_DIR}/pf_localization/empty_map
+                 --expect-error "CSampleBasedMap: the map is empty, nothing was learned or loaded into it"
+                 ${pf_program})
+set_tests_properties(PfLocalization.EmptyMapSaysSoInOneLine PROPERTIES
                      SKIP_RETURN_CODE 77 TIMEOUT 600)
 add_executable(non_finite_pose_simplemap pf_localization/non_finite_pose_simplemap.cpp)
 target_link_libraries(non_finite_pose_simplemap PRIVATE mrpt::obs)

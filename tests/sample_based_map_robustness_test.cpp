@@ -1,5 +1,6 @@
-// CSampleBasedMap under bad data: refused where it is inserted, and a learning that cannot
-// work never throws out of a first use (which MRPT may make in any thread).
+// CSampleBasedMap under bad data: refused where it is inserted, a learning that cannot work
+// never throws out of a first use (which MRPT may make in any thread), and an empty map asked
+// for likelihoods says once that it is empty, and why.
 #include <gtest/gtest.h>
 
 #include <mrpt/obs/CObservation2DRangeScan.h>
@@ -7,7 +8,9 @@
 
 #include <limits>
 #include <stdexcept>
+#include <string>
 
+#include "cli_runner.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 
 namespace {
@@ -54,6 +57,63 @@ TEST(CSampleBasedMapRobustness, ALearningThatCannotWorkLeavesTheMapEmptyInsteadO
     mrpt::obs::CObservation2DRangeScan scan = three_beams();
     EXPECT_NO_THROW(lazy.computeObservationLikelihood(scan, mrpt::poses::CPose3D()));
     EXPECT_FALSE(lazy.hasPendingScans());  // no relearning on every use
+}
+
+const char* const kEmptyNotice = "CSampleBasedMap: the map is empty, ";
+
+std::size_t occurrences(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+        ++n;
+    return n;
+}
+
+/// What `map` writes on stderr while asked for three likelihoods, as a particle filter asks
+/// for one per particle. An empty map must give 0 for each: it tells no pose from another.
+std::string stderr_of_three_likelihoods(const CSampleBasedMap& map, bool empty = true) {
+    const mrpt::obs::CObservation2DRangeScan scan = three_beams();
+    testing::internal::CaptureStderr();
+    for (const double x : {0.0, 1.0, -4.5}) {
+        const double ll =
+            map.computeObservationLikelihood(scan, mrpt::poses::CPose3D(x, 2, 0, 0, 0, 0));
+        if (empty) {
+            EXPECT_EQ(ll, 0.0);
+        }
+    }
+    return testing::internal::GetCapturedStderr();
+}
+
+TEST(CSampleBasedMapRobustness, AnEmptyMapSaysOnceThatItIsEmptyAndWhy) {
+    const CSampleBasedMap never_learned;
+    std::string said = stderr_of_three_likelihoods(never_learned);
+    EXPECT_EQ(occurrences(said, kEmptyNotice), 1u) << said;
+    EXPECT_NE(said.find("nothing was learned or loaded into it"), std::string::npos) << said;
+    EXPECT_EQ(occurrences(said, "\n"), 1u) << said;
+
+    CSampleBasedMap failed;
+    failed.learningOptions.reducer = samplemap::ReduceMethod::FarthestPoint;
+    failed.learningOptions.size = "50";  // the data has 3 samples
+    failed.insertObservation(three_beams(), mrpt::poses::CPose3D());
+    said = stderr_of_three_likelihoods(failed);
+    EXPECT_EQ(occurrences(said, kEmptyNotice), 1u) << said;
+    EXPECT_NE(said.find("its learning failed: size: asks for 50 samples but the data has only 3"),
+              std::string::npos)
+        << said;
+
+    const std::string path = (samplemap::test::scratch_dir() / "empty.samplemap").string();
+    CSampleBasedMap no_points;
+    no_points.setPoints({}, {"nothing", 0});
+    no_points.saveToFile(path);
+    CSampleBasedMap loaded;
+    loaded.loadFromFile(path);
+    said = stderr_of_three_likelihoods(loaded);
+    EXPECT_EQ(occurrences(said, kEmptyNotice), 1u) << said;
+    EXPECT_NE(said.find("'" + path + "' holds no points"), std::string::npos) << said;
+
+    // A map with points says nothing.
+    CSampleBasedMap learned;
+    learned.insertObservation(three_beams(), mrpt::poses::CPose3D());
+    EXPECT_EQ(stderr_of_three_likelihoods(learned, false), "");
 }
 
 }  // namespace

@@ -222,10 +222,29 @@ bool CSampleBasedMap::isEmpty() const {
 
 // --- observation likelihood --------------------------------------------------------------------
 
+void CSampleBasedMap::noteEmptyOnceLocked() const {
+    if (m_emptyNoticeGiven) return;
+    m_emptyNoticeGiven = true;
+    // An empty map scores every pose alike: MRPT's particle filter then runs to the end and
+    // reports a pose that means nothing, so this line is all that tells the user.
+    std::string why;
+    if (!m_learningError.empty())
+        why = "its learning failed: " + m_learningError;
+    else if (m_loaded)
+        why = m_loaded->source + " holds no points";
+    else
+        why = "nothing was learned or loaded into it: no scans were inserted and no file= given";
+    std::fprintf(stderr,
+                 "CSampleBasedMap: the map is empty, %s; its likelihood is the same for every "
+                 "pose, so a localisation on it means nothing\n",
+                 why.c_str());
+}
+
 const ScanLikelihood& CSampleBasedMap::likelihoodModel() const {
     // One lock per evaluation: a particle filter comes here for every particle.
     std::lock_guard<std::mutex> lock(m_derived->mutex);
     learnIfPendingLocked();
+    if (m_points.empty()) noteEmptyOnceLocked();
     Derived& d = *m_derived;
     if (!d.likelihood || !(d.likelihoodFor == likelihoodOptions)) {
         d.likelihood.emplace(m_points, likelihoodOptions.mixture,

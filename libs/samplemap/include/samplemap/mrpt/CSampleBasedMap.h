@@ -46,7 +46,9 @@ namespace samplemap::mrpt_adapter {
 /// MRPT fills by itself (pf-localization's map_file=*.simplemap) is learned when first used.
 /// The scans stay until clear(), so a later learning step sees all the data. Learning on
 /// first use never throws (MRPT may first use the map in any thread): if it fails, the map
-/// stays empty and says why once on stderr and in learningError().
+/// stays empty and says why once on stderr and in learningError(). An empty map (nothing
+/// learned or loaded, an empty file, a failed learning) scores every scan 0 at every pose and
+/// says so, and why, once per map object on stderr when first asked for a likelihood.
 ///
 /// A loaded map (loadFromFile(), an MRPT archive, or `file=` in the .ini) is the map: MRPT's
 /// apps fill every map they create (pf-localization from map_file=, observations2map from
@@ -246,7 +248,10 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     bool pendingLocked() const;
     void learnIfPending() const;
     void learnIfPendingLocked() const;
+    /// The model scanLogLikelihood() reads; for an empty map it also says once on stderr that
+    /// the map is empty, and why (noteEmptyOnceLocked()).
     const ScanLikelihood& likelihoodModel() const;
+    void noteEmptyOnceLocked() const;
     const PointGrid& pointGrid() const;
     /// Back to the loaded points, or to none for a map that is not loaded.
     void resetToLoadedLocked() const;
@@ -267,6 +272,7 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     };
     std::optional<LoadedContent> m_loaded;
     bool m_insertionNoticeGiven = false;
+    mutable bool m_emptyNoticeGiven = false;  ///< guarded by m_derived->mutex
 
     /// What is derived from the data on demand, and the lock that guards deriving it.
     struct Derived {
