@@ -92,6 +92,14 @@ add_test(NAME PfLocalization.LoadedMapWithoutMapFile
                  ${pf_options})
 set_tests_properties(PfLocalization.LoadedMapWithoutMapFile PROPERTIES SKIP_RETURN_CODE 77
                      TIMEOUT 600)
+# on_insert=append over the simplemap the file was learned from adds no point.
+add_test(NAME PfLocalization.AppendingTheMapsOwnSimplemapAddsNoPoint
+         COMMAND ${pf_dir}/loaded_map.sh --preload $<TARGET_FILE:samplemap::samplemap>
+                 --reducer $<TARGET_FILE:rawlog-reducer> --on-insert append
+                 --work-dir ${CMAKE_CURRENT_BINARY_DIR}/pf_localization/loaded_map_append
+                 ${pf_options})
+set_tests_properties(PfLocalization.AppendingTheMapsOwnSimplemapAddsNoPoint PROPERTIES
+                     SKIP_RETURN_CODE 77 TIMEOUT 600)
 
 # A CSampleBasedMap that cannot be used never aborts (an exception in one of pf-localization's
 # threads) or hangs it: a learning refused by the memory budget leaves the map empty and runs

@@ -5,17 +5,20 @@
 #
 #   loaded_map.sh --work-dir DIR --preload LIBSAMPLEMAP.so --reducer RAWLOG_REDUCER
 #                 [--expect "X Y PHI_DEG"] [--data-dir DIR] [--pf-localization EXE]
-#                 [--map-file none]
+#                 [--map-file none] [--on-insert append]
 #
 # The map is learned by rawlog-reducer from the demo's simplemap with the options of
 # sample_based_map.ini; DIR/run holds the pf-localization run (see run_pf_localization.sh).
 # Passes when the run converges (at --expect), the map pf-localization saved holds exactly the
 # file's points, and the notice was given once. With --map-file none, map_file= stays empty:
-# nothing is inserted, and no notice may appear. Exit status: 0 passed, 1 failed, 77 skipped.
+# nothing is inserted, and no notice may appear. With --on-insert append the map learns the
+# inserted simplemap, the one the file was learned from, and adds none of those points, which
+# it holds already: the saved map must still be exactly the file's, with no notice.
+# Exit status: 0 passed, 1 failed, 77 skipped.
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
-work_dir="" preload="" reducer="" notices_expected=1 data_dir="${MRPT_DATASETS_DIR:-/usr/share/mrpt/datasets}"
+work_dir="" preload="" reducer="" notices_expected=1 on_insert="" data_dir="${MRPT_DATASETS_DIR:-/usr/share/mrpt/datasets}"
 pass=()
 
 # shellcheck source=script_support.sh
@@ -29,6 +32,10 @@ while (($#)); do
     --data-dir) data_dir=$2 pass+=("$1" "$2") ;;
     --expect | --pf-localization) pass+=("$1" "$2") ;;
     --map-file) notices_expected=0 pass+=("$1" "$2") ;;
+    --on-insert)
+        [[ $2 == append ]] || usage
+        on_insert="on_insert=$2" notices_expected=0
+        ;;
     *) usage ;;
     esac
     shift 2
@@ -50,6 +57,7 @@ CSampleBasedMap_count=1
 
 [MetricMap_CSampleBasedMap_00_creationOpts]
 file=$map
+$on_insert
 
 [MetricMap_CSampleBasedMap_00_likelihoodOpts]
 sigma=0.20
