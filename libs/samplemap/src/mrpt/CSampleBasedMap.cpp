@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "samplemap/geometry/bounding_box.h"
+#include "samplemap/geometry/distinct_points.h"
 #include "samplemap/geometry/point_grid.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/output_files.h"
@@ -107,8 +108,14 @@ void CSampleBasedMap::learnLocked() const {
     m_points = learned.points();
     m_input = {m_scans.source, learned.samples.size()};
     m_report = std::move(learned.report);
-    if (m_loaded) {  // on_insert=append: the loaded points first, then the learned ones
-        m_points.insert(m_points.begin(), m_loaded->points.begin(), m_loaded->points.end());
+    if (m_loaded) {
+        // on_insert=append: the loaded points first, then the learned ones the map does not
+        // hold yet. Learned points are real samples, so the same scans inserted again (MRPT's
+        // apps fill every map from their simplemap, often the map's own) learn the very same
+        // points: exact duplicates, which a set of distinct samples holds once.
+        std::vector<Eigen::Vector2d> learned_points = std::move(m_points);
+        m_points = m_loaded->points;
+        append_new_points(m_points, learned_points);
         m_input = {m_loaded->input.name + " + " + m_scans.source,
                    m_loaded->input.samples + learned.samples.size()};
     }
@@ -217,10 +224,29 @@ bool CSampleBasedMap::isEmpty() const {
 
 // --- observation likelihood --------------------------------------------------------------------
 
+void CSampleBasedMap::noteEmptyOnceLocked() const {
+    if (m_emptyNoticeGiven) return;
+    m_emptyNoticeGiven = true;
+    // An empty map scores every pose alike: MRPT's particle filter then runs to the end and
+    // reports a pose that means nothing, so this line is all that tells the user.
+    std::string why;
+    if (!m_learningError.empty())
+        why = "its learning failed: " + m_learningError;
+    else if (m_loaded)
+        why = m_loaded->source + " holds no points";
+    else
+        why = "nothing was learned or loaded into it: no scans were inserted and no file= given";
+    std::fprintf(stderr,
+                 "CSampleBasedMap: the map is empty, %s; its likelihood is the same for every "
+                 "pose, so a localisation on it means nothing\n",
+                 why.c_str());
+}
+
 const ScanLikelihood& CSampleBasedMap::likelihoodModel() const {
     // One lock per evaluation: a particle filter comes here for every particle.
     std::lock_guard<std::mutex> lock(m_derived->mutex);
     learnIfPendingLocked();
+    if (m_points.empty()) noteEmptyOnceLocked();
     Derived& d = *m_derived;
     if (!d.likelihood || !(d.likelihoodFor == likelihoodOptions)) {
         d.likelihood.emplace(m_points, likelihoodOptions.mixture, memory_budget(learningOptions));

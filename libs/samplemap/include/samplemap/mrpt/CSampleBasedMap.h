@@ -47,7 +47,9 @@ namespace samplemap::mrpt_adapter {
 /// MRPT fills by itself (pf-localization's map_file=*.simplemap) is learned when first used.
 /// The scans stay until clear(), so a later learning step sees all the data. Learning on
 /// first use never throws (MRPT may first use the map in any thread): if it fails, the map
-/// stays empty and says why once on stderr and in learningError().
+/// stays empty and says why once on stderr and in learningError(). An empty map (nothing
+/// learned or loaded, an empty file, a failed learning) scores every scan 0 at every pose and
+/// says so, and why, once per map object on stderr when first asked for a likelihood.
 ///
 /// A loaded map (loadFromFile(), an MRPT archive, or `file=` in the .ini) is the map: MRPT's
 /// apps fill every map they create (pf-localization from map_file=, observations2map from
@@ -57,8 +59,11 @@ namespace samplemap::mrpt_adapter {
 ///   - with loadedMapInsertion Ignore (the default; .ini `on_insert=ignore`) insertions are
 ///     ignored: insertObservation() returns false, and the first one says so on stderr;
 ///   - with Append (`on_insert=append`) the inserted scans are learned with the map's own
-///     pipeline (learningOptions, as loaded) and the points learned from them are added to the
-///     loaded ones.
+///     pipeline (learningOptions, as loaded) and the points learned from them that the map
+///     does not hold yet are added to the loaded ones. "Holds" is exact equality of the
+///     coordinates: the points are real samples, so the same scans inserted again (the map's
+///     own simplemap) learn the very same points and add none, while a point a new scan puts
+///     a millimetre from a held one is new data and is added.
 /// setPoints() and setLearnedMap() make a map that is not loaded.
 ///
 /// ICP: determineMatching2D() pairs the points of a points map (a scan's, say) with this map's
@@ -239,7 +244,10 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     bool pendingLocked() const;
     void learnIfPending() const;
     void learnIfPendingLocked() const;
+    /// The model scanLogLikelihood() reads; for an empty map it also says once on stderr that
+    /// the map is empty, and why (noteEmptyOnceLocked()).
     const ScanLikelihood& likelihoodModel() const;
+    void noteEmptyOnceLocked() const;
     const PointGrid& pointGrid() const;
     /// Takes `map` as loaded content from `source` (named in messages).
     void setStoredMap(StoredMap map, const std::string& source);
@@ -262,6 +270,7 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     };
     std::optional<LoadedContent> m_loaded;
     bool m_insertionNoticeGiven = false;
+    mutable bool m_emptyNoticeGiven = false;  ///< guarded by m_derived->mutex
 
     /// What is derived from the data on demand, and the lock that guards deriving it.
     struct Derived {
