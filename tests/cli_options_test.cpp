@@ -117,13 +117,22 @@ TEST(CliOptions, TheRecordedOptionsRemakeTheSameFile) {
     }
 }
 
-/// A reduce --json report without its timings, the one part that may differ between runs.
-nlohmann::json without_timings(nlohmann::json report) {
-    report.erase("seconds");
-    report.erase("reducer_seconds");
-    for (auto& stage : report.at("optimisers"))
-        stage.erase("seconds");
-    return report;
+/// A --json report without its timings (members whose names end in "seconds", at any depth),
+/// the one part that may differ between runs.
+nlohmann::json without_timings(nlohmann::json json) {
+    if (json.is_object()) {
+        nlohmann::json kept = nlohmann::json::object();
+        for (auto it = json.begin(); it != json.end(); ++it) {
+            const std::string& key = it.key();
+            if (key.size() < 7 || key.compare(key.size() - 7, 7, "seconds") != 0)
+                kept[key] = without_timings(it.value());
+        }
+        return kept;
+    }
+    if (json.is_array())
+        for (auto& element : json)
+            element = without_timings(element);
+    return json;
 }
 
 TEST(CliOptions, SameInputOptionsAndSeedGiveTheSameFilesForAnyThreadCount) {
@@ -189,10 +198,13 @@ TEST(CliOptions, VersionAndHelp) {
         {"reduce", reduce_flags},
         {"info",
          {"INPUT", "--max-range", "--cell-size", "--accept-odometry", "--align", "--fix-aperture",
-          "--json", "--help"}},
+          "--json", "--quiet", "--help"}},
         {"size",
          {"INPUT", "--max-range", "--seed", "--alpha", "--max-size", "--csv", "--png", "--json",
-          "--accept-odometry", "--help"}},
+          "--accept-odometry", "--quiet", "--help"}},
+        {"memory", {"INPUT", "--out", "--quiet"}},
+        {"evaluate", {"INPUT", "MAP", "--quiet"}},
+        {"experiment", {"INPUT", "--out", "--quiet"}},
     };
     for (const auto& [command, flags] : commands) {
         const auto run = rawlog_reducer(command + " --help");
@@ -200,6 +212,49 @@ TEST(CliOptions, VersionAndHelp) {
         for (const std::string& flag : flags)
             EXPECT_TRUE(lists(run.out, flag)) << command << " --help lacks " << flag << "\n"
                                               << run.out;
+    }
+}
+
+// Every command can show progress (aligning with --align icp, at least), on a terminal only;
+// --quiet silences it and nothing else. util-linux's script(1) gives the app a terminal.
+TEST(CliOptions, QuietSilencesProgressAndNothingElse) {
+    const std::string rawlog = samplemap::test::mrpt_dataset("localization_demo.rawlog");
+    SAMPLEMAP_REQUIRE_FILE(rawlog);
+    if (std::system("command -v script >/dev/null 2>&1") != 0)
+        GTEST_SKIP() << "script (util-linux) not on PATH";
+    const fs::path dir = scratch_dir();
+    const std::string input = shell_quoted(rawlog) + " --align icp";
+    const std::string map = write_file("map.txt", "0 0\n1 1\n2 0.5\n").string();
+    const std::vector<std::string> commands = {
+        "info " + input + " --json",
+        "size " + input + " --max-size 50 --json",
+        "evaluate " + input + " " + shell_quoted(map) + " --json",
+        "memory " + input + " --resolutions 0.1,0.2 --json",
+        "reduce " + input + " --reducer gbs -o " + shell_quoted((dir / "m").string()) + " --json",
+    };
+    const auto on_terminal = [&](const std::string& arguments) {
+        const std::string command =
+            "script -qec " + shell_quoted(shell_quoted(RAWLOG_REDUCER_EXE) + " " + arguments) +
+            " /dev/null >" + shell_quoted((dir / "terminal").string());
+        EXPECT_EQ(std::system(command.c_str()), 0) << command;
+        std::string terminal = slurp(dir / "terminal");
+        std::string lines;  // the terminal ends lines in \r\n
+        for (std::size_t i = 0; i < terminal.size(); ++i)
+            if (!(terminal[i] == '\r' && i + 1 < terminal.size() && terminal[i + 1] == '\n'))
+                lines += terminal[i];
+        return lines;
+    };
+    for (const std::string& command : commands) {
+        const std::string shown = on_terminal(command);
+        EXPECT_NE(shown.find("\ralign icp: scan 37 of 37"), std::string::npos) << command << shown;
+        const auto plain = rawlog_reducer(command);
+        ASSERT_EQ(plain.exit_code, 0) << command << "\n" << plain.err;
+        EXPECT_EQ(plain.err, "") << command;  // not a terminal: no progress
+        // Quiet on a terminal: the same one line of JSON as without one, timings aside.
+        const std::string quiet = on_terminal(command + " --quiet");
+        EXPECT_EQ(quiet.find('\r'), std::string::npos) << command << quiet;
+        EXPECT_EQ(without_timings(parse_json(quiet)), without_timings(parse_json(plain.out)))
+            << command;
     }
 }
 

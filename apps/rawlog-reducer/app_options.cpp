@@ -214,12 +214,16 @@ void check_outputs(const std::string& input, const std::vector<std::string>& out
     }
 }
 
-bool show_progress(bool quiet) {
+void ProgressFlags::add_to(CLI::App& command) {
+    command.add_flag("--quiet", quiet, "no progress on stderr (warnings and results stay)");
+}
+
+bool ProgressFlags::shown() const {
     return !quiet && isatty(STDERR_FILENO);
 }
 
-samplemap::ProgressCallback progress_printer(bool quiet) {
-    if (!show_progress(quiet)) return {};
+samplemap::ProgressCallback ProgressFlags::printer() const {
+    if (!shown()) return {};
     return [](const samplemap::ProgressUpdate& update) {
         if (update.finished)
             std::fputc('\n', stderr);

@@ -112,10 +112,15 @@ bool same_file(const std::string& a, const std::string& b);
 /// Refuses (UsageError) outputs that would overwrite the input or each other.
 void check_outputs(const std::string& input, const std::vector<std::string>& outputs);
 
-/// Whether progress goes to stderr: when it is a terminal and `quiet` is off.
-bool show_progress(bool quiet);
-
-/// A progress line on stderr, rewritten in place, when show_progress(quiet); else empty.
-samplemap::ProgressCallback progress_printer(bool quiet);
+/// --quiet, which every command has: it silences progress on stderr and nothing else.
+struct ProgressFlags {
+    bool quiet = false;
+    /// Adds --quiet to `command`.
+    void add_to(CLI::App& command);
+    /// Whether progress goes to stderr: when it is a terminal and --quiet is off.
+    bool shown() const;
+    /// A progress line on stderr, rewritten in place, when shown(); else empty.
+    samplemap::ProgressCallback printer() const;
+};
 
 }  // namespace rawlog_reducer

@@ -39,6 +39,7 @@ struct EvaluateFlags {
     std::vector<double> sigmas;
     std::vector<double> alphas = {50, 100, 200};
     bool json = false;
+    ProgressFlags progress;
 };
 
 struct LoadedMap {
@@ -142,6 +143,7 @@ void add_evaluate_command(CLI::App& app) {
     add_reals(*command, "--alpha", flags->alphas, 1e-6, 1e9,
               "scaling factors of E in BIC_E, 1/m^2");
     command->add_flag("--json", flags->json, "print one JSON object instead of text");
+    flags->progress.add_to(*command);
     command->callback([flags] { run_evaluate(*flags); });
 }
 

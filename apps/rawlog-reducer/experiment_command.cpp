@@ -35,7 +35,7 @@ struct ExperimentFlags {
     std::string out;
     std::string thesis;
     ExperimentPlan plan;
-    bool quiet = false;
+    ProgressFlags progress;
 };
 
 std::string command_text(const ExperimentFlags& flags, const samplemap::LearningOptions& o) {
@@ -80,7 +80,7 @@ void run_experiment_command(const ExperimentFlags& flags) {
     const std::string report_path = (dir / "report.md").string();
     check_outputs(flags.input.path, {report_path});
 
-    const LoadedInput input = load_input(flags.input, options);
+    const LoadedInput input = load_input(flags.input, options, flags.progress.printer());
     if (flags.plan.sa_size < 2 || flags.plan.sa_size > input.samples.size() / 2)
         throw UsageError(
             format("--sa-size: must lie from 2 to half the %zu samples", input.samples.size()));
@@ -88,7 +88,7 @@ void run_experiment_command(const ExperimentFlags& flags) {
     s.log = &input.log;
     s.samples = &input.samples;
     s.options = options;
-    s.progress = !flags.quiet;
+    s.progress = !flags.progress.quiet;
     Results results = run_experiment(s, flags.plan);
     for (std::size_t i = 1; i < results.sizes.size(); ++i)
         if (results.sizes[i] <= results.sizes[i - 1])
@@ -108,9 +108,8 @@ void run_experiment_command(const ExperimentFlags& flags) {
         outputs.push_back(f.first);
     check_outputs(flags.input.path, outputs);
     samplemap::write_files_atomically(files);
-    if (!flags.quiet)
-        std::printf("wrote %s and %zu charts in %.0f s\n", report_path.c_str(), report.pngs.size(),
-                    seconds_since(start));
+    std::printf("wrote %s and %zu charts in %.0f s\n", report_path.c_str(), report.pngs.size(),
+                seconds_since(start));
 }
 
 }  // namespace
@@ -140,7 +139,7 @@ void add_experiment_command(CLI::App& app) {
         ->add_option("--sa-size", flags->plan.sa_size,
                      "size of the fps model annealing starts from (default 4500)")
         ->check(CLI::Range(std::size_t{2}, std::size_t{1} << 32));
-    command->add_flag("--quiet", flags->quiet, "no progress on stderr");
+    flags->progress.add_to(*command);
     command->callback([flags] { run_experiment_command(*flags); });
 }
 

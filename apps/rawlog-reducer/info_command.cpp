@@ -24,6 +24,7 @@ struct InfoFlags {
     LearningFlags learning;  // --max-range
     double cell_size = 0.05;
     bool json = false;
+    ProgressFlags progress;
 };
 
 void print_log(const samplemap::ScanLog& log, const samplemap::DatasetStats& s, double max_range,
@@ -116,7 +117,7 @@ void run_info(const InfoFlags& flags) {
         print_map(flags.input.path, bytes, flags.json);
         return;
     }
-    const LoadedInput input = load_input(flags.input, bytes, options);
+    const LoadedInput input = load_input(flags.input, bytes, options, flags.progress.printer());
     samplemap::DatasetStatsOptions stats_options;
     stats_options.cell_size = flags.cell_size;
     stats_options.memory = samplemap::MemoryBudget::mebibytes(options.memory_budget_mb);
@@ -137,6 +138,7 @@ void add_info_command(CLI::App& app) {
     add_real(*command, "--cell-size", flags->cell_size, 1e-3, 1e3,
              "cell size of the occupied-area grid, metres");
     command->add_flag("--json", flags->json, "print one JSON object instead of text");
+    flags->progress.add_to(*command);
     command->callback([flags] { run_info(*flags); });
 }
 

@@ -50,7 +50,7 @@ struct MemoryFlags {
     std::vector<std::string> maps;
     std::string out;
     bool json = false;
-    bool quiet = false;
+    ProgressFlags progress;
 };
 
 /// One memory figure of every grid, by resolution: a line of the charts and a crossover.
@@ -316,7 +316,8 @@ void run_memory(MemoryFlags& flags) {
     for (const std::string& map : flags.maps)
         check_outputs(map, outputs);
 
-    const LoadedInput input = load_input(flags.input, options);
+    const samplemap::ProgressCallback progress = flags.progress.printer();
+    const LoadedInput input = load_input(flags.input, options, progress);
     const samplemap::BoundingBox box = samplemap::bounding_box(input.samples.points);
     const samplemap::BoundingBox reach = reach_box(input.log, box, options.max_range);
     std::vector<GridMemory> grids(flags.resolutions.size());
@@ -338,15 +339,15 @@ void run_memory(MemoryFlags& flags) {
     for (const std::string& path : flags.maps)
         maps.push_back(measure_map(path, input));
 
-    const bool progress = show_progress(flags.quiet);
     for (std::size_t r = 0; r < grids.size(); ++r) {
         GridMemory& g = grids[r];
         if (progress)
-            std::fprintf(stderr, "\rmemory: grids at %g m (%zu of %zu)\033[K", g.resolution, r + 1,
-                         grids.size());
+            progress({"memory", "grids at " + samplemap::round_trip_decimal(g.resolution) + " m (" +
+                                    std::to_string(r + 1) + " of " + std::to_string(grids.size()) +
+                                    ")"});
         measure_grids(input.log, box, options.max_range, g);
     }
-    if (progress) std::fputc('\n', stderr);
+    if (progress) progress({"memory", "", true});
 
     const double seconds = seconds_since(start);
     const Json report =
@@ -391,7 +392,7 @@ void add_memory_command(CLI::App& app) {
     command->add_option("--out", flags->out, "write the CSV, JSON and chart files into DIR")
         ->type_name("DIR");
     command->add_flag("--json", flags->json, "print one JSON object instead of text");
-    command->add_flag("--quiet", flags->quiet, "no progress on stderr");
+    flags->progress.add_to(*command);
     command->callback([flags] { run_memory(*flags); });
 }
 

@@ -46,7 +46,7 @@ struct ReduceFlags {
     ExportOptions export_options;
     std::string save_aligned;
     bool json = false;
-    bool quiet = false;
+    ProgressFlags progress;
 };
 
 Json report_json(const ReduceFlags& flags, const samplemap::LearningOptions& options,
@@ -120,7 +120,7 @@ void run_reduce(const ReduceFlags& flags) {
     check_outputs(flags.input.path, outputs);
 
     const auto start = Clock::now();
-    const samplemap::ProgressCallback progress = progress_printer(flags.quiet);
+    const samplemap::ProgressCallback progress = flags.progress.printer();
     const LoadedInput input = load_input(flags.input, options, progress);
     const samplemap::LearnedMap learned = samplemap::learn(input.log, options, progress);
 
@@ -168,7 +168,7 @@ void add_reduce_command(CLI::App& app) {
                      "with --align, also write the aligned scans as an MRPT simplemap")
         ->type_name("OUT.simplemap");
     command->add_flag("--json", flags->json, "print a JSON summary instead of text");
-    command->add_flag("--quiet", flags->quiet, "no progress on stderr");
+    flags->progress.add_to(*command);
     command->callback([flags] { run_reduce(*flags); });
 }
 

@@ -31,6 +31,7 @@ struct SizeFlags {
     std::string csv;
     std::map<samplemap::FigureFormat, std::string> charts;  // format -> file
     bool json = false;
+    ProgressFlags progress;
 };
 
 /// Fig. 2.7: BIC_E(k) per alpha, shown from k = 1 to four times the largest k* and from just
@@ -74,7 +75,7 @@ void run_size(const SizeFlags& flags) {
         if (!path.empty()) outputs.push_back(path);
     check_outputs(flags.input.path, outputs);
 
-    const LoadedInput input = load_input(flags.input, options);
+    const LoadedInput input = load_input(flags.input, options, flags.progress.printer());
     const std::size_t n = input.samples.size();
     const auto max_size = samplemap::parse_map_size(flags.max_size, n);
     if (!max_size)
@@ -159,6 +160,7 @@ void add_size_command(CLI::App& app) {
                          "draw BIC_E(k) for each alpha, k* marked (as Fig. 2.7), around the minima")
             ->type_name("FILE");
     command->add_flag("--json", flags->json, "print a JSON summary instead of text");
+    flags->progress.add_to(*command);
     command->callback([flags] { run_size(*flags); });
 }
 
