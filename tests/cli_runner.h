@@ -86,12 +86,14 @@ inline std::string flag_of(const std::string& key) {
     return flag;
 }
 
-/// Runs rawlog-reducer with `arguments`, which the caller shell-quotes.
-inline CliResult rawlog_reducer(const std::string& arguments) {
+/// Runs rawlog-reducer with `arguments`, which the caller shell-quotes; `shell_before` is run
+/// by the same shell first, e.g. "ulimit -v 4000000; exec".
+inline CliResult rawlog_reducer(const std::string& arguments,
+                                const std::string& shell_before = "") {
     const fs::path dir = scratch_dir();
-    const std::string command = std::string("'") + RAWLOG_REDUCER_EXE + "' " + arguments + " >'" +
-                                (dir / "stdout").string() + "' 2>'" + (dir / "stderr").string() +
-                                "'";
+    const std::string command = shell_before + " '" + RAWLOG_REDUCER_EXE + "' " + arguments +
+                                " >'" + (dir / "stdout").string() + "' 2>'" +
+                                (dir / "stderr").string() + "'";
     const int status = std::system(command.c_str());
     CliResult run;
     // A signal (a crash) leaves exit_code at -1, which every test below rejects.

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <new>
 #include <utility>
 
 #include "samplemap/geometry/projection.h"
@@ -147,7 +148,18 @@ void InputFlags::add_to(CLI::App& command) {
 }
 
 std::string InputFlags::read() const {
-    return samplemap::read_input_file(path, static_cast<std::size_t>(max_input_mb * (1 << 20)));
+    return read(path);
+}
+
+std::string InputFlags::read(const std::string& file) const {
+    try {
+        return samplemap::read_input_file(file, static_cast<std::size_t>(max_input_mb * (1 << 20)));
+    } catch (const std::bad_alloc&) {
+        // The file is at fault: within the limit, yet more than this machine can hold.
+        throw samplemap::InputError::at(
+            file, "too large to hold in this machine's memory; --max-input-mb (" +
+                      samplemap::round_trip_decimal(max_input_mb) + ") bounds what is read");
+    }
 }
 
 LoadedInput load_input(const InputFlags& input, const samplemap::LearningOptions& options,

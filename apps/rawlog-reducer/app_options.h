@@ -76,8 +76,11 @@ struct InputFlags {
     double max_input_mb = 2048;
     /// Adds INPUT, --accept-odometry, --align, --fix-aperture and --max-input-mb to `command`.
     void add_to(CLI::App& command);
-    /// The input's bytes, gunzipped, read once (so a pipe works); InputError when unreadable.
+    /// The input's bytes, gunzipped, read once (so a pipe works); InputError when unreadable,
+    /// larger than --max-input-mb, or too large for the memory there is.
     std::string read() const;
+    /// The same for any other file the command reads, such as a map.
+    std::string read(const std::string& file) const;
 };
 
 struct LoadedInput {

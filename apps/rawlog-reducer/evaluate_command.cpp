@@ -9,7 +9,6 @@
 #include "samplemap/evaluation/squared_error.h"
 #include "samplemap/geometry/bounding_box.h"
 #include "samplemap/geometry/point_grid.h"
-#include "samplemap/io/file_reader.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/io/point_file_reader.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
@@ -48,9 +47,9 @@ struct LoadedMap {
     double sigma = 0.05;  ///< the learning σ of a .samplemap, else the library's default
 };
 
-LoadedMap load_map(const std::string& path, const LoadedInput& input) {
+LoadedMap load_map(const std::string& path, const InputFlags& flags, const LoadedInput& input) {
     LoadedMap map;
-    const std::string bytes = samplemap::read_input_file(path);
+    const std::string bytes = flags.read(path);
     if (samplemap::mrpt_adapter::CSampleBasedMap::isSampleMapData(bytes)) {
         samplemap::mrpt_adapter::CSampleBasedMap sample_map;
         sample_map.loadFromData(bytes, path);
@@ -79,8 +78,8 @@ std::size_t real_samples(const std::vector<Eigen::Vector2d>& map,
 
 void run_evaluate(const EvaluateFlags& flags) {
     const samplemap::LearningOptions options = flags.learning.options();
-    const LoadedInput input = load_input(flags.input, options);
-    const LoadedMap map = load_map(flags.map, input);
+    const LoadedInput input = load_input(flags.input, options, flags.progress.printer());
+    const LoadedMap map = load_map(flags.map, flags.input, input);
     const std::vector<double> sigmas = flags.sigmas.empty() ? std::vector{map.sigma} : flags.sigmas;
     const std::vector<Eigen::Vector2d>& data = input.samples.points;
     const std::size_t n = data.size(), k = map.points.size();

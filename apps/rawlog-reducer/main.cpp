@@ -1,10 +1,12 @@
 // rawlog-reducer: learns sample-based maps from aligned 2-D laser logs.
 //
-// Exit status: 0 done, 1 bad input or output (one line naming the file), 2 bad usage (one line
-// naming the flag: also an option the data cannot meet, such as a memory budget too small for
-// it), 3 an internal error.
+// Exit status: 0 done, 1 bad input or output (one line naming the file; also an input too
+// large for the memory there is), 2 bad usage (one line naming the flag: also an option the
+// data or the machine cannot meet, such as a memory budget too small for the data or too large
+// for the machine's memory), 3 an internal error.
 #include <cstdio>
 #include <exception>
+#include <new>
 #include <string>
 
 #include "app_options.h"
@@ -69,6 +71,12 @@ int main(int argc, char** argv) {
     } catch (const samplemap::MemoryBudgetError& e) {
         return usage_error(
             app, rawlog_reducer::flag_of("memory_budget_mb") + ": " + e.what() + "; raise it");
+    } catch (const std::bad_alloc&) {
+        // Reading an input that does not fit is an InputError (InputFlags::read); what runs
+        // out later was admitted by the budgets.
+        return usage_error(app,
+                           "out of memory: this machine has less than --memory-budget-mb "
+                           "and --max-input-mb allow; lower them");
     } catch (const samplemap::InputError& e) {
         std::fprintf(stderr, "rawlog-reducer: error: %s\n", e.what());
         return 1;

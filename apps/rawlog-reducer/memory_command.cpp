@@ -91,9 +91,9 @@ samplemap::BoundingBox reach_box(const samplemap::ScanLog& log, samplemap::Bound
     return box;
 }
 
-MapMemory measure_map(const std::string& path, const LoadedInput& input) {
+MapMemory measure_map(const std::string& path, const InputFlags& flags, const LoadedInput& input) {
     samplemap::mrpt_adapter::CSampleBasedMap map;
-    map.loadFromFile(path);
+    map.loadFromData(flags.read(path), path);
     warn_if_other_data(path, map.input().name, map.input().samples, input.log.source,
                        input.samples.size());
     if (map.points().empty()) throw samplemap::InputError::at(path, "the map has no points");
@@ -337,7 +337,7 @@ void run_memory(MemoryFlags& flags) {
     }
     std::vector<MapMemory> maps;
     for (const std::string& path : flags.maps)
-        maps.push_back(measure_map(path, input));
+        maps.push_back(measure_map(path, flags.input, input));
 
     for (std::size_t r = 0; r < grids.size(); ++r) {
         GridMemory& g = grids[r];

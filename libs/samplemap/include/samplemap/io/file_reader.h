@@ -14,7 +14,10 @@ constexpr std::size_t kDefaultMaxInputBytes = std::size_t{2} << 30;
 /// The bytes of `path`, gunzipped when the content starts with the gzip magic (whatever the
 /// file's name); read once, so pipes and FIFOs work. Throws InputError for a missing path, a
 /// directory, an unreadable, empty or truncated/corrupt gzip file, and for more than
-/// `max_bytes`, naming the file.
+/// `max_bytes`, naming the file. A regular file needs memory for its bytes (gunzipped) and a
+/// constant: it is measured first (gzip by inflating it once only counting), then read into
+/// one buffer of that size. A pipe or device, whose length is known only at its end, is held in
+/// blocks joined once: up to twice its bytes, and `max_bytes` plus a block when it is refused.
 std::string read_input_file(const std::string& path, std::size_t max_bytes = kDefaultMaxInputBytes);
 
 }  // namespace samplemap
