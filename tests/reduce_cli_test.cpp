@@ -220,13 +220,54 @@ TEST(ReduceCli, SameSeedSameMap) {
     EXPECT_EQ(slurp(a), slurp(b));
 }
 
+// -o names a stem, as the help says: OUT.samplemap, and OUT.<format> for each export.
+TEST(ReduceCli, OutputIsAStemOfTheMapAndItsExports) {
+    const auto input = write_file("corner.log", corner_log()).string();
+    const fs::path dir = scratch_dir();
+    const auto run = rawlog_reducer("reduce '" + input + "' --method gbs -o '" +
+                                    (dir / "demo-icp").string() + "' --export ply,png --json");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_EQ(parse_json(run.out).at("outputs"),
+              (std::vector<std::string>{(dir / "demo-icp.samplemap").string(),
+                                        (dir / "demo-icp.ply").string(),
+                                        (dir / "demo-icp.png").string()}));
+    EXPECT_FALSE(fs::exists(dir / "demo-icp"));
+    samplemap::mrpt_adapter::CSampleBasedMap map;
+    map.loadFromFile((dir / "demo-icp.samplemap").string());
+    EXPECT_GT(map.points().size(), 10u);
+    EXPECT_TRUE(fs::exists(dir / "demo-icp.ply"));
+    EXPECT_TRUE(fs::exists(dir / "demo-icp.png"));
+
+    // A name ending in .samplemap is the map's; any other extension is part of the stem.
+    const auto named = rawlog_reducer("reduce '" + input + "' --method gbs -o '" +
+                                      (dir / "m.samplemap").string() + "' --export txt --json");
+    ASSERT_EQ(named.exit_code, 0) << named.err;
+    EXPECT_EQ(parse_json(named.out).at("outputs"),
+              (std::vector<std::string>{(dir / "m.samplemap").string(), (dir / "m.txt").string()}));
+    const auto dotted =
+        rawlog_reducer("reduce '" + input + "' --method gbs -o '" + (dir / "m.v2").string() + "'");
+    ASSERT_EQ(dotted.exit_code, 0) << dotted.err;
+    EXPECT_TRUE(fs::exists(dir / "m.v2.samplemap"));
+
+    for (const std::string& folder : {dir.string() + "/", (dir / ".samplemap").string()}) {
+        const auto refused =
+            rawlog_reducer("reduce '" + input + "' --method gbs -o '" + folder + "'");
+        EXPECT_EQ(refused.exit_code, 2) << folder;
+        EXPECT_EQ(refused.err, "rawlog-reducer reduce: -o: '" + folder +
+                                   "' names a folder, not a map file (see rawlog-reducer reduce "
+                                   "--help)\n");
+    }
+}
+
 TEST(ReduceCli, NeverOverwritesTheInput) {
     const std::string log = corner_log();
-    const auto input = write_file("corner.log", log).string();
-    const auto run = rawlog_reducer("reduce '" + input + "' --method gbs -o '" + input + "'");
-    EXPECT_EQ(run.exit_code, 2);
-    EXPECT_NE(run.err.find("would overwrite the input"), std::string::npos) << run.err;
-    EXPECT_EQ(slurp(input), log);
+    const auto input = write_file("corner.samplemap", log).string();
+    for (const std::string& out : {input, input.substr(0, input.size() - 10)}) {
+        const auto run = rawlog_reducer("reduce '" + input + "' --method gbs -o '" + out + "'");
+        EXPECT_EQ(run.exit_code, 2) << out;
+        EXPECT_NE(run.err.find("would overwrite the input"), std::string::npos) << run.err;
+        EXPECT_EQ(slurp(input), log);
+    }
     // …not even through an export's name: corner.samplemap's PLY export would be corner.ply.
     const auto ply_input = write_file("corner.ply", log).string();
     const auto out = (scratch_dir() / "corner.samplemap").string();

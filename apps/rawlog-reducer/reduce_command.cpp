@@ -31,11 +31,18 @@ their resolution or radius for a map size. The .samplemap file (a gzipped MRPT a
 CSampleBasedMap loads) records every option and what the size search found, so the same
 options re-make the same map.)";
 
-// OUT.samplemap -> OUT.<extension>
-std::string sibling(const std::string& output, const std::string& extension) {
-    std::filesystem::path p(output);
-    if (p.extension() == ".samplemap") p.replace_extension();
-    return p.string() + "." + extension;
+constexpr char kMapExtension[] = ".samplemap";
+
+// -o OUT names a stem, as map_saver's -f does: the map is OUT.samplemap (OUT may end in
+// .samplemap already) and each export OUT.<format> beside it.
+std::string output_stem(const std::string& output) {
+    const std::string name = std::filesystem::path(output).filename().string();
+    if (name.empty() || name == "." || name == ".." || name == kMapExtension)
+        throw UsageError("-o: '" + output + "' names a folder, not a map file");
+    const std::size_t n = sizeof kMapExtension - 1;
+    const bool has_extension =
+        output.size() > n && output.compare(output.size() - n, n, kMapExtension) == 0;
+    return has_extension ? output.substr(0, output.size() - n) : output;
 }
 
 struct ReduceFlags {
@@ -113,9 +120,10 @@ void run_reduce(const ReduceFlags& flags) {
     if (flags.export_options.scene_likelihood &&
         std::find(flags.exports.begin(), flags.exports.end(), "3dscene") == flags.exports.end())
         throw UsageError("--scene-likelihood needs --export 3dscene");
-    std::vector<std::string> outputs = {flags.output};
+    const std::string stem = output_stem(flags.output);
+    std::vector<std::string> outputs = {stem + kMapExtension};
     for (const std::string& e : flags.exports)
-        outputs.push_back(sibling(flags.output, export_extension(e)));
+        outputs.push_back(stem + "." + export_extension(e));
     if (!flags.save_aligned.empty()) outputs.push_back(flags.save_aligned);
     check_outputs(flags.input.path, outputs);
 
@@ -127,7 +135,7 @@ void run_reduce(const ReduceFlags& flags) {
     samplemap::mrpt_adapter::CSampleBasedMap map;
     map.setLearnedMap(learned, options,
                       std::filesystem::path(flags.input.path).filename().string());
-    std::vector<std::pair<std::string, std::string>> files = {{flags.output, map.toFileBytes()}};
+    std::vector<std::pair<std::string, std::string>> files = {{outputs[0], map.toFileBytes()}};
     for (std::size_t e = 0; e < flags.exports.size(); ++e)
         files.push_back({outputs[e + 1], export_bytes(flags.exports[e], learned.samples,
                                                       learned.model, flags.export_options)});
@@ -150,7 +158,10 @@ void add_reduce_command(CLI::App& app) {
         "reduce", "learn a sample-based map: a reducer (gbs, ogs, ic, fps), then optimisers");
     command->footer(kReduceDescription);
     flags->input.add_to(*command);
-    command->add_option("-o,--output", flags->output, "the map, OUT.samplemap")
+    command
+        ->add_option("-o,--output", flags->output,
+                     "write the map to OUT.samplemap (.samplemap is added unless OUT ends in it) "
+                     "and each --export to OUT.<format>")
         ->required()
         ->type_name("OUT");
     flags->learning.add_to(*command);
@@ -165,8 +176,9 @@ void add_reduce_command(CLI::App& app) {
                       "CSampleBasedMap scores scans with) as a height map");
     command
         ->add_option("--save-aligned", flags->save_aligned,
-                     "with --align, also write the aligned scans as an MRPT simplemap")
-        ->type_name("OUT.simplemap");
+                     "with --align, also write the aligned scans to FILE, as given, as an MRPT "
+                     "simplemap")
+        ->type_name("FILE");
     command->add_flag("--json", flags->json, "print a JSON summary instead of text");
     flags->progress.add_to(*command);
     command->callback([flags] { run_reduce(*flags); });
