@@ -6,10 +6,12 @@
 #include <expat.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -69,6 +71,14 @@ struct SvgContents {
     std::string root;
     std::vector<std::pair<Rgb, int>> path_fills;
     int images = 0;  ///< <image> elements, defined or drawn
+    /// Every drawn <path>: its fill and stroke colours ("" when none) and its points (the
+    /// coordinates of its d attribute, in pairs), `closed` when it has a Z.
+    struct Path {
+        std::string fill, stroke;
+        std::vector<std::pair<double, double>> points;
+        bool closed = false;
+    };
+    std::vector<Path> paths;
 
     int paths_filled_with(Rgb colour) const {
         for (const auto& [c, n] : path_fills)
@@ -114,17 +124,38 @@ inline SvgContents read_svg(const std::string& svg) {
             if (element == "defs" || s.defs_depth > 0) ++s.defs_depth;
             if (element == "image") ++s.contents.images;
             if (element != "path" || s.defs_depth > 0) return;
-            std::string fill;
+            std::string fill, stroke, d;
+            const auto style_value = [](const std::string& style, const std::string& name) {
+                std::string found;
+                for (std::size_t at = style.find(name + ":"); at != std::string::npos;
+                     at = style.find(name + ":", at + 1))
+                    if (at == 0 || style[at - 1] == ';' || style[at - 1] == ' ')
+                        found = style.substr(at + name.size() + 1,
+                                             style.find(';', at) - at - name.size() - 1);
+                return found;
+            };
             for (int i = 0; attributes[i]; i += 2) {
                 const std::string key = attributes[i], value = attributes[i + 1];
                 if (key == "fill") fill = value;
+                if (key == "stroke") stroke = value;
+                if (key == "d") d = value;
                 if (key == "style") {
-                    for (std::size_t at = value.find("fill:"); at != std::string::npos;
-                         at = value.find("fill:", at + 1))
-                        if (at == 0 || value[at - 1] == ';' || value[at - 1] == ' ')
-                            fill = value.substr(at + 5, value.find(';', at) - at - 5);
+                    if (!style_value(value, "fill").empty()) fill = style_value(value, "fill");
+                    if (!style_value(value, "stroke").empty())
+                        stroke = style_value(value, "stroke");
                 }
             }
+            SvgContents::Path path;
+            path.fill = fill == "none" ? "" : fill;
+            path.stroke = stroke == "none" ? "" : stroke;
+            path.closed = d.find('Z') != std::string::npos || d.find('z') != std::string::npos;
+            for (char& c : d)
+                if (std::isalpha(static_cast<unsigned char>(c)) || c == ',') c = ' ';
+            std::istringstream numbers(d);
+            double x, y;
+            while (numbers >> x >> y)
+                path.points.emplace_back(x, y);
+            s.contents.paths.push_back(path);
             Rgb colour;
             if (!parse_svg_colour(fill, colour)) return;
             for (auto& [c, n] : s.contents.path_fills)

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -238,17 +239,161 @@ TEST(LineChart, DrawsEachSeriesInItsColourAndClipsToTheRanges) {
     EXPECT_EQ(both.height, 300);
     // Antialiased strokes 1.5 px wide: few pixels are exactly the colour, most are close (and
     // no grey is that close to these colours).
-    const int first = count_near(both, samplemap::chart_colour(0), 70);
-    const int second = count_near(both, samplemap::chart_colour(1), 70);
+    const int first = count_near(both, samplemap::chart_style(0).colour, 70);
+    const int second = count_near(both, samplemap::chart_style(1).colour, 70);
     EXPECT_GT(first, 200);  // a diagonal across the plot, its marker and its legend stroke
     EXPECT_GT(second, 200);
-    EXPECT_EQ(count_near(both, samplemap::chart_colour(2), 40), 0);  // no third series
+    EXPECT_EQ(count_near(both, samplemap::chart_style(2).colour, 40), 0);  // no third series
 
     // Shown only up to y = 2, the flat line at 3 is clipped away: only its legend stroke stays.
     options.y_range = Eigen::Vector2d(0, 2);
     const Pixels clipped = decode_png(samplemap::line_chart({rising, flat}, options));
-    EXPECT_LT(count_near(clipped, samplemap::chart_colour(1), 70), second / 3);
-    EXPECT_GT(count_near(clipped, samplemap::chart_colour(1), 70), 0);
+    EXPECT_LT(count_near(clipped, samplemap::chart_style(1).colour, 70), second / 3);
+    EXPECT_GT(count_near(clipped, samplemap::chart_style(1).colour, 70), 0);
+}
+
+TEST(LineChart, EverySeriesHasAStyleOfItsOwn) {
+    using samplemap::chart_style;
+    for (std::size_t a = 0; a < samplemap::kMaxChartSeries; ++a) {
+        // Told apart from the ink, the grid and the paper.
+        for (const Rgb other : {Rgb{30, 30, 30}, Rgb{225, 225, 225}, kWhite})
+            EXPECT_FALSE(near(chart_style(a).colour, other, 30)) << a;
+        for (std::size_t b = 0; b < a; ++b) {
+            const bool same_colour = chart_style(a).colour == chart_style(b).colour;
+            const bool same_shape = chart_style(a).shape == chart_style(b).shape;
+            EXPECT_FALSE(same_colour && same_shape) << a << " " << b;
+            if (a < 8) EXPECT_TRUE(!same_colour && !same_shape) << a << " " << b;
+        }
+    }
+    // More series than styles is refused, loudly.
+    const std::vector<ChartSeries> too_many(samplemap::kMaxChartSeries + 1,
+                                            ChartSeries{"s", {{0, 0}, {1, 1}}, std::nullopt, ""});
+    EXPECT_THROW(samplemap::line_chart(too_many, {}), std::invalid_argument);
+}
+
+using SvgPath = samplemap::test::SvgContents::Path;
+
+struct Box {
+    double x0, y0, x1, y1;
+    bool meets(const Box& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+};
+
+Box box_of(const std::vector<std::pair<double, double>>& points) {
+    Box b{1e300, 1e300, -1e300, -1e300};
+    for (const auto& [x, y] : points)
+        b = {std::min(b.x0, x), std::min(b.y0, y), std::max(b.x1, x), std::max(b.y1, y)};
+    return b;
+}
+
+std::optional<Rgb> colour_of(const std::string& svg_colour) {
+    Rgb c;
+    if (!samplemap::test::parse_svg_colour(svg_colour, c)) return std::nullopt;
+    return c;
+}
+
+/// The plot's frame (the first closed path stroked in ink) and the legend's (the closed path
+/// stroked in the grid's grey), as drawn in an SVG chart.
+struct Frames {
+    Box plot, legend;
+};
+
+std::optional<Frames> frames_of(const samplemap::test::SvgContents& svg) {
+    std::optional<Box> plot, legend;
+    for (const SvgPath& p : svg.paths) {
+        const auto stroke = colour_of(p.stroke);
+        if (!p.closed || !stroke || !p.fill.empty()) continue;
+        if (*stroke == Rgb{30, 30, 30} && !plot && p.points.size() >= 4)
+            plot = box_of({p.points.begin(), p.points.begin() + 4});  // without the ticks
+        if (*stroke == Rgb{225, 225, 225}) legend = box_of(p.points);
+    }
+    if (!plot || !legend) return std::nullopt;
+    return Frames{*plot, *legend};
+}
+
+/// A marker's outline as drawn: its points about its centre, in units of its size, rounded.
+std::vector<std::pair<long, long>> outline(const SvgPath& path) {
+    const Box b = box_of(path.points);
+    const double cx = (b.x0 + b.x1) / 2, cy = (b.y0 + b.y1) / 2;
+    const double size = std::max(b.x1 - b.x0, b.y1 - b.y0);
+    std::vector<std::pair<long, long>> out;
+    for (const auto& [x, y] : path.points)
+        out.emplace_back(std::lround(20 * (x - cx) / size), std::lround(20 * (y - cy) / size));
+    return out;
+}
+
+// The charts as a reader sees them: every series in a colour and marker shape of its own, and
+// the legend outside the plot, for a few series and for the most a chart draws, with long
+// labels, at the smallest size the app draws charts in.
+TEST(LineChart, SvgShowsEachSeriesInItsStyleAndTheLegendOutsideThePlot) {
+    for (const std::size_t count : {std::size_t{3}, std::size_t{8}, samplemap::kMaxChartSeries}) {
+        std::vector<ChartSeries> series;
+        for (std::size_t k = 0; k < count; ++k) {
+            ChartSeries s;
+            s.label = "series " + std::to_string(k) + " with a label far too long for any legend";
+            for (int i = 0; i <= 40; ++i)  // across the whole plot, legend corners included
+                s.points.emplace_back(i, std::sin(0.3 * i + static_cast<double>(k)) * (k + 1));
+            series.push_back(s);
+        }
+        ChartOptions options;
+        options.format = FigureFormat::Svg;
+        options.width = 720, options.height = 450;
+        options.title = "Many series";
+        options.x_label = "x", options.y_label = "y";
+        const auto svg = read_svg(samplemap::line_chart(series, options));
+        ASSERT_TRUE(svg.parsed);
+        const auto frames = frames_of(svg);
+        ASSERT_TRUE(frames) << count;
+        const Box plot = frames->plot, legend = frames->legend;
+        EXPECT_FALSE(plot.meets(legend)) << count;
+        EXPECT_GT(legend.x0, plot.x1) << count;  // beside the plot, at this size
+        EXPECT_LE(legend.x1, options.width);
+        EXPECT_LE(legend.y1, options.height);
+
+        // Each series' markers: filled in its colour, one shape for all of them, in the plot
+        // and in the legend; the first eight shapes all differ.
+        std::vector<std::vector<std::pair<long, long>>> shapes;
+        for (std::size_t k = 0; k < count; ++k) {
+            const samplemap::ChartStyle style = samplemap::chart_style(k);
+            int in_plot = 0, in_legend = 0;
+            std::optional<std::vector<std::pair<long, long>>> shape;
+            for (const SvgPath& p : svg.paths) {
+                const auto fill = colour_of(p.fill);
+                if (!fill || *fill != style.colour) continue;
+                const Box b = box_of(p.points);
+                in_plot += b.meets(plot), in_legend += b.meets(legend);
+                if (!shape) shape = outline(p);
+                EXPECT_EQ(outline(p), *shape) << "series " << k;
+            }
+            EXPECT_GE(in_plot, 5) << "series " << k;
+            EXPECT_EQ(in_legend, 1) << "series " << k;
+            ASSERT_TRUE(shape);
+            if (k < 8) {
+                for (const auto& other : shapes)
+                    EXPECT_NE(*shape, other) << "series " << k;
+                shapes.push_back(*shape);
+            }
+        }
+    }
+}
+
+TEST(LineChart, ALegendTooWideBesideThePlotGoesBelowIt) {
+    std::vector<ChartSeries> series;
+    for (std::size_t k = 0; k < 9; ++k)
+        series.push_back({"a label long enough to fill much of the chart " + std::to_string(k),
+                          {{0, 0}, {1, static_cast<double>(k)}},
+                          std::nullopt,
+                          ""});
+    ChartOptions options;
+    options.format = FigureFormat::Svg;
+    options.width = 400, options.height = 600;
+    options.x_label = "x";
+    const auto frames = frames_of(read_svg(samplemap::line_chart(series, options)));
+    ASSERT_TRUE(frames);
+    EXPECT_GT(frames->legend.y0, frames->plot.y1);
+    EXPECT_LE(frames->legend.y1, options.height);
+    // Where even below is too small, the chart is refused rather than drawn over.
+    options.height = 150;
+    EXPECT_THROW(samplemap::line_chart(series, options), std::invalid_argument);
 }
 
 TEST(LineChart, LogAxesSkipWhatTheyCannotShow) {
@@ -259,10 +404,9 @@ TEST(LineChart, LogAxesSkipWhatTheyCannotShow) {
     memory.points.emplace_back(2, -1);
     ChartOptions options;
     options.log_x = options.log_y = true;
-    options.legend = samplemap::LegendCorner::TopRight;
     const Pixels p = decode_png(samplemap::line_chart({memory}, options));
     EXPECT_EQ(p.width, 960);
-    EXPECT_GT(count_near(p, samplemap::chart_colour(0)), 500);
+    EXPECT_GT(count_near(p, samplemap::chart_style(0).colour), 500);
     options.y_range = Eigen::Vector2d(0, 10);
     EXPECT_THROW(samplemap::line_chart({memory}, options), std::invalid_argument);
 }

@@ -15,6 +15,7 @@
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/carmen_reader.h"
 #include "samplemap/mrpt/scan_conversion.h"
+#include "samplemap/output/line_chart.h"
 #include "test_data.h"
 
 namespace {
@@ -126,7 +127,11 @@ TEST_F(MemoryCli, RefusesBadCallsWithOneLineAndNoFiles) {
         int exit_code;
         std::string message;
     };
+    std::string too_many;  // one more than memory_size's legend holds, with its two lines
+    for (std::size_t r = 0; r + 1 < samplemap::kMaxChartSeries; ++r)
+        too_many += (too_many.empty() ? "" : ",") + std::to_string(0.1 + 0.01 * r);
     const Case cases[] = {
+        {"memory " + in + " --resolutions " + too_many + out, 2, "--resolutions, --maps"},
         {"memory " + in + " --resolutions 0" + out, 2, "--resolutions"},
         {"memory " + in + " --resolutions -0.05" + out, 2, "--resolutions"},
         {"memory " + in + " --resolutions ''" + out, 2, "--resolutions"},

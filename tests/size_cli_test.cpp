@@ -8,6 +8,7 @@
 
 #include "cli_runner.h"
 #include "figure_files.h"
+#include "samplemap/output/line_chart.h"
 #include "test_data.h"
 
 namespace {
@@ -78,6 +79,16 @@ TEST(SizeCli, RefusesBadOptions) {
     SAMPLEMAP_REQUIRE_FILE(seattle);
     for (const std::string bad : {" --alpha -1", " --alpha x", " --max-size 0", " --max-size 200%"})
         EXPECT_EQ(rawlog_reducer("size '" + seattle + "'" + bad).exit_code, 2) << bad;
+    // More alphas than a chart has styles for: refused when charted, before any work.
+    std::string alphas;
+    for (std::size_t a = 0; a <= samplemap::kMaxChartSeries; ++a)
+        alphas += (alphas.empty() ? "" : ",") + std::to_string(10 + a);
+    const std::string png = (samplemap::test::scratch_dir() / "bic.png").string();
+    const auto charted =
+        rawlog_reducer("size '" + seattle + "' --alpha " + alphas + " --png '" + png + "'");
+    EXPECT_EQ(charted.exit_code, 2) << charted.err;
+    EXPECT_NE(charted.err.find("--alpha: a chart draws at most"), std::string::npos) << charted.err;
+    EXPECT_FALSE(samplemap::test::fs::exists(png));
 }
 
 }  // namespace

@@ -14,7 +14,6 @@ std::string chart_png(const Chart& c) {
     o.y_label = c.y_label;
     o.log_x = c.log_x;
     o.log_y = c.log_y;
-    o.legend = c.legend;
     return samplemap::line_chart(c.series, o);
 }
 

@@ -15,7 +15,6 @@ struct Chart {
     std::string file, title, x_label, y_label;
     std::vector<samplemap::ChartSeries> series;
     bool log_x = false, log_y = false;
-    samplemap::LegendCorner legend = samplemap::LegendCorner::BottomRight;
 };
 
 /// The chart's PNG bytes, 720 × 450.

@@ -14,6 +14,7 @@
 #include "printf_text.h"
 #include "samplemap/io/number_text.h"
 #include "samplemap/io/output_files.h"
+#include "samplemap/output/line_chart.h"
 
 namespace rawlog_reducer {
 namespace {
@@ -76,6 +77,11 @@ void run_experiment_command(const ExperimentFlags& flags) {
                              "'");
     }
     if (flags.plan.resolutions.size() < 2) throw UsageError("--resolutions: give at least two");
+    // Fig. 5.15 draws the two sample-map lines, and a grid level and a map per resolution.
+    if (2 + 2 * flags.plan.resolutions.size() > samplemap::kMaxChartSeries)
+        throw UsageError("--resolutions: at most " +
+                         std::to_string((samplemap::kMaxChartSeries - 2) / 2) +
+                         ", one chart line and one map each");
     const std::filesystem::path dir(flags.out);
     const std::string report_path = (dir / "report.md").string();
     check_outputs(flags.input.path, {report_path});

@@ -52,8 +52,7 @@ void ReportWriter::write_annealing_section() {
                 "LL, nats",
                 {},
                 false,
-                false,
-                samplemap::LegendCorner::BottomRight};
+                false};
         for (const AnnealingRun& a : r.annealing) {
             samplemap::ChartSeries ser;
             ser.label = a.start + format(", p0 = %.0f %%", 100 * a.acceptance);

@@ -61,8 +61,7 @@ void ReportWriter::write_memory_and_sigma_sections() {
                 "LL, nats",
                 {},
                 true,
-                false,
-                samplemap::LegendCorner::BottomRight};
+                false};
         samplemap::ChartSeries a{"gbs", {}, {}, {}}, b{"fps", {}, {}, {}};
         for (std::size_t i = 0; i < r.sweep_sigmas.size(); ++i) {
             a.points.emplace_back(r.sweep_sigmas[i], r.sigma_ll[i][0]);

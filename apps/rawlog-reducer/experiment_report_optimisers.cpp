@@ -76,8 +76,7 @@ void ReportWriter::write_optimiser_section() {
                 per_reducer(
                     r, [&](const Start& st) { return st.kmeans.after - r.start(0, st.size).ll; }),
                 true,
-                false,
-                samplemap::LegendCorner::TopRight};
+                false};
         figure(c);
         Chart c8{"fig-5.8-kmeans-ic.png",
                  "Fig. 5.8: ic starts and their k-means results",
@@ -85,8 +84,7 @@ void ReportWriter::write_optimiser_section() {
                  "LL, nats",
                  {},
                  true,
-                 false,
-                 samplemap::LegendCorner::BottomRight};
+                 false};
         samplemap::ChartSeries a{"ic", {}, {}, {}}, b{"k-means(ic)", {}, {}, {}};
         for (int i = 0; i < sizes; ++i) {
             const Start& st = r.start(1, i);
@@ -99,18 +97,18 @@ void ReportWriter::write_optimiser_section() {
             Chart{"fig-5.9-kmeans-times.png", "Fig. 5.9: k-means execution times", "model size k",
                   "seconds",
                   per_reducer(r, [](const Start& st) { return std::max(st.kmeans.seconds, 1e-4); }),
-                  true, true, samplemap::LegendCorner::TopLeft});
+                  true, true});
         figure(Chart{
             "fig-5.10-fuzzy.png", "Fig. 5.10: LL after fuzzy k-means minus LL of the gbs start",
             "model size k", "LL - LL(gbs start), nats",
             per_reducer(r,
                         [&](const Start& st) { return st.fuzzy.after - r.start(0, st.size).ll; }),
-            true, false, samplemap::LegendCorner::TopRight});
+            true, false});
         figure(
             Chart{"fig-5.11-fuzzy-vs-kmeans.png", "Fig. 5.11: LL(fuzzy) - LL(k-means), same start",
                   "model size k", "nats",
                   per_reducer(r, [](const Start& st) { return st.fuzzy.after - st.kmeans.after; }),
-                  true, false, samplemap::LegendCorner::TopLeft});
+                  true, false});
     }
     md += format(
         "Applied again to their own results (gbs, k = %zu): k-means %llu iterations, gain "

@@ -57,8 +57,7 @@ void ReportWriter::write_reducer_sections() {
                 "LL - LL(gbs), nats",
                 {},
                 true,
-                false,
-                samplemap::LegendCorner::BottomRight};
+                false};
         c.series = per_reducer_at_sizes(
             r, [this](int red, int i) { return r.reducer_ll(red, i) - r.reducer_ll(0, i); });
         figure(c);
@@ -78,8 +77,7 @@ void ReportWriter::write_reducer_sections() {
                 "LL, nats",
                 {},
                 true,
-                false,
-                samplemap::LegendCorner::BottomRight};
+                false};
         for (const auto& [name, runs] :
              {std::pair<const char*, const std::vector<SeededRuns>*>{"ic", &r.sweep_ic},
               {"fps", &r.sweep_fps}}) {
@@ -123,8 +121,7 @@ void ReportWriter::write_reducer_sections() {
                 "seconds",
                 {},
                 true,
-                true,
-                samplemap::LegendCorner::TopLeft};
+                true};
         c.series = per_reducer_at_sizes(
             r, [this](int red, int i) { return std::max(r.reducer_seconds(red, i), 1e-4); });
         figure(c);

@@ -161,7 +161,6 @@ std::string resolution_chart(const std::vector<GridMemory>& grids,
     options.x_label = "grid resolution, m";
     options.y_label = "memory, MB";
     options.log_x = options.log_y = true;
-    options.legend = samplemap::LegendCorner::TopRight;
     if (lo == hi) options.x_range = Eigen::Vector2d(lo / 2, hi * 2);
     return samplemap::line_chart(series, options);
 }
@@ -306,6 +305,11 @@ void run_memory(MemoryFlags& flags) {
 
     std::vector<std::string> outputs;
     if (!flags.out.empty()) {
+        // memory_size draws the two sample-map lines, a level per resolution and a map each.
+        if (2 + flags.resolutions.size() + flags.maps.size() > samplemap::kMaxChartSeries)
+            throw UsageError("--resolutions, --maps: with --out, at most " +
+                             std::to_string(samplemap::kMaxChartSeries - 2) +
+                             " resolutions and maps together, one chart line each");
         const std::filesystem::path dir(flags.out);
         for (const char* name : {"memory.csv", "memory.json", "memory.png", "memory.svg",
                                  "memory_size.png", "memory_size.svg"})

@@ -51,7 +51,6 @@ std::string size_chart(const std::vector<GridMemory>& grids, const std::vector<M
     options.x_label = "k (points in the map)";
     options.y_label = "memory, MB";
     options.log_x = options.log_y = true;
-    options.legend = samplemap::LegendCorner::TopLeft;
     options.x_range = Eigen::Vector2d(1, std::max(2.0, k_max));
     double highest = k_max * samplemap::kDoublePointBytes;
     for (const GridMemory& g : grids)

@@ -1,4 +1,5 @@
 // rawlog-reducer size: how many samples a map should have (thesis Sec. 2.2, Fig. 2.7).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -73,6 +74,11 @@ void run_size(const SizeFlags& flags) {
     if (!flags.csv.empty()) outputs.push_back(flags.csv);
     for (const auto& [format, path] : flags.charts)
         if (!path.empty()) outputs.push_back(path);
+    const bool charted = std::any_of(flags.charts.begin(), flags.charts.end(),
+                                     [](const auto& chart) { return !chart.second.empty(); });
+    if (charted && flags.alphas.size() > samplemap::kMaxChartSeries)
+        throw UsageError("--alpha: a chart draws at most " +
+                         std::to_string(samplemap::kMaxChartSeries) + " alphas, one line each");
     check_outputs(flags.input.path, outputs);
 
     const LoadedInput input = load_input(flags.input, options, flags.progress.printer());

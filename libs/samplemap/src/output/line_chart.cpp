@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include "output/canvas.h"
 
@@ -13,8 +17,15 @@ namespace {
 using namespace output_detail;
 
 constexpr Rgb kInk{30, 30, 30}, kGrid{225, 225, 225}, kWhite{255, 255, 255};
-constexpr Rgb kPalette[] = {{31, 119, 180},  {214, 39, 40},  {44, 160, 44},
-                            {148, 103, 189}, {255, 127, 14}, {23, 190, 207}};
+// Paul Tol's "muted" scheme in his order: told apart with any colour vision, and on white.
+constexpr Rgb kPalette[] = {{204, 102, 119}, {51, 34, 136},   {221, 204, 119},
+                            {17, 119, 51},   {136, 204, 238}, {136, 34, 85},
+                            {68, 170, 153},  {153, 153, 51},  {170, 68, 153}};
+constexpr MarkerShape kShapes[] = {
+    MarkerShape::Circle,       MarkerShape::Square, MarkerShape::TriangleUp, MarkerShape::Diamond,
+    MarkerShape::TriangleDown, MarkerShape::Plus,   MarkerShape::Cross,      MarkerShape::Star};
+// A series with more points shown than this is marked every so often, not at each.
+constexpr std::size_t kMarkEveryPointUpTo = 16;
 // More ticks than this is a range no axis can label (e.g. a span far below its magnitude).
 constexpr int kMaxTicks = 1000;
 
@@ -87,10 +98,79 @@ double round_step(double raw) {
     return 10 * magnitude;
 }
 
+/// Adds to the path a marker of `shape` centred on (x, y), about `r` from its centre to its
+/// rim.
+void add_marker(cairo_t* cr, MarkerShape shape, double x, double y, double r) {
+    using Corners = std::vector<std::pair<double, double>>;  // of a shape of radius 1
+    const double w = 0.36;  // half the width of an arm of the plus and the cross
+    Corners corners;
+    switch (shape) {
+        case MarkerShape::Circle:
+            cairo_new_sub_path(cr);
+            cairo_arc(cr, x, y, 0.9 * r, 0, 2 * M_PI);
+            cairo_close_path(cr);
+            return;
+        case MarkerShape::Square:
+            corners = {{-0.8, -0.8}, {0.8, -0.8}, {0.8, 0.8}, {-0.8, 0.8}};
+            break;
+        case MarkerShape::TriangleUp:  // device y grows downwards
+            corners = {{0, -1}, {0.95, 0.7}, {-0.95, 0.7}};
+            break;
+        case MarkerShape::Diamond:
+            corners = {{0, -1.05}, {0.8, 0}, {0, 1.05}, {-0.8, 0}};
+            break;
+        case MarkerShape::TriangleDown:
+            corners = {{0, 1}, {0.95, -0.7}, {-0.95, -0.7}};
+            break;
+        case MarkerShape::Plus:
+        case MarkerShape::Cross:
+            corners = {{w, -1}, {w, -w}, {1, -w}, {1, w},   {w, w},   {w, 1},
+                       {-w, 1}, {-w, w}, {-1, w}, {-1, -w}, {-w, -w}, {-w, -1}};
+            if (shape == MarkerShape::Cross)  // the plus turned by 45°
+                for (auto& [cx, cy] : corners)
+                    std::tie(cx, cy) = std::pair((cx - cy) * M_SQRT1_2, (cx + cy) * M_SQRT1_2);
+            break;
+        case MarkerShape::Star:
+            for (int i = 0; i < 10; ++i) {
+                const double a = -M_PI / 2 + i * M_PI / 5, rim = i % 2 ? 0.45 : 1.1;
+                corners.emplace_back(rim * std::cos(a), rim * std::sin(a));
+            }
+            break;
+    }
+    cairo_new_sub_path(cr);
+    for (const auto& [cx, cy] : corners)
+        cairo_line_to(cr, x + r * cx, y + r * cy);
+    cairo_close_path(cr);
+}
+
+/// Fills a marker in `colour` with a thin white rim, so that markers on top of one another
+/// and on lines stay apart.
+void draw_marker(cairo_t* cr, const ChartStyle& style, double x, double y, double r, double rim) {
+    add_marker(cr, style.shape, x, y, r);
+    set_colour(cr, style.colour);
+    cairo_fill_preserve(cr);
+    set_colour(cr, kWhite);
+    cairo_set_line_width(cr, rim);
+    cairo_stroke(cr);
+}
+
+/// `text`, cut short with "…" (between whole UTF-8 characters) to at most `width`.
+std::string fit_text(cairo_t* cr, const std::string& text, double width) {
+    if (text_width(cr, text) <= width) return text;
+    std::string cut = text;
+    while (!cut.empty() && text_width(cr, cut + "…") > width)
+        while (!cut.empty()) {  // drops one character: continuation bytes, then the lead byte
+            const unsigned char c = static_cast<unsigned char>(cut.back());
+            cut.pop_back();
+            if ((c & 0xC0) != 0x80) break;
+        }
+    return cut + "…";
+}
+
 }  // namespace
 
-Rgb chart_colour(std::size_t k) {
-    return kPalette[k % (sizeof kPalette / sizeof kPalette[0])];
+ChartStyle chart_style(std::size_t k) {
+    return {kPalette[k % std::size(kPalette)], kShapes[k % std::size(kShapes)]};
 }
 
 std::vector<double> nice_ticks(double lo, double hi, int count) {
@@ -127,6 +207,9 @@ std::vector<double> log_ticks(double lo, double hi) {
 std::string line_chart(const std::vector<ChartSeries>& series, const ChartOptions& o) {
     if (o.width < 200 || o.height < 150 || o.width > 16384 || o.height > 16384)
         throw std::invalid_argument("line chart: from 200 x 150 to 16384 x 16384 in size");
+    if (series.size() > kMaxChartSeries)
+        throw std::invalid_argument("line chart: more than " + std::to_string(kMaxChartSeries) +
+                                    " series");
     const double inf = std::numeric_limits<double>::infinity();
     double x_lo = inf, x_hi = -inf, y_lo = inf, y_hi = -inf;
     for (const ChartSeries& s : series)
@@ -147,21 +230,49 @@ std::string line_chart(const std::vector<ChartSeries>& series, const ChartOption
     cairo_t* cr = canvas.context();
     set_font(cr, f);
 
+    // The legend: per series a stretch of line with its marker, then the label, in columns
+    // beside the plot, or below it when those would take more than 45 % of the width.
+    const double row = 1.4 * f, sample = 2 * f;
+    std::vector<std::string> labels;
+    double label_width = 0;
+    for (const ChartSeries& s : series) {
+        labels.push_back(fit_text(cr, s.label, 0.4 * width - sample - 3 * gap));
+        label_width = std::max(label_width, text_width(cr, labels.back()));
+    }
+    const double entry_w = gap + sample + gap + label_width + gap;
+    const std::size_t n = series.size();
+
     // Layout: the y ticks follow from the height, the left margin from their labels, and the
     // x ticks from the width that is left.
     const double top = pad + (o.title.empty() ? 0.5 * f : 1.2 * f + 2 * gap);
-    const double bottom = tick + gap + f + (o.x_label.empty() ? 0 : 1.5 * gap + f) + pad;
+    const double axis_below = tick + gap + f + (o.x_label.empty() ? 0 : 1.5 * gap + f);
+    double bottom = axis_below + pad;
+    const auto rows_beside = static_cast<std::size_t>(
+        std::max(1.0, std::floor((height - top - bottom - 2 * gap) / row)));
+    std::size_t columns = (n + rows_beside - 1) / rows_beside;
+    const bool beside = static_cast<double>(columns) * entry_w <= 0.45 * width;
+    if (!beside) {
+        columns = static_cast<std::size_t>(std::max(1.0, std::floor((width - 2 * pad) / entry_w)));
+        bottom += gap + static_cast<double>((n + columns - 1) / columns) * row + 2 * gap;
+    }
+    const std::size_t rows = n == 0 ? 0 : (n + columns - 1) / columns;
+    const double legend_w = static_cast<double>(columns) * entry_w,
+                 legend_h = static_cast<double>(rows) * row + 2 * gap;
     const double plot_h = height - top - bottom;
+    if (plot_h < 0.25 * height)
+        throw std::invalid_argument("line chart: the legend of " + std::to_string(n) +
+                                    " series does not fit a chart of this size");
     const std::vector<double> y_ticks =
         y_axis.ticks(std::max(2, static_cast<int>(plot_h / (3.5 * f))));
     double y_label_width = 0;
     for (const double t : y_ticks)
         y_label_width = std::max(y_label_width, text_width(cr, number_label(t)));
     const double left = pad + (o.y_label.empty() ? 0 : f + gap) + y_label_width + gap + tick;
+    const double legend_room = beside && n > 0 ? 1.2 * f + legend_w : 0;
     const std::vector<double> x_ticks =
-        x_axis.ticks(std::max(2, static_cast<int>((width - left - 2 * f) / (7 * f))));
+        x_axis.ticks(std::max(2, static_cast<int>((width - left - legend_room - 2 * f) / (7 * f))));
     const double last_x_label = x_ticks.empty() ? 0 : text_width(cr, number_label(x_ticks.back()));
-    const double right = std::max(1.5 * f, 0.5 * last_x_label + 0.3 * f);
+    const double right = std::max(1.5 * f, 0.5 * last_x_label + 0.3 * f) + legend_room;
     const double plot_w = width - left - right;
     const auto px = [&](double x) { return left + x_axis.at(x) * plot_w; };
     const auto py = [&](double y) { return top + (1 - y_axis.at(y)) * plot_h; };
@@ -202,6 +313,10 @@ std::string line_chart(const std::vector<ChartSeries>& series, const ChartOption
     const auto shows = [&](const Eigen::Vector2d& p) {
         return x_axis.shows(p.x()) && y_axis.shows(p.y());
     };
+    const auto inside = [&](const Eigen::Vector2d& d) {
+        return d.x() >= left - dot && d.x() <= left + plot_w + dot && d.y() >= top - dot &&
+               d.y() <= top + plot_h + dot;
+    };
     cairo_save(cr);
     cairo_rectangle(cr, left, top, plot_w, plot_h);
     cairo_clip(cr);
@@ -212,10 +327,12 @@ std::string line_chart(const std::vector<ChartSeries>& series, const ChartOption
     // kept are dropped, so that a curve of many thousand points stays a small vector file.
     const Eigen::Vector2d box_lo(left - plot_w, top - plot_h),
         box_hi(left + 2 * plot_w, top + 2 * plot_h);
-    for (std::size_t k = 0; k < series.size(); ++k) {
+    std::vector<std::vector<Eigen::Vector2d>> marked(n);  // device positions of style markers
+    for (std::size_t k = 0; k < n; ++k) {
         // The last point kept, and the end of the path drawn so far.
         Eigen::Vector2d previous(0, 0), pen(0, 0);
         bool has_previous = false, has_pen = false;
+        std::vector<Eigen::Vector2d> in_plot;
         const auto& points = series[k].points;
         for (std::size_t i = 0; i < points.size(); ++i) {
             if (!shows(points[i])) {
@@ -223,6 +340,7 @@ std::string line_chart(const std::vector<ChartSeries>& series, const ChartOption
                 continue;
             }
             const Eigen::Vector2d here(px(points[i].x()), py(points[i].y()));
+            if (inside(here)) in_plot.push_back(here);
             const bool last_of_run = i + 1 == points.size() || !shows(points[i + 1]);
             if (!has_previous) {
                 previous = here, has_previous = true;
@@ -236,26 +354,42 @@ std::string line_chart(const std::vector<ChartSeries>& series, const ChartOption
             cairo_line_to(cr, b.x(), b.y());
             pen = b, has_pen = true;
         }
-        set_colour(cr, chart_colour(k));
+        set_colour(cr, chart_style(k).colour);
         cairo_set_line_width(cr, line);
         cairo_stroke(cr);
+        // Every point, or when they are many, one every tenth of the plot's width along the
+        // line, each series starting elsewhere so that lines on top of one another show all.
+        if (in_plot.size() <= kMarkEveryPointUpTo) {
+            marked[k] = in_plot;
+            continue;
+        }
+        const double spacing = plot_w / 10;
+        double next = spacing * (static_cast<double>(k % std::size(kShapes)) + 0.5) /
+                      static_cast<double>(std::size(kShapes)),
+               along = 0;
+        for (std::size_t i = 0; i < in_plot.size(); ++i) {
+            if (i > 0) along += (in_plot[i] - in_plot[i - 1]).norm();
+            if (along >= next) {
+                marked[k].push_back(in_plot[i]);
+                next = along + spacing;
+            }
+        }
     }
+    for (std::size_t k = 0; k < n; ++k)
+        for (const Eigen::Vector2d& m : marked[k])
+            draw_marker(cr, chart_style(k), m.x(), m.y(), dot, thin);
     struct MarkerLabel {
         std::string text;
         double x, y;
     };
     std::vector<MarkerLabel> marker_labels;
-    for (std::size_t k = 0; k < series.size(); ++k) {
+    const double big = 1.6 * dot;
+    for (std::size_t k = 0; k < n; ++k) {
         const auto& marker = series[k].marker;
         if (!marker || !shows(*marker)) continue;
         const double mx = px(marker->x()), my = py(marker->y());
         if (mx < left || mx > left + plot_w || my < top || my > top + plot_h) continue;
-        cairo_arc(cr, mx, my, dot, 0, 2 * M_PI);
-        set_colour(cr, chart_colour(k));
-        cairo_fill_preserve(cr);
-        set_colour(cr, kWhite);
-        cairo_set_line_width(cr, thin);
-        cairo_stroke(cr);
+        draw_marker(cr, chart_style(k), mx, my, big, thin);
         if (!series[k].marker_label.empty())
             marker_labels.push_back({series[k].marker_label, mx, my});
     }
@@ -263,9 +397,9 @@ std::string line_chart(const std::vector<ChartSeries>& series, const ChartOption
     // Below right of the marker, or above right where that would leave the plot.
     // On a light box, so that the curves crossing them do not hide them.
     for (const MarkerLabel& m : marker_labels) {
-        const double h = digit_height(cr), x = m.x + 1.6 * dot;
-        const bool below = m.y + 1.6 * dot + h < top + plot_h - gap;
-        const double baseline = below ? m.y + 1.6 * dot + h : m.y - 1.6 * dot;
+        const double h = digit_height(cr), x = m.x + 1.2 * big;
+        const bool below = m.y + 1.2 * big + h < top + plot_h - gap;
+        const double baseline = below ? m.y + 1.2 * big + h : m.y - 1.2 * big;
         cairo_rectangle(cr, x - 0.2 * f, baseline - h - 0.2 * f, text_width(cr, m.text) + 0.4 * f,
                         h + 0.4 * f);
         set_colour(cr, kWhite, 0.8);
@@ -274,36 +408,28 @@ std::string line_chart(const std::vector<ChartSeries>& series, const ChartOption
         draw_text(cr, m.text, x, baseline, 0, 0);
     }
 
-    if (series.empty()) return canvas.finish();
-    double label_width = 0;
-    for (const ChartSeries& s : series)
-        label_width = std::max(label_width, text_width(cr, s.label));
-    const double row = 1.5 * f, sample = 2 * f, inset = 0.6 * f;
-    const double box_w = 2 * gap + sample + gap + label_width,
-                 box_h = 2 * gap + static_cast<double>(series.size()) * row;
-    const bool at_left = o.legend == LegendCorner::TopLeft || o.legend == LegendCorner::BottomLeft;
-    const bool at_top = o.legend == LegendCorner::TopLeft || o.legend == LegendCorner::TopRight;
-    const double bx = at_left ? left + inset : left + plot_w - inset - box_w;
-    const double by = at_top ? top + inset : top + plot_h - inset - box_h;
-    cairo_rectangle(cr, bx, by, box_w, box_h);
-    set_colour(cr, kWhite, 0.9);
-    cairo_fill_preserve(cr);
+    if (n == 0) return canvas.finish();
+    const double bx = beside ? left + plot_w + right - legend_w - pad / 2
+                             : std::max(pad, left + (plot_w - legend_w) / 2);
+    const double by = beside ? top : top + plot_h + axis_below + gap;
+    cairo_rectangle(cr, bx, by, legend_w, legend_h);
     set_colour(cr, kGrid);
     cairo_set_line_width(cr, thin);
     cairo_stroke(cr);
-    for (std::size_t k = 0; k < series.size(); ++k) {
-        const double cy = by + gap + (static_cast<double>(k) + 0.5) * row;
-        set_colour(cr, chart_colour(k));
-        cairo_set_line_width(cr, line);
-        cairo_move_to(cr, bx + gap, cy);
-        cairo_line_to(cr, bx + gap + sample, cy);
-        cairo_stroke(cr);
-        if (series[k].marker) {
-            cairo_arc(cr, bx + gap + sample / 2, cy, dot, 0, 2 * M_PI);
-            cairo_fill(cr);
+    for (std::size_t k = 0; k < n; ++k) {
+        const double x = bx + static_cast<double>(k / rows) * entry_w + gap;
+        const double cy = by + gap + (static_cast<double>(k % rows) + 0.5) * row;
+        const ChartStyle style = chart_style(k);
+        if (series[k].points.size() >= 2) {
+            set_colour(cr, style.colour);
+            cairo_set_line_width(cr, line);
+            cairo_move_to(cr, x, cy);
+            cairo_line_to(cr, x + sample, cy);
+            cairo_stroke(cr);
         }
+        draw_marker(cr, style, x + sample / 2, cy, series[k].points.size() >= 2 ? dot : big, thin);
         set_colour(cr, kInk);
-        draw_text(cr, series[k].label, bx + 2 * gap + sample, cy, 0, 0.5);
+        draw_text(cr, labels[k], x + sample + gap, cy, 0, 0.5);
     }
     return canvas.finish();
 }
