@@ -1,6 +1,7 @@
 // Map pictures and line charts, read back as a viewer would: PNG pixels, SVG elements, PDF.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -237,10 +238,10 @@ TEST(LineChart, DrawsEachSeriesInItsColourAndClipsToTheRanges) {
     const Pixels both = decode_png(samplemap::line_chart({rising, flat}, options));
     EXPECT_EQ(both.width, 400);
     EXPECT_EQ(both.height, 300);
-    // Antialiased strokes 1.5 px wide: few pixels are exactly the colour, most are close (and
-    // no grey is that close to these colours).
-    const int first = count_near(both, samplemap::chart_style(0).colour, 70);
-    const int second = count_near(both, samplemap::chart_style(1).colour, 70);
+    // Antialiased strokes 1.5 px wide: few pixels are exactly the colour, many are close (and
+    // no grey of the text is within 40 of any colour of the palette).
+    const int first = count_near(both, samplemap::chart_style(0).colour, 40);
+    const int second = count_near(both, samplemap::chart_style(1).colour, 40);
     EXPECT_GT(first, 200);  // a diagonal across the plot, its marker and its legend stroke
     EXPECT_GT(second, 200);
     EXPECT_EQ(count_near(both, samplemap::chart_style(2).colour, 40), 0);  // no third series
@@ -248,21 +249,26 @@ TEST(LineChart, DrawsEachSeriesInItsColourAndClipsToTheRanges) {
     // Shown only up to y = 2, the flat line at 3 is clipped away: only its legend stroke stays.
     options.y_range = Eigen::Vector2d(0, 2);
     const Pixels clipped = decode_png(samplemap::line_chart({rising, flat}, options));
-    EXPECT_LT(count_near(clipped, samplemap::chart_style(1).colour, 70), second / 3);
-    EXPECT_GT(count_near(clipped, samplemap::chart_style(1).colour, 70), 0);
+    EXPECT_LT(count_near(clipped, samplemap::chart_style(1).colour, 40), second / 3);
+    EXPECT_GT(count_near(clipped, samplemap::chart_style(1).colour, 40), 0);
 }
 
 TEST(LineChart, EverySeriesHasAStyleOfItsOwn) {
     using samplemap::chart_style;
     for (std::size_t a = 0; a < samplemap::kMaxChartSeries; ++a) {
-        // Told apart from the ink, the grid and the paper.
-        for (const Rgb other : {Rgb{30, 30, 30}, Rgb{225, 225, 225}, kWhite})
-            EXPECT_FALSE(near(chart_style(a).colour, other, 30)) << a;
+        // Told apart from every grey: the ink, its antialiased edges, the grid, the paper.
+        for (int g = 0; g < 256; ++g) {
+            const auto v = static_cast<std::uint8_t>(g);
+            EXPECT_FALSE(near(chart_style(a).colour, Rgb{v, v, v}, 40)) << a << " " << g;
+        }
         for (std::size_t b = 0; b < a; ++b) {
             const bool same_colour = chart_style(a).colour == chart_style(b).colour;
             const bool same_shape = chart_style(a).shape == chart_style(b).shape;
             EXPECT_FALSE(same_colour && same_shape) << a << " " << b;
-            if (a < 8) EXPECT_TRUE(!same_colour && !same_shape) << a << " " << b;
+            if (a < 8) {
+                EXPECT_FALSE(same_colour) << a << " " << b;
+                EXPECT_FALSE(same_shape) << a << " " << b;
+            }
         }
     }
     // More series than styles is refused, loudly.
@@ -321,6 +327,16 @@ std::vector<std::pair<long, long>> outline(const SvgPath& path) {
     return out;
 }
 
+/// Whether two outlines are one shape: as many points, each within rounding of the other.
+bool same_outline(const std::vector<std::pair<long, long>>& a,
+                  const std::vector<std::pair<long, long>>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (std::abs(a[i].first - b[i].first) > 1 || std::abs(a[i].second - b[i].second) > 1)
+            return false;
+    return true;
+}
+
 // The charts as a reader sees them: every series in a colour and marker shape of its own, and
 // the legend outside the plot, for a few series and for the most a chart draws, with long
 // labels, at the smallest size the app draws charts in.
@@ -345,40 +361,49 @@ TEST(LineChart, SvgShowsEachSeriesInItsStyleAndTheLegendOutsideThePlot) {
         ASSERT_TRUE(frames) << count;
         const Box plot = frames->plot, legend = frames->legend;
         EXPECT_FALSE(plot.meets(legend)) << count;
-        EXPECT_GT(legend.x0, plot.x1) << count;  // beside the plot, at this size
+        EXPECT_TRUE(legend.x0 > plot.x1 || legend.y0 > plot.y1) << count;  // beside or below
         EXPECT_LE(legend.x1, options.width);
         EXPECT_LE(legend.y1, options.height);
 
-        // Each series' markers: filled in its colour, one shape for all of them, in the plot
-        // and in the legend; the first eight shapes all differ.
-        std::vector<std::vector<std::pair<long, long>>> shapes;
+        // Each style's markers, found by their colour: one outline per series of that colour,
+        // in the plot and once in the legend; the first eight outlines all differ.
+        std::vector<std::vector<std::pair<long, long>>> first_shapes;
         for (std::size_t k = 0; k < count; ++k) {
             const samplemap::ChartStyle style = samplemap::chart_style(k);
-            int in_plot = 0, in_legend = 0;
-            std::optional<std::vector<std::pair<long, long>>> shape;
+            std::size_t same_colour = 0;
+            for (std::size_t j = 0; j < count; ++j)
+                same_colour += samplemap::chart_style(j).colour == style.colour;
+            std::size_t in_plot = 0, in_legend = 0;
+            std::vector<std::vector<std::pair<long, long>>> outlines;
             for (const SvgPath& p : svg.paths) {
                 const auto fill = colour_of(p.fill);
                 if (!fill || *fill != style.colour) continue;
                 const Box b = box_of(p.points);
                 in_plot += b.meets(plot), in_legend += b.meets(legend);
-                if (!shape) shape = outline(p);
-                EXPECT_EQ(outline(p), *shape) << "series " << k;
+                const auto here = outline(p);
+                if (std::none_of(outlines.begin(), outlines.end(),
+                                 [&](const auto& o) { return same_outline(o, here); }))
+                    outlines.push_back(here);
             }
-            EXPECT_GE(in_plot, 5) << "series " << k;
-            EXPECT_EQ(in_legend, 1) << "series " << k;
-            ASSERT_TRUE(shape);
-            if (k < 8) {
-                for (const auto& other : shapes)
-                    EXPECT_NE(*shape, other) << "series " << k;
-                shapes.push_back(*shape);
+            EXPECT_GE(in_plot, 5 * same_colour) << "series " << k;
+            EXPECT_EQ(in_legend, same_colour) << "series " << k;
+            EXPECT_EQ(outlines.size(), same_colour) << "series " << k;
+            if (k < 8 && count <= 9) {  // each colour one series' own
+                for (const auto& other : first_shapes)
+                    EXPECT_FALSE(same_outline(outlines.front(), other)) << "series " << k;
+                first_shapes.push_back(outlines.front());
             }
+        }
+        if (count == 8) {
+            EXPECT_EQ(first_shapes.size(), 8u);
         }
     }
 }
 
+// Two columns of long labels beside a 400-wide plot would leave it too narrow.
 TEST(LineChart, ALegendTooWideBesideThePlotGoesBelowIt) {
     std::vector<ChartSeries> series;
-    for (std::size_t k = 0; k < 9; ++k)
+    for (std::size_t k = 0; k < samplemap::kMaxChartSeries; ++k)
         series.push_back({"a label long enough to fill much of the chart " + std::to_string(k),
                           {{0, 0}, {1, static_cast<double>(k)}},
                           std::nullopt,
