@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <new>
 #include <utility>
 
 #include "samplemap/geometry/projection.h"
@@ -148,7 +149,18 @@ void InputFlags::add_to(CLI::App& command) {
 }
 
 std::string InputFlags::read() const {
-    return samplemap::read_input_file(path, static_cast<std::size_t>(max_input_mb * (1 << 20)));
+    return read(path);
+}
+
+std::string InputFlags::read(const std::string& file) const {
+    try {
+        return samplemap::read_input_file(file, static_cast<std::size_t>(max_input_mb * (1 << 20)));
+    } catch (const std::bad_alloc&) {
+        // The file is at fault: within the limit, yet more than this machine can hold.
+        throw samplemap::InputError::at(
+            file, "too large to hold in this machine's memory; --max-input-mb (" +
+                      samplemap::round_trip_decimal(max_input_mb) + ") bounds what is read");
+    }
 }
 
 LoadedInput load_input(const InputFlags& input, const samplemap::LearningOptions& options,
@@ -215,12 +227,16 @@ void check_outputs(const std::string& input, const std::vector<std::string>& out
     }
 }
 
-bool show_progress(bool quiet) {
+void ProgressFlags::add_to(CLI::App& command) {
+    command.add_flag("--quiet", quiet, "no progress on stderr (warnings and results stay)");
+}
+
+bool ProgressFlags::shown() const {
     return !quiet && isatty(STDERR_FILENO);
 }
 
-samplemap::ProgressCallback progress_printer(bool quiet) {
-    if (!show_progress(quiet)) return {};
+samplemap::ProgressCallback ProgressFlags::printer() const {
+    if (!shown()) return {};
     return [](const samplemap::ProgressUpdate& update) {
         if (update.finished)
             std::fputc('\n', stderr);

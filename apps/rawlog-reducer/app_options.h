@@ -76,8 +76,11 @@ struct InputFlags {
     double max_input_mb = 2048;
     /// Adds INPUT, --accept-odometry, --align, --fix-aperture and --max-input-mb to `command`.
     void add_to(CLI::App& command);
-    /// The input's bytes, gunzipped, read once (so a pipe works); InputError when unreadable.
+    /// The input's bytes, gunzipped, read once (so a pipe works); InputError when unreadable,
+    /// larger than --max-input-mb, or too large for the memory there is.
     std::string read() const;
+    /// The same for any other file the command reads, such as a map.
+    std::string read(const std::string& file) const;
 };
 
 struct LoadedInput {
@@ -112,10 +115,15 @@ bool same_file(const std::string& a, const std::string& b);
 /// Refuses (UsageError) outputs that would overwrite the input or each other.
 void check_outputs(const std::string& input, const std::vector<std::string>& outputs);
 
-/// Whether progress goes to stderr: when it is a terminal and `quiet` is off.
-bool show_progress(bool quiet);
-
-/// A progress line on stderr, rewritten in place, when show_progress(quiet); else empty.
-samplemap::ProgressCallback progress_printer(bool quiet);
+/// --quiet, which every command has: it silences progress on stderr and nothing else.
+struct ProgressFlags {
+    bool quiet = false;
+    /// Adds --quiet to `command`.
+    void add_to(CLI::App& command);
+    /// Whether progress goes to stderr: when it is a terminal and --quiet is off.
+    bool shown() const;
+    /// A progress line on stderr, rewritten in place, when shown(); else empty.
+    samplemap::ProgressCallback printer() const;
+};
 
 }  // namespace rawlog_reducer

@@ -9,7 +9,6 @@
 #include "samplemap/evaluation/squared_error.h"
 #include "samplemap/geometry/bounding_box.h"
 #include "samplemap/geometry/point_grid.h"
-#include "samplemap/io/file_reader.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/io/point_file_reader.h"
 #include "samplemap/learning/stage_options.h"
@@ -40,6 +39,7 @@ struct EvaluateFlags {
     std::vector<double> sigmas;
     std::vector<double> alphas = {50, 100, 200};
     bool json = false;
+    ProgressFlags progress;
 };
 
 struct LoadedMap {
@@ -49,9 +49,9 @@ struct LoadedMap {
     double sigma = samplemap::LearningOptions{}.sigma;
 };
 
-LoadedMap load_map(const std::string& path, const LoadedInput& input) {
+LoadedMap load_map(const std::string& path, const InputFlags& flags, const LoadedInput& input) {
     LoadedMap map;
-    const std::string bytes = samplemap::read_input_file(path);
+    const std::string bytes = flags.read(path);
     if (samplemap::mrpt_adapter::CSampleBasedMap::isSampleMapData(bytes)) {
         samplemap::mrpt_adapter::CSampleBasedMap sample_map;
         sample_map.loadFromData(bytes, path);
@@ -80,8 +80,8 @@ std::size_t real_samples(const std::vector<Eigen::Vector2d>& map,
 
 void run_evaluate(const EvaluateFlags& flags) {
     const samplemap::LearningOptions options = flags.learning.options();
-    const LoadedInput input = load_input(flags.input, options);
-    const LoadedMap map = load_map(flags.map, input);
+    const LoadedInput input = load_input(flags.input, options, flags.progress.printer());
+    const LoadedMap map = load_map(flags.map, flags.input, input);
     const std::vector<double> sigmas = flags.sigmas.empty() ? std::vector{map.sigma} : flags.sigmas;
     const std::vector<Eigen::Vector2d>& data = input.samples.points;
     const std::size_t n = data.size(), k = map.points.size();
@@ -145,6 +145,7 @@ void add_evaluate_command(CLI::App& app) {
     add_reals(*command, "--alpha", flags->alphas, 1e-6, 1e9,
               "scaling factors of E in BIC_E, 1/m^2");
     command->add_flag("--json", flags->json, "print one JSON object instead of text");
+    flags->progress.add_to(*command);
     command->callback([flags] { run_evaluate(*flags); });
 }
 

@@ -14,6 +14,7 @@
 #include "printf_text.h"
 #include "samplemap/io/number_text.h"
 #include "samplemap/io/output_files.h"
+#include "samplemap/output/line_chart.h"
 
 namespace rawlog_reducer {
 namespace {
@@ -46,7 +47,7 @@ struct ExperimentFlags {
     std::string out;
     std::string thesis;
     ExperimentPlan plan;
-    bool quiet = false;
+    ProgressFlags progress;
 };
 
 std::string command_text(const ExperimentFlags& flags, const samplemap::LearningOptions& o) {
@@ -89,11 +90,16 @@ void run_experiment_command(const ExperimentFlags& flags) {
                              "'");
     }
     if (flags.plan.resolutions.size() < 2) throw UsageError("--resolutions: give at least two");
+    // Fig. 5.15 draws the two sample-map lines, and a grid level and a map per resolution.
+    if (2 + 2 * flags.plan.resolutions.size() > samplemap::kMaxChartSeries)
+        throw UsageError("--resolutions: at most " +
+                         std::to_string((samplemap::kMaxChartSeries - 2) / 2) +
+                         ", one chart line and one map each");
     const std::filesystem::path dir(flags.out);
     const std::string report_path = (dir / "report.md").string();
     check_outputs(flags.input.path, {report_path});
 
-    const LoadedInput input = load_input(flags.input, options);
+    const LoadedInput input = load_input(flags.input, options, flags.progress.printer());
     if (flags.plan.sa_size < 2 || flags.plan.sa_size > input.samples.size() / 2)
         throw UsageError(
             format("--sa-size: must lie from 2 to half the %zu samples", input.samples.size()));
@@ -101,7 +107,7 @@ void run_experiment_command(const ExperimentFlags& flags) {
     s.log = &input.log;
     s.samples = &input.samples;
     s.options = options;
-    s.progress = !flags.quiet;
+    s.progress = !flags.progress.quiet;
     Results results = run_experiment(s, flags.plan);
     for (std::size_t i = 1; i < results.sizes.size(); ++i)
         if (results.sizes[i] <= results.sizes[i - 1])
@@ -121,9 +127,8 @@ void run_experiment_command(const ExperimentFlags& flags) {
         outputs.push_back(f.first);
     check_outputs(flags.input.path, outputs);
     samplemap::write_files_atomically(files);
-    if (!flags.quiet)
-        std::printf("wrote %s and %zu charts in %.0f s\n", report_path.c_str(), report.pngs.size(),
-                    seconds_since(start));
+    std::printf("wrote %s and %zu charts in %.0f s\n", report_path.c_str(), report.pngs.size(),
+                seconds_since(start));
 }
 
 }  // namespace
@@ -152,7 +157,7 @@ void add_experiment_command(CLI::App& app) {
         ->add_option("--sa-size", flags->plan.sa_size,
                      "size of the fps model annealing starts from (default 4500)")
         ->check(CLI::Range(std::size_t{2}, std::size_t{1} << 32));
-    command->add_flag("--quiet", flags->quiet, "no progress on stderr");
+    flags->progress.add_to(*command);
     command->callback([flags] { run_experiment_command(*flags); });
 }
 

@@ -50,7 +50,7 @@ struct MemoryFlags {
     std::vector<std::string> maps;
     std::string out;
     bool json = false;
-    bool quiet = false;
+    ProgressFlags progress;
 };
 
 /// One memory figure of every grid, by resolution: a line of the charts and a crossover.
@@ -91,9 +91,9 @@ samplemap::BoundingBox reach_box(const samplemap::ScanLog& log, samplemap::Bound
     return box;
 }
 
-MapMemory measure_map(const std::string& path, const LoadedInput& input) {
+MapMemory measure_map(const std::string& path, const InputFlags& flags, const LoadedInput& input) {
     samplemap::mrpt_adapter::CSampleBasedMap map;
-    map.loadFromFile(path);
+    map.loadFromData(flags.read(path), path);
     warn_if_other_data(path, map.input().name, map.input().samples, input.log.source,
                        input.samples.size());
     if (map.points().empty()) throw samplemap::InputError::at(path, "the map has no points");
@@ -161,7 +161,6 @@ std::string resolution_chart(const std::vector<GridMemory>& grids,
     options.x_label = "grid resolution, m";
     options.y_label = "memory, MB";
     options.log_x = options.log_y = true;
-    options.legend = samplemap::LegendCorner::TopRight;
     if (lo == hi) options.x_range = Eigen::Vector2d(lo / 2, hi * 2);
     return samplemap::line_chart(series, options);
 }
@@ -306,6 +305,11 @@ void run_memory(MemoryFlags& flags) {
 
     std::vector<std::string> outputs;
     if (!flags.out.empty()) {
+        // memory_size draws the two sample-map lines, a level per resolution and a map each.
+        if (2 + flags.resolutions.size() + flags.maps.size() > samplemap::kMaxChartSeries)
+            throw UsageError("--resolutions, --maps: with --out, at most " +
+                             std::to_string(samplemap::kMaxChartSeries - 2) +
+                             " resolutions and maps together, one chart line each");
         const std::filesystem::path dir(flags.out);
         for (const char* name : {"memory.csv", "memory.json", "memory.png", "memory.svg",
                                  "memory_size.png", "memory_size.svg"})
@@ -316,7 +320,8 @@ void run_memory(MemoryFlags& flags) {
     for (const std::string& map : flags.maps)
         check_outputs(map, outputs);
 
-    const LoadedInput input = load_input(flags.input, options);
+    const samplemap::ProgressCallback progress = flags.progress.printer();
+    const LoadedInput input = load_input(flags.input, options, progress);
     const samplemap::BoundingBox box = samplemap::bounding_box(input.samples.points);
     const samplemap::BoundingBox reach = reach_box(input.log, box, options.max_range);
     std::vector<GridMemory> grids(flags.resolutions.size());
@@ -336,17 +341,17 @@ void run_memory(MemoryFlags& flags) {
     }
     std::vector<MapMemory> maps;
     for (const std::string& path : flags.maps)
-        maps.push_back(measure_map(path, input));
+        maps.push_back(measure_map(path, flags.input, input));
 
-    const bool progress = show_progress(flags.quiet);
     for (std::size_t r = 0; r < grids.size(); ++r) {
         GridMemory& g = grids[r];
         if (progress)
-            std::fprintf(stderr, "\rmemory: grids at %g m (%zu of %zu)\033[K", g.resolution, r + 1,
-                         grids.size());
+            progress({"memory", "grids at " + samplemap::round_trip_decimal(g.resolution) + " m (" +
+                                    std::to_string(r + 1) + " of " + std::to_string(grids.size()) +
+                                    ")"});
         measure_grids(input.log, box, options.max_range, g);
     }
-    if (progress) std::fputc('\n', stderr);
+    if (progress) progress({"memory", "", true});
 
     const double seconds = seconds_since(start);
     const Json report =
@@ -391,7 +396,7 @@ void add_memory_command(CLI::App& app) {
     command->add_option("--out", flags->out, "write the CSV, JSON and chart files into DIR")
         ->type_name("DIR");
     command->add_flag("--json", flags->json, "print one JSON object instead of text");
-    command->add_flag("--quiet", flags->quiet, "no progress on stderr");
+    flags->progress.add_to(*command);
     command->callback([flags] { run_memory(*flags); });
 }
 

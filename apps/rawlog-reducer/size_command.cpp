@@ -1,4 +1,5 @@
 // rawlog-reducer size: how many samples a map should have (thesis Sec. 2.2, Fig. 2.7).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -31,6 +32,7 @@ struct SizeFlags {
     std::string csv;
     std::map<samplemap::FigureFormat, std::string> charts;  // format -> file
     bool json = false;
+    ProgressFlags progress;
 };
 
 /// Fig. 2.7: BIC_E(k) per alpha, shown from k = 1 to four times the largest k* and from just
@@ -72,9 +74,14 @@ void run_size(const SizeFlags& flags) {
     if (!flags.csv.empty()) outputs.push_back(flags.csv);
     for (const auto& [format, path] : flags.charts)
         if (!path.empty()) outputs.push_back(path);
+    const bool charted = std::any_of(flags.charts.begin(), flags.charts.end(),
+                                     [](const auto& chart) { return !chart.second.empty(); });
+    if (charted && flags.alphas.size() > samplemap::kMaxChartSeries)
+        throw UsageError("--alpha: a chart draws at most " +
+                         std::to_string(samplemap::kMaxChartSeries) + " alphas, one line each");
     check_outputs(flags.input.path, outputs);
 
-    const LoadedInput input = load_input(flags.input, options);
+    const LoadedInput input = load_input(flags.input, options, flags.progress.printer());
     const std::size_t n = input.samples.size();
     const auto max_size = samplemap::parse_map_size(flags.max_size, n);
     if (!max_size)
@@ -159,6 +166,7 @@ void add_size_command(CLI::App& app) {
                          "draw BIC_E(k) for each alpha, k* marked (as Fig. 2.7), around the minima")
             ->type_name("FILE");
     command->add_flag("--json", flags->json, "print a JSON summary instead of text");
+    flags->progress.add_to(*command);
     command->callback([flags] { run_size(*flags); });
 }
 

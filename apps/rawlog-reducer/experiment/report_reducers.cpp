@@ -56,8 +56,7 @@ void ReportWriter::write_reducer_sections() {
                 "LL - LL(gbs), nats",
                 {},
                 true,
-                false,
-                samplemap::LegendCorner::BottomRight};
+                false};
         const ReducerResults& gbs = r.reducer(ReduceMethod::GridSampling);
         c.series = per_reducer_at_sizes(r, [&](const ReducerResults& red, std::size_t i) {
             return red.log_likelihood(i) - gbs.log_likelihood(i);
@@ -87,8 +86,7 @@ void ReportWriter::write_reducer_sections() {
                 "LL, nats",
                 {},
                 true,
-                false,
-                samplemap::LegendCorner::BottomRight};
+                false};
         for (const ReducerResults& swept : r.sweep) {
             const std::string name = samplemap::reduce_method_name(swept.reducer);
             samplemap::ChartSeries m{name + " mean", {}, {}, {}},
@@ -132,8 +130,7 @@ void ReportWriter::write_reducer_sections() {
                 "seconds",
                 {},
                 true,
-                true,
-                samplemap::LegendCorner::TopLeft};
+                true};
         c.series = per_reducer_at_sizes(r, [](const ReducerResults& red, std::size_t i) {
             return std::max(red.seconds(i), 1e-4);
         });
