@@ -4,7 +4,8 @@ find_package(benchmark REQUIRED)
 
 function(samplemap_benchmark name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE samplemap::samplemap benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE samplemap::samplemap samplemap_internal_headers
+                        benchmark::benchmark)
   samplemap_warnings(${name})
 endfunction()
 
@@ -21,17 +22,17 @@ target_link_libraries(reducers_bench PRIVATE ${OCTOMAP_LIBRARIES})
 
 # The raw points the peers read, and PCL's down-samplers (bench/peers installs libpcl-dev).
 add_executable(annealing_bench annealing_bench.cpp)
-target_link_libraries(annealing_bench PRIVATE samplemap::samplemap)
+target_link_libraries(annealing_bench PRIVATE samplemap::samplemap samplemap_internal_headers)
 samplemap_warnings(annealing_bench)
 # Every reducer and optimiser at 10⁶ and 10⁷ samples (intel tiled), time and peak memory per step.
 add_executable(scale_bench scale_bench.cpp)
-target_link_libraries(scale_bench PRIVATE samplemap::samplemap)
+target_link_libraries(scale_bench PRIVATE samplemap::samplemap samplemap_internal_headers)
 samplemap_warnings(scale_bench)
 add_executable(thesis_tables thesis_tables.cpp)
 target_link_libraries(thesis_tables PRIVATE samplemap::samplemap)
 samplemap_warnings(thesis_tables)
 add_executable(dump_samples dump_samples.cpp)
-target_link_libraries(dump_samples PRIVATE samplemap::samplemap)
+target_link_libraries(dump_samples PRIVATE samplemap::samplemap samplemap_internal_headers)
 find_package(PCL QUIET COMPONENTS common filters)
 if(PCL_FOUND)
   add_executable(pcl_bench pcl_bench.cpp)
@@ -41,7 +42,7 @@ endif()
 
 # The inputs of bench/localisation_experiment (MRPT's pf-localization on intel).
 add_executable(localisation_data localisation_data.cpp)
-target_link_libraries(localisation_data PRIVATE samplemap::samplemap)
+target_link_libraries(localisation_data PRIVATE samplemap::samplemap samplemap_internal_headers)
 samplemap_warnings(localisation_data)
 add_executable(localisation_model_bytes localisation_model_bytes.cpp)
 target_link_libraries(localisation_model_bytes PRIVATE samplemap::samplemap)

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "optimisers/snapping.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/optimisers/snapping.h"
 #include "samplemap/reducers/reduce.h"
 
 namespace {

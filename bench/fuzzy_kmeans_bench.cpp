@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "bench_data.h"
+#include "optimisers/fuzzy_kmeans.h"
+#include "optimisers/snapping.h"
 #include "samplemap/evaluation/likelihood.h"
-#include "samplemap/optimisers/fuzzy_kmeans.h"
-#include "samplemap/optimisers/snapping.h"
 
 namespace {
 

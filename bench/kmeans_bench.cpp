@@ -4,8 +4,8 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_data.h"
+#include "optimisers/kmeans.h"
 #include "samplemap/evaluation/squared_error.h"
-#include "samplemap/optimisers/kmeans.h"
 
 namespace {
 

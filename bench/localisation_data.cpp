@@ -31,10 +31,10 @@
 //   odometry.txt        "time x y phi": the noisy steps integrated from the true first pose.
 //   summary.txt         "key value" lines: counts, the first pose, the noise model.
 //
-// The odometry noise is the model of samplemap/localisation/odometry_noise.h with --alpha (default
-// 0.05,0.035,0.08, 0.01) and t_min = 5 cm, drawn from std::mt19937_64 seeded with --seed (default
-// 0). The particle filter samples its motion from the Gaussian model stored with each action
-// (filter_motion below), wider than the noise. MRPT's Thrun model cannot be used there:
+// The odometry noise is the model of the library's localisation/odometry_noise.h with --alpha
+// (default 0.05,0.035,0.08, 0.01) and t_min = 5 cm, drawn from std::mt19937_64 seeded with --seed
+// (default 0). The particle filter samples its motion from the Gaussian model stored with each
+// action (filter_motion below), wider than the noise. MRPT's Thrun model cannot be used there:
 // pf-localization's standard proposal draws from its particle set as if the weights were
 // normalised, so every particle gets the set's first sample.
 #include <mrpt/core/bits_math.h>
@@ -53,11 +53,11 @@
 #include <string>
 #include <vector>
 
+#include "localisation/odometry_noise.h"
 #include "localisation_scans.h"
+#include "mrpt/odometry_rawlog.h"
 #include "samplemap/geometry/projection.h"
-#include "samplemap/localisation/odometry_noise.h"
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/mrpt/odometry_rawlog.h"
 #include "samplemap/mrpt/scan_conversion.h"
 
 namespace {

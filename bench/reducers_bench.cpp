@@ -10,12 +10,12 @@
 #include <new>
 
 #include "bench_data.h"
+#include "reducers/farthest_point_sampling.h"
+#include "reducers/grid_sampling.h"
+#include "reducers/incremental_clustering.h"
+#include "reducers/occupancy_grid_sampling.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/reducers/farthest_point_sampling.h"
-#include "samplemap/reducers/grid_sampling.h"
-#include "samplemap/reducers/incremental_clustering.h"
-#include "samplemap/reducers/occupancy_grid_sampling.h"
 
 // Heap accounting for the memory comparison: every operator new in the process (OctoMap's
 // nodes included) goes through here, so a benchmark can report the peak it added.

@@ -28,8 +28,8 @@
 #include <vector>
 
 #include "bench_data.h"
-#include "samplemap/optimisers/fuzzy_kmeans.h"
-#include "samplemap/optimisers/kmeans.h"
+#include "optimisers/fuzzy_kmeans.h"
+#include "optimisers/kmeans.h"
 #include "samplemap/reducers/reduce.h"
 #include "text_lists.h"
 #include "tiled_log.h"

@@ -43,8 +43,8 @@
 
 #include "bench_data.h"
 #include "localisation_scans.h"
+#include "mrpt/odometry_rawlog.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
-#include "samplemap/mrpt/odometry_rawlog.h"
 
 namespace {
 

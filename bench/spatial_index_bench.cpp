@@ -28,8 +28,8 @@
 #include <vector>
 
 #include "bench_data.h"
-#include "samplemap/geometry/bounding_box.h"
-#include "samplemap/geometry/point_grid.h"
+#include "geometry/bounding_box.h"
+#include "geometry/point_grid.h"
 
 namespace {
 

@@ -13,7 +13,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "samplemap/geometry/bounding_box.h"
+#include "geometry/bounding_box.h"
 #include "samplemap/geometry/projection.h"
 
 namespace samplemap::bench {

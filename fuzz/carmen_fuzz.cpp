@@ -3,9 +3,9 @@
 #include <cstdlib>
 
 #include "fuzz_input.h"
+#include "io/scan_checks.h"
 #include "samplemap/io/carmen_reader.h"
 #include "samplemap/io/input_error.h"
-#include "samplemap/io/scan_checks.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string text = samplemap::fuzz::bytes_of(data, size);

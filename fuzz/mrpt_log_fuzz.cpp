@@ -7,8 +7,8 @@
 #include <cstdlib>
 
 #include "fuzz_input.h"
+#include "io/scan_checks.h"
 #include "samplemap/io/input_error.h"
-#include "samplemap/io/scan_checks.h"
 #include "samplemap/mrpt/log_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

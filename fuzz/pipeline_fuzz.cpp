@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "fuzz_input.h"
-#include "samplemap/io/scan_checks.h"
+#include "io/scan_checks.h"
 #include "samplemap/learning/learn.h"
 
 namespace {

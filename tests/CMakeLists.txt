@@ -12,12 +12,11 @@ set(SAMPLEMAP_TEST_DATA_DIR "${default_data_dir}" CACHE PATH "Folder holding car
 
 file(GLOB test_sources CONFIGURE_DEPENDS *_test.cpp)
 add_executable(samplemap_tests ${test_sources})
-target_link_libraries(samplemap_tests PRIVATE samplemap::samplemap samplemap::output ZLIB::ZLIB
-  PkgConfig::CAIRO EXPAT::EXPAT GTest::gtest_main nlohmann_json::nlohmann_json ${OCTOMAP_LIBRARIES}
-  mrpt::slam)
+# With the library's internal headers: the tests check its internals one by one.
+target_link_libraries(samplemap_tests PRIVATE samplemap::samplemap samplemap::output
+  samplemap_internal_headers ZLIB::ZLIB PkgConfig::CAIRO EXPAT::EXPAT GTest::gtest_main
+  nlohmann_json::nlohmann_json ${OCTOMAP_LIBRARIES} mrpt::slam)
 target_include_directories(samplemap_tests SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
-# The library's internal headers, for tests of header-only internals (exp_of_non_positive_test).
-target_include_directories(samplemap_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/samplemap/src)
 target_compile_definitions(samplemap_tests PRIVATE
   SAMPLEMAP_TEST_DATA_DIR="${SAMPLEMAP_TEST_DATA_DIR}"
   RAWLOG_REDUCER_EXE="$<TARGET_FILE:rawlog-reducer>"

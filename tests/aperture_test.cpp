@@ -15,8 +15,8 @@
 #include <sstream>
 
 #include "cli_runner.h"
+#include "io/output_files.h"
 #include "samplemap/io/file_reader.h"
-#include "samplemap/io/output_files.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "test_data.h"
 

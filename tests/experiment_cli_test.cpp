@@ -8,11 +8,11 @@
 #include <sstream>
 
 #include "cli_runner.h"
-#include "samplemap/evaluation/memory.h"
-#include "samplemap/geometry/bounding_box.h"
+#include "evaluation/memory.h"
+#include "geometry/bounding_box.h"
+#include "io/number_text.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/file_reader.h"
-#include "samplemap/io/number_text.h"
 #include "samplemap/learning/learn.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "test_data.h"

@@ -3,9 +3,9 @@
 
 #include <random>
 
+#include "reducers/farthest_point_sampling.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/reducers/farthest_point_sampling.h"
 #include "test_data.h"
 
 namespace {

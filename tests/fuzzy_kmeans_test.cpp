@@ -1,7 +1,7 @@
 // Fuzzy k-means (Alg. 4.2, Eq. 4.20-4.21): hand examples, exact EM on subsets of real logs,
 // EM's monotone log-likelihood, independence of the thread count, and the stopping rule per
 // independent part against Alg. 4.2's global rule and a plain per-part EM.
-#include "samplemap/optimisers/fuzzy_kmeans.h"
+#include "optimisers/fuzzy_kmeans.h"
 
 #include <gtest/gtest.h>
 

@@ -5,9 +5,9 @@
 #include <map>
 #include <random>
 
+#include "reducers/grid_sampling.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/reducers/grid_sampling.h"
 #include "test_data.h"
 
 namespace {

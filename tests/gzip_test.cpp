@@ -1,5 +1,5 @@
 // gzip compression: what the readers inflate again, the same bytes for the same input.
-#include "samplemap/io/gzip.h"
+#include "io/gzip.h"
 
 #include <gtest/gtest.h>
 

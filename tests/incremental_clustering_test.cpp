@@ -3,9 +3,9 @@
 
 #include <random>
 
+#include "reducers/incremental_clustering.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/reducers/incremental_clustering.h"
 #include "test_data.h"
 
 namespace {

@@ -10,8 +10,8 @@
 #include <thread>
 
 #include "cli_runner.h"
+#include "io/gzip.h"
 #include "samplemap/io/file_reader.h"
-#include "samplemap/io/gzip.h"
 #include "samplemap/io/input_error.h"
 #include "test_data.h"
 

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "samplemap/io/log_format.h"
+#include "io/log_format.h"
 
 namespace {
 

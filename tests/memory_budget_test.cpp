@@ -10,14 +10,14 @@
 
 #include "cli_runner.h"
 #include "metric_maps_from_ini.h"
+#include "reducers/grid_sampling.h"
+#include "reducers/incremental_clustering.h"
+#include "reducers/occupancy_grid_sampling.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/learning/learn.h"
 #include "samplemap/localisation/scan_likelihood.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/reducers/grid_sampling.h"
-#include "samplemap/reducers/incremental_clustering.h"
-#include "samplemap/reducers/occupancy_grid_sampling.h"
 #include "test_data.h"
 
 namespace {

@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "cli_runner.h"
-#include "samplemap/geometry/bounding_box.h"
+#include "geometry/bounding_box.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/carmen_reader.h"
 #include "samplemap/mrpt/scan_conversion.h"

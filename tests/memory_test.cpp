@@ -1,6 +1,6 @@
 // The memory figures of Sec. 5.5: grid cell counts and their budget, where a grid's memory
 // falls below a map's, and the bytes the localisation model holds.
-#include "samplemap/evaluation/memory.h"
+#include "evaluation/memory.h"
 
 #include <gtest/gtest.h>
 #include <malloc.h>

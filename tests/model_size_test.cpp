@@ -4,11 +4,11 @@
 
 #include <stdexcept>
 
+#include "optimisers/snapping.h"
 #include "samplemap/evaluation/model_size.h"
 #include "samplemap/evaluation/squared_error.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/optimisers/snapping.h"
 #include "test_data.h"
 
 namespace {

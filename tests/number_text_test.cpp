@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "samplemap/io/number_text.h"
+#include "io/number_text.h"
 
 namespace {
 

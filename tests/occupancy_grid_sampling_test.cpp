@@ -10,10 +10,10 @@
 #include <random>
 #include <set>
 
-#include "samplemap/geometry/ray_casting.h"
+#include "geometry/ray_casting.h"
+#include "reducers/grid_sampling.h"
+#include "reducers/occupancy_grid_sampling.h"
 #include "samplemap/mrpt/scan_conversion.h"
-#include "samplemap/reducers/grid_sampling.h"
-#include "samplemap/reducers/occupancy_grid_sampling.h"
 
 namespace {
 

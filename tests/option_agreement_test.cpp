@@ -43,10 +43,10 @@
 #include <vector>
 
 #include "cli_runner.h"
+#include "io/gzip.h"
 #include "legacy_samplemap_archives.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/file_reader.h"
-#include "samplemap/io/gzip.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/learning/learn.h"
 #include "samplemap/learning/learning_options.h"

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "cli_runner.h"
-#include "samplemap/io/output_files.h"
+#include "io/output_files.h"
 
 namespace {
 

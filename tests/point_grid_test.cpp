@@ -1,7 +1,7 @@
 // PointGrid against brute force: nearest neighbours (with the lowest-index tie rule) and
 // radius queries, on random points, duplicates, lattices full of ties, far queries and grids
 // stretched by outliers.
-#include "samplemap/geometry/point_grid.h"
+#include "geometry/point_grid.h"
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,7 @@
 
 #include "cli_runner.h"
 #include "figure_files.h"
-#include "samplemap/io/output_files.h"
+#include "io/output_files.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 #include "samplemap/output/map_picture.h"
 #include "test_data.h"

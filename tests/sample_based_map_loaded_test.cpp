@@ -11,8 +11,8 @@
 #include <filesystem>
 
 #include "cli_runner.h"
+#include "io/output_files.h"
 #include "metric_maps_from_ini.h"
-#include "samplemap/io/output_files.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "test_data.h"

@@ -17,10 +17,10 @@
 #include <optional>
 
 #include "cli_runner.h"
+#include "io/gzip.h"
 #include "legacy_samplemap_archives.h"
 #include "metric_maps_from_ini.h"
 #include "samplemap/geometry/projection.h"
-#include "samplemap/io/gzip.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "samplemap/reducers/reduce.h"

@@ -12,11 +12,11 @@
 #include <vector>
 
 #include "cli_runner.h"
+#include "mrpt/odometry_rawlog.h"
 #include "samplemap/evaluation/dataset_stats.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/carmen_reader.h"
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/mrpt/odometry_rawlog.h"
 #include "samplemap/mrpt/scan_alignment.h"
 #include "test_data.h"
 

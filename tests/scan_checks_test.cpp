@@ -12,9 +12,9 @@
 #include <string>
 
 #include "cli_runner.h"
+#include "io/scan_checks.h"
 #include "samplemap/io/carmen_reader.h"
 #include "samplemap/io/input_error.h"
-#include "samplemap/io/scan_checks.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "test_data.h"
 

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "samplemap/geometry/bounding_box.h"
+#include "geometry/bounding_box.h"
 #include "samplemap/io/carmen_reader.h"
 #include "test_data.h"
 

@@ -9,11 +9,11 @@
 #include <random>
 #include <set>
 
+#include "optimisers/snapping.h"
 #include "samplemap/evaluation/likelihood.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/carmen_reader.h"
 #include "samplemap/optimisers/simulated_annealing.h"
-#include "samplemap/optimisers/snapping.h"
 #include "samplemap/reducers/reduce.h"
 #include "test_data.h"
 

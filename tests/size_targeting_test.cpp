@@ -4,6 +4,7 @@
 
 #include <set>
 
+#include "reducers/size_targeting.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "samplemap/reducers/reduce.h"
 #include "test_data.h"

@@ -9,10 +9,10 @@
 #include <iostream>
 #include <utility>
 
+#include "io/number_text.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/input_error.h"
-#include "samplemap/io/number_text.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "samplemap/mrpt/scan_alignment.h"
 

@@ -11,9 +11,9 @@
 #include "experiment_measurements.h"
 #include "experiment_report.h"
 #include "experiment_thesis.h"
+#include "io/number_text.h"
+#include "io/output_files.h"
 #include "printf_text.h"
-#include "samplemap/io/number_text.h"
-#include "samplemap/io/output_files.h"
 
 namespace rawlog_reducer {
 namespace {

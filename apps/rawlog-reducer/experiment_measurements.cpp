@@ -7,11 +7,11 @@
 #include <stdexcept>
 #include <utility>
 
+#include "evaluation/memory.h"
 #include "experiment_statistics.h"
 #include "experiment_thesis.h"
 #include "printf_text.h"
 #include "samplemap/evaluation/likelihood.h"
-#include "samplemap/evaluation/memory.h"
 #include "samplemap/reducers/reduce.h"
 
 namespace rawlog_reducer {

@@ -4,8 +4,8 @@
 
 #include "app_options.h"
 #include "commands.h"
+#include "geometry/bounding_box.h"
 #include "samplemap/evaluation/dataset_stats.h"
-#include "samplemap/geometry/bounding_box.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 
 namespace rawlog_reducer {

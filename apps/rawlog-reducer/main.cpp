@@ -9,8 +9,8 @@
 
 #include "app_options.h"
 #include "commands.h"
+#include "io/output_files.h"
 #include "samplemap/io/input_error.h"
-#include "samplemap/io/output_files.h"
 #include "samplemap/learning/learning_options.h"
 
 namespace {

@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "elapsed.h"
-#include "samplemap/io/number_text.h"
+#include "io/number_text.h"
 #include "samplemap/output/line_chart.h"
 
 namespace rawlog_reducer {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "evaluation/memory.h"
 #include "occupancy_grids.h"
-#include "samplemap/evaluation/memory.h"
 #include "samplemap/output/figure.h"
 
 namespace rawlog_reducer {

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "io/gzip.h"
 #include "samplemap/geometry/projection.h"
-#include "samplemap/io/gzip.h"
 #include "samplemap/mrpt/scan_conversion.h"
 
 namespace rawlog_reducer {

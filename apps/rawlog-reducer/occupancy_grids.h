@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "samplemap/geometry/bounding_box.h"
+#include "geometry/bounding_box.h"
 #include "samplemap/types.h"
 
 namespace rawlog_reducer {

@@ -7,13 +7,13 @@
 
 #include "app_options.h"
 #include "commands.h"
+#include "io/number_text.h"
+#include "io/output_files.h"
+#include "reducers/size_targeting.h"
 #include "samplemap/evaluation/model_size.h"
 #include "samplemap/evaluation/squared_error.h"
-#include "samplemap/io/number_text.h"
-#include "samplemap/io/output_files.h"
 #include "samplemap/output/figure.h"
 #include "samplemap/output/line_chart.h"
-#include "samplemap/reducers/size_targeting.h"
 
 namespace rawlog_reducer {
 namespace {

@@ -92,3 +92,8 @@ install(TARGETS samplemap_core samplemap_output samplemap_mrpt EXPORT samplemapT
 # Only the public API: the headers under include/ (src/ keeps the private ones).
 install(DIRECTORY include/samplemap DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   FILES_MATCHING PATTERN "*.h")
+
+# The library's internal headers (src/), for the in-tree app, tests, benchmarks and fuzz
+# targets that test or reuse its internals; never installed or exported.
+add_library(samplemap_internal_headers INTERFACE)
+target_include_directories(samplemap_internal_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <map>
 
-#include "samplemap/geometry/bounding_box.h"
-#include "samplemap/geometry/cell_groups.h"
+#include "geometry/bounding_box.h"
+#include "geometry/cell_groups.h"
 
 namespace samplemap {
 

@@ -1,4 +1,4 @@
-#include "samplemap/evaluation/memory.h"
+#include "evaluation/memory.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -19,7 +19,7 @@
 #include <emmintrin.h>
 #endif
 
-#include "samplemap/geometry/point_grid.h"
+#include "geometry/point_grid.h"
 
 namespace samplemap::detail {
 

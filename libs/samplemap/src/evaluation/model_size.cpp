@@ -4,8 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "reducers/farthest_point_sampling.h"
 #include "samplemap/evaluation/squared_error.h"
-#include "samplemap/reducers/farthest_point_sampling.h"
 
 namespace samplemap {
 

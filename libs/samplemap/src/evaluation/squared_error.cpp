@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "samplemap/geometry/bounding_box.h"
-#include "samplemap/geometry/point_grid.h"
+#include "geometry/bounding_box.h"
+#include "geometry/point_grid.h"
 
 namespace samplemap {
 namespace {

@@ -1,7 +1,7 @@
-#include "samplemap/geometry/cell_groups.h"
+#include "geometry/cell_groups.h"
 
-#include "samplemap/geometry/bounding_box.h"
-#include "samplemap/geometry/cell_bucketing.h"
+#include "geometry/bounding_box.h"
+#include "geometry/cell_bucketing.h"
 
 #include <algorithm>
 #include <limits>

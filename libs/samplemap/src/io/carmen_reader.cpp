@@ -1,7 +1,7 @@
 #include "samplemap/io/carmen_reader.h"
 
-#include "samplemap/io/number_text.h"
-#include "samplemap/io/scan_checks.h"
+#include "io/number_text.h"
+#include "io/scan_checks.h"
 
 #include <algorithm>
 #include <cmath>

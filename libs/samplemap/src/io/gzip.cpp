@@ -1,4 +1,4 @@
-#include "samplemap/io/gzip.h"
+#include "io/gzip.h"
 
 #include <zlib.h>
 

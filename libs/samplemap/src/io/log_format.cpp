@@ -1,4 +1,4 @@
-#include "samplemap/io/log_format.h"
+#include "io/log_format.h"
 
 #include <array>
 #include <cctype>

@@ -1,4 +1,4 @@
-#include "samplemap/io/number_text.h"
+#include "io/number_text.h"
 
 #include <charconv>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "samplemap/io/output_files.h"
+#include "io/output_files.h"
 
 #include <unistd.h>
 

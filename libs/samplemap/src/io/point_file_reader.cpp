@@ -9,9 +9,9 @@
 #include <optional>
 #include <string_view>
 
+#include "io/number_text.h"
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/input_error.h"
-#include "samplemap/io/number_text.h"
 
 namespace samplemap {
 namespace {

@@ -1,4 +1,4 @@
-#include "samplemap/io/scan_checks.h"
+#include "io/scan_checks.h"
 
 #include <cmath>
 

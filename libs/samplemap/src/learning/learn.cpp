@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <numeric>
 
+#include "reducers/size_targeting.h"
 #include "samplemap/evaluation/likelihood.h"
 #include "samplemap/evaluation/squared_error.h"
 #include "samplemap/geometry/projection.h"
-#include "samplemap/reducers/size_targeting.h"
 
 namespace samplemap {
 namespace {

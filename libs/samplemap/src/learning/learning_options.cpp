@@ -6,9 +6,9 @@
 #include <type_traits>
 
 #include "enum_names.h"
+#include "io/number_text.h"
+#include "reducers/size_targeting.h"
 #include "samplemap/io/input_error.h"
-#include "samplemap/io/number_text.h"
-#include "samplemap/reducers/size_targeting.h"
 
 namespace samplemap {
 namespace {

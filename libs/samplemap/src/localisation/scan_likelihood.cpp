@@ -9,7 +9,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "samplemap/geometry/bounding_box.h"
+#include "geometry/bounding_box.h"
+#include "geometry/point_grid.h"
 #include "thread_count.h"
 
 namespace samplemap {
@@ -119,7 +120,7 @@ ScanLikelihood::ScanLikelihood(const std::vector<Eigen::Vector2d>& map_points,
     log_floor_ = std::log(outlier_density_);
     PointGrid grid(map_points, margin);
     if (options.lattice_step > 0) build_lattice(grid, map_points, lo, hi, memory);
-    if (!has_lattice()) grid_.emplace(std::move(grid));
+    if (!has_lattice()) grid_ = std::make_shared<const PointGrid>(std::move(grid));
 }
 
 void ScanLikelihood::build_lattice(const PointGrid& grid,
@@ -263,7 +264,7 @@ std::size_t ScanLikelihood::lattice_bytes() const {
 }
 
 std::size_t ScanLikelihood::memory_bytes() const {
-    return sizeof(*this) + (grid_ ? grid_->heap_bytes() : 0) + lattice_bytes();
+    return sizeof(*this) + (grid_ ? sizeof(PointGrid) + grid_->heap_bytes() : 0) + lattice_bytes();
 }
 
 double ScanLikelihood::density(const PointGrid& grid, const Eigen::Vector2d& x) const {

@@ -12,11 +12,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "samplemap/geometry/bounding_box.h"
-#include "samplemap/geometry/point_grid.h"
+#include "geometry/bounding_box.h"
+#include "geometry/point_grid.h"
+#include "io/output_files.h"
+#include "io/scan_checks.h"
 #include "samplemap/geometry/projection.h"
-#include "samplemap/io/output_files.h"
-#include "samplemap/io/scan_checks.h"
 #include "samplemap/mrpt/scan_conversion.h"
 #include "samplemap/output/map_picture.h"
 

@@ -28,10 +28,10 @@
 #include <cmath>
 #include <cstring>
 
+#include "io/gzip.h"
+#include "io/output_files.h"
 #include "samplemap/io/file_reader.h"
-#include "samplemap/io/gzip.h"
 #include "samplemap/io/input_error.h"
-#include "samplemap/io/output_files.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 
 IMPLEMENTS_SERIALIZABLE(CSampleBasedMap, CMetricMap, samplemap::mrpt_adapter)

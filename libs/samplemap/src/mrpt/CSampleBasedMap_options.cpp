@@ -9,8 +9,8 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "io/number_text.h"
 #include "samplemap/io/input_error.h"
-#include "samplemap/io/number_text.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 
 namespace samplemap::mrpt_adapter {

@@ -18,11 +18,11 @@
 #include <stdexcept>
 #include <utility>
 
+#include "io/log_format.h"
+#include "io/scan_checks.h"
 #include "mrpt/isolated_decoding.h"
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/input_error.h"
-#include "samplemap/io/log_format.h"
-#include "samplemap/io/scan_checks.h"
 #include "samplemap/mrpt/scan_conversion.h"
 
 namespace samplemap::mrpt_adapter {

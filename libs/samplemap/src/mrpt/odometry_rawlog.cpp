@@ -1,4 +1,4 @@
-#include "samplemap/mrpt/odometry_rawlog.h"
+#include "mrpt/odometry_rawlog.h"
 
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CSensoryFrame.h>

@@ -11,9 +11,9 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "samplemap/io/gzip.h"
+#include "io/gzip.h"
+#include "mrpt/odometry_rawlog.h"
 #include "samplemap/io/input_error.h"
-#include "samplemap/mrpt/odometry_rawlog.h"
 #include "samplemap/mrpt/scan_conversion.h"
 
 namespace samplemap::mrpt_adapter {

@@ -11,8 +11,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "samplemap/geometry/bounding_box.h"
-#include "samplemap/io/gzip.h"
+#include "geometry/bounding_box.h"
+#include "io/gzip.h"
 
 namespace samplemap::mrpt_adapter {
 namespace {

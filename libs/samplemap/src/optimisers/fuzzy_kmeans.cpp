@@ -1,4 +1,4 @@
-#include "samplemap/optimisers/fuzzy_kmeans.h"
+#include "optimisers/fuzzy_kmeans.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <stdexcept>
 
 #include "evaluation/mixture_neighbourhood.h"
-#include "samplemap/geometry/bounding_box.h"
-#include "samplemap/geometry/point_grid.h"
+#include "geometry/bounding_box.h"
+#include "geometry/point_grid.h"
 #include "thread_count.h"
 
 namespace samplemap {

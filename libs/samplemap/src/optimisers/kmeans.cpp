@@ -1,12 +1,12 @@
-#include "samplemap/optimisers/kmeans.h"
+#include "optimisers/kmeans.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-#include "samplemap/geometry/bounding_box.h"
-#include "samplemap/geometry/point_grid.h"
+#include "geometry/bounding_box.h"
+#include "geometry/point_grid.h"
 #include "thread_count.h"
 
 namespace samplemap {

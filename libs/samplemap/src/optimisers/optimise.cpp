@@ -6,10 +6,10 @@
 #include <cstdio>
 
 #include "enum_names.h"
+#include "optimisers/fuzzy_kmeans.h"
+#include "optimisers/kmeans.h"
+#include "optimisers/snapping.h"
 #include "samplemap/evaluation/likelihood.h"
-#include "samplemap/optimisers/fuzzy_kmeans.h"
-#include "samplemap/optimisers/kmeans.h"
-#include "samplemap/optimisers/snapping.h"
 
 namespace samplemap {
 namespace {

@@ -10,11 +10,11 @@
 #include <tuple>
 
 #include "evaluation/mixture_neighbourhood.h"
-#include "samplemap/geometry/bounding_box.h"
-#include "samplemap/geometry/cell_bucketing.h"
-#include "samplemap/geometry/cell_groups.h"
-#include "samplemap/geometry/point_grid.h"
-#include "samplemap/optimisers/snapping.h"
+#include "geometry/bounding_box.h"
+#include "geometry/cell_bucketing.h"
+#include "geometry/cell_groups.h"
+#include "geometry/point_grid.h"
+#include "optimisers/snapping.h"
 
 namespace samplemap {
 namespace {

@@ -1,11 +1,11 @@
-#include "samplemap/optimisers/snapping.h"
+#include "optimisers/snapping.h"
 
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-#include "samplemap/geometry/bounding_box.h"
-#include "samplemap/geometry/point_grid.h"
+#include "geometry/bounding_box.h"
+#include "geometry/point_grid.h"
 
 namespace samplemap {
 

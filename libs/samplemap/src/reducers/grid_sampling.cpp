@@ -1,4 +1,4 @@
-#include "samplemap/reducers/grid_sampling.h"
+#include "reducers/grid_sampling.h"
 
 #include <algorithm>
 #include <numeric>

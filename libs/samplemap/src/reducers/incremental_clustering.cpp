@@ -1,7 +1,7 @@
-#include "samplemap/reducers/incremental_clustering.h"
+#include "reducers/incremental_clustering.h"
 
-#include "samplemap/geometry/bounding_box.h"
-#include "samplemap/geometry/cell_bucketing.h"
+#include "geometry/bounding_box.h"
+#include "geometry/cell_bucketing.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,11 +1,11 @@
-#include "samplemap/reducers/occupancy_grid_sampling.h"
+#include "reducers/occupancy_grid_sampling.h"
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "samplemap/geometry/cell_bucketing.h"
-#include "samplemap/geometry/ray_casting.h"
-#include "samplemap/reducers/grid_sampling.h"
+#include "geometry/cell_bucketing.h"
+#include "geometry/ray_casting.h"
+#include "reducers/grid_sampling.h"
 
 namespace samplemap {
 namespace {

@@ -3,10 +3,11 @@
 #include <stdexcept>
 
 #include "enum_names.h"
-#include "samplemap/reducers/farthest_point_sampling.h"
-#include "samplemap/reducers/grid_sampling.h"
-#include "samplemap/reducers/incremental_clustering.h"
-#include "samplemap/reducers/occupancy_grid_sampling.h"
+#include "reducers/farthest_point_sampling.h"
+#include "reducers/grid_sampling.h"
+#include "reducers/incremental_clustering.h"
+#include "reducers/occupancy_grid_sampling.h"
+#include "reducers/size_targeting.h"
 
 namespace samplemap {
 namespace {

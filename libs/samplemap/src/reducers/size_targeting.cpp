@@ -1,4 +1,4 @@
-#include "samplemap/reducers/size_targeting.h"
+#include "reducers/size_targeting.h"
 
 #include <algorithm>
 #include <cmath>

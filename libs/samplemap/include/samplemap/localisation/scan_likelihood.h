@@ -12,15 +12,16 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
-#include <optional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "samplemap/geometry/memory_budget.h"
-#include "samplemap/geometry/point_grid.h"
 #include "samplemap/types.h"
 
 namespace samplemap {
+
+class PointGrid;  // the library's bucket grid, an implementation detail
 
 struct ScanLikelihoodOptions {
     /// σ of each component, metres. Wider than a learning σ: a particle filter needs a
@@ -103,8 +104,9 @@ class ScanLikelihood {
     double outlier_density_ = 0.0;  ///< w / A
     double log_floor_ = 0.0;        ///< ln(w / A)
 
-    /// The exact evaluation's search structure; not kept when there is a lattice.
-    std::optional<PointGrid> grid_;
+    /// The exact evaluation's search structure; not kept when there is a lattice. Immutable
+    /// once built, so copies of the model share it.
+    std::shared_ptr<const PointGrid> grid_;
     double density(const PointGrid& grid, const Eigen::Vector2d& x) const;  ///< p(x), exact
 
     /// ln p at the nodes origin + step · (i, j), 0 <= i < nx, 0 <= j < ny, as 16-bit codes:

@@ -6,10 +6,9 @@
 #include <optional>
 #include <string>
 
-#include "samplemap/geometry/cell_groups.h"
+#include "samplemap/geometry/grid_frame.h"
 #include "samplemap/geometry/memory_budget.h"
 #include "samplemap/geometry/projection.h"
-#include "samplemap/reducers/size_targeting.h"
 #include "samplemap/types.h"
 
 namespace samplemap {

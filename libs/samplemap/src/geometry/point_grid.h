@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "samplemap/geometry/cell_bucketing.h"
+#include "geometry/cell_bucketing.h"
 
 namespace samplemap {
 

@@ -4,21 +4,11 @@
 
 #include <vector>
 
+#include "samplemap/geometry/grid_frame.h"
 #include "samplemap/geometry/memory_budget.h"
 #include "samplemap/types.h"
 
 namespace samplemap {
-
-struct GridFrame {
-    double resolution = 0.05;                          ///< cell side, metres
-    Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< a cell corner; cells tile from it
-
-    /// Cell (i, j) covers origin + [i·r, (i+1)·r) × [j·r, (j+1)·r).
-    Eigen::Vector2i cell_of(const Eigen::Vector2d& p) const {
-        const Eigen::Vector2d q = (p - origin) / resolution;
-        return {static_cast<int>(std::floor(q.x())), static_cast<int>(std::floor(q.y()))};
-    }
-};
 
 /// Non-empty cells in row-major order (by j, then i), each with its samples in index order.
 struct CellGroups {

@@ -1,7 +1,7 @@
 // Grid-based sampling (thesis Sec. 3.1, Alg. 3.1).
 #pragma once
 
-#include "samplemap/geometry/cell_groups.h"
+#include "geometry/cell_groups.h"
 #include "samplemap/types.h"
 
 namespace samplemap {

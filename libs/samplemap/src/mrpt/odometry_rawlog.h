@@ -10,8 +10,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "localisation/odometry_noise.h"
 #include "samplemap/geometry/projection.h"
-#include "samplemap/localisation/odometry_noise.h"
 #include "samplemap/types.h"
 
 namespace samplemap::mrpt_adapter {

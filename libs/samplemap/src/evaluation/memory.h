@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "samplemap/geometry/bounding_box.h"
+#include "geometry/bounding_box.h"
 
 namespace samplemap {
 

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "samplemap/geometry/cell_groups.h"
+#include "geometry/cell_groups.h"
 #include "samplemap/geometry/memory_budget.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/types.h"

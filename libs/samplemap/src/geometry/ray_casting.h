@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <limits>
 
-#include "samplemap/geometry/cell_groups.h"
+#include "geometry/cell_groups.h"
 
 namespace samplemap {
 
