@@ -20,8 +20,7 @@ target_include_directories(samplemap_tests SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS
 target_compile_definitions(samplemap_tests PRIVATE
   SAMPLEMAP_TEST_DATA_DIR="${SAMPLEMAP_TEST_DATA_DIR}"
   RAWLOG_REDUCER_EXE="$<TARGET_FILE:rawlog-reducer>"
-  SAMPLEMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  SAMPLEMAP_VERSION="${PROJECT_VERSION}")
+  SAMPLEMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(samplemap_tests rawlog-reducer)
 samplemap_warnings(samplemap_tests)
 gtest_discover_tests(samplemap_tests DISCOVERY_TIMEOUT 60)

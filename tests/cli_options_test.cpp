@@ -14,6 +14,7 @@
 #include "samplemap/io/file_reader.h"
 #include "samplemap/learning/learning_options.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
+#include "samplemap/version.h"
 #include "test_data.h"
 
 namespace {
@@ -171,7 +172,7 @@ bool lists(const std::string& help, const std::string& flag) {
 TEST(CliOptions, VersionAndHelp) {
     const auto version = rawlog_reducer("--version");
     EXPECT_EQ(version.exit_code, 0) << version.err;
-    EXPECT_EQ(version.out, std::string("rawlog-reducer ") + SAMPLEMAP_VERSION + "\n");
+    EXPECT_EQ(version.out, std::string("rawlog-reducer ") + SAMPLEMAP_VERSION_STRING + "\n");
 
     const auto help = rawlog_reducer("--help");
     EXPECT_EQ(help.exit_code, 0) << help.err;

@@ -15,6 +15,5 @@ target_include_directories(rawlog-reducer SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS}
 target_link_libraries(rawlog-reducer PRIVATE samplemap::samplemap samplemap::output
                       samplemap_internal_headers CLI11::CLI11 nlohmann_json::nlohmann_json
                       ${OCTOMAP_LIBRARIES})
-target_compile_definitions(rawlog-reducer PRIVATE SAMPLEMAP_VERSION="${PROJECT_VERSION}")
 samplemap_warnings(rawlog-reducer)
 install(TARGETS rawlog-reducer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

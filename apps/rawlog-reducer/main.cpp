@@ -12,6 +12,7 @@
 #include "io/output_files.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/learning/learning_options.h"
+#include "samplemap/version.h"
 
 namespace {
 
@@ -31,7 +32,7 @@ int main(int argc, char** argv) {
         "Learns sample-based maps (subsets of a robot's laser end-points) from aligned 2-D laser "
         "logs: CARMEN .log/.clf, MRPT .rawlog and .simplemap, gzipped or not.",
         "rawlog-reducer");
-    app.set_version_flag("--version", std::string("rawlog-reducer ") + SAMPLEMAP_VERSION);
+    app.set_version_flag("--version", std::string("rawlog-reducer ") + SAMPLEMAP_VERSION_STRING);
     app.require_subcommand(1);
     app.footer("rawlog-reducer COMMAND --help shows a command's options.");
     rawlog_reducer::add_info_command(app);

@@ -49,8 +49,11 @@ set(core_sources
   src/learning/learning_options.cpp
   src/localisation/scan_likelihood.cpp)
 samplemap_library(samplemap_core core samplemap-core ${core_sources})
+# samplemap/version.h, generated: the project's version for the headers' users.
+configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/samplemap/version.h @ONLY)
 target_include_directories(samplemap_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(samplemap_core PUBLIC Eigen3::Eigen PRIVATE ZLIB::ZLIB OpenMP::OpenMP_CXX)
 
@@ -89,9 +92,12 @@ install(TARGETS samplemap_core samplemap_output samplemap_mrpt EXPORT samplemapT
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# Only the public API: the headers under include/ (src/ keeps the private ones).
+# Only the public API, the headers the umbrella headers samplemap.h, output.h and mrpt.h reach
+# (src/ keeps the library's own), and the generated version.h.
 install(DIRECTORY include/samplemap DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   FILES_MATCHING PATTERN "*.h")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/samplemap/version.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/samplemap)
 
 # The library's internal headers (src/), for the in-tree app, tests, benchmarks and fuzz
 # targets that test or reuse its internals; never installed or exported.
