@@ -25,22 +25,24 @@ add_dependencies(samplemap_tests rawlog-reducer)
 samplemap_warnings(samplemap_tests)
 gtest_discover_tests(samplemap_tests DISCOVERY_TIMEOUT 60)
 
-# find_package(samplemap) from an installed tree, as another project would use it.
-add_test(NAME InstalledPackage.ConsumerBuildsAndRuns
-         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
-                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
-                 -DINPUT=/usr/share/mrpt/datasets/malaga-cs-fac-building.simplemap.gz
-                 -DEXPECTED=18506 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
-set_tests_properties(InstalledPackage.ConsumerBuildsAndRuns PROPERTIES TIMEOUT 600)
+# find_package(samplemap) from an installed tree, as another project would use it:
+# consumer/run.cmake installs the build into a scratch folder and builds `project` against it.
+function(samplemap_installed_package_test name project)
+  add_test(NAME InstalledPackage.${name}
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                   -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/${project}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed/${name}
+                   ${ARGN} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+  set_tests_properties(InstalledPackage.${name} PROPERTIES TIMEOUT 600)
+endfunction()
+samplemap_installed_package_test(ConsumerBuildsAndRuns consumer
+  -DINPUT=/usr/share/mrpt/datasets/malaga-cs-fac-building.simplemap.gz -DEXPECTED=18506)
 # A program that only uses MRPT's .ini API gets CSampleBasedMap, linked with --as-needed
 # (Ubuntu's default) and --no-as-needed (Debian's).
-add_test(NAME InstalledPackage.IniConsumerGetsTheMapLinkedAsNeeded
-         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
-                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/ini_consumer
-                 -DCHECK=ini -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
-set_tests_properties(InstalledPackage.IniConsumerGetsTheMapLinkedAsNeeded PROPERTIES TIMEOUT 600)
+samplemap_installed_package_test(IniConsumerGetsTheMapLinkedAsNeeded consumer -DCHECK=ini)
+# The installed tree holds the public headers only, each self-contained.
+samplemap_installed_package_test(HeadersArePublicAndSelfContained installed_headers
+  -DCHECK=headers)
 
 # Stock pf-localization on MRPT's localization_demo (tests/pf_localization), on MRPT's points
 # map. The dataset has no ground truth; the expected pose is where MRPT's own demo configuration

@@ -92,8 +92,9 @@ install(TARGETS samplemap_core samplemap_output samplemap_mrpt EXPORT samplemapT
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# Only the public API, the headers the umbrella headers samplemap.h, output.h and mrpt.h reach
-# (src/ keeps the library's own), and the generated version.h.
+# Only the public API: include/ holds exactly the headers the umbrella headers samplemap.h,
+# output.h and mrpt.h reach (InstalledPackage.HeadersArePublicAndSelfContained checks it); the
+# library's own headers stay in src/.
 install(DIRECTORY include/samplemap DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   FILES_MATCHING PATTERN "*.h")
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/samplemap/version.h

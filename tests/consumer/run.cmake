@@ -1,7 +1,9 @@
-# Installs the built project into a scratch prefix, builds tests/consumer against it, and runs
-# one of its programs. Invoked by ctest with -DBUILD_DIR, -DSOURCE_DIR, -DWORK_DIR and either
-# -DINPUT and -DEXPECTED (consumer reads the log INPUT and must print EXPECTED samples) or
-# -DCHECK=ini (the .ini consumers: 1 map each, and 0 for the bare-library control).
+# Installs the built project into a scratch prefix, builds a project against it (SOURCE_DIR:
+# tests/consumer, then one of its programs runs, or tests/installed_headers). Invoked by ctest
+# with -DBUILD_DIR, -DSOURCE_DIR, -DWORK_DIR and either
+# -DINPUT and -DEXPECTED (consumer reads the log INPUT and must print EXPECTED samples),
+# -DCHECK=ini (the .ini consumers: 1 map each, and 0 for the bare-library control) or
+# -DCHECK=headers (tests/installed_headers, whose configuring and building are the check).
 file(REMOVE_RECURSE "${WORK_DIR}")
 execute_process(COMMAND "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${WORK_DIR}/prefix"
                 RESULT_VARIABLE rc OUTPUT_QUIET)
@@ -32,6 +34,8 @@ if(CHECK STREQUAL "ini")
   run_consumer(ini_consumer_as-needed 1)
   run_consumer(ini_consumer_no-as-needed 1)
   run_consumer(ini_consumer_bare_library 0)
+elseif(CHECK STREQUAL "headers")
+  message(STATUS "every installed header is public and compiles alone")
 else()
   run_consumer(consumer "${EXPECTED}" "${INPUT}")
 endif()
