@@ -12,48 +12,42 @@ set(SAMPLEMAP_TEST_DATA_DIR "${default_data_dir}" CACHE PATH "Folder holding car
 
 file(GLOB test_sources CONFIGURE_DEPENDS *_test.cpp)
 add_executable(samplemap_tests ${test_sources})
+# With the library's internal headers: the tests check its internals one by one;
 # rawlog_reducer_experiment: its stage runs are compared with learn() (experiment_stages_test).
 target_link_libraries(samplemap_tests PRIVATE rawlog_reducer_experiment samplemap::samplemap
-  samplemap::output ZLIB::ZLIB
-  PkgConfig::CAIRO EXPAT::EXPAT GTest::gtest_main nlohmann_json::nlohmann_json ${OCTOMAP_LIBRARIES}
-  mrpt::slam)
+  samplemap::output samplemap_internal_headers ZLIB::ZLIB PkgConfig::CAIRO EXPAT::EXPAT
+  GTest::gtest_main nlohmann_json::nlohmann_json ${OCTOMAP_LIBRARIES} mrpt::slam)
 target_include_directories(samplemap_tests SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
-# The library's internal headers, for tests of header-only internals (exp_of_non_positive_test).
-target_include_directories(samplemap_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/samplemap/src)
 target_compile_definitions(samplemap_tests PRIVATE
   SAMPLEMAP_TEST_DATA_DIR="${SAMPLEMAP_TEST_DATA_DIR}"
   RAWLOG_REDUCER_EXE="$<TARGET_FILE:rawlog-reducer>"
-  SAMPLEMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  SAMPLEMAP_VERSION="${PROJECT_VERSION}")
+  SAMPLEMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(samplemap_tests rawlog-reducer)
 samplemap_warnings(samplemap_tests)
 gtest_discover_tests(samplemap_tests DISCOVERY_TIMEOUT 60)
 
-# find_package(samplemap) from an installed tree, as another project would use it.
-add_test(NAME InstalledPackage.ConsumerBuildsAndRuns
-         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
-                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
-                 -DINPUT=/usr/share/mrpt/datasets/malaga-cs-fac-building.simplemap.gz
-                 -DEXPECTED=18506 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
-set_tests_properties(InstalledPackage.ConsumerBuildsAndRuns PROPERTIES TIMEOUT 600)
+# find_package(samplemap) from an installed tree, as another project would use it:
+# consumer/run.cmake installs the build into a scratch folder and builds `project` against it.
+function(samplemap_installed_package_test name project)
+  add_test(NAME InstalledPackage.${name}
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                   -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/${project}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed/${name}
+                   ${ARGN} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+  set_tests_properties(InstalledPackage.${name} PROPERTIES TIMEOUT 600)
+endfunction()
+samplemap_installed_package_test(ConsumerBuildsAndRuns consumer
+  -DINPUT=/usr/share/mrpt/datasets/malaga-cs-fac-building.simplemap.gz -DEXPECTED=18506)
 # A program that only uses MRPT's .ini API gets CSampleBasedMap, linked with --as-needed
 # (Ubuntu's default) and --no-as-needed (Debian's).
-add_test(NAME InstalledPackage.IniConsumerGetsTheMapLinkedAsNeeded
-         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
-                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/ini_consumer
-                 -DCHECK=ini -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
-set_tests_properties(InstalledPackage.IniConsumerGetsTheMapLinkedAsNeeded PROPERTIES TIMEOUT 600)
+samplemap_installed_package_test(IniConsumerGetsTheMapLinkedAsNeeded consumer -DCHECK=ini)
 # A project using only samplemap::core configures, builds and runs where MRPT cannot be found:
 # it learns a map from a CARMEN log, writes it, reads it back, and loads no MRPT library.
-add_test(NAME InstalledPackage.CoreConsumerWithoutMrpt
-         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
-                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/core_consumer
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/core_consumer
-                 -DINPUT=${SAMPLEMAP_TEST_DATA_DIR}/carmen/aces-corrected.log.gz
-                 -DCHECK=core -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
-set_tests_properties(InstalledPackage.CoreConsumerWithoutMrpt PROPERTIES TIMEOUT 600)
+samplemap_installed_package_test(CoreConsumerWithoutMrpt core_consumer
+  -DINPUT=${SAMPLEMAP_TEST_DATA_DIR}/carmen/aces-corrected.log.gz -DCHECK=core)
+# The installed tree holds the public headers only, each self-contained.
+samplemap_installed_package_test(HeadersArePublicAndSelfContained installed_headers
+  -DCHECK=headers)
 
 # Stock pf-localization on MRPT's localization_demo (tests/pf_localization), on MRPT's points
 # map. The dataset has no ground truth; the expected pose is where MRPT's own demo configuration

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-#include "samplemap/geometry/distinct_points.h"
+#include "geometry/distinct_points.h"
 
 namespace {
 

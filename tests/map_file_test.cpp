@@ -12,7 +12,7 @@
 #include "cli_runner.h"
 #include "legacy_samplemap_archives.h"
 #include "samplemap/io/file_reader.h"
-#include "samplemap/io/gzip.h"
+#include "io/gzip.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 #include "samplemap/optimisers/optimise.h"

@@ -15,8 +15,8 @@
 #include <cstdint>
 
 #include "cli_runner.h"
-#include "samplemap/geometry/bounding_box.h"
-#include "samplemap/io/output_files.h"
+#include "geometry/bounding_box.h"
+#include "io/output_files.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 #include "samplemap/mrpt/scene_export.h"
 #include "test_data.h"

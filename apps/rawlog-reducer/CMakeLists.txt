@@ -7,6 +7,7 @@ add_library(rawlog_reducer_support STATIC printf_text.cpp occupancy_grids.cpp me
 target_include_directories(rawlog_reducer_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(rawlog_reducer_support SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(rawlog_reducer_support PUBLIC samplemap::samplemap samplemap::output
+                      samplemap_internal_headers
                       PRIVATE ${OCTOMAP_LIBRARIES})
 samplemap_warnings(rawlog_reducer_support)
 
@@ -17,8 +18,7 @@ add_executable(rawlog-reducer main.cpp app_options.cpp info_command.cpp reduce_c
                map_exports.cpp)
 target_include_directories(rawlog-reducer SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(rawlog-reducer PRIVATE rawlog_reducer_experiment rawlog_reducer_support
-                      samplemap::samplemap samplemap::output CLI11::CLI11
+                      samplemap::samplemap samplemap::output samplemap_internal_headers CLI11::CLI11
                       nlohmann_json::nlohmann_json ${OCTOMAP_LIBRARIES})
-target_compile_definitions(rawlog-reducer PRIVATE SAMPLEMAP_VERSION="${PROJECT_VERSION}")
 samplemap_warnings(rawlog-reducer)
 install(TARGETS rawlog-reducer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

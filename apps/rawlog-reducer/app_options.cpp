@@ -13,7 +13,7 @@
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/input_error.h"
-#include "samplemap/io/number_text.h"
+#include "io/number_text.h"
 #include "samplemap/learning/stage_options.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "samplemap/mrpt/scan_alignment.h"

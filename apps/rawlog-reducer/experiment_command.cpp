@@ -12,8 +12,8 @@
 #include "experiment/report.h"
 #include "experiment/thesis.h"
 #include "printf_text.h"
-#include "samplemap/io/number_text.h"
-#include "samplemap/io/output_files.h"
+#include "io/number_text.h"
+#include "io/output_files.h"
 #include "samplemap/output/line_chart.h"
 
 namespace rawlog_reducer {

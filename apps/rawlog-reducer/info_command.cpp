@@ -5,7 +5,7 @@
 #include "app_options.h"
 #include "commands.h"
 #include "samplemap/evaluation/dataset_stats.h"
-#include "samplemap/geometry/bounding_box.h"
+#include "geometry/bounding_box.h"
 #include "samplemap/learning/stage_options.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 

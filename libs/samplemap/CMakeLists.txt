@@ -54,8 +54,11 @@ set(core_sources
   src/learning/stage_options.cpp
   src/localisation/scan_likelihood.cpp)
 samplemap_library(samplemap_core core samplemap-core ${core_sources})
+# samplemap/version.h, generated: the project's version for the headers' users.
+configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/samplemap/version.h @ONLY)
 target_include_directories(samplemap_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(samplemap_core PUBLIC Eigen3::Eigen PRIVATE ZLIB::ZLIB OpenMP::OpenMP_CXX)
 
@@ -104,6 +107,15 @@ foreach(component core output samplemap)
   install(EXPORT samplemap_${component}Targets NAMESPACE samplemap::
     DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/samplemap)
 endforeach()
-# Only the public API: the headers under include/ (src/ keeps the private ones).
+# Only the public API: include/ holds exactly the headers the umbrella headers samplemap.h,
+# output.h and mrpt.h reach (InstalledPackage.HeadersArePublicAndSelfContained checks it); the
+# library's own headers stay in src/.
 install(DIRECTORY include/samplemap DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   FILES_MATCHING PATTERN "*.h")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/samplemap/version.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/samplemap)
+
+# The library's internal headers (src/), for the in-tree app, tests, benchmarks and fuzz
+# targets that test or reuse its internals; never installed or exported.
+add_library(samplemap_internal_headers INTERFACE)
+target_include_directories(samplemap_internal_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)

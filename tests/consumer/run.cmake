@@ -1,12 +1,12 @@
-# Installs the built project into a scratch prefix, builds a consumer project (SOURCE_DIR)
-# against it, and runs one of its programs. Invoked by ctest with -DBUILD_DIR, -DSOURCE_DIR,
-# -DWORK_DIR and one of
+# Installs the built project into a scratch prefix, builds a project against it, and runs one of
+# its programs. Invoked by ctest with -DBUILD_DIR, -DSOURCE_DIR, -DWORK_DIR and one of
 #   -DINPUT and -DEXPECTED: tests/consumer's consumer reads the log INPUT and must print
 #     EXPECTED samples;
 #   -DCHECK=ini: tests/consumer's .ini consumers get 1 map each, the bare-library control 0;
 #   -DCHECK=core and -DINPUT: tests/core_consumer, configured where no MRPT package can be
 #     found, learns from the CARMEN log INPUT, writes and reads back its map, and links no MRPT
-#     library.
+#     library;
+#   -DCHECK=headers: tests/installed_headers, whose configuring and building are the check.
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(configure_options)
 if(CHECK STREQUAL "core")
@@ -76,6 +76,8 @@ elseif(CHECK STREQUAL "ini")
   run_consumer(ini_consumer_as-needed 1)
   run_consumer(ini_consumer_no-as-needed 1)
   run_consumer(ini_consumer_bare_library 0)
+elseif(CHECK STREQUAL "headers")
+  message(STATUS "every installed header is public and compiles alone")
 else()
   run_consumer(consumer "${EXPECTED}" "${INPUT}")
 endif()

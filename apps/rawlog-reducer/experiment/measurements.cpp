@@ -10,7 +10,7 @@
 #include "experiment/thesis.h"
 #include "printf_text.h"
 #include "samplemap/evaluation/likelihood.h"
-#include "samplemap/evaluation/memory.h"
+#include "evaluation/memory.h"
 #include "samplemap/learning/stage_options.h"
 
 namespace rawlog_reducer {

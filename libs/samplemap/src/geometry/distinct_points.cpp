@@ -1,4 +1,4 @@
-#include "samplemap/geometry/distinct_points.h"
+#include "geometry/distinct_points.h"
 
 #include <cstdint>
 #include <cstring>

@@ -24,9 +24,9 @@
 #include <cmath>
 #include <cstring>
 
-#include "samplemap/io/gzip.h"
+#include "io/gzip.h"
 #include "samplemap/io/input_error.h"
-#include "samplemap/io/output_files.h"
+#include "io/output_files.h"
 #include "samplemap/optimisers/optimise.h"
 #include "samplemap/reducers/reduce.h"
 

@@ -5,8 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "samplemap/geometry/bounding_box.h"
-#include "samplemap/geometry/point_grid.h"
+#include "geometry/bounding_box.h"
+#include "geometry/point_grid.h"
 #include "thread_count.h"
 
 namespace samplemap {

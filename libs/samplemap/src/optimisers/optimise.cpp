@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "enum_names.h"
-#include "samplemap/optimisers/snapping.h"
+#include "optimisers/snapping.h"
 
 namespace samplemap {
 namespace {
