@@ -23,7 +23,7 @@
 
 namespace samplemap::detail {
 
-/// e^t for t <= 0, within 3 ulp of std::exp (tests/exp_of_non_positive_test.cpp) and measured 30%
+/// e^t for t <= 0, within 3 ulp of std::exp (tests/unit/exp_of_non_positive_test) and measured 30%
 /// faster than it here: half of the fast evaluation's time goes to these. t = (j + f)·ln 2 / 256
 /// with integer j and |f| <= 1/2; e^t = 2^(j / 256) · e^(f·ln 2 / 256), the first factor a table
 /// entry scaled by a power of two, the second a Taylor polynomial of degree 4 (truncation below

@@ -5,9 +5,9 @@
 
 #include <random>
 
-#include "cli_runner.h"
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/input_error.h"
+#include "scratch_files.h"
 
 namespace {
 

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <string>
 
-#include "cli_runner.h"
 #include "samplemap/io/output_files.h"
+#include "scratch_files.h"
 
 namespace {
 
@@ -16,6 +16,7 @@ using samplemap::OutputError;
 using samplemap::write_files_atomically;
 using samplemap::test::scratch_dir;
 using samplemap::test::slurp;
+using samplemap::test::write_file;
 
 std::string error_of(const std::vector<std::pair<std::string, std::string>>& files) {
     try {
@@ -24,6 +25,19 @@ std::string error_of(const std::vector<std::pair<std::string, std::string>>& fil
         return e.what();
     }
     return "";
+}
+
+TEST(OutputFiles, AFailedWriteTouchesNoDestination) {
+    const fs::path dir = scratch_dir();
+    const std::string kept = (dir / "kept.txt").string();
+    write_file("kept.txt", "old");
+    fs::create_directories(dir / "blocked");
+    EXPECT_THROW(
+        samplemap::write_files_atomically({{kept, "new"}, {(dir / "blocked").string(), "x"}}),
+        samplemap::OutputError);
+    EXPECT_EQ(slurp(kept), "old");
+    EXPECT_THROW(samplemap::write_files_atomically({{(dir / "no/such/dir/f").string(), "x"}}),
+                 samplemap::OutputError);
 }
 
 TEST(OutputFiles, ASymbolicLinkIsWrittenThroughAndKept) {

@@ -1,5 +1,5 @@
-# Shared by the scripts of this folder (sourced, not run): their usage text, skipping and
-# failing, each the same way.
+# Shared by the tests' scripts (sourced, not run): their usage text, skipping and failing, each
+# the same way.
 
 # Prints the script's usage block (its header from "#   NAME.sh " to the next "#" line).
 usage() {

@@ -277,19 +277,6 @@ TEST(ReduceCli, IntelAtTheThesisResolution) {
     EXPECT_EQ(parse_json(run.out).at("samples"), 155648) << run.out;
 }
 
-TEST(OutputFiles, AFailedWriteTouchesNoDestination) {
-    const fs::path dir = scratch_dir();
-    const std::string kept = (dir / "kept.txt").string();
-    write_file("kept.txt", "old");
-    fs::create_directories(dir / "blocked");
-    EXPECT_THROW(
-        samplemap::write_files_atomically({{kept, "new"}, {(dir / "blocked").string(), "x"}}),
-        samplemap::OutputError);
-    EXPECT_EQ(slurp(kept), "old");
-    EXPECT_THROW(samplemap::write_files_atomically({{(dir / "no/such/dir/f").string(), "x"}}),
-                 samplemap::OutputError);
-}
-
 TEST(ReduceCli, InfoDescribesTheMapAndRefusesADamagedOne) {
     const auto input = write_file("corner.log", corner_log()).string();
     const auto out = (scratch_dir() / "corner.samplemap").string();

@@ -22,12 +22,12 @@
 #include <functional>
 #include <iterator>
 
-#include "cli_runner.h"
 #include "hostile_mrpt.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/mrpt/log_reader.h"
+#include "scratch_files.h"
 #include "test_data.h"
 
 namespace {

@@ -18,8 +18,8 @@ here=$(cd "$(dirname "$0")" && pwd)
 work_dir="" preload="" reducer="" notices_expected=1 data_dir="${MRPT_DATASETS_DIR:-/usr/share/mrpt/datasets}"
 pass=()
 
-# shellcheck source=script_support.sh
-source "$here/script_support.sh"
+# shellcheck source=../../script_support.sh
+source "$here/../../script_support.sh"
 while (($#)); do
     (($# >= 2)) || usage
     case "$1" in

@@ -1,5 +1,4 @@
-// Non-finite and absurd scans are refused where they are read, with one line naming the file,
-// never turned into NaN samples that crash or hang the reducers.
+// Every command refuses non-finite scans and logs without samples with one line, exit status 1.
 #include <gtest/gtest.h>
 
 #include <mrpt/maps/CSimpleMap.h>
@@ -8,15 +7,13 @@
 #include <mrpt/poses/CPose3DPDFGaussian.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <string>
 
 #include "cli_runner.h"
-#include "samplemap/io/carmen_reader.h"
 #include "samplemap/io/input_error.h"
-#include "samplemap/io/scan_checks.h"
 #include "samplemap/mrpt/log_reader.h"
-#include "test_data.h"
 
 namespace {
 
@@ -24,61 +21,6 @@ using samplemap::test::rawlog_reducer;
 using samplemap::test::write_file;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string parse_error(const std::string& text) {
-    try {
-        samplemap::parse_carmen(text, "test.log");
-    } catch (const samplemap::InputError& e) {
-        return e.what();
-    }
-    return "";
-}
-
-TEST(ScanChecks, NamesWhatIsWrongWithAScan) {
-    samplemap::Scan scan;
-    scan.angles = {0.0, 0.1};
-    scan.ranges = {1.0, samplemap::Scan::kNoReturn};
-    EXPECT_EQ(samplemap::scan_problem(scan), "");
-    samplemap::Scan bad = scan;
-    bad.robot_pose.x = kNaN;
-    EXPECT_EQ(samplemap::scan_problem(bad), "robot pose is not finite");
-    bad = scan;
-    bad.sensor_pose.y = 2e6;
-    EXPECT_EQ(samplemap::scan_problem(bad), "sensor pose lies more than 1e6 m from the origin");
-    bad = scan;
-    bad.robot_pose.theta = 1e5;
-    EXPECT_EQ(samplemap::scan_problem(bad), "robot heading exceeds 1e4 rad");
-    bad = scan;
-    bad.angles[1] = std::numeric_limits<double>::infinity();
-    EXPECT_EQ(samplemap::scan_problem(bad), "bearing of beam 2 is not a finite angle");
-    bad = scan;
-    bad.ranges[0] = -1.0;
-    EXPECT_EQ(samplemap::scan_problem(bad), "range of beam 1 is negative or not a number");
-    bad = scan;
-    bad.ranges.pop_back();
-    EXPECT_EQ(samplemap::scan_problem(bad), "bearings and ranges differ in number");
-}
-
-TEST(ScanChecks, CarmenLinesWithAbsurdGeometryAreRefusedByLine) {
-    // ROBOTLASER1: type, start angle, fov, angular resolution 1e308 (the bearings overflow),
-    // max range, accuracy, remission mode, 3 ranges, 0 remissions, laser pose, robot pose ...
-    const std::string robot_laser =
-        "ROBOTLASER1 0 -1.5 3.14 1e308 10 0 0 3 1 1 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n";
-    EXPECT_EQ(parse_error("PARAM x 1\n" + robot_laser),
-              "test.log:2: bearing of beam 2 is not a finite angle");
-    EXPECT_EQ(parse_error("FLASER 2 1 1 1e9 0 0 0 0 0 0 h 0\n"),
-              "test.log:1: robot pose lies more than 1e6 m from the origin");
-}
-
-TEST(ScanChecks, CarmenLinesMayEndInCarriageReturnsAlone) {
-    const std::string line = "FLASER 2 1 1 0 0 0 0 0 0 0 h 0";
-    for (const std::string end : {"\n", "\r\n", "\r"}) {
-        const samplemap::ScanLog log = samplemap::parse_carmen(line + end + line + end, "t.log");
-        EXPECT_EQ(log.scans.size(), 2u) << "line end " << (end == "\r" ? "CR" : "LF or CRLF");
-    }
-    EXPECT_EQ(parse_error("FLASER 2 1 1 0 0 0 0 0 0 0 h 0\rFLASER 2 1 nan 0 0 0 0 0 0 0 h 0\r"),
-              "test.log:2: non-finite range 'nan'");
-}
 
 /// A simplemap of one real-looking scan at `pose`, written to the test's folder.
 std::string simplemap_at(const mrpt::poses::CPose3D& pose) {

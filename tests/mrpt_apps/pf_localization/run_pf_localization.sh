@@ -37,8 +37,8 @@ map_block="" full_config="" work_dir="" preload="" data_dir="${MRPT_DATASETS_DIR
 pf_exe="${PF_LOCALIZATION:-}" map_file_choice="" max_spread_xy=0.25 max_spread_phi=5 expect="" tolerance="0.3 5"
 expect_error=""
 
-# shellcheck source=script_support.sh
-source "$here/script_support.sh"
+# shellcheck source=../../script_support.sh
+source "$here/../../script_support.sh"
 while (($#)); do
     (($# >= 2)) || usage
     case "$1" in

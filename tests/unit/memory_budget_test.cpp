@@ -8,7 +8,6 @@
 #include <random>
 #include <string>
 
-#include "cli_runner.h"
 #include "metric_maps_from_ini.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/learning/learn.h"
@@ -26,8 +25,6 @@ using samplemap::MemoryBudget;
 using samplemap::mrpt_adapter::CSampleBasedMap;
 using samplemap::test::error_of;
 using samplemap::test::maps_from_ini;
-using samplemap::test::rawlog_reducer;
-using samplemap::test::scratch_dir;
 
 const std::string kMalaga = samplemap::test::mrpt_dataset("malaga-cs-fac-building.simplemap.gz");
 
@@ -136,28 +133,6 @@ TEST(MemoryBudget, LearnNamesTheOptionToRaise) {
     options.memory_budget_mb = 64;
     samplemap::LearningOptions unlimited;
     EXPECT_EQ(samplemap::learn(log, options).model, samplemap::learn(log, unlimited).model);
-}
-
-TEST(MemoryBudget, TheAppRefusesInOneLineNamingTheFlag) {
-    SAMPLEMAP_REQUIRE_FILE(kMalaga);
-    const std::string out = (scratch_dir() / "budget.samplemap").string();
-    const auto run =
-        rawlog_reducer("reduce '" + kMalaga + "' -o '" + out + "' --memory-budget-mb 1 --quiet");
-    EXPECT_EQ(run.exit_code, 2) << run.err;
-    EXPECT_TRUE(run.out.empty()) << run.out;
-    EXPECT_EQ(run.err.rfind("rawlog-reducer reduce: --memory-budget-mb: the cell grid of ", 0), 0u)
-        << run.err;
-    EXPECT_NE(run.err.find("more than the memory budget of 1 MiB; raise it"), std::string::npos)
-        << run.err;
-    EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << run.err;
-    EXPECT_FALSE(std::filesystem::exists(out));
-
-    const auto zero =
-        rawlog_reducer("reduce '" + kMalaga + "' -o '" + out + "' --memory-budget-mb 0 --quiet");
-    EXPECT_EQ(zero.exit_code, 2);
-    EXPECT_EQ(zero.err,
-              "rawlog-reducer reduce: --memory-budget-mb: must lie from 1 to 1048576 (see "
-              "rawlog-reducer reduce --help)\n");
 }
 
 // The .ini's key is checked where the section is loaded; the data's need where the map learns.

@@ -10,11 +10,11 @@
 
 #include <filesystem>
 
-#include "cli_runner.h"
 #include "metric_maps_from_ini.h"
 #include "samplemap/io/output_files.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 #include "samplemap/mrpt/log_reader.h"
+#include "scratch_files.h"
 #include "test_data.h"
 
 namespace {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "cli_runner.h"
 #include "samplemap/io/input_error.h"
+#include "scratch_files.h"
 
 namespace {
 

@@ -18,8 +18,8 @@ work_dir="" preload="" tolerance="0.3 5" expect=()
 reference="$here/points_map.ini" candidate="$here/sample_based_map.ini"
 pass=()
 
-# shellcheck source=script_support.sh
-source "$here/script_support.sh"
+# shellcheck source=../../script_support.sh
+source "$here/../../script_support.sh"
 while (($#)); do
     (($# >= 2)) || usage
     case "$1" in
