@@ -1,5 +1,6 @@
-// Locating the real logs the tests read in place. Tests that need them skip, visibly, when the
-// data is absent (GTEST_SKIP prints the reason).
+// Locating the real logs the tests read in place. A test whose data or program is missing fails,
+// naming it, so that a passing suite has run every test; SAMPLEMAP_ALLOW_MISSING_DATA=1 in the
+// environment makes it skip instead, visibly (GTEST_SKIP prints the reason).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -20,6 +21,12 @@ namespace samplemap::test {
 inline std::string data_dir() {
     if (const char* env = std::getenv("SAMPLEMAP_DATA_DIR")) return env;
     return SAMPLEMAP_TEST_DATA_DIR;
+}
+
+/// Whether a test whose data or program is missing may skip: SAMPLEMAP_ALLOW_MISSING_DATA=1.
+inline bool missing_data_may_skip() {
+    const char* allow = std::getenv("SAMPLEMAP_ALLOW_MISSING_DATA");
+    return allow && std::string(allow) == "1";
 }
 
 /// Path of a shared CARMEN log, e.g. carmen_log("intel") -> .../carmen/intel-corrected.log.gz.
@@ -62,8 +69,16 @@ inline std::vector<Eigen::Vector2d> every_nth(const std::vector<Eigen::Vector2d>
 
 }  // namespace samplemap::test
 
-/// Skips the current test with a message naming the missing file.
-#define SAMPLEMAP_REQUIRE_FILE(path)                                                      \
-    do {                                                                                  \
-        if (!std::filesystem::exists(path)) GTEST_SKIP() << "data not found: " << (path); \
+/// Unless `present`, ends the current test (or its SetUp) as a failure whose message streams
+/// `missing`, or as a skip when missing data may skip.
+#define SAMPLEMAP_REQUIRE(present, missing)                                         \
+    do {                                                                            \
+        if (!(present)) {                                                           \
+            if (samplemap::test::missing_data_may_skip()) GTEST_SKIP() << missing;  \
+            FAIL() << missing << " (SAMPLEMAP_ALLOW_MISSING_DATA=1 skips instead)"; \
+        }                                                                           \
     } while (0)
+
+/// Requires the data file `path`.
+#define SAMPLEMAP_REQUIRE_FILE(path) \
+    SAMPLEMAP_REQUIRE(std::filesystem::exists(path), "data not found: " << (path))

@@ -43,8 +43,9 @@ std::string intel_head(int scans) {
     return write_file("intel-head.log", head).string();
 }
 
-#define REQUIRE_INTEL(input) \
-    if ((input).empty()) GTEST_SKIP() << "data not found: " << samplemap::test::carmen_log("intel")
+#define REQUIRE_INTEL(input)                                                                     \
+    SAMPLEMAP_REQUIRE(!(input).empty(), "data not found: " << samplemap::test::carmen_log("inte" \
+                                                                                          "l"))
 
 TEST(CliOptions, SeedBeyondADoubleRoundTripsExactly) {
     const std::string input = intel_head(12);

@@ -185,8 +185,8 @@ TEST(Align, ScanMrptCannotHoldIsOneErrorLine) {
 TEST(Align, ShowsProgressOnATerminal) {
     const std::string path = mrpt_dataset("localization_demo.rawlog");
     SAMPLEMAP_REQUIRE_FILE(path);
-    if (std::system("command -v script >/dev/null 2>&1") != 0)
-        GTEST_SKIP() << "script (util-linux) not on PATH";
+    SAMPLEMAP_REQUIRE(std::system("command -v script >/dev/null 2>&1") == 0,
+                      "script (util-linux) not on PATH");
     const fs::path dir = scratch_dir();
     const std::string reduce = shell_quoted(RAWLOG_REDUCER_EXE) + " reduce " + shell_quoted(path) +
                                " --align icp -o " + shell_quoted((dir / "m.samplemap").string());

@@ -3,16 +3,21 @@ set_property(DIRECTORY PROPERTY LABELS mrpt-apps)
 samplemap_test_program(samplemap_mrpt_app_tests)
 samplemap_runs_rawlog_reducer(samplemap_mrpt_app_tests)
 
+# Scripts and commands end with exit status 77 for a skip, which SAMPLEMAP_ALLOW_MISSING_DATA=1
+# alone allows (tests/script_support.sh); with_data.sh gives a command that reads data the same.
+set(with_data ${CMAKE_CURRENT_SOURCE_DIR}/with_data.sh)
 set(malaga /usr/share/mrpt/datasets/malaga-cs-fac-building.simplemap.gz)
 
 # find_package(samplemap) from an installed tree, as another project would use it.
 add_test(NAME InstalledPackage.ConsumerBuildsAndRuns
-         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+         COMMAND ${with_data} ${malaga} --
+                 ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
                  -DINPUT=${malaga}
                  -DEXPECTED=18506 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
-set_tests_properties(InstalledPackage.ConsumerBuildsAndRuns PROPERTIES TIMEOUT 600)
+set_tests_properties(InstalledPackage.ConsumerBuildsAndRuns PROPERTIES SKIP_RETURN_CODE 77
+                     TIMEOUT 600)
 # A program that only uses MRPT's .ini API gets CSampleBasedMap, linked with --as-needed
 # (Ubuntu's default) and --no-as-needed (Debian's).
 add_test(NAME InstalledPackage.IniConsumerGetsTheMapLinkedAsNeeded
@@ -25,7 +30,7 @@ set_tests_properties(InstalledPackage.IniConsumerGetsTheMapLinkedAsNeeded PROPER
 # Stock pf-localization on MRPT's localization_demo (pf_localization/), on MRPT's points
 # map. The dataset has no ground truth; the expected pose is where MRPT's own demo configuration
 # (pf-localization/localization_demo.ini, on an occupancy grid) ends, 15.91 -10.01 4.9 in all
-# of 30 runs. The script skips (exit status 77) when pf-localization or the data are absent.
+# of 30 runs.
 find_program(SAMPLEMAP_PF_LOCALIZATION pf-localization)
 set(pf_dir ${CMAKE_CURRENT_SOURCE_DIR}/pf_localization)
 set(pf_options --expect "15.91 -10.01 4.9")
@@ -93,7 +98,8 @@ add_dependencies(samplemap_mrpt_app_tests non_finite_pose_simplemap)  # built wi
 set(nan_map ${CMAKE_CURRENT_BINARY_DIR}/pf_localization/nan-pose.simplemap)
 set(demo_map /usr/share/mrpt/datasets/localization_demo.simplemap.gz)
 add_test(NAME PfLocalization.NonFiniteMapFileSaysSoInOneLine
-         COMMAND sh -c "[ -f \"$1\" ] || { echo \"SKIPPED: $1 not found\"; exit 77; }; mkdir -p \"$(dirname \"$2\")\" && \"$0\" \"$1\" \"$2\" && shift 2 && exec \"$@\""
+         COMMAND ${with_data} ${demo_map} --
+                 sh -c "mkdir -p \"$(dirname \"$2\")\" && \"$0\" \"$1\" \"$2\" && shift 2 && exec \"$@\""
                  $<TARGET_FILE:non_finite_pose_simplemap> ${demo_map} ${nan_map}
                  ${pf_dir}/run_pf_localization.sh --map ${pf_dir}/sample_based_map.ini
                  --map-file ${nan_map} --preload $<TARGET_FILE:samplemap::samplemap>
@@ -118,3 +124,9 @@ add_test(NAME Observations2Map.ShippedIniWritesASampleMap
                  ${CMAKE_CURRENT_BINARY_DIR}/observations2map)
 set_tests_properties(Observations2Map.ShippedIniWritesASampleMap PROPERTIES SKIP_RETURN_CODE 77
                      TIMEOUT 300)
+
+# A script meets missing data as a failure unless SAMPLEMAP_ALLOW_MISSING_DATA=1 makes it skip.
+add_test(NAME MissingData.ScriptFailsUnlessAllowedToSkip
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/expect_missing_data.sh
+                 "${CMAKE_CURRENT_BINARY_DIR}/no_data/malaga.simplemap.gz not found" --
+                 ${with_data} ${CMAKE_CURRENT_BINARY_DIR}/no_data/malaga.simplemap.gz -- true)

@@ -32,7 +32,7 @@ TEST(Aperture, Carmen2SimplemapIntelWarnsAndIsFixed) {
     const std::string intel = carmen_log("intel");
     SAMPLEMAP_REQUIRE_FILE(intel);
     const std::string carmen2simplemap = on_path("carmen2simplemap");
-    if (carmen2simplemap.empty()) GTEST_SKIP() << "carmen2simplemap (mrpt-apps) not on PATH";
+    SAMPLEMAP_REQUIRE(!carmen2simplemap.empty(), "carmen2simplemap (mrpt-apps) not on PATH");
     const fs::path dir = scratch_dir();
     const std::string text_log = (dir / "intel.log").string();  // it does not read gzip
     samplemap::write_files_atomically({{text_log, samplemap::read_input_file(intel)}});

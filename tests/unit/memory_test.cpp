@@ -71,7 +71,8 @@ TEST(SmallerFrom, RefusesInconsistentLists) {
 }
 
 /// Bytes the allocator has handed out and not got back, in every arena and mapping; 0 when the
-/// allocator does not say (sanitizers replace it).
+/// allocator does not say (sanitizers replace it, and scripts/test-sanitizers leaves out the
+/// test that needs it).
 std::size_t heap_in_use() {
     const struct mallinfo2 info = mallinfo2();
     return info.uordblks + info.hblkhd;
@@ -83,7 +84,7 @@ TEST(ScanLikelihoodMemory, CountsEveryByteTheModelAllocates) {
     samplemap::ScanLikelihoodOptions options;
     options.sigma = 0.1;
     const samplemap::ScanLikelihood warm_up(points, options);  // starts the thread pool
-    if (heap_in_use() == 0) GTEST_SKIP() << "this allocator does not report its heap in use";
+    ASSERT_GT(heap_in_use(), 0u) << "this allocator does not report its heap in use";
     for (const double step : {0.5, 0.0}) {
         options.lattice_step = step;
         const std::size_t before = heap_in_use();

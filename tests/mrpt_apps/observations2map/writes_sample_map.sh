@@ -7,19 +7,16 @@
 #
 #   writes_sample_map.sh RAWLOG_REDUCER LIBSAMPLEMAP.so OBSERVATIONS2MAP.ini WORK_DIR
 #
-# Missing observations2map (Debian package mrpt-apps) or data (mrpt-common): a SKIPPED line
-# and exit status 77.
+# Missing observations2map (Debian package mrpt-apps) or data (mrpt-common): a failure, or a
+# skip (exit status 77) with SAMPLEMAP_ALLOW_MISSING_DATA=1.
 set -euo pipefail
+# shellcheck source=../../script_support.sh
+source "$(dirname "$0")/../../script_support.sh"
 reducer=$1 plugin=$2 ini=$3 work_dir=$4
 data="${MRPT_DATASETS_DIR:-/usr/share/mrpt/datasets}/malaga-cs-fac-building.simplemap.gz"
 observations2map=$(command -v observations2map || true)
-[[ -n $observations2map ]] ||
-    { echo "SKIPPED: observations2map not found (Debian package mrpt-apps)"; exit 77; }
-[[ -f $data ]] || { echo "SKIPPED: $data not found (Debian package mrpt-common)"; exit 77; }
-fail() {
-    echo "FAILED: $*" >&2
-    exit 1
-}
+[[ -n $observations2map ]] || missing "observations2map not found (Debian package mrpt-apps)"
+[[ -f $data ]] || missing "$data not found (Debian package mrpt-common)"
 # LD_PRELOAD splits its value at spaces and colons.
 [[ $plugin != *[[:space:]:]* ]] || fail "cannot preload a path with spaces or colons: $plugin"
 json_number() { # KEY < JSON: the number of a top-level key of rawlog-reducer's --json output

@@ -35,7 +35,7 @@ while (($#)); do
 done
 [[ -n $work_dir && -n $preload && -n $reducer ]] || usage
 simplemap="$data_dir/localization_demo.simplemap.gz"
-[[ -f $simplemap ]] || skip "$simplemap not found (Debian package mrpt-common)"
+[[ -f $simplemap ]] || missing "$simplemap not found (Debian package mrpt-common)"
 
 rm -rf "$work_dir"
 mkdir -p "$work_dir"

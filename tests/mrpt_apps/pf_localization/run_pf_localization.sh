@@ -19,7 +19,8 @@
 #
 # The data are found at run time: --data-dir, else $MRPT_DATASETS_DIR, else Debian's
 # /usr/share/mrpt/datasets; the program: --pf-localization, else $PF_LOCALIZATION, else the PATH.
-# Missing data or program: a SKIPPED line and exit status 77.
+# Missing data or program: a failure, or a skip (exit status 77) with
+# SAMPLEMAP_ALLOW_MISSING_DATA=1.
 #
 # The final estimate is the mean pf-localization prints after the last step (SE(2) mean of the
 # weighted particles). The spread is computed from the particles it saves after that step:
@@ -65,14 +66,14 @@ input=${map_block:-$full_config}
 
 if [[ -z $pf_exe ]]; then
     pf_exe=$(command -v pf-localization || true)
-    [[ -n $pf_exe ]] || skip "pf-localization not found (Debian package mrpt-apps)"
+    [[ -n $pf_exe ]] || missing "pf-localization not found (Debian package mrpt-apps)"
 fi
-[[ -x $pf_exe ]] || skip "pf-localization '$pf_exe' is not an executable"
+[[ -x $pf_exe ]] || missing "pf-localization '$pf_exe' is not an executable"
 map_file="$data_dir/localization_demo.simplemap.gz"
 [[ -z $map_file_choice || $map_file_choice == none ]] || map_file=$map_file_choice
 rawlog_file="$data_dir/localization_demo.rawlog"
 for f in "$map_file" "$rawlog_file"; do
-    [[ -f $f ]] || skip "$f not found (Debian package mrpt-common, or set MRPT_DATASETS_DIR)"
+    [[ -f $f ]] || missing "$f not found (Debian package mrpt-common, or set MRPT_DATASETS_DIR)"
 done
 map_file=$(cd "$(dirname "$map_file")" && pwd)/$(basename "$map_file")  # pf-localization runs in DIR
 if [[ -n $preload ]]; then

@@ -5,17 +5,15 @@
 #   plugin_reads_maps.sh RAWLOG_REDUCER LIBSAMPLEMAP.so WORK_DIR
 #
 # The map is made from MRPT's Malaga simplemap (Debian's mrpt-common). Missing rawlog-edit or
-# data: a SKIPPED line and exit status 77.
+# data: a failure, or a skip (exit status 77) with SAMPLEMAP_ALLOW_MISSING_DATA=1.
 set -euo pipefail
+# shellcheck source=../../script_support.sh
+source "$(dirname "$0")/../../script_support.sh"
 reducer=$1 plugin=$2 work_dir=$3
 data="${MRPT_DATASETS_DIR:-/usr/share/mrpt/datasets}/malaga-cs-fac-building.simplemap.gz"
 rawlog_edit=$(command -v rawlog-edit || true)
-[[ -n $rawlog_edit ]] || { echo "SKIPPED: rawlog-edit not found (Debian package mrpt-apps)"; exit 77; }
-[[ -f $data ]] || { echo "SKIPPED: $data not found (Debian package mrpt-common)"; exit 77; }
-fail() {
-    echo "FAILED: $*" >&2
-    exit 1
-}
+[[ -n $rawlog_edit ]] || missing "rawlog-edit not found (Debian package mrpt-apps)"
+[[ -f $data ]] || missing "$data not found (Debian package mrpt-common)"
 
 rm -rf "$work_dir"
 mkdir -p "$work_dir"
