@@ -18,6 +18,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "samplemap/defaults.h"
+
 namespace samplemap {
 
 /// Eq. 2.7 (with the 2-D normaliser), summing all n·k terms: the reference for
@@ -28,7 +30,7 @@ double log_likelihood_exact(const std::vector<Eigen::Vector2d>& data,
 
 struct LikelihoodOptions {
     /// Standard deviation of the Gaussians, metres.
-    double sigma = 0.05;
+    double sigma = defaults::sigma;
     /// c, in units of σ: each sample sums the model points within √(d*² + (cσ)²) of it, d* the
     /// distance to the nearest one (and maybe a few more), so every term left out is below
     /// e^(−c²/2) of the largest. 0 chooses c automatically: the smallest c with

@@ -4,13 +4,14 @@
 
 #include <vector>
 
+#include "samplemap/defaults.h"
 #include "samplemap/geometry/memory_budget.h"
 #include "samplemap/types.h"
 
 namespace samplemap {
 
 struct GridFrame {
-    double resolution = 0.05;                          ///< cell side, metres
+    double resolution = defaults::resolution;          ///< cell side, metres
     Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< a cell corner; cells tile from it
 
     /// Cell (i, j) covers origin + [i·r, (i+1)·r) × [j·r, (j+1)·r).

@@ -1,6 +1,7 @@
 // Aligned scans -> samples (thesis Eq. 2.1).
 #pragma once
 
+#include "samplemap/defaults.h"
 #include "samplemap/types.h"
 
 namespace samplemap {
@@ -8,7 +9,7 @@ namespace samplemap {
 struct ProjectionOptions {
     /// Only ranges min_range < d <= max_range become samples; the thesis uses 0 < d <= 10 m.
     double min_range = 0.0;
-    double max_range = 10.0;
+    double max_range = defaults::max_range;
 };
 
 /// Eq. 2.1 with the sensor's mounting pose: x = robot ⊕ sensor ⊕ (d cos φ, d sin φ).

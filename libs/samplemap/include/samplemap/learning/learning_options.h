@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "samplemap/defaults.h"
 #include "samplemap/geometry/memory_budget.h"
 #include "samplemap/optimisers/optimise.h"
 #include "samplemap/reducers/reduce.h"
@@ -35,26 +36,28 @@ class OptionError : public std::invalid_argument {
 };
 
 struct LearningOptions {
-    double sigma = 0.05;      ///< σ of the mixture (Eq. 2.7), metres
-    double max_range = 10.0;  ///< readings 0 < d <= max_range become samples (Eq. 2.1)
+    double sigma = defaults::sigma;  ///< σ of the mixture (Eq. 2.7), metres
+    /// Readings 0 < d <= max_range become samples (Eq. 2.1), metres.
+    double max_range = defaults::max_range;
     /// gbs, ogs, ic, fps; nullopt ("none") keeps every sample.
     std::optional<ReduceMethod> reducer = ReduceMethod::GridSampling;
-    double resolution = 0.05;                          ///< gbs, ogs: cell size, metres
+    double resolution = defaults::resolution;          ///< gbs, ogs: cell size, metres
     Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< gbs, ogs: a cell corner, metres
-    double radius = 0.05;                              ///< ic: r_max, metres
-    double threshold = 0.5;                            ///< ogs: occupancy threshold ψ
+    double radius = defaults::radius;                  ///< ic: r_max, metres
+    double threshold = defaults::threshold;            ///< ogs: occupancy threshold ψ
     /// The wanted map size, "K" or "P%" of the samples; empty: the reducer's own parameter
     /// decides. fps needs it; gbs, ogs and ic search their resolution or radius for it,
     /// starting from the one given.
     std::string size;
     std::vector<Optimiser> optimisers;  ///< applied in order after the reducer
-    double epsilon = 0.01;              ///< fuzzy: stop a part when no mean of it moves this far, m
-    int fuzzy_iterations = 1000;        ///< fuzzy: iterations at most, whatever epsilon
+    /// fuzzy: stop a part when no mean of it moves this far, m.
+    double epsilon = defaults::epsilon;
+    int fuzzy_iterations = defaults::fuzzy_iterations;  ///< fuzzy: at most, whatever epsilon
     /// Simulated annealing's schedule (Sec. 4.2.1, 5.4), proposal and budgets.
-    double sa_cooling = 0.95;
+    double sa_cooling = defaults::sa_cooling;
     std::uint64_t sa_steps = 0;  ///< m; 0 = the model size
-    double sa_final_temperature = 0.05;
-    double sa_acceptance = 0.36787944117144233;  ///< p0 = e^-1
+    double sa_final_temperature = defaults::sa_final_temperature;
+    double sa_acceptance = defaults::sa_acceptance;  ///< p0
     AnnealingProposal sa_proposal = AnnealingProposal::Uniform;
     std::uint64_t sa_iterations = 0;  ///< 0 = the schedule's own length
     double sa_seconds = 0.0;          ///< wall-time budget; 0 = none (then reproducible)

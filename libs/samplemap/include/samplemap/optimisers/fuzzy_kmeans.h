@@ -7,11 +7,13 @@
 #include <functional>
 #include <vector>
 
+#include "samplemap/defaults.h"
+
 namespace samplemap {
 
 struct FuzzyKMeansOptions {
     /// σ of the Gaussians, metres.
-    double sigma = 0.05;
+    double sigma = defaults::sigma;
     /// Each part of the model (see fuzzy_kmeans()) stops after the first iteration in which none
     /// of its means moved by epsilon or more (Alg. 4.2, line 17, applied to the part), metres;
     /// the run ends when every part has stopped. The default, 1 cm = σ/5 at the default σ, is
@@ -20,10 +22,10 @@ struct FuzzyKMeansOptions {
     /// of running to 0.1 mm (4,903 iterations; 1 mm: 1,093 iterations, 99 %). EM creeps where
     /// the Gaussians overlap; the thesis's 18 iterations (Table 5.3) match ε ≈ 4 cm. 0 runs
     /// `iterations`.
-    double epsilon = 0.01;
+    double epsilon = defaults::epsilon;
     /// Iterations at most: on large maps the budget that ends a run (see epsilon). The
     /// pipeline's key fuzzy_iterations (learning_options.h).
-    int iterations = 1000;
+    int iterations = defaults::fuzzy_iterations;
     /// c in units of σ, as LikelihoodOptions::cutoff: 0 chooses it as log_likelihood() does.
     double cutoff = 0.0;
     /// 0 = all the threads OpenMP offers. The result is the same, bit for bit, for any value.

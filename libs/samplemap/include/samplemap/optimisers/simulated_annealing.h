@@ -15,6 +15,7 @@
 #include <functional>
 #include <vector>
 
+#include "samplemap/defaults.h"
 #include "samplemap/geometry/memory_budget.h"
 #include "samplemap/types.h"
 
@@ -35,20 +36,20 @@ enum class AnnealingProposal {
 /// Options named by the pipeline's keys (learning_options.h) carry that key's name without its
 /// sa_ prefix; annealing_options() (learning/stage_options.h) sets them from those keys.
 struct AnnealingOptions {
-    double sigma = 0.05;  ///< σ of the likelihood, metres (Eq. 2.7)
+    double sigma = defaults::sigma;  ///< σ of the likelihood, metres (Eq. 2.7)
     /// c in units of σ, as LikelihoodOptions::cutoff: each sample's sum spans the model points
     /// within √(d*² + (cσ)²) of it. 0 = chosen as the fast likelihood chooses it.
     double cutoff = 0.0;
-    double cooling = 0.95;  ///< α in (0, 1): t <- α·t every m evaluations
+    double cooling = defaults::sa_cooling;  ///< α in (0, 1): t <- α·t every m evaluations
     std::size_t steps = 0;  ///< m, moves per temperature; 0 = k, the model size (Sec. 5.4)
-    double final_temperature = 0.05;  ///< t_f > 0, nats (Sec. 5.4)
+    double final_temperature = defaults::sa_final_temperature;  ///< t_f > 0, nats (Sec. 5.4)
     /// t0 in nats; 0 = chosen so that a trial move of mean worsening is accepted with
     /// probability `acceptance`: t0 = mean(−ΔLL over the worse trial moves) / ln(1/p0).
     /// If no trial move is worse, t0 = t_f (one greedy temperature step).
     double initial_temperature = 0.0;
     /// p0 in (0, 1). The thesis's e^-1 (Sec. 5.4: t0 = the mean ΔLL, "approximately 37%"); its
     /// greedier run (Fig. 5.14) used 0.01.
-    double acceptance = 0.36787944117144233;
+    double acceptance = defaults::sa_acceptance;
     /// Moves drawn from the initial model (and not applied) to choose t0; 0 = max(m, 100), the
     /// evaluations of one temperature step, the "first iterations" the thesis observed.
     std::size_t trial_moves = 0;

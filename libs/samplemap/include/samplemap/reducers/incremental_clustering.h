@@ -4,13 +4,14 @@
 #include <cstdint>
 #include <vector>
 
+#include "samplemap/defaults.h"
 #include "samplemap/geometry/memory_budget.h"
 #include "samplemap/types.h"
 
 namespace samplemap {
 
 struct IncrementalClusteringOptions {
-    double radius = 0.05;  ///< r_max, metres: a sample joins a seed's cluster within it
+    double radius = defaults::radius;  ///< r_max, metres: a sample joins a seed's cluster within it
     /// The first seed; when absent, one drawn uniformly with `seed` (Alg. 3.3, line 2).
     std::int64_t first = -1;
     std::uint64_t seed = 0;

@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "samplemap/defaults.h"
 #include "samplemap/geometry/cell_groups.h"
 #include "samplemap/geometry/memory_budget.h"
 #include "samplemap/geometry/projection.h"
@@ -12,7 +13,8 @@ namespace samplemap {
 
 struct OccupancyGridSamplingOptions {
     GridFrame frame;
-    double threshold = 0.5;    ///< ψ: cells with p = hits / (hits + misses) >= ψ are kept
+    /// ψ: cells with p = hits / (hits + misses) >= ψ are kept.
+    double threshold = defaults::threshold;
     ProjectionOptions ranges;  ///< the range filter the samples were projected with
     MemoryBudget memory;       ///< for the cell grid, the tallies and the cell bitmap
 };

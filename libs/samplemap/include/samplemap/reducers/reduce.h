@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "samplemap/defaults.h"
 #include "samplemap/geometry/cell_groups.h"
 #include "samplemap/geometry/memory_budget.h"
 #include "samplemap/geometry/projection.h"
@@ -27,12 +28,12 @@ const char* reduce_method_name(ReduceMethod method);
 
 struct ReduceOptions {
     ReduceMethod method = ReduceMethod::GridSampling;
-    GridFrame frame;           ///< gbs, ogs: cell size and grid origin
-    double radius = 0.05;      ///< ic: r_max
-    double threshold = 0.5;    ///< ogs: ψ
-    std::uint64_t seed = 0;    ///< ic, fps: chooses the first sample
-    ProjectionOptions ranges;  ///< ogs: the range filter the samples were made with
-    MemoryBudget memory;       ///< gbs, ogs, ic: for their cell grids
+    GridFrame frame;                         ///< gbs, ogs: cell size and grid origin
+    double radius = defaults::radius;        ///< ic: r_max
+    double threshold = defaults::threshold;  ///< ogs: ψ
+    std::uint64_t seed = 0;                  ///< ic, fps: chooses the first sample
+    ProjectionOptions ranges;                ///< ogs: the range filter the samples were made with
+    MemoryBudget memory;                     ///< gbs, ogs, ic: for their cell grids
     /// The wanted number of samples: fps takes it directly (and needs it); gbs, ogs and ic
     /// search their resolution or radius for it.
     std::optional<std::size_t> size;
