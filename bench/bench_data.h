@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "samplemap/geometry/projection.h"
+#include "samplemap/learning/stage_options.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "samplemap/optimisers/snapping.h"
 #include "samplemap/reducers/reduce.h"
@@ -25,18 +26,21 @@ inline const ScanLog& intel_log() {
 }
 
 inline const SampleSet& intel_samples() {
-    static const SampleSet samples = project(intel_log());
+    static const SampleSet samples = project(intel_log(), projection_options(LearningOptions{}));
     return samples;
 }
 
-/// The points of intel's grid-sampling model of (nearly) k samples: the thesis's usual start.
+/// The points of intel's grid-sampling model (the default reducer) of (nearly) k samples: the
+/// thesis's usual start.
 inline const std::vector<Eigen::Vector2d>& intel_grid_model(std::size_t k) {
     static std::map<std::size_t, std::vector<Eigen::Vector2d>> cache;
     auto it = cache.find(k);
     if (it == cache.end()) {
-        ReduceOptions options;
-        options.size = k;
-        const Model model = reduce(intel_log(), intel_samples(), options).model;
+        LearningOptions learning;
+        learning.size = std::to_string(k);
+        const Model model =
+            reduce(intel_log(), intel_samples(), reduce_options(learning, intel_samples().size()))
+                .model;
         it = cache.emplace(k, model_points(intel_samples().points, model)).first;
     }
     return it->second;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "samplemap/geometry/projection.h"
+#include "samplemap/learning/stage_options.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "samplemap/optimisers/snapping.h"
 #include "samplemap/reducers/reduce.h"
@@ -26,17 +27,20 @@ void write_points(const char* path, const std::vector<Eigen::Vector2d>& points) 
 
 int main(int argc, char** argv) {
     if (argc != 3 && argc != 5) {
-        std::fprintf(stderr, "usage: dump_samples LOG OUT.f64 [K MODEL.f64]\n");
+        std::fprintf(stderr, "usage: dump_samples LOG OUT.f64 [K|P%% MODEL.f64]\n");
         return 2;
     }
     try {
+        samplemap::LearningOptions learning;  // gbs, the thesis's usual start
+        if (argc == 5) samplemap::set_learning_option(learning, "size", argv[3]);
+        samplemap::validate(learning);
         const auto log = samplemap::mrpt_adapter::read_log(argv[1]);
-        const auto samples = samplemap::project(log);
+        const auto samples = samplemap::project(log, samplemap::projection_options(learning));
         write_points(argv[2], samples.points);
         if (argc == 5) {
-            samplemap::ReduceOptions o;
-            o.size = std::stoul(argv[3]);
-            const auto model = samplemap::reduce(log, samples, o).model;
+            const auto model =
+                samplemap::reduce(log, samples, samplemap::reduce_options(learning, samples.size()))
+                    .model;
             write_points(argv[4], samplemap::model_points(samples.points, model));
         }
     } catch (const std::exception& e) {

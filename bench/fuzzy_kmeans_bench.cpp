@@ -1,7 +1,7 @@
 // Fuzzy k-means (Alg. 4.2) on intel (n = 155,648, σ = 0.05 m) from the grid-sampling models of
 // the thesis's smallest and largest reference sizes, k = 6,970 and k = 60,651 (Sec. 5.3: 18
 // and 12 iterations, 7.5 and 80 minutes on a 2.8 GHz PC), until no mean moves by ε: the default
-// 0.1 mm, which max_iterations (1000) cuts short on these maps, and 1 cm. On one thread and two.
+// 1 cm, and 1 mm; fuzzy_iterations (1000) ends the runs that take longer. On one thread and two.
 // Reported: iterations, milliseconds per iteration, and the log-likelihood of the initial model,
 // of the means, and of the means snapped back to distinct samples (the final map).
 //
@@ -13,6 +13,7 @@
 
 #include "bench_data.h"
 #include "samplemap/evaluation/likelihood.h"
+#include "samplemap/learning/stage_options.h"
 #include "samplemap/optimisers/fuzzy_kmeans.h"
 #include "samplemap/optimisers/snapping.h"
 
@@ -23,9 +24,10 @@ void BM_fuzzy_kmeans(benchmark::State& state) {
     const std::vector<Eigen::Vector2d>& data = samplemap::bench::intel_samples().points;
     const std::vector<Eigen::Vector2d>& initial =
         samplemap::bench::intel_grid_model(static_cast<std::size_t>(state.range(0)));
-    samplemap::FuzzyKMeansOptions options;
-    options.threads = static_cast<int>(state.range(1));
-    options.epsilon = 1e-6 * static_cast<double>(state.range(2));
+    samplemap::LearningOptions learning;
+    learning.threads = static_cast<int>(state.range(1));
+    learning.epsilon = 1e-6 * static_cast<double>(state.range(2));
+    const samplemap::FuzzyKMeansOptions options = samplemap::fuzzy_kmeans_options(learning);
     samplemap::FuzzyKMeansResult r;
     double seconds = 0.0;
     for (auto _ : state) {
@@ -41,7 +43,8 @@ void BM_fuzzy_kmeans(benchmark::State& state) {
     state.counters["ms_per_iteration"] = 1e3 * seconds / (r.iterations + 1);  // + the last E-step
     state.counters["LL_initial"] = r.log_likelihood.front();
     state.counters["LL_means"] = r.log_likelihood.back();
-    state.counters["LL_snapped"] = samplemap::log_likelihood(data, snapped).value;
+    state.counters["LL_snapped"] =
+        samplemap::log_likelihood(data, snapped, samplemap::likelihood_options(learning)).value;
 }
 
 }  // namespace

@@ -5,14 +5,16 @@
 
 #include "bench_data.h"
 #include "samplemap/evaluation/squared_error.h"
+#include "samplemap/learning/stage_options.h"
 #include "samplemap/optimisers/kmeans.h"
 
 namespace {
 
 void BM_kmeans_6970_50_iterations(benchmark::State& state) {
-    samplemap::KMeansOptions options;
-    options.max_iterations = 50;
-    options.threads = static_cast<int>(state.range(0));
+    samplemap::LearningOptions learning;
+    learning.threads = static_cast<int>(state.range(0));
+    samplemap::KMeansOptions options = samplemap::kmeans_options(learning);
+    options.iterations = 50;  // no key: the pipeline runs k-means until it converges
     samplemap::KMeansResult r;
     for (auto _ : state)
         r = samplemap::kmeans(samplemap::bench::intel_samples().points,

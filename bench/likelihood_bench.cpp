@@ -24,11 +24,18 @@
 
 #include "bench_data.h"
 #include "samplemap/evaluation/likelihood.h"
+#include "samplemap/learning/stage_options.h"
 
 namespace {
 
 constexpr std::size_t kModelSize = 6970;
-constexpr double kSigma = 0.05;
+
+/// The pipeline's σ, on one thread.
+samplemap::LikelihoodOptions likelihood() {
+    samplemap::LearningOptions learning;
+    learning.threads = 1;
+    return samplemap::likelihood_options(learning);
+}
 
 struct Problem {
     std::vector<Eigen::Vector2d> data;
@@ -56,9 +63,10 @@ double fast_value = 0.0, fast_bound = 0.0, exact_value = 0.0;
 
 void BM_LogLikelihoodFast(benchmark::State& state) {
     const Problem& p = problem();
+    const samplemap::LikelihoodOptions options = likelihood();
     samplemap::LogLikelihood ll;
     for (auto _ : state) {
-        ll = samplemap::log_likelihood(p.data, p.model, {kSigma});
+        ll = samplemap::log_likelihood(p.data, p.model, options);
         benchmark::DoNotOptimize(ll);
     }
     fast_value = ll.value;
@@ -75,9 +83,10 @@ BENCHMARK(BM_LogLikelihoodFast)
 
 void BM_LogLikelihoodExact(benchmark::State& state) {
     const Problem& p = problem();
+    const double sigma = likelihood().sigma;
     double value = 0.0;
     for (auto _ : state) {
-        value = samplemap::log_likelihood_exact(p.data, p.model, kSigma);
+        value = samplemap::log_likelihood_exact(p.data, p.model, sigma);
         benchmark::DoNotOptimize(value);
     }
     exact_value = value;

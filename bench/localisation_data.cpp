@@ -55,6 +55,7 @@
 
 #include "localisation_scans.h"
 #include "samplemap/geometry/projection.h"
+#include "samplemap/learning/stage_options.h"
 #include "samplemap/localisation/odometry_noise.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "samplemap/mrpt/odometry_rawlog.h"
@@ -75,7 +76,9 @@ struct Options {
     std::filesystem::path out_dir;
     unsigned long long seed = 0;
     samplemap::OdometryNoise noise;
-    samplemap::ProjectionOptions range;  // which beams are samples (0 < d <= 10 m)
+    /// Which beams are samples: the pipeline's own.
+    samplemap::ProjectionOptions range =
+        samplemap::projection_options(samplemap::LearningOptions{});
 };
 
 // The filter's motion model (MRPT's mmGaussian): for a step of length s and turn φ,

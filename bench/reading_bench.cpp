@@ -20,6 +20,7 @@
 #include "samplemap/evaluation/dataset_stats.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/file_reader.h"
+#include "samplemap/learning/stage_options.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "samplemap/mrpt/scan_alignment.h"
 
@@ -30,7 +31,8 @@ void BM_samplemap_read_project_stats(benchmark::State& state) {
     std::size_t samples = 0;
     for (auto _ : state) {
         const auto log = samplemap::mrpt_adapter::read_log(path);
-        const auto set = samplemap::project(log);
+        const auto set =
+            samplemap::project(log, samplemap::projection_options(samplemap::LearningOptions{}));
         const auto stats = samplemap::dataset_stats(log, set);
         samples = stats.samples;
         benchmark::DoNotOptimize(stats);

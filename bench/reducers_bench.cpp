@@ -1,5 +1,6 @@
 // The reducers of Chapter 3 on intel (n = 155,648), one benchmark each, same input as the
-// peers in bench/peers.
+// peers in bench/peers, each as learn() runs it: through reduce(), with the pipeline's default
+// options (ic and fps start from the sample the seed draws).
 #include <benchmark/benchmark.h>
 
 #include <malloc.h>
@@ -8,14 +9,15 @@
 #include <atomic>
 #include <cstdlib>
 #include <new>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "bench_data.h"
 #include "samplemap/geometry/projection.h"
+#include "samplemap/learning/stage_options.h"
 #include "samplemap/mrpt/log_reader.h"
-#include "samplemap/reducers/farthest_point_sampling.h"
-#include "samplemap/reducers/grid_sampling.h"
-#include "samplemap/reducers/incremental_clustering.h"
-#include "samplemap/reducers/occupancy_grid_sampling.h"
+#include "samplemap/reducers/reduce.h"
 
 // Heap accounting for the memory comparison: every operator new in the process (OctoMap's
 // nodes included) goes through here, so a benchmark can report the peak it added.
@@ -55,43 +57,41 @@ const samplemap::SampleSet& intel() {
     return samplemap::bench::intel_samples();
 }
 
-void BM_gbs_5cm(benchmark::State& state) {
-    samplemap::GridFrame frame;
-    frame.resolution = 0.05;
+/// `reducer` with the default options but for the given keys, e.g. {{"size", "6970"}}.
+samplemap::ReduceOptions reducer_options(
+    const char* reducer, const std::vector<std::pair<std::string, std::string>>& keys = {}) {
+    samplemap::LearningOptions learning;
+    samplemap::set_learning_option(learning, "reducer", reducer);
+    samplemap::set_learning_options(learning, keys);
+    samplemap::validate(learning);
+    return samplemap::reduce_options(learning, intel().size());
+}
+
+/// Times reduce() with `options` and reports the map's size.
+void run_reducer(benchmark::State& state, const samplemap::ReduceOptions& options) {
     std::size_t k = 0;
     for (auto _ : state)
-        k = samplemap::grid_sampling(intel().points, frame).size();
+        k = samplemap::reduce(intel_log(), intel(), options).model.size();
     state.counters["k"] = static_cast<double>(k);
+}
+
+void BM_gbs_5cm(benchmark::State& state) {
+    run_reducer(state, reducer_options("gbs", {{"resolution", "0.05"}}));
 }
 
 void BM_fps_6970(benchmark::State& state) {
-    samplemap::FarthestPointOptions options;
-    options.size = 6970;
-    options.first = 0;
-    for (auto _ : state)
-        benchmark::DoNotOptimize(samplemap::farthest_point_sampling(intel().points, options));
-    state.counters["k"] = 6970;
+    run_reducer(state, reducer_options("fps", {{"size", "6970"}}));
 }
 
 void BM_ic_5cm(benchmark::State& state) {
-    samplemap::IncrementalClusteringOptions options;
-    options.max_radius = 0.05;
-    options.first = 0;
-    std::size_t k = 0;
-    for (auto _ : state)
-        k = samplemap::incremental_clustering(intel().points, options).seeds.size();
-    state.counters["k"] = static_cast<double>(k);
+    run_reducer(state, reducer_options("ic", {{"radius", "0.05"}}));
 }
 
 void BM_ogs_5cm(benchmark::State& state) {
-    samplemap::OccupancyGridSamplingOptions options;
-    options.frame.resolution = 0.05;
-    std::size_t k = 0;
-    for (auto _ : state)
-        k = samplemap::occupancy_grid_sampling(intel_log(), intel(), options).size();
-    state.counters["k"] = static_cast<double>(k);
+    const samplemap::ReduceOptions options = reducer_options("ogs", {{"resolution", "0.05"}});
+    run_reducer(state, options);
     state.counters["peak_heap_MB"] =
-        peak_heap_mb([&] { samplemap::occupancy_grid_sampling(intel_log(), intel(), options); });
+        peak_heap_mb([&] { samplemap::reduce(intel_log(), intel(), options); });
 }
 
 // The same beams into OctoMap at the same resolution, as a 2-D slice at z = 0: end-points

@@ -7,7 +7,7 @@
 //
 // Steps: gbs, ogs, ic and fps each reduce to k = 3 % of the samples (the size search of
 // reduce.h; "evals" counts reducer runs); kmeans and fuzzy start from the gbs model of that
-// size (written by the gbs step), with the library's defaults (fuzzy: σ = 5 cm, ε = 1 cm).
+// size (written by the gbs step), with the pipeline's default options.
 // Fuzzy k-means stops each independent part on its own (each copy of the log is at least one),
 // so its row also gives the full E-steps that its sample evaluations amount to.
 //
@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "bench_data.h"
+#include "samplemap/learning/stage_options.h"
 #include "samplemap/optimisers/fuzzy_kmeans.h"
 #include "samplemap/optimisers/kmeans.h"
 #include "samplemap/reducers/reduce.h"
@@ -111,8 +112,12 @@ double process_peak_mib() {
 /// reading their start).
 StepResult run_step(const Settings& s) {
     const auto setup_start = Clock::now();
+    samplemap::LearningOptions learning;
+    learning.threads = s.threads;
+    learning.seed = s.seed;
     samplemap::bench::TilingOptions tiling;
     tiling.samples = s.samples.front();
+    tiling.ranges = samplemap::projection_options(learning);
     tiling.seed = s.seed;
     const samplemap::ScanLog log =
         samplemap::bench::tiled_log(samplemap::bench::intel_log(), tiling);
@@ -128,28 +133,23 @@ StepResult run_step(const Settings& s) {
     const auto start = Clock::now();
     const double cpu_start = process_cpu_seconds();
     if (s.step == "kmeans") {
-        samplemap::KMeansOptions o;
-        o.threads = s.threads;
         r.k = initial.size();
-        r.count = samplemap::kmeans(samples.points, initial, o).iterations;
+        r.count = samplemap::kmeans(samples.points, initial, samplemap::kmeans_options(learning))
+                      .iterations;
     } else if (s.step == "fuzzy") {
-        samplemap::FuzzyKMeansOptions o;
-        o.threads = s.threads;
         r.k = initial.size();
-        const samplemap::FuzzyKMeansResult fuzzy =
-            samplemap::fuzzy_kmeans(samples.points, initial, o);
+        const samplemap::FuzzyKMeansResult fuzzy = samplemap::fuzzy_kmeans(
+            samples.points, initial, samplemap::fuzzy_kmeans_options(learning));
         r.count = fuzzy.iterations;
         r.full_passes =
             static_cast<double>(fuzzy.sample_evaluations) / static_cast<double>(samples.size());
     } else if (s.step != "setup") {
         const auto method = samplemap::parse_reduce_method(s.step);
         if (!method) throw std::runtime_error("unknown step " + s.step);
-        samplemap::ReduceOptions o;
-        o.method = *method;
-        o.size = model_size(r.n);
-        o.seed = s.seed;
-        o.ranges = tiling.ranges;
-        const samplemap::Reduction reduction = samplemap::reduce(log, samples, o);
+        learning.reducer = method;
+        learning.size = std::to_string(model_size(r.n));
+        const samplemap::Reduction reduction =
+            samplemap::reduce(log, samples, samplemap::reduce_options(learning, r.n));
         r.k = reduction.model.size();
         r.count = reduction.evaluations;
         if (*method == samplemap::ReduceMethod::GridSampling)

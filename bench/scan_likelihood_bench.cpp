@@ -43,6 +43,7 @@
 
 #include "bench_data.h"
 #include "localisation_scans.h"
+#include "samplemap/learning/stage_options.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 #include "samplemap/mrpt/odometry_rawlog.h"
 
@@ -109,7 +110,8 @@ Dataset intel() {
     samplemap::ScanLog map_scans;
     map_scans.source = log.source;
     std::mt19937 rng(1);
-    const samplemap::ProjectionOptions range;
+    const samplemap::ProjectionOptions range =
+        samplemap::projection_options(samplemap::LearningOptions{});
     for (std::size_t i = 0; i < log.scans.size(); ++i) {
         const samplemap::Scan& scan = log.scans[i];
         const Observation::Ptr obs = samplemap::mrpt_adapter::sample_observation(scan, range, 0.0);

@@ -1,6 +1,7 @@
 // Reproduces the optimiser experiments of Sec. 5.2-5.4 (Tables 5.1-5.6, Fig. 5.7, 5.12): for
-// each reducer at the thesis's four reference sizes, the log-likelihood (σ = 5 cm) of the start
-// and after each column's optimisers, with iterations and seconds. Every column starts from the
+// each reducer at the thesis's four reference sizes, the log-likelihood (the default σ) of the
+// start and after each column's optimisers, with iterations and seconds, all with the
+// pipeline's default options. Every column starts from the
 // reducer's model; "kmeans>fuzzy" chains optimisers within a column.
 // Usage: thesis_tables LOG SIZE... [--columns kmeans,fuzzy,...]   e.g. the Sieg Hall sizes
 //        thesis_tables seattle-corrected.log.gz 2539 4028 9278 21290 --columns kmeans,fuzzy
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "samplemap/learning/stage_options.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "samplemap/optimisers/optimise.h"
 #include "samplemap/reducers/reduce.h"
@@ -42,20 +44,24 @@ int main(int argc, char** argv) {
                 chains.back().push_back(*o);
             }
         }
+        samplemap::LearningOptions learning;
+        const samplemap::OptimiseOptions optimise = samplemap::optimise_options(learning);
         const auto log = samplemap::mrpt_adapter::read_log(argv[1]);
-        const auto samples = samplemap::project(log);
-        std::printf("%s: %zu samples; log-likelihood at sigma 0.05 m (2-D normaliser)\n", argv[1],
-                    samples.size());
+        const auto samples = samplemap::project(log, samplemap::projection_options(learning));
+        std::printf("%s: %zu samples; log-likelihood at sigma %g m (2-D normaliser)\n", argv[1],
+                    samples.size(), learning.sigma);
         std::printf("%-4s %7s %14s", "", "size", "start LL");
         for (const std::string& column : columns)
             std::printf("   %-12s %12s %5s %7s", column.c_str(), "LL", "iter", "seconds");
         std::printf("\n");
         for (const char* method : {"gbs", "ic", "fps", "ogs"}) {
             for (std::size_t size : sizes) {
-                samplemap::ReduceOptions ro;
-                ro.method = *samplemap::parse_reduce_method(method);
-                ro.size = size;
-                const auto start_model = samplemap::reduce(log, samples, ro).model;
+                samplemap::set_learning_option(learning, "reducer", method);
+                learning.size = std::to_string(size);
+                const auto start_model =
+                    samplemap::reduce(log, samples,
+                                      samplemap::reduce_options(learning, samples.size()))
+                        .model;
                 std::printf("%-4s %7zu", method, start_model.size());
                 bool first = true;
                 for (const auto& chain : chains) {
@@ -65,7 +71,7 @@ int main(int argc, char** argv) {
                     double start_ll = 0.0;
                     const auto start = std::chrono::steady_clock::now();
                     for (const auto o : chain) {
-                        model = samplemap::optimise(samples.points, model, o, {}, report);
+                        model = samplemap::optimise(samples.points, model, o, optimise, report);
                         if (iterations == 0) start_ll = report.log_likelihood_before;
                         iterations += report.iterations;
                     }
