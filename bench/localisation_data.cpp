@@ -110,7 +110,10 @@ Options parse(int argc, char** argv) {
         if (arg == "--seed") {
             o.seed = std::stoull(value);
         } else if (arg == "--max-range") {
-            o.range.max_range = std::stod(value);
+            samplemap::LearningOptions learning;
+            samplemap::set_learning_option(learning, "max_range", value);
+            samplemap::validate(learning);
+            o.range = samplemap::projection_options(learning);
         } else if (arg == "--alpha") {
             double* alphas[] = {&o.noise.rot_per_rot, &o.noise.rot_per_trans,
                                 &o.noise.trans_per_trans, &o.noise.trans_per_rot};
