@@ -57,6 +57,8 @@
 #include "localisation_scans.h"
 #include "mrpt/odometry_rawlog.h"
 #include "samplemap/geometry/projection.h"
+#include "samplemap/learning/stage_options.h"
+#include "localisation/odometry_noise.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "samplemap/mrpt/scan_conversion.h"
 
@@ -75,7 +77,9 @@ struct Options {
     std::filesystem::path out_dir;
     unsigned long long seed = 0;
     samplemap::OdometryNoise noise;
-    samplemap::ProjectionOptions range;  // which beams are samples (0 < d <= 10 m)
+    /// Which beams are samples: the pipeline's own.
+    samplemap::ProjectionOptions range =
+        samplemap::projection_options(samplemap::LearningOptions{});
 };
 
 // The filter's motion model (MRPT's mmGaussian): for a step of length s and turn φ,
@@ -107,7 +111,10 @@ Options parse(int argc, char** argv) {
         if (arg == "--seed") {
             o.seed = std::stoull(value);
         } else if (arg == "--max-range") {
-            o.range.max_range = std::stod(value);
+            samplemap::LearningOptions learning;
+            samplemap::set_learning_option(learning, "max_range", value);
+            samplemap::validate(learning);
+            o.range = samplemap::projection_options(learning);
         } else if (arg == "--alpha") {
             double* alphas[] = {&o.noise.rot_per_rot, &o.noise.rot_per_trans,
                                 &o.noise.trans_per_trans, &o.noise.trans_per_rot};

@@ -4,6 +4,7 @@
 // are samplemap/mrpt.h and samplemap/output.h).
 #pragma once
 
+#include "samplemap/defaults.h"
 #include "samplemap/version.h"
 
 #include "samplemap/evaluation/dataset_stats.h"
