@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "reducers/size_targeting.h"
+
 namespace samplemap {
 
 MemoryBudget memory_budget(const LearningOptions& options) {
