@@ -63,7 +63,7 @@ if(CHECK STREQUAL "core")
   if(rc OR NOT libraries MATCHES "libsamplemap-core")
     message(FATAL_ERROR "ldd ${program} failed or lists no libsamplemap-core:\n${libraries}")
   endif()
-  if(libraries MATCHES "mrpt")
+  if(libraries MATCHES "libmrpt")  # MRPT 2.5 installs libmrpt-<module>.so
     message(FATAL_ERROR "core_consumer loads an MRPT library:\n${libraries}")
   endif()
   # The file the core wrote is the one the MRPT side reads.
