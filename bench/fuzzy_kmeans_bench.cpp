@@ -12,11 +12,10 @@
 #include <vector>
 
 #include "bench_data.h"
+#include "optimisers/snapping.h"
 #include "samplemap/evaluation/likelihood.h"
 #include "samplemap/learning/stage_options.h"
 #include "samplemap/optimisers/fuzzy_kmeans.h"
-#include "optimisers/snapping.h"
-#include "samplemap/evaluation/likelihood.h"
 
 namespace {
 

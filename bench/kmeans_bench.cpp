@@ -7,7 +7,6 @@
 #include "samplemap/evaluation/squared_error.h"
 #include "samplemap/learning/stage_options.h"
 #include "samplemap/optimisers/kmeans.h"
-#include "samplemap/evaluation/squared_error.h"
 
 namespace {
 

@@ -58,7 +58,6 @@
 #include "mrpt/odometry_rawlog.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/learning/stage_options.h"
-#include "localisation/odometry_noise.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "samplemap/mrpt/scan_conversion.h"
 

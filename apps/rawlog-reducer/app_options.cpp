@@ -10,10 +10,10 @@
 #include <new>
 #include <utility>
 
+#include "io/number_text.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/input_error.h"
-#include "io/number_text.h"
 #include "samplemap/learning/stage_options.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "samplemap/mrpt/scan_alignment.h"

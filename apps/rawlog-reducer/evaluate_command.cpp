@@ -5,10 +5,10 @@
 
 #include "app_options.h"
 #include "commands.h"
-#include "samplemap/evaluation/likelihood.h"
-#include "samplemap/evaluation/squared_error.h"
 #include "geometry/bounding_box.h"
 #include "geometry/point_grid.h"
+#include "samplemap/evaluation/likelihood.h"
+#include "samplemap/evaluation/squared_error.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/io/point_file_reader.h"
 #include "samplemap/learning/stage_options.h"

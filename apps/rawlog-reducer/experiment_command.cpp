@@ -11,9 +11,9 @@
 #include "experiment/measurements.h"
 #include "experiment/report.h"
 #include "experiment/thesis.h"
-#include "printf_text.h"
 #include "io/number_text.h"
 #include "io/output_files.h"
+#include "printf_text.h"
 #include "samplemap/output/line_chart.h"
 
 namespace rawlog_reducer {

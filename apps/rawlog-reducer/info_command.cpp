@@ -4,8 +4,8 @@
 
 #include "app_options.h"
 #include "commands.h"
-#include "samplemap/evaluation/dataset_stats.h"
 #include "geometry/bounding_box.h"
+#include "samplemap/evaluation/dataset_stats.h"
 #include "samplemap/learning/stage_options.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 

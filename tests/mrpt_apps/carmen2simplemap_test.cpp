@@ -8,8 +8,8 @@
 #include <string>
 
 #include "cli_runner.h"
-#include "samplemap/io/file_reader.h"
 #include "io/output_files.h"
+#include "samplemap/io/file_reader.h"
 #include "test_data.h"
 
 namespace {

@@ -4,12 +4,12 @@
 #include <random>
 #include <set>
 
-#include "samplemap/optimisers/kmeans.h"
 #include "optimisers/snapping.h"
 #include "samplemap/evaluation/likelihood.h"
 #include "samplemap/evaluation/squared_error.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/mrpt/log_reader.h"
+#include "samplemap/optimisers/kmeans.h"
 #include "test_data.h"
 
 namespace {

@@ -6,9 +6,9 @@
 
 #include <string>
 
-#include "scratch_files.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/mrpt/log_reader.h"
+#include "scratch_files.h"
 #include "test_data.h"
 
 namespace {

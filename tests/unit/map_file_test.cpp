@@ -9,13 +9,13 @@
 
 #include <string>
 
-#include "scratch_files.h"
+#include "io/gzip.h"
 #include "legacy_samplemap_archives.h"
 #include "samplemap/io/file_reader.h"
-#include "io/gzip.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 #include "samplemap/optimisers/optimise.h"
+#include "scratch_files.h"
 
 namespace {
 

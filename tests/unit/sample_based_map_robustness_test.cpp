@@ -10,8 +10,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "scratch_files.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
+#include "scratch_files.h"
 
 namespace {
 

@@ -6,11 +6,11 @@
 #include <string>
 #include <utility>
 
+#include "evaluation/memory.h"
 #include "experiment/stage_runs.h"
 #include "experiment/thesis.h"
 #include "printf_text.h"
 #include "samplemap/evaluation/likelihood.h"
-#include "evaluation/memory.h"
 #include "samplemap/learning/stage_options.h"
 
 namespace rawlog_reducer {

@@ -1,7 +1,7 @@
 #include "samplemap/io/log_reader.h"
 
-#include "samplemap/io/input_error.h"
 #include "io/log_format.h"
+#include "samplemap/io/input_error.h"
 
 namespace samplemap {
 

@@ -25,8 +25,8 @@
 #include <cstring>
 
 #include "io/gzip.h"
-#include "samplemap/io/input_error.h"
 #include "io/output_files.h"
+#include "samplemap/io/input_error.h"
 #include "samplemap/optimisers/optimise.h"
 #include "samplemap/reducers/reduce.h"
 
