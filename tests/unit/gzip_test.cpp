@@ -29,4 +29,28 @@ TEST(Gzip, RoundTripsThroughTheReaderAndIsDeterministic) {
     EXPECT_THROW(samplemap::read_input_file(empty.string()), samplemap::InputError);
 }
 
+// A regular file is inflated into the size its trailer states; a trailer that states too little
+// (members before the last) falls back to counting first, one that lies is a corrupt file.
+TEST(Gzip, TheTrailersSizeIsAHintThatNeverDecidesTheBytes) {
+    const std::string first(200000, 'a'), last(1000, 'b');
+    const std::string two_members =
+        samplemap::gzip_compress(first) + samplemap::gzip_compress(last);
+    EXPECT_EQ(
+        samplemap::read_input_file(samplemap::test::write_file("two.gz", two_members).string()),
+        first + last);
+    for (const std::string& lie :
+         {std::string("\x00\x00\x00\x00", 4), std::string("\xff\xff\xff\x7f")}) {
+        std::string lying = samplemap::gzip_compress(first);
+        lying.replace(lying.size() - 4, 4, lie);
+        const auto path = samplemap::test::write_file("lying.gz", lying);
+        try {
+            samplemap::read_input_file(path.string());
+            ADD_FAILURE() << "a gzip file whose trailer lies was read";
+        } catch (const samplemap::InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("corrupt gzip data"), std::string::npos)
+                << e.what();
+        }
+    }
+}
+
 }  // namespace

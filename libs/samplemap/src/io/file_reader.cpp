@@ -5,7 +5,9 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <system_error>
@@ -62,6 +64,16 @@ class InputFile {
     }
     void rewind() {
         if (::lseek(fd_, 0, SEEK_SET) != 0) throw InputError::at(path_, "read error");
+    }
+    /// The last four bytes of a regular file, little-endian: a gzip file's ISIZE, its last
+    /// member's length mod 2^32 (RFC 1952), or 0 for a file too short to hold one.
+    std::uint32_t last_word() const {
+        unsigned char word[4];
+        if (size() < sizeof word ||
+            ::pread(fd_, word, sizeof word, static_cast<off_t>(size() - sizeof word)) != 4)
+            return 0;
+        return std::uint32_t{word[0]} | std::uint32_t{word[1]} << 8 | std::uint32_t{word[2]} << 16 |
+               std::uint32_t{word[3]} << 24;
     }
 
   private:
@@ -153,8 +165,13 @@ std::size_t gunzip(InputFile& file, const std::string& prefix, const std::string
     return total;
 }
 
-/// The gunzipped bytes. A regular file is inflated twice, first only counting, so that its
-/// bytes go into one buffer of their exact size; a stream is inflated once into blocks.
+/// Thrown by a sink whose buffer the gzip trailer's size did not fit.
+struct TrailerTooSmall {};
+
+/// The gunzipped bytes. A regular file is inflated once into a buffer of the size its gzip
+/// trailer states, when that holds the output (one member under 4 GiB: the usual file); else
+/// twice, first only counting, so that its bytes go into one buffer of their exact size. A
+/// stream is inflated once into blocks. Either way memory stays within the limit plus a block.
 std::string gunzip_file(InputFile& file, const std::string& prefix, const std::string& path,
                         std::size_t max_bytes) {
     if (!file.regular()) {
@@ -163,7 +180,23 @@ std::string gunzip_file(InputFile& file, const std::string& prefix, const std::s
                [&](const char* data, std::size_t n) { blocks.append(data, n); });
         return blocks.join();
     }
-    const std::size_t size = gunzip(file, prefix, path, max_bytes, [](const char*, std::size_t) {});
+    // Deflate expands at most 1032:1, so a trailer claiming more is not believed.
+    const std::uintmax_t stated =
+        std::min<std::uintmax_t>({file.last_word(), max_bytes, 1032 * file.size() + kChunk});
+    {
+        std::string bytes;
+        bytes.reserve(static_cast<std::size_t>(stated));
+        try {
+            gunzip(file, prefix, path, max_bytes, [&](const char* data, std::size_t n) {
+                if (n > stated - bytes.size()) throw TrailerTooSmall{};
+                bytes.append(data, n);
+            });
+            return bytes;
+        } catch (const TrailerTooSmall&) {
+        }
+    }
+    file.rewind();
+    const std::size_t size = gunzip(file, "", path, max_bytes, [](const char*, std::size_t) {});
     file.rewind();
     std::string bytes(size, '\0');
     std::size_t at = 0;

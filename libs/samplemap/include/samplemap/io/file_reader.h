@@ -15,8 +15,8 @@ constexpr std::size_t kDefaultMaxInputBytes = std::size_t{2} << 30;
 /// file's name); read once, so pipes and FIFOs work. Throws InputError for a missing path, a
 /// directory, an unreadable, empty or truncated/corrupt gzip file, and for more than
 /// `max_bytes`, naming the file. A regular file needs memory for its bytes (gunzipped) and a
-/// constant: it is measured first (gzip by inflating it once only counting), then read into
-/// one buffer of that size. A pipe or device, whose length is known only at its end, is held in
+/// constant: it is read into one buffer of its size (gzip: of the size its trailer states, or,
+/// when the output outgrows that, after inflating it once only counting). A pipe or device, whose length is known only at its end, is held in
 /// blocks joined once: up to twice its bytes, and `max_bytes` plus a block when it is refused.
 std::string read_input_file(const std::string& path, std::size_t max_bytes = kDefaultMaxInputBytes);
 
