@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "io/number_text.h"
+#include "io/output_files.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/input_error.h"
@@ -213,11 +214,17 @@ void warn_if_other_data(const std::string& map_path, const std::string& learned_
 bool same_file(const std::string& a, const std::string& b) {
     std::error_code ec;
     if (std::filesystem::equivalent(a, b, ec)) return true;
-    return std::filesystem::weakly_canonical(a, ec) == std::filesystem::weakly_canonical(b, ec);
+    // A path that cannot be resolved (too long, say) is not the same file as another: both
+    // failures would give one empty path.
+    const std::filesystem::path canonical_a = std::filesystem::weakly_canonical(a, ec);
+    if (ec) return false;
+    const std::filesystem::path canonical_b = std::filesystem::weakly_canonical(b, ec);
+    return !ec && canonical_a == canonical_b;
 }
 
 void check_outputs(const std::string& input, const std::vector<std::string>& outputs) {
     for (std::size_t i = 0; i < outputs.size(); ++i) {
+        samplemap::check_output_path(outputs[i]);
         if (same_file(outputs[i], input))
             throw UsageError("output " + outputs[i] + " would overwrite the input");
         for (std::size_t j = 0; j < i; ++j)

@@ -112,7 +112,8 @@ void warn_if_other_data(const std::string& map_path, const std::string& learned_
 /// True when paths `a` and `b` name the same file (or would, once created).
 bool same_file(const std::string& a, const std::string& b);
 
-/// Refuses (UsageError) outputs that would overwrite the input or each other.
+/// Refuses outputs that no bytes can be written to (OutputError, samplemap::check_output_path)
+/// and outputs that would overwrite the input or each other (UsageError).
 void check_outputs(const std::string& input, const std::vector<std::string>& outputs);
 
 /// --quiet, which every command has: it silences progress on stderr and nothing else.

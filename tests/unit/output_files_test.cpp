@@ -1,10 +1,22 @@
 // Writing outputs: links written through, special files refused, one file never written twice,
-// temporary names that fit any file name.
+// temporary names that fit any file name, all outputs or none, one writer at a time, nothing
+// left behind by a signal.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <linux/fs.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <sys/ioctl.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <string>
+#include <thread>
 
 #include "io/output_files.h"
 #include "scratch_files.h"
@@ -78,6 +90,154 @@ TEST(OutputFiles, NamesAsLongAsTheFileSystemAllowsStillGetATemporary) {
     EXPECT_EQ(slurp(path), "long");
     for (const auto& entry : fs::directory_iterator(scratch_dir()))
         EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos) << entry.path();
+}
+
+/// The names in `dir` that are hidden temporaries of write_files_atomically.
+std::vector<std::string> leftovers(const fs::path& dir) {
+    std::vector<std::string> found;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        const std::string name = entry.path().filename().string();
+        if (name[0] == '.' &&
+            (name.find(".tmp.") != std::string::npos || name.find(".old.") != std::string::npos))
+            found.push_back(name);
+    }
+    return found;
+}
+
+/// Makes a file immutable while it lives (a rename onto it fails with EPERM, whoever runs
+/// it): a real failure of the last rename, after the others succeeded.
+class Immutable {
+  public:
+    explicit Immutable(const fs::path& path) : fd_(::open(path.c_str(), O_RDONLY)) {
+        int flags = 0;
+        ok_ = fd_ >= 0 && ::ioctl(fd_, FS_IOC_GETFLAGS, &flags) == 0 &&
+              (flags |= FS_IMMUTABLE_FL, ::ioctl(fd_, FS_IOC_SETFLAGS, &flags) == 0);
+        error_ = std::strerror(errno);
+    }
+    ~Immutable() {
+        int flags = 0;
+        if (ok_ && ::ioctl(fd_, FS_IOC_GETFLAGS, &flags) == 0) {
+            flags &= ~FS_IMMUTABLE_FL;
+            ::ioctl(fd_, FS_IOC_SETFLAGS, &flags);
+        }
+        if (fd_ >= 0) ::close(fd_);
+    }
+    Immutable(const Immutable&) = delete;
+    Immutable& operator=(const Immutable&) = delete;
+    bool ok() const { return ok_; }
+    const std::string& error() const { return error_; }
+
+  private:
+    int fd_;
+    bool ok_ = false;
+    std::string error_;
+};
+
+TEST(OutputFiles, ARenameThatFailsPutsTheOutputsRenamedBeforeItBack) {
+    const fs::path dir = scratch_dir();
+    const fs::path kept = write_file("kept.txt", "old"), stuck = write_file("stuck.txt", "old");
+    const fs::path fresh = dir / "fresh.txt";
+    const Immutable immutable(stuck);
+    ASSERT_TRUE(immutable.ok()) << "this test needs FS_IMMUTABLE_FL on the scratch folder's "
+                                   "file system (CAP_LINUX_IMMUTABLE, ext4 or tmpfs): "
+                                << immutable.error();
+    EXPECT_EQ(error_of({{kept.string(), "new"}, {fresh.string(), "new"}, {stuck.string(), "new"}}),
+              stuck.string() +
+                  ": cannot move into place: Operation not permitted (the outputs written "
+                  "before it were restored)");
+    EXPECT_EQ(slurp(kept), "old");
+    EXPECT_FALSE(fs::exists(fresh));
+    EXPECT_EQ(slurp(stuck), "old");
+    EXPECT_EQ(leftovers(dir), std::vector<std::string>{});
+}
+
+TEST(OutputFiles, ADanglingLinkIsWrittenThroughAndKept) {
+    const fs::path dir = scratch_dir();
+    const fs::path link = dir / "link.txt", target = dir / "later" / "target.txt";
+    fs::create_directories(dir / "later");
+    fs::create_symlink(fs::path("later") / "target.txt", link);  // relative, as users make them
+    write_files_atomically({{link.string(), "through"}});
+    EXPECT_TRUE(fs::is_symlink(fs::symlink_status(link)));
+    EXPECT_EQ(slurp(target), "through");
+}
+
+TEST(OutputFiles, ANameTooLongIsRefusedNamingTheOutput) {
+    const fs::path path = scratch_dir() / (std::string(252, 'n') + ".txt");
+    EXPECT_EQ(error_of({{path.string(), "x"}}),
+              path.string() + ": the name is longer than the file system allows (255 bytes)");
+    EXPECT_THROW(samplemap::check_output_path(path.string()), OutputError);
+    EXPECT_NO_THROW(samplemap::check_output_path((scratch_dir() / "short.txt").string()));
+}
+
+TEST(OutputFiles, ErrorsNameTheOutputNeverItsTemporary) {
+    const std::string path = (scratch_dir() / "no" / "such" / "folder.txt").string();
+    EXPECT_EQ(error_of({{path, "x"}}), path + ": cannot create: No such file or directory");
+}
+
+// Writers hold an flock on the folder while they rename; a reader taking it too sees the
+// outputs of one run, never one run's first file beside another's second.
+TEST(OutputFiles, ConcurrentWritersNeverMixTheirOutputs) {
+    const fs::path dir = scratch_dir();
+    const std::string a = (dir / "a.txt").string(), b = (dir / "b.txt").string();
+    write_files_atomically({{a, "start"}, {b, "start"}});
+    std::vector<pid_t> writers;
+    for (int w = 0; w < 2; ++w) {
+        const pid_t pid = ::fork();
+        ASSERT_GE(pid, 0);
+        if (pid == 0) {
+            for (int i = 0; i < 300; ++i) {
+                const std::string run = std::to_string(w) + "." + std::to_string(i);
+                write_files_atomically({{a, run}, {b, run}});
+            }
+            ::_exit(0);
+        }
+        writers.push_back(pid);
+    }
+    int mixed = 0, looks = 0;
+    const int folder = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+    ASSERT_GE(folder, 0);
+    for (bool running = true; running; ++looks) {
+        ::flock(folder, LOCK_EX);
+        if (slurp(a) != slurp(b)) ++mixed;
+        ::flock(folder, LOCK_UN);
+        running = false;
+        for (const pid_t pid : writers)
+            running = running || ::waitpid(pid, nullptr, WNOHANG) == 0;
+    }
+    ::close(folder);
+    for (const pid_t pid : writers)
+        ::waitpid(pid, nullptr, 0);
+    EXPECT_EQ(mixed, 0) << "of " << looks << " looks";
+    EXPECT_EQ(slurp(a), slurp(b));
+    EXPECT_EQ(leftovers(dir), std::vector<std::string>{});
+}
+
+// A run stopped by SIGTERM (or SIGINT) while it writes leaves no temporary behind, and each
+// output is either the old one or complete.
+TEST(OutputFiles, ASignalWhileWritingLeavesNoTemporary) {
+    const fs::path dir = scratch_dir();
+    const std::string out = (dir / "big.bin").string();
+    const std::string bytes(64 << 20, 'x');
+    for (const int signal_number : {SIGTERM, SIGINT}) {
+        fs::remove(out);
+        const pid_t pid = ::fork();
+        ASSERT_GE(pid, 0);
+        if (pid == 0) {
+            write_files_atomically({{out, bytes}});
+            ::_exit(0);
+        }
+        // As soon as the temporary exists, the child is inside its write.
+        int status = 0;
+        pid_t ended = 0;
+        while (leftovers(dir).empty() && (ended = ::waitpid(pid, &status, WNOHANG)) == 0)
+            std::this_thread::sleep_for(std::chrono::microseconds(100));
+        ASSERT_EQ(ended, 0) << "the write ended before the signal could be sent";
+        ::kill(pid, signal_number);
+        ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+        EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal_number) << status;
+        EXPECT_EQ(leftovers(dir), std::vector<std::string>{});
+        if (fs::exists(out)) EXPECT_EQ(fs::file_size(out), bytes.size());
+    }
 }
 
 }  // namespace
