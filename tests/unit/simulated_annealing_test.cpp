@@ -305,7 +305,7 @@ TEST(SimulatedAnnealing, ScheduleLengthIsTheMovesOfAWholeRun) {
 TEST(SimulatedAnnealing, InitialTemperatureScalesWithAcceptance) {
     const Points samples = clusters_with_outliers();
     AnnealingOptions o;
-    o.iterations = 1;
+    o.iterations = 100;  // the default trial moves (max(k, 100)) fit in the budget
     const double t_e =
         samplemap::simulated_annealing(samples, initial_in_first_clusters(), o).initial_temperature;
     o.acceptance = 0.01;
@@ -324,6 +324,50 @@ TEST(SimulatedAnnealing, StopsAtTheTimeBudget) {
     EXPECT_EQ(r.iterations, 0u);
     EXPECT_EQ(r.best, initial);
     EXPECT_EQ(r.final_model, initial);
+}
+
+// The trial moves that choose t0 are part of the run: with m = 10^9 (the documented maximum of
+// sa_steps) they would be 10^9 moves, so without the budgets this would not end.
+TEST(SimulatedAnnealing, TrialMovesStayWithinTheIterationBudget) {
+    const Points samples = clusters_with_outliers();
+    AnnealingOptions o;
+    o.steps = 1000000000;
+    o.iterations = 7;
+    const AnnealingResult r =
+        samplemap::simulated_annealing(samples, initial_in_first_clusters(), o);
+    EXPECT_EQ(r.trial_moves, 7u);
+    EXPECT_LE(r.iterations, 7u);
+}
+
+TEST(SimulatedAnnealing, TrialMovesStopAtTheTimeBudget) {
+    const Points samples = clusters_with_outliers();
+    AnnealingOptions o;
+    o.steps = 1000000000;
+    o.seconds = 0.2;
+    const AnnealingResult r =
+        samplemap::simulated_annealing(samples, initial_in_first_clusters(), o);
+    EXPECT_GT(r.trial_moves, 0u);
+    EXPECT_LT(r.trial_moves, o.steps);
+    EXPECT_EQ(r.iterations, 0u);  // the budget is spent
+}
+
+// One model point among many samples: every sample's nearest model point is found by visiting
+// the model's points rather than every cell between; the tracked sums stay exact.
+TEST(SimulatedAnnealing, AOnePointModelTracksTheFreshLikelihood) {
+    std::mt19937 rng(11);
+    Points samples;
+    add_disc(samples, rng, {0.0, 0.0}, 1.0, 300);
+    add_disc(samples, rng, {40.0, 25.0}, 1.0, 300);
+    AnnealingOptions o;
+    o.sigma = 0.1;
+    o.iterations = 200;
+    const AnnealingResult r = samplemap::simulated_annealing(samples, {0}, o);
+    EXPECT_EQ(r.iterations, 200u);
+    expect_valid_model(r.final_model, 1, samples.size());
+    EXPECT_NEAR(r.final_log_likelihood, fresh_log_likelihood(samples, r.final_model, o.sigma),
+                1e-6 * std::abs(r.final_log_likelihood));
+    EXPECT_NEAR(r.best_log_likelihood, exact_log_likelihood(samples, r.best, o.sigma),
+                1e-6 * std::abs(r.best_log_likelihood));
 }
 
 TEST(SimulatedAnnealing, ModelOfAllSamplesCannotMove) {

@@ -102,12 +102,15 @@ class ModelGrid {
         slack_ = kRelativeSlack * (lo.cwiseAbs().maxCoeff() + hi.cwiseAbs().maxCoeff() + s);
         cells_.resize(grid_.cell_count());
         cell_of_.resize(samples.size());
+        member_at_.resize(samples.size());
         for (std::size_t i = 0; i < samples.size(); ++i)
             cell_of_[i] = static_cast<std::uint32_t>(grid_.key_of(samples[i]));
     }
 
     void insert(SampleIndex s) {
         cells_[cell_of_[s]].push_back({samples_[s].x(), samples_[s].y(), s});
+        member_at_[s] = static_cast<SampleIndex>(members_.size());
+        members_.push_back(s);
     }
 
     /// s must be in the grid.
@@ -116,13 +119,23 @@ class ModelGrid {
         *std::find_if(cell.begin(), cell.end(), [s](const Entry& e) { return e.index == s; }) =
             cell.back();
         cell.pop_back();
+        members_[member_at_[s]] = members_.back();
+        member_at_[members_.back()] = member_at_[s];
+        members_.pop_back();
     }
 
     /// Calls f(index, squared distance) for every model point in the cells that can hold
-    /// points within radius of q, a sample.
+    /// points within radius of q, a sample; or for every model point when those cells
+    /// outnumber them (a small model's wide search would walk mostly empty cells).
     template <class F>
     void for_each_candidate(const Eigen::Vector2d& q, double radius, F&& f) const {
         const CellBox box = grid_.cells_within(q, radius + slack_ + kRelativeSlack * radius);
+        if (static_cast<double>(box.x1 - box.x0 + 1) * static_cast<double>(box.y1 - box.y0 + 1) >
+            static_cast<double>(members_.size())) {
+            for (const SampleIndex m : members_)
+                f(m, squared_distance(samples_[m], q));
+            return;
+        }
         for (int y = box.y0; y <= box.y1; ++y)
             for (int x = box.x0; x <= box.x1; ++x)
                 for (const Entry& e : cells_[grid_.key(x, y)])
@@ -131,7 +144,9 @@ class ModelGrid {
 
     /// The model point nearest to q, exact, and its squared distance; the model must not be
     /// empty and q must lie in the samples' bounding box. Rings of cells around q's cell until
-    /// no unvisited cell can hold a nearer point.
+    /// no unvisited cell can hold a nearer point, or, once the rings have visited more cells
+    /// than the model has points, every model point: a small model among many samples (k = 1)
+    /// would otherwise cost a walk over the whole grid per sample.
     std::pair<SampleIndex, double> nearest(const Eigen::Vector2d& q) const {
         const Eigen::Vector2i c = grid_.cell_of(q);
         const int nx = grid_.nx(), ny = grid_.ny();
@@ -148,7 +163,14 @@ class ModelGrid {
             for_each_ring_run(c.x(), c.y(), r, nx, ny, scan);
             const double bound = outside.squared(ring_box(c.x(), c.y(), r, nx, ny));
             if (std::isinf(bound) || best.second <= bound) return best;
+            const double visited = (2.0 * r + 1) * (2.0 * r + 1);
+            if (visited > static_cast<double>(members_.size())) break;
         }
+        for (const SampleIndex m : members_) {
+            const double d2 = squared_distance(samples_[m], q);
+            if (d2 < best.second) best = {m, d2};
+        }
+        return best;
     }
 
   private:
@@ -162,6 +184,8 @@ class ModelGrid {
     double slack_;
     std::vector<std::vector<Entry>> cells_;
     std::vector<std::uint32_t> cell_of_;  ///< per sample, the key of the cell it falls in
+    std::vector<SampleIndex> members_;    ///< the model points, in no order
+    std::vector<SampleIndex> member_at_;  ///< per model point, its position in members_
 };
 
 /// The samples sorted by the rows and columns of a grid of `cell_size`, so that samples near
@@ -550,13 +574,22 @@ AnnealingResult simulated_annealing(const std::vector<Eigen::Vector2d>& samples,
 
     AnnealingResult result;
     result.initial_log_likelihood = state.log_likelihood();
+    const auto out_of_time = [&](std::uint64_t moves) {
+        return options.seconds > 0.0 && moves % kClockInterval == 0 &&
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >=
+                   options.seconds;
+    };
     double t = options.initial_temperature;
     if (t == 0.0 && can_move) {
-        const std::size_t trials =
+        // The trial moves are bounded by the budgets too: at most `iterations` of them, and
+        // within `seconds` (the schedule then has no time left and stops at once).
+        std::uint64_t trials =
             options.trial_moves > 0 ? options.trial_moves : std::max(m, kMinTrialMoves);
+        if (options.iterations > 0) trials = std::min(trials, options.iterations);
         double worse = 0.0;
         std::size_t count = 0;
-        for (std::size_t trial = 0; trial < trials; ++trial) {
+        for (; result.trial_moves < trials && !out_of_time(result.trial_moves);
+             ++result.trial_moves) {
             std::size_t slot;
             const SampleIndex b = propose(slot);
             const double delta = state.evaluate(slot, b);
@@ -575,9 +608,7 @@ AnnealingResult simulated_annealing(const std::vector<Eigen::Vector2d>& samples,
 
     const auto out_of_budget = [&] {
         return (options.iterations > 0 && result.iterations >= options.iterations) ||
-               (options.seconds > 0.0 && result.iterations % kClockInterval == 0 &&
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >=
-                    options.seconds);
+               out_of_time(result.iterations);
     };
     // The best model is copied only when the search leaves it for a worse one.
     bool at_best = true;

@@ -50,11 +50,13 @@ struct AnnealingOptions {
     /// greedier run (Fig. 5.14) used 0.01.
     double acceptance = defaults::sa_acceptance;
     /// Moves drawn from the initial model (and not applied) to choose t0; 0 = max(m, 100), the
-    /// evaluations of one temperature step, the "first iterations" the thesis observed.
+    /// evaluations of one temperature step, the "first iterations" the thesis observed. Never
+    /// more than `iterations` (when set), and stopped by `seconds` as the schedule is.
     std::size_t trial_moves = 0;
     std::uint64_t iterations = 0;  ///< stop after this many moves; 0 = the schedule's length
-    /// Stop after this much wall time (checked every 64 iterations); 0 = no budget. The result
-    /// then depends on the machine's speed, not only on the seed.
+    /// Stop after this much wall time from the call (checked every 64 moves, trial moves
+    /// included); 0 = no budget. The result then depends on the machine's speed, not only on
+    /// the seed.
     double seconds = 0.0;
     AnnealingProposal proposal = AnnealingProposal::Uniform;
     /// Local: the search radius for b around a, metres; 0 = 4σ, a few times the spacing of the
@@ -78,6 +80,7 @@ struct AnnealingResult {
     double final_log_likelihood = 0.0;    ///< its LL, as tracked by the search
     double initial_temperature = 0.0;     ///< t0, given or chosen
     std::uint64_t iterations = 0;         ///< moves evaluated, the trial moves not included
+    std::uint64_t trial_moves = 0;        ///< trial moves evaluated to choose t0
     std::uint64_t accepted = 0;           ///< of which accepted
 };
 
