@@ -253,8 +253,9 @@ const std::vector<Entry>& entries() {
                          d.sa_seconds));
         t.push_back(whole("seed", &LearningOptions::seed, ~std::uint64_t{0},
                           "seed of ic's and fps's first sample and of annealing", d.seed));
-        Entry threads = whole("threads", &LearningOptions::threads, 1024,
-                              "threads; 0 = all; results do not depend on it", 0);
+        Entry threads = whole(
+            "threads", &LearningOptions::threads, 1024,
+            "threads; 0 = all; at most 4 per processor start; results do not depend on it", 0);
         threads.info.recorded = false;
         t.push_back(threads);
         Entry budget =
