@@ -12,12 +12,14 @@
 
 #include "io/number_text.h"
 #include "io/output_files.h"
+#include "memory_figures.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/learning/stage_options.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "samplemap/mrpt/scan_alignment.h"
+#include "samplemap/mrpt/scan_conversion.h"
 
 namespace rawlog_reducer {
 
@@ -209,6 +211,17 @@ void warn_if_other_data(const std::string& map_path, const std::string& learned_
                  "(%zu samples)\n",
                  map_path.c_str(), learned_from.c_str(),
                  static_cast<unsigned long long>(learned_samples), input_name.c_str(), samples);
+}
+
+void check_grid_resolutions(const LoadedInput& input, double max_range,
+                            const std::vector<double>& resolutions) {
+    samplemap::mrpt_adapter::check_mrpt_scans(input.log);
+    const samplemap::BoundingBox reach =
+        reach_box(input.log, samplemap::bounding_box(input.samples.points), max_range);
+    for (const double resolution : resolutions)
+        if (const std::string problem = grid_resolution_problem(reach, resolution);
+            !problem.empty())
+            throw UsageError("--resolutions: " + problem);
 }
 
 bool same_file(const std::string& a, const std::string& b) {

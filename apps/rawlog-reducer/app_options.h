@@ -109,6 +109,13 @@ void warn_if_other_data(const std::string& map_path, const std::string& learned_
                         std::uint64_t learned_samples, const std::string& input_path,
                         std::size_t samples);
 
+/// The one check of the grid resolutions `memory` and `experiment` measure, made before any
+/// work: the log's scans must go into MRPT's grid (check_mrpt_scans, InputError), and every
+/// resolution must give grids that can be built where the scans reach (UsageError naming
+/// --resolutions, grid_resolution_problem()).
+void check_grid_resolutions(const LoadedInput& input, double max_range,
+                            const std::vector<double>& resolutions);
+
 /// True when paths `a` and `b` name the same file (or would, once created).
 bool same_file(const std::string& a, const std::string& b);
 

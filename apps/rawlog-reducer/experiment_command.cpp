@@ -100,6 +100,7 @@ void run_experiment_command(const ExperimentFlags& flags) {
     check_outputs(flags.input.path, {report_path});
 
     const LoadedInput input = load_input(flags.input, options, flags.progress.printer());
+    check_grid_resolutions(input, options.max_range, flags.plan.resolutions);
     if (flags.plan.sa_size < 2 || flags.plan.sa_size > input.samples.size() / 2)
         throw UsageError(
             format("--sa-size: must lie from 2 to half the %zu samples", input.samples.size()));
@@ -108,10 +109,12 @@ void run_experiment_command(const ExperimentFlags& flags) {
     s.samples = &input.samples;
     s.options = options;
     s.progress = !flags.progress.quiet;
-    Results results = run_experiment(s, flags.plan);
-    for (std::size_t i = 1; i < results.sizes.size(); ++i)
-        if (results.sizes[i] <= results.sizes[i - 1])
-            throw UsageError("--resolutions: two resolutions give the same gbs size");
+    // Refused as soon as gbs has given the reference sizes, before the other stages run.
+    Results results = run_experiment(s, flags.plan, [](const std::vector<std::size_t>& sizes) {
+        for (std::size_t i = 1; i < sizes.size(); ++i)
+            if (sizes[i] <= sizes[i - 1])
+                throw UsageError("--resolutions: two resolutions give the same gbs size");
+    });
     results.seconds = seconds_since(start);
     const Report report = write_report(results, flags.plan, s, thesis, flags.input.path,
                                        command_text(flags, options));

@@ -29,16 +29,18 @@ thesis's count; 8 B in float). At each resolution, over the bounding box of the 
   counting grid  the thesis's counting model, hits and misses per cell, 2 x 4 B per cell
   MRPT           a COccupancyGridMap2D with every scan inserted: its cells x 1 B, the bytes
                  the object holds, and its .gridmap.gz (the serialised map, gzip level 1)
-  OctoMap        an OcTree with every scan inserted from the sensor at z = 0: memoryUsage(),
-                 its nodes, and its .bt file (writeBinary)
+  OctoMap        an OcTree with every scan inserted from the sensor at z = 0, the log moved
+                 by whole voxels to centre its sensors: memoryUsage(), its nodes, and its .bt
+                 file (writeBinary)
 For each --maps file: its points, its file size and every byte of the localisation model it
 builds with its likelihood options (its lattice, or with lattice_step=0 its bucket grid).
 Then, for each grid and map, the resolution from which the grid needs less memory than the
 map (16 B per point), interpolated on the log-log line between the two measured resolutions
 around it. A
 resolution whose grid over the reach of the scans (the samples' box and max range around
-every sensor position) has more than 2^28 cells (268 million) is refused before any grid is
-built. --out writes
+every sensor position) has more than 2^28 cells (268 million), or more than OctoMap's keys
+span (65,528 voxels a side), is refused before any work, and so is a log with a scan MRPT
+cannot store (one beam, say). --out writes
 memory.csv, memory.json, memory_maps.csv (with --maps) and two charts, memory.png/.svg
 (memory against resolution) and memory_size.png/.svg (against map size, as Fig. 5.15),
 replacing files of these names, never the input or a map.)";
@@ -77,18 +79,6 @@ std::vector<double> figure_bytes(const std::vector<GridMemory>& grids, const Gri
     for (const GridMemory& g : grids)
         bytes.push_back(figure.bytes(g));
     return bytes;
-}
-
-/// Where the grids can get cells: the samples' box and max_range around every sensor (beams
-/// without a hit clear that far).
-samplemap::BoundingBox reach_box(const samplemap::ScanLog& log, samplemap::BoundingBox box,
-                                 double max_range) {
-    for (const samplemap::Scan& scan : log.scans) {
-        const samplemap::Pose2 s = scan.sensor_in_world();
-        box.lo = box.lo.cwiseMin(Eigen::Vector2d(s.x - max_range, s.y - max_range));
-        box.hi = box.hi.cwiseMax(Eigen::Vector2d(s.x + max_range, s.y + max_range));
-    }
-    return box;
 }
 
 MapMemory measure_map(const std::string& path, const InputFlags& flags, const LoadedInput& input) {
@@ -322,21 +312,11 @@ void run_memory(MemoryFlags& flags) {
 
     const samplemap::ProgressCallback progress = flags.progress.printer();
     const LoadedInput input = load_input(flags.input, options, progress);
+    check_grid_resolutions(input, options.max_range, flags.resolutions);
     const samplemap::BoundingBox box = samplemap::bounding_box(input.samples.points);
-    const samplemap::BoundingBox reach = reach_box(input.log, box, options.max_range);
     std::vector<GridMemory> grids(flags.resolutions.size());
     for (std::size_t r = 0; r < grids.size(); ++r) {
         grids[r].resolution = flags.resolutions[r];
-        try {
-            samplemap::grid_cells(reach, flags.resolutions[r]);
-        } catch (const std::length_error&) {
-            char what[200];
-            std::snprintf(what, sizeof what,
-                          "--resolutions: %g m cells over the %.1f m x %.1f m the scans reach "
-                          "would be more than 2^28 cells",
-                          flags.resolutions[r], reach.extent().x(), reach.extent().y());
-            throw UsageError(what);
-        }
         grids[r].counting = samplemap::grid_cells(box, flags.resolutions[r]);
     }
     std::vector<MapMemory> maps;

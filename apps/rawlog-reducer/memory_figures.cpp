@@ -2,13 +2,47 @@
 #include "memory_figures.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 
 #include "elapsed.h"
 #include "io/number_text.h"
 #include "samplemap/output/line_chart.h"
 
 namespace rawlog_reducer {
+
+samplemap::BoundingBox reach_box(const samplemap::ScanLog& log, samplemap::BoundingBox box,
+                                 double max_range) {
+    for (const samplemap::Scan& scan : log.scans) {
+        const samplemap::Pose2 s = scan.sensor_in_world();
+        box.lo = box.lo.cwiseMin(Eigen::Vector2d(s.x - max_range, s.y - max_range));
+        box.hi = box.hi.cwiseMax(Eigen::Vector2d(s.x + max_range, s.y + max_range));
+    }
+    return box;
+}
+
+std::string grid_resolution_problem(const samplemap::BoundingBox& reach, double resolution) {
+    char what[240];
+    const Eigen::Vector2d extent = reach.extent();
+    try {
+        samplemap::grid_cells(reach, resolution);
+    } catch (const std::length_error&) {
+        std::snprintf(what, sizeof what,
+                      "%g m cells over the %.1f m x %.1f m the scans reach would be more than "
+                      "2^28 cells",
+                      resolution, extent.x(), extent.y());
+        return what;
+    }
+    if (!(extent.maxCoeff() / resolution < kOctreeKeySpan)) {
+        std::snprintf(what, sizeof what,
+                      "%g m cells: OctoMap's keys span %g m, less than the %.1f m x %.1f m the "
+                      "scans reach",
+                      resolution, kOctreeKeySpan * resolution, extent.x(), extent.y());
+        return what;
+    }
+    return "";
+}
 
 void measure_grids(const samplemap::ScanLog& log, const samplemap::BoundingBox& box,
                    double max_range, GridMemory& grid) {

@@ -37,6 +37,16 @@ struct GridMemory {
     }
 };
 
+/// Where the grids can get cells: the samples' box and max_range around every sensor (beams
+/// without a hit clear that far).
+samplemap::BoundingBox reach_box(const samplemap::ScanLog& log, samplemap::BoundingBox box,
+                                 double max_range);
+
+/// Empty when every grid can be measured at `resolution` over `reach` (reach_box()); else
+/// what is wrong: more than kMaxGridCells cells, or a reach wider than OctoMap's keys span at
+/// that resolution (2^16 voxels a side, centred on the scans).
+std::string grid_resolution_problem(const samplemap::BoundingBox& reach, double resolution);
+
 /// Builds MRPT's and OctoMap's grids of `log` at grid.resolution (MRPT's sized to `box` first)
 /// and records their memory and build times in `grid`.
 void measure_grids(const samplemap::ScanLog& log, const samplemap::BoundingBox& box,

@@ -14,6 +14,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/gzip.h"
@@ -22,12 +23,29 @@
 
 namespace rawlog_reducer {
 
+namespace {
+
+/// [lo, hi] in float, widened by a cell (or more, where floats are coarser) each way when it is
+/// narrower than a cell.
+std::pair<float, float> float_span(double lo, double hi, double resolution) {
+    float a = static_cast<float>(lo), b = static_cast<float>(hi);
+    if (b - a >= static_cast<float>(resolution)) return {a, b};
+    a = static_cast<float>(lo - resolution);
+    b = static_cast<float>(hi + resolution);
+    while (!(b - a >= static_cast<float>(resolution))) {
+        a = std::nextafter(a, -std::numeric_limits<float>::infinity());
+        b = std::nextafter(b, std::numeric_limits<float>::infinity());
+    }
+    return {a, b};
+}
+
+}  // namespace
+
 MrptGridMemory mrpt_grid_memory(const samplemap::ScanLog& log, const samplemap::BoundingBox& box,
                                 double resolution, double max_range) {
-    mrpt::maps::COccupancyGridMap2D grid(
-        static_cast<float>(box.lo.x()), static_cast<float>(box.hi.x()),
-        static_cast<float>(box.lo.y()), static_cast<float>(box.hi.y()),
-        static_cast<float>(resolution));
+    const auto [x0, x1] = float_span(box.lo.x(), box.hi.x(), resolution);
+    const auto [y0, y1] = float_span(box.lo.y(), box.hi.y(), resolution);
+    mrpt::maps::COccupancyGridMap2D grid(x0, x1, y0, y1, static_cast<float>(resolution));
     grid.insertionOptions.maxDistanceInsertion = static_cast<float>(max_range);
     grid.insertionOptions.considerInvalidRangesAsFreeSpace = true;
     for (const samplemap::Scan& scan : log.scans) {
@@ -89,8 +107,11 @@ struct PlanarCloud {
     octomap::Pointcloud points;
 };
 
-PlanarCloud planar_cloud(const samplemap::Scan& scan, double max_range) {
-    const samplemap::Pose2 sensor = scan.sensor_in_world();
+PlanarCloud planar_cloud(const samplemap::Scan& scan, double max_range,
+                         const Eigen::Vector2d& centre) {
+    samplemap::Pose2 sensor = scan.sensor_in_world();
+    sensor.x -= centre.x();
+    sensor.y -= centre.y();
     PlanarCloud cloud;
     cloud.origin = octomap::point3d(static_cast<float>(sensor.x), static_cast<float>(sensor.y), 0);
     for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
@@ -185,9 +206,21 @@ class PlaneTally {
 }  // namespace
 
 OctreeMemory octree_memory(const samplemap::ScanLog& log, double resolution, double max_range) {
+    Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector2d hi = -lo;
+    for (const samplemap::Scan& scan : log.scans) {
+        const samplemap::Pose2 s = scan.sensor_in_world();
+        lo = lo.cwiseMin(Eigen::Vector2d(s.x, s.y));
+        hi = hi.cwiseMax(Eigen::Vector2d(s.x, s.y));
+    }
+    // A whole number of voxels: a shift by whole voxels keeps every point in its voxel.
+    const Eigen::Vector2d centre =
+        log.scans.empty()
+            ? Eigen::Vector2d::Zero()
+            : Eigen::Vector2d((0.5 * (lo + hi) / resolution).array().round() * resolution);
     std::vector<PlanarCloud> clouds;
     for (const samplemap::Scan& scan : log.scans)
-        clouds.push_back(planar_cloud(scan, max_range));
+        clouds.push_back(planar_cloud(scan, max_range, centre));
     octomap::OcTree tree(resolution);
     {
         PlaneTally tally(tree, clouds, max_range);

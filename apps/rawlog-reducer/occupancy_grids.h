@@ -23,12 +23,19 @@ struct MrptGridMemory {
     std::size_t file_bytes = 0;
 };
 
-/// A COccupancyGridMap2D at `resolution`, sized first to `box` (it grows as MRPT sees fit),
+/// A COccupancyGridMap2D at `resolution`, sized first to `box` (it grows as MRPT sees fit; a
+/// box narrower than a cell, such as all samples on a line, is widened to one cell each way,
+/// since MRPT needs xmax > xmin in float),
 /// with every scan inserted as a CObservation2DRangeScan at its robot pose; beams beyond
 /// `max_range` and no-return beams clear their first max_range metres (maxDistanceInsertion,
 /// considerInvalidRangesAsFreeSpace), as the counting model does.
 MrptGridMemory mrpt_grid_memory(const samplemap::ScanLog& log, const samplemap::BoundingBox& box,
                                 double resolution, double max_range);
+
+/// Voxels a side that an OcTree's 16-bit keys address, less a few for the recentring's rounding
+/// and the tally's border: octree_memory() centres the scans, so a reach up to this many
+/// voxels wide fits wherever the log lies.
+constexpr double kOctreeKeySpan = 65536 - 8;
 
 struct OctreeMemory {
     std::size_t memory_bytes = 0;  ///< OcTree::memoryUsage()
@@ -37,12 +44,14 @@ struct OctreeMemory {
 };
 
 /// An OcTree at `resolution` with every scan inserted as a point cloud in the plane z = 0
-/// from the sensor's position, as insertPointCloud(cloud, origin, maxrange = max_range) inserts
-/// it: end-points within max_range are hits, longer and no-return beams clear their first
-/// max_range metres. The updates are tallied per voxel first (OctoMap's own ray keys, hit and
-/// miss log-odds and clamping) and the tree set from the result, the same tree in a tenth of
-/// the time; it needs 8 B per cell of a window reaching max_range around every sensor
-/// position for the tally.
+/// from the sensor's position, the log moved first by a whole number of voxels so that the
+/// sensors' box is centred on the origin (OctoMap's keys reach only kOctreeKeySpan / 2 voxels
+/// from it, and its memory then does not depend on where the log lies), as insertPointCloud(cloud,
+/// origin, maxrange = max_range) inserts it: end-points within max_range are hits, longer and
+/// no-return beams clear their first max_range metres. The updates are tallied per voxel first
+/// (OctoMap's own ray keys, hit and miss log-odds and clamping) and the tree set from the result,
+/// the same tree in a tenth of the time; it needs 8 B per cell of a window reaching max_range
+/// around every sensor position for the tally.
 OctreeMemory octree_memory(const samplemap::ScanLog& log, double resolution, double max_range);
 
 }  // namespace rawlog_reducer

@@ -117,7 +117,8 @@ std::vector<AnnealingRun> annealing_runs(const Setting& s, std::size_t sa_size) 
 
 }  // namespace
 
-Results run_experiment(const Setting& s, const ExperimentPlan& plan) {
+Results run_experiment(const Setting& s, const ExperimentPlan& plan,
+                       const std::function<void(const std::vector<std::size_t>&)>& check_sizes) {
     Results r;
     r.n = s.samples->size();
     const samplemap::BoundingBox box = samplemap::bounding_box(s.samples->points);
@@ -130,6 +131,7 @@ Results run_experiment(const Setting& s, const ExperimentPlan& plan) {
     ReducerResults gbs = gbs_at_resolutions(s, r.resolutions);
     for (std::size_t i = 0; i < r.resolutions.size(); ++i)
         r.sizes.push_back(gbs.first(i).model.size());
+    if (check_sizes) check_sizes(r.sizes);
     std::vector<ReduceMethod> tuned;
     for (const ReduceMethod reducer : kThesisReducers)
         if (reducer != ReduceMethod::GridSampling) tuned.push_back(reducer);

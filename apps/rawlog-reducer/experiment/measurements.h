@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,10 @@ struct Setting {
     double log_likelihood(const samplemap::Model& model, double sigma) const;
 };
 
-/// Every measurement of the report, in its order.
-Results run_experiment(const Setting& s, const ExperimentPlan& plan);
+/// Every measurement of the report, in its order. `check_sizes`, if given, sees the reference
+/// sizes (gbs at the resolutions, coarsest first) before anything else runs, and may throw.
+Results run_experiment(
+    const Setting& s, const ExperimentPlan& plan,
+    const std::function<void(const std::vector<std::size_t>&)>& check_sizes = {});
 
 }  // namespace rawlog_reducer

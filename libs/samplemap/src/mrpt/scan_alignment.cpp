@@ -31,15 +31,6 @@ mrpt::poses::CPose2D to_cpose2d(const Pose2& p) {
     return mrpt::poses::CPose2D(p.x, p.y, p.theta);
 }
 
-// MRPT stores a scan as an evenly spaced fan of at least two beams (to_observation); a log
-// whose scans are not cannot be aligned or written as a simplemap.
-InputError not_a_fan(const ScanLog& log, std::size_t scan, const std::invalid_argument& e) {
-    std::string why = e.what();
-    why = why.substr(why.find(": ") == std::string::npos ? 0 : why.find(": ") + 2);
-    return InputError::at(log.source, "scan " + std::to_string(scan + 1) +
-                                          " cannot be stored as an MRPT scan: " + why);
-}
-
 }  // namespace
 
 AlignedLog align_scans_icp(const ScanLog& log, const IcpAlignmentOptions& options,
@@ -83,7 +74,7 @@ AlignedLog align_scans_icp(const ScanLog& log, const IcpAlignmentOptions& option
         try {
             observation = sample_observation(scan, options.range, time);
         } catch (const std::invalid_argument& e) {
-            throw not_a_fan(log, k, e);
+            throw not_an_mrpt_scan(log, k, e);
         }
         builder.processObservation(observation);
         const mrpt::poses::CPose3D pose = builder.getCurrentPoseEstimation()->getMeanVal();
@@ -108,7 +99,7 @@ std::string simplemap_file_bytes(const ScanLog& log) {
             observation = mrpt::obs::CObservation2DRangeScan::Create(
                 to_observation(scan, observation_options));
         } catch (const std::invalid_argument& e) {
-            throw not_a_fan(log, k, e);
+            throw not_an_mrpt_scan(log, k, e);
         }
         observation->sensorLabel = "LASER";
         // Not now(), MRPT's default: the same log gives the same file.

@@ -52,4 +52,21 @@ mrpt::obs::CObservation2DRangeScan to_observation(const Scan& scan,
     return observation;
 }
 
+InputError not_an_mrpt_scan(const ScanLog& log, std::size_t index, const std::invalid_argument& e) {
+    std::string why = e.what();
+    why = why.substr(why.find(": ") == std::string::npos ? 0 : why.find(": ") + 2);
+    return InputError::at(log.source, "scan " + std::to_string(index + 1) +
+                                          " cannot be stored as an MRPT scan: " + why);
+}
+
+void check_mrpt_scans(const ScanLog& log) {
+    for (std::size_t k = 0; k < log.scans.size(); ++k) {
+        try {
+            to_observation(log.scans[k]);
+        } catch (const std::invalid_argument& e) {
+            throw not_an_mrpt_scan(log, k, e);
+        }
+    }
+}
+
 }  // namespace samplemap::mrpt_adapter

@@ -4,6 +4,10 @@
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/poses/CPose3D.h>
 
+#include <cstddef>
+#include <stdexcept>
+
+#include "samplemap/io/input_error.h"
 #include "samplemap/types.h"
 
 namespace samplemap::mrpt_adapter {
@@ -35,5 +39,13 @@ struct ObservationOptions {
 /// bearings that are not evenly spaced, or a negative or NaN range.
 mrpt::obs::CObservation2DRangeScan to_observation(const Scan& scan,
                                                   const ObservationOptions& options = {});
+
+/// The InputError for scan `index` (0-based) of `log` that to_observation() refused with `e`:
+/// "LOG: scan N cannot be stored as an MRPT scan: WHY".
+InputError not_an_mrpt_scan(const ScanLog& log, std::size_t index, const std::invalid_argument& e);
+
+/// Throws not_an_mrpt_scan() for the first scan of `log` that to_observation() refuses (one
+/// beam, say), so that a command that hands scans to MRPT refuses them before any work.
+void check_mrpt_scans(const ScanLog& log);
 
 }  // namespace samplemap::mrpt_adapter
