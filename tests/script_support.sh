@@ -22,3 +22,26 @@ missing() {
     fi
     fail "$* (SAMPLEMAP_ALLOW_MISSING_DATA=1 skips instead)"
 }
+
+# Mounts at DIR (made empty first) a 64 KiB tmpfs that cannot be written: KIND full (filled to
+# the last byte) or read-only (remounted so, which even root cannot write), after making the
+# folders named by the further arguments in it; unmounted when the script exits. Mounting
+# needs root: without it, missing().
+mount_unwritable_disk() {
+    local kind=$1 dir=$2
+    shift 2
+    if mountpoint -q "$dir" 2>/dev/null; then umount "$dir"; fi
+    rm -rf "$dir"
+    mkdir -p "$dir"
+    mount -t tmpfs -o size=64k tmpfs "$dir" 2>/dev/null ||
+        missing "cannot mount a tmpfs at $dir (needs root)"
+    # shellcheck disable=SC2064 # the folder is known now
+    trap "umount '$dir'" EXIT
+    local folder
+    for folder in "$@"; do mkdir -p "$dir/$folder"; done
+    case "$kind" in
+    full) head -c 1M /dev/zero >"$dir/filler" 2>/dev/null || true ;; # ENOSPC: full
+    read-only) mount -o remount,ro "$dir" ;;
+    *) fail "mount_unwritable_disk: KIND must be full or read-only, not '$kind'" ;;
+    esac
+}

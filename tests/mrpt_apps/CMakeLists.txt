@@ -132,6 +132,26 @@ add_test(NAME PfLocalization.NonFiniteMapFileSaysSoInOneLine
 set_tests_properties(PfLocalization.NonFiniteMapFileSaysSoInOneLine PROPERTIES
                      SKIP_RETURN_CODE 77 TIMEOUT 600)
 
+# A map that cannot be saved (a full disk; for observations2map a read-only one too): the
+# CSampleBasedMap's save, made in pf-localization's worker thread, fails in one line and the run
+# ends as on MRPT's own CSimplePointsMap. The disks are small tmpfs mounts, which need root.
+add_test(NAME PfLocalization.UnsaveableMapEndsAsOnAPointsMap_full
+         COMMAND ${pf_dir}/unwritable_outputs.sh --disk full
+                 --preload $<TARGET_FILE:samplemap::samplemap>
+                 --work-dir ${CMAKE_CURRENT_BINARY_DIR}/pf_localization/unsaveable_full
+                 ${pf_program})
+set_tests_properties(PfLocalization.UnsaveableMapEndsAsOnAPointsMap_full PROPERTIES
+                     SKIP_RETURN_CODE 77 TIMEOUT 900)
+foreach(disk full read-only)
+  string(REPLACE "-" "_" disk_dir ${disk})
+  add_test(NAME Observations2Map.UnsaveableMapEndsAsOnAPointsMap_${disk_dir}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/observations2map/unwritable_outputs.sh
+                   --disk ${disk} --preload $<TARGET_FILE:samplemap::samplemap>
+                   --work-dir ${CMAKE_CURRENT_BINARY_DIR}/observations2map/unsaveable_${disk_dir})
+  set_tests_properties(Observations2Map.UnsaveableMapEndsAsOnAPointsMap_${disk_dir}
+                       PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endforeach()
+
 # rawlog-edit -p loads the plugin, which registers the class its .samplemap archives hold.
 add_test(NAME RawlogEdit.PluginReadsMaps
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rawlog_edit/plugin_reads_maps.sh

@@ -229,7 +229,7 @@ TEST(CSampleBasedMapRepresentation, WritesASampleMapThatLoadsBackAllOrNothing) {
     // A .samplemap that cannot be written (a folder is in the way): no file of the set appears.
     const std::string blocked = (dir / "blocked").string();
     fs::create_directory(blocked + ".samplemap");
-    EXPECT_THROW(map.saveMetricMapRepresentationToFile(blocked), samplemap::OutputError);
+    EXPECT_THROW(map.saveRepresentationFiles(blocked), samplemap::OutputError);
     EXPECT_FALSE(fs::exists(blocked + "_points.txt"));
     EXPECT_FALSE(fs::exists(blocked + ".png"));
 }

@@ -3,9 +3,12 @@
 // for likelihoods says once that it is empty, and why.
 #include <gtest/gtest.h>
 
+#include <mrpt/maps/CSimplePointsMap.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/poses/CPose2D.h>
 #include <mrpt/poses/CPose3D.h>
 
+#include <filesystem>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -114,6 +117,53 @@ TEST(CSampleBasedMapRobustness, AnEmptyMapSaysOnceThatItIsEmptyAndWhy) {
     CSampleBasedMap learned;
     learned.insertObservation(three_beams(), mrpt::poses::CPose3D());
     EXPECT_EQ(stderr_of_three_likelihoods(learned, false), "");
+}
+
+// What MRPT calls from its threads never throws: each failure is one line, once per kind.
+TEST(CSampleBasedMapRobustness, AFailedSaveIsOneLineAndNoFileInsteadOfAThrow) {
+    const std::filesystem::path dir = samplemap::test::scratch_dir();
+    CSampleBasedMap map;
+    map.setPoints({{0, 0}, {1, 0.5}}, {"two", 2});
+    const std::string blocked = (dir / "blocked").string();
+    std::filesystem::create_directory(blocked + ".samplemap");  // in the way of the map file
+    testing::internal::CaptureStderr();
+    EXPECT_NO_THROW(map.saveMetricMapRepresentationToFile(blocked));
+    EXPECT_NO_THROW(map.saveMetricMapRepresentationToFile(blocked));
+    const std::string said = testing::internal::GetCapturedStderr();
+    EXPECT_EQ(said, "CSampleBasedMap: saving the map failed: " + blocked +
+                        ".samplemap: is a directory\n");
+    EXPECT_FALSE(std::filesystem::exists(blocked + "_points.txt"));
+    EXPECT_FALSE(std::filesystem::exists(blocked + ".png"));
+}
+
+TEST(CSampleBasedMapRobustness, AMapThatCannotBeIndexedFailsEachUseInOneLineNotAThrow) {
+    // Points 2e308 m apart (setPoints asks for finite ones only): no grid spans them and no
+    // picture holds them, so the likelihood, matching and saving each fail inside the map.
+    CSampleBasedMap map;
+    map.setPoints({{-1e308, 0}, {1e308, 0}}, {"far apart", 2});
+    const mrpt::obs::CObservation2DRangeScan scan = three_beams();
+    mrpt::maps::CSimplePointsMap other;
+    other.insertPoint(0.5f, 0.0f, 0.0f);
+    const std::string prefix = (samplemap::test::scratch_dir() / "far").string();
+    testing::internal::CaptureStderr();
+    for (const double x : {0.0, 1.0}) {
+        double ll = -1;
+        EXPECT_NO_THROW(
+            ll = map.computeObservationLikelihood(scan, mrpt::poses::CPose3D(x, 2, 0, 0, 0, 0)));
+        EXPECT_EQ(ll, 0.0);
+        mrpt::tfest::TMatchingPairList pairs;
+        mrpt::maps::TMatchingExtraResults extra;
+        pairs.emplace_back();
+        EXPECT_NO_THROW(map.determineMatching2D(&other, mrpt::poses::CPose2D(), pairs, {}, extra));
+        EXPECT_TRUE(pairs.empty());
+        EXPECT_NO_THROW(map.saveMetricMapRepresentationToFile(prefix));
+    }
+    const std::string said = testing::internal::GetCapturedStderr();
+    for (const char* kind : {"the likelihood", "matching", "saving the map"})
+        EXPECT_EQ(occurrences(said, std::string("CSampleBasedMap: ") + kind + " failed: "), 1u)
+            << said;
+    EXPECT_EQ(occurrences(said, "\n"), 3u) << said;
+    EXPECT_FALSE(std::filesystem::exists(prefix + ".samplemap"));
 }
 
 }  // namespace

@@ -6,7 +6,8 @@
 #                          [--data-dir DIR] [--pf-localization EXE] [--map-file none|FILE]
 #                          [--max-spread-xy M]
 #                          [--max-spread-phi DEG] [--expect "X Y PHI_DEG" [--tolerance "M DEG"]]
-#                          [--expect-error TEXT]
+#                          [--expect-error TEXT] [--expect-end any] [--log-dir DIR2]
+#                          [--scene-frequency N]
 #
 # BLOCK.ini holds the [MetricMap] sections (points_map.ini, sample_based_map.ini); it is appended
 # to localization_demo.ini, whose @...@ paths are filled in here. FULL.ini is a complete
@@ -29,14 +30,18 @@
 # --expect also requires the final pose within --tolerance (default 0.3 m, 5 degrees) of X Y PHI.
 # --expect-error is for maps that cannot be used: the run must end by itself (any exit status,
 # but neither a signal such as SIGABRT nor the 300 s timeout), and its output must hold TEXT
-# on exactly one line and no "terminate called"; convergence is not asked for.
+# on exactly one line and no "terminate called"; convergence is not asked for. --expect-end any
+# asks for that orderly end alone, whatever the output says. In both, pf-localization's exit
+# status is written to DIR/status. --log-dir puts pf-localization's own outputs (logOutput_dir)
+# in DIR2 rather than in DIR, e.g. on a full disk; --scene-frequency sets 3DSceneFrequency
+# (-1: pf-localization writes no particles or scenes, which it cannot survive failing to write).
 # Exit status: 0 converged (and as expected), 1 otherwise or the run failed, 77 skipped.
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
 map_block="" full_config="" work_dir="" preload="" data_dir="${MRPT_DATASETS_DIR:-/usr/share/mrpt/datasets}"
 pf_exe="${PF_LOCALIZATION:-}" map_file_choice="" max_spread_xy=0.25 max_spread_phi=5 expect="" tolerance="0.3 5"
-expect_error=""
+expect_error="" expect_end="" log_dir="" scene_frequency=37
 
 # shellcheck source=../../script_support.sh
 source "$here/../../script_support.sh"
@@ -55,6 +60,12 @@ while (($#)); do
     --expect) expect=$2 ;;
     --tolerance) tolerance=$2 ;;
     --expect-error) expect_error=$2 ;;
+    --expect-end)
+        [[ $2 == any ]] || usage
+        expect_end=$2
+        ;;
+    --log-dir) log_dir=$2 ;;
+    --scene-frequency) scene_frequency=$2 ;;
     *) usage ;;
     esac
     shift 2
@@ -94,11 +105,14 @@ if [[ -n $full_config ]]; then
 else
     # Literal substitution: the paths may hold characters that sed would read as syntax.
     [[ $map_file_choice != none ]] || map_file=""
-    awk -v map="$map_file" -v rawlog="$rawlog_file" -v prefix="$work_dir/LOG" '
+    awk -v map="$map_file" -v rawlog="$rawlog_file" -v prefix="${log_dir:-$work_dir}/LOG" \
+        -v frequency="$scene_frequency" '
         function put(key, value) {
             while ((i = index($0, key)) > 0) $0 = substr($0, 1, i - 1) value substr($0, i + length(key))
         }
-        { put("@MAP_FILE@", map); put("@RAWLOG_FILE@", rawlog); put("@LOG_PREFIX@", prefix); print }
+        { put("@MAP_FILE@", map); put("@RAWLOG_FILE@", rawlog); put("@LOG_PREFIX@", prefix) }
+        /^3DSceneFrequency=/ { $0 = "3DSceneFrequency=" frequency }
+        { print }
     ' "$here/localization_demo.ini" >"$config"
     {
         echo
@@ -115,15 +129,18 @@ rc=0
     exec timeout 300 "$pf_exe" "$config" </dev/null
 ) >"$log" 2>&1 || rc=$?
 seconds=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f", b - a }')
-if [[ -n $expect_error ]]; then
+echo "$rc" >"$work_dir/status"
+if [[ -n $expect_error || -n $expect_end ]]; then
     ((rc != 124)) || fail "pf-localization did not end within 300 s (log: $log)"
     # A shell reports a program ended by signal N as status 128 + N; pf-localization's own
     # error exit is 255.
     ((rc <= 128 || rc == 255)) || fail "pf-localization ended by signal $((rc - 128)) (log: $log)"
     ! grep -q 'terminate called' "$log" || fail "an exception escaped into a thread (log: $log)"
+    echo "pf-localization ended with status $rc after ${seconds} s"
+    [[ -n $expect_error ]] || exit 0
     lines=$(grep -cF -- "$expect_error" "$log" || true)
     ((lines == 1)) || fail "'$expect_error' is on $lines lines, not one (log: $log)"
-    echo "pf-localization ended with status $rc after ${seconds} s, saying:"
+    echo "saying:"
     grep -F -- "$expect_error" "$log"
     exit 0
 fi

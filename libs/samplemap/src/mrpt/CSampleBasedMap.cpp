@@ -326,10 +326,26 @@ double CSampleBasedMap::scanLogLikelihood(const mrpt::obs::CObservation2DRangeSc
     return total + model.log_likelihood(chunk, count, robot);
 }
 
+void CSampleBasedMap::reportFailureOnce(const char* operation, const std::exception& e) const {
+    {
+        std::lock_guard<std::mutex> lock(m_derived->mutex);
+        if (!m_derived->reported.insert(operation).second) return;
+    }
+    std::fprintf(stderr, "CSampleBasedMap: %s failed: %s\n", operation, e.what());
+}
+
 double CSampleBasedMap::internal_computeObservationLikelihood(
     const mrpt::obs::CObservation& obs, const mrpt::poses::CPose3D& takenFrom) const {
     const auto* scan = dynamic_cast<const mrpt::obs::CObservation2DRangeScan*>(&obs);
-    return scan ? scanLogLikelihood(*scan, takenFrom) : 0.0;
+    if (!scan) return 0.0;
+    // MRPT's particle filter calls this from its threads: a model that cannot be built (a
+    // memory budget too small for its lattice, say) scores every pose alike, as an empty map.
+    try {
+        return scanLogLikelihood(*scan, takenFrom);
+    } catch (const std::exception& e) {
+        reportFailureOnce("the likelihood", e);
+        return 0.0;
+    }
 }
 
 bool CSampleBasedMap::internal_canComputeObservationLikelihood(
@@ -340,6 +356,14 @@ bool CSampleBasedMap::internal_canComputeObservationLikelihood(
 // --- looking at the map ------------------------------------------------------------------------
 
 std::string CSampleBasedMap::asString() const {
+    try {
+        return describeMap();
+    } catch (const std::exception& e) {
+        return std::string("CSampleBasedMap: cannot describe the map: ") + e.what();
+    }
+}
+
+std::string CSampleBasedMap::describeMap() const {
     const std::vector<Eigen::Vector2d>& p = points();
     std::ostringstream out;
     out << "CSampleBasedMap: " << p.size() << " points";
@@ -357,24 +381,47 @@ std::string CSampleBasedMap::asString() const {
     return out.str();
 }
 
-void CSampleBasedMap::saveMetricMapRepresentationToFile(const std::string& prefix) const {
+void CSampleBasedMap::saveRepresentationFiles(const std::string& prefix) const {
     const std::vector<Eigen::Vector2d>& p = points();
     write_files_atomically({{prefix + "_points.txt", xy_text(p)},
                             {prefix + ".png", map_picture({}, p)},
                             {prefix + ".samplemap", toFileBytes()}});
 }
 
+void CSampleBasedMap::saveMetricMapRepresentationToFile(const std::string& prefix) const {
+    // pf-localization saves from a worker thread, where an exception ends the program; MRPT's
+    // own maps write what they can and return, whatever the disk says.
+    try {
+        saveRepresentationFiles(prefix);
+    } catch (const std::exception& e) {
+        reportFailureOnce("saving the map", e);
+    }
+}
+
 void CSampleBasedMap::getVisualizationInto(mrpt::opengl::CSetOfObjects& outObj) const {
     if (!genericMapParams.enableSaveAs3DObject) return;
-    auto cloud = mrpt::opengl::CPointCloud::Create();
-    for (const Eigen::Vector2d& x : points())
-        cloud->insertPoint(static_cast<float>(x.x()), static_cast<float>(x.y()), 0.0f);
-    cloud->setColor(0.1f, 0.1f, 0.65f);
-    cloud->setPointSize(3.0f);
-    outObj.insert(cloud);
+    try {  // drawn in the viewer's thread
+        auto cloud = mrpt::opengl::CPointCloud::Create();
+        for (const Eigen::Vector2d& x : points())
+            cloud->insertPoint(static_cast<float>(x.x()), static_cast<float>(x.y()), 0.0f);
+        cloud->setColor(0.1f, 0.1f, 0.65f);
+        cloud->setPointSize(3.0f);
+        outObj.insert(cloud);
+    } catch (const std::exception& e) {
+        reportFailureOnce("drawing the map", e);
+    }
 }
 
 const mrpt::maps::CSimplePointsMap* CSampleBasedMap::getAsSimplePointsMap() const {
+    try {
+        return simplePointsMap();
+    } catch (const std::exception& e) {
+        reportFailureOnce("converting to a points map", e);
+        return nullptr;  // what CMetricMap returns for a map that is not a points map
+    }
+}
+
+const mrpt::maps::CSimplePointsMap* CSampleBasedMap::simplePointsMap() const {
     learnIfPending();
     std::lock_guard<std::mutex> lock(m_derived->mutex);
     Derived& d = *m_derived;
@@ -454,6 +501,23 @@ void CSampleBasedMap::determineMatching2D(const mrpt::maps::CMetricMap* otherMap
     if (params.onlyUniqueRobust && !params.onlyKeepTheClosest)
         throw std::invalid_argument(
             "CSampleBasedMap::determineMatching2D: onlyUniqueRobust needs onlyKeepTheClosest");
+    // Parameters are the caller's to get right (CPointsMap asserts them too); a failure of the
+    // map's own (its grid refused, memory) leaves no pairs, as an empty map does.
+    try {
+        matchPoints(*other, otherMapPose, correspondences, params, extraResults);
+    } catch (const std::exception& e) {
+        correspondences.clear();
+        extraResults = {};
+        reportFailureOnce("matching", e);
+    }
+}
+
+void CSampleBasedMap::matchPoints(const mrpt::maps::CPointsMap& otherPoints,
+                                  const mrpt::poses::CPose2D& otherMapPose,
+                                  mrpt::tfest::TMatchingPairList& correspondences,
+                                  const mrpt::maps::TMatchingParams& params,
+                                  mrpt::maps::TMatchingExtraResults& extraResults) const {
+    const mrpt::maps::CPointsMap* other = &otherPoints;
     const PointGrid& grid = pointGrid();
     const std::vector<Eigen::Vector2d>& here = m_points;  // pointGrid() has learned
     const std::size_t n_other = other->size();

@@ -12,9 +12,11 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <exception>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -201,7 +203,16 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     // CMetricMap
     bool isEmpty() const override;
     /// PREFIX_points.txt ("x y" per line), PREFIX.png (a top-down picture) and PREFIX.samplemap
-    /// (the map, for loadFromFile() and `file=`), all or none.
+    /// (the map, for loadFromFile() and `file=`), all or none. Throws OutputError naming the
+    /// file.
+    void saveRepresentationFiles(const std::string& prefix) const;
+
+    // CMetricMap overrides MRPT may call from its threads (pf-localization saves and draws in
+    // worker threads, where an exception ends the program) never throw: a failure is one line
+    // on stderr, once per map and kind ("CSampleBasedMap: saving the map failed: ..."), and
+    // the override returns what MRPT's own maps return: nothing saved or drawn, likelihood 0
+    // (every pose alike, as an empty map), no matching pairs, no points map.
+    /// saveRepresentationFiles(), its failure reported.
     void saveMetricMapRepresentationToFile(const std::string& prefix) const override;
     std::string asString() const override;
     void getVisualizationInto(mrpt::opengl::CSetOfObjects& outObj) const override;
@@ -215,6 +226,7 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     /// (globalIdx) to the second nearest into parts of at most 1 cm, so that ICP fits the
     /// surface between a sparse map's points rather than the points. onlyUniqueRobust keeps,
     /// of pairs sharing a nearest map point, the closest. Neighbours come from a PointGrid.
+    /// Parameters it cannot use throw std::invalid_argument, as CPointsMap asserts them.
     void determineMatching2D(const mrpt::maps::CMetricMap* otherMap,
                              const mrpt::poses::CPose2D& otherMapPose,
                              mrpt::tfest::TMatchingPairList& correspondences,
@@ -249,6 +261,15 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     const ScanLikelihood& likelihoodModel() const;
     void noteEmptyOnceLocked() const;
     const PointGrid& pointGrid() const;
+    /// determineMatching2D() past its parameter checks; may throw.
+    void matchPoints(const mrpt::maps::CPointsMap& other, const mrpt::poses::CPose2D& otherMapPose,
+                     mrpt::tfest::TMatchingPairList& correspondences,
+                     const mrpt::maps::TMatchingParams& params,
+                     mrpt::maps::TMatchingExtraResults& extraResults) const;
+    std::string describeMap() const;                              ///< asString(); may throw
+    const mrpt::maps::CSimplePointsMap* simplePointsMap() const;  ///< may throw
+    /// One line on stderr, the first time `operation` fails on this map.
+    void reportFailureOnce(const char* operation, const std::exception& e) const;
     /// Takes `map` as loaded content from `source` (named in messages).
     void setStoredMap(StoredMap map, const std::string& source);
     /// Back to the loaded points, or to none for a map that is not loaded.
@@ -279,6 +300,7 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
         TLikelihoodOptions likelihoodFor;  ///< the options `likelihood` was built with
         std::optional<mrpt::maps::CSimplePointsMap> simplePoints;
         std::shared_ptr<const PointGrid> grid;  ///< over the points, for determineMatching2D()
+        std::set<std::string> reported;         ///< operations whose failure was reported
     };
     /// Holds a Derived that a copied or assigned map starts afresh, so that the map's own
     /// copy and assignment stay the compiler's (MRPT's clone() copies maps).
