@@ -328,27 +328,23 @@ TEST(SimulatedAnnealing, StopsAtTheTimeBudget) {
 
 // The trial moves that choose t0 are part of the run: with m = 10^9 (the documented maximum of
 // sa_steps) they would be 10^9 moves, so without the budgets this would not end.
-TEST(SimulatedAnnealing, TrialMovesStayWithinTheIterationBudget) {
-    const Points samples = clusters_with_outliers();
-    AnnealingOptions o;
-    o.steps = 1000000000;
-    o.iterations = 7;
-    const AnnealingResult r =
-        samplemap::simulated_annealing(samples, initial_in_first_clusters(), o);
-    EXPECT_EQ(r.trial_moves, 7u);
-    EXPECT_LE(r.iterations, 7u);
-}
-
-TEST(SimulatedAnnealing, TrialMovesStopAtTheTimeBudget) {
-    const Points samples = clusters_with_outliers();
-    AnnealingOptions o;
-    o.steps = 1000000000;
-    o.seconds = 0.2;
-    const AnnealingResult r =
-        samplemap::simulated_annealing(samples, initial_in_first_clusters(), o);
-    EXPECT_GT(r.trial_moves, 0u);
-    EXPECT_LT(r.trial_moves, o.steps);
-    EXPECT_EQ(r.iterations, 0u);  // the budget is spent
+TEST(SimulatedAnnealing, TrialMovesStayWithinTheBudgets) {
+    AnnealingOptions by_iterations, by_seconds;
+    by_iterations.iterations = 7;
+    by_seconds.seconds = 0.2;
+    for (AnnealingOptions* o : {&by_iterations, &by_seconds}) {
+        o->steps = 1000000000;
+        const AnnealingResult r = samplemap::simulated_annealing(clusters_with_outliers(),
+                                                                 initial_in_first_clusters(), *o);
+        if (o == &by_iterations) {
+            EXPECT_EQ(r.trial_moves, 7u);
+            EXPECT_LE(r.iterations, 7u);
+        } else {
+            EXPECT_GT(r.trial_moves, 0u);
+            EXPECT_LT(r.trial_moves, o->steps);
+            EXPECT_EQ(r.iterations, 0u);  // the budget is spent
+        }
+    }
 }
 
 // One model point among many samples: every sample's nearest model point is found by visiting
