@@ -18,11 +18,11 @@ inline std::string flaser(const std::vector<double>& ranges, double x, double y,
     return line + " " + pose + " " + pose + " 1.0 host 1.0\n";
 }
 
-/// A small room: 20 scans of 181 beams, the walls 3 to 3.25 m from the robot's path, which
+/// A small room: `scans` scans of 181 beams, the walls 3 to 3.25 m from the robot's path, which
 /// starts at (dx, 0).
-inline std::string room_log_text(double dx) {
+inline std::string room_log_text(double dx, int scans = 20) {
     std::string text;
-    for (int s = 0; s < 20; ++s) {
+    for (int s = 0; s < scans; ++s) {
         std::vector<double> ranges;
         for (int b = 0; b <= 180; ++b)
             ranges.push_back(3.0 + 0.005 * ((b * 7 + s * 3) % 50));

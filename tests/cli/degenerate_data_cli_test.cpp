@@ -150,6 +150,21 @@ TEST(DegenerateDataCli, ExperimentRefusesImpossibleResolutionsAsMemoryDoes) {
     EXPECT_EQ(rawlog_reducer("memory " + shell_quoted(log) + " --quiet").exit_code, 0);
 }
 
+// Resolutions giving one gbs size are refused right after gbs, before the other stages: within
+// a CPU-time limit far below what the whole experiment on these 10,860 samples needs.
+TEST(DegenerateDataCli, ExperimentRefusesEqualReferenceSizesBeforeTheOtherStages) {
+    const std::string log =
+        write_file("room.log", samplemap::test::room_log_text(0.0, 60)).string();
+    const auto run = rawlog_reducer("experiment " + shell_quoted(log) + " --out " +
+                                        shell_quoted((scratch_dir() / "experiment").string()) +
+                                        " --resolutions 100,50 --sa-size 100 --quiet",
+                                    "ulimit -t 5;");
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_EQ(run.err,
+              "rawlog-reducer experiment: --resolutions: two resolutions give the same gbs size "
+              "(see rawlog-reducer experiment --help)\n");
+}
+
 // At 2 cm, OctoMap's keys span 1310 m: a log that reaches farther is refused, not measured as
 // an empty tree.
 TEST(DegenerateDataCli, AReachWiderThanOctoMapsKeysIsRefused) {
