@@ -28,11 +28,25 @@ using samplemap::test::fs::exists;
 constexpr double kMaxRange = 10.0;
 
 /// OctoMap's plain insertion (insertPointCloud, no lazy evaluation) of every scan at z = 0:
-/// end-points as they are, a no-return beam as a point at twice the max range.
+/// end-points as they are, a no-return beam as a point at twice the max range; the log moved
+/// first by the whole number of voxels that brings the centre of the sensors' box nearest to
+/// the origin, as the memory command documents.
 octomap::OcTree octree_by_insert_point_cloud(const samplemap::ScanLog& log, double resolution) {
-    octomap::OcTree tree(resolution);
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
     for (const samplemap::Scan& scan : log.scans) {
         const samplemap::Pose2 s = scan.sensor_in_world();
+        x0 = std::min(x0, s.x);
+        x1 = std::max(x1, s.x);
+        y0 = std::min(y0, s.y);
+        y1 = std::max(y1, s.y);
+    }
+    const double shift_x = std::round((x0 + x1) / 2 / resolution) * resolution;
+    const double shift_y = std::round((y0 + y1) / 2 / resolution) * resolution;
+    octomap::OcTree tree(resolution);
+    for (const samplemap::Scan& scan : log.scans) {
+        samplemap::Pose2 s = scan.sensor_in_world();
+        s.x -= shift_x;
+        s.y -= shift_y;
         octomap::Pointcloud cloud;
         for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
             const double d =
