@@ -244,18 +244,20 @@ void write_files_atomically(const std::vector<std::pair<std::string, std::string
             continue;
         }
         const std::string why = std::strerror(errno);
+        std::string unrestored;
         for (std::size_t j = 0; j < i; ++j) {
             // A backup that cannot be put back stays, under its hidden name, rather than be lost.
             if (backups[j]) backups[j]->keep();
             if (backups[j] ? std::rename(backups[j]->path().c_str(), destinations[j].c_str()) != 0
                            : ::unlink(destinations[j].c_str()) != 0)
-                throw OutputError(files[i].first + ": cannot move into place: " + why + "; and " +
-                                  files[j].first + " could not be restored" +
-                                  (backups[j] ? " (its old bytes are in " + backups[j]->path() + ")"
-                                              : std::string()));
+                unrestored += "; " + files[j].first + " could not be restored" +
+                              (backups[j] ? " (its old bytes are in " + backups[j]->path() + ")"
+                                          : std::string());
         }
         throw OutputError(files[i].first + ": cannot move into place: " + why +
-                          (i > 0 ? " (the outputs written before it were restored)" : ""));
+                          (unrestored.empty()
+                               ? (i > 0 ? " (the outputs written before it were restored)" : "")
+                               : unrestored));
     }
 }
 
