@@ -179,16 +179,18 @@ TEST(DegenerateDataCli, AReachWiderThanOctoMapsKeysIsRefused) {
     expect_one_line(run.err);
 }
 
-// The documented range of --threads goes to 1024; a loop starts at most 4 per processor.
-TEST(DegenerateDataCli, ThousandThreadsAreAllowedAndDoNotChangeTheMap) {
+// The documented range of --threads goes to 1024; a loop starts at most 4 per processor. Under a
+// 3 GB address-space limit 1024 threads' stacks (8 MiB each) would not fit: libgomp ended the
+// program ("Thread creation failed"). (AddressSpaceLimit: scripts/test-sanitizers leaves it out.)
+TEST(AddressSpaceLimit, AThousandThreadsStartAtMostFourPerProcessorAndChangeNoMap) {
     const std::string log = room_log("room.log", 0.0);
     const std::string one = (scratch_dir() / "one").string(),
                       many = (scratch_dir() / "many").string();
     const std::string learn = " --reducer fps --size 40 --optimisers kmeans,fuzzy --quiet";
     const auto run_one =
         rawlog_reducer("reduce " + shell_quoted(log) + learn + " --threads 1 -o " + one);
-    const auto run_many =
-        rawlog_reducer("reduce " + shell_quoted(log) + learn + " --threads 1024 -o " + many);
+    const auto run_many = rawlog_reducer(
+        "reduce " + shell_quoted(log) + learn + " --threads 1024 -o " + many, "ulimit -v 3000000;");
     ASSERT_EQ(run_one.exit_code, 0) << run_one.err;
     ASSERT_EQ(run_many.exit_code, 0) << run_many.err;
     EXPECT_EQ(samplemap::test::slurp(one + ".samplemap"),
