@@ -2,6 +2,7 @@
 // height, one-beam scans, a log far from the origin, resolutions no grid can have, and more
 // threads than the machine can start. Each gives a result or one line and exit 1 or 2.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
@@ -179,9 +180,10 @@ TEST(DegenerateDataCli, AReachWiderThanOctoMapsKeysIsRefused) {
     expect_one_line(run.err);
 }
 
-// The documented range of --threads goes to 1024; a loop starts at most 4 per processor. Under a
-// 3 GB address-space limit 1024 threads' stacks (8 MiB each) would not fit: libgomp ended the
-// program ("Thread creation failed"). (AddressSpaceLimit: scripts/test-sanitizers leaves it out.)
+// The documented range of --threads goes to 1024; a loop starts at most 4 per processor. Under
+// an address-space limit of 1 GB plus twice the stacks (8 MiB each) of 4 threads per processor,
+// 1024 threads' stacks would not fit on up to 64 processors: libgomp ended the program
+// ("Thread creation failed"). (AddressSpaceLimit: scripts/test-sanitizers leaves it out.)
 TEST(AddressSpaceLimit, AThousandThreadsStartAtMostFourPerProcessorAndChangeNoMap) {
     const std::string log = room_log("room.log", 0.0);
     const std::string one = (scratch_dir() / "one").string(),
@@ -190,7 +192,8 @@ TEST(AddressSpaceLimit, AThousandThreadsStartAtMostFourPerProcessorAndChangeNoMa
     const auto run_one =
         rawlog_reducer("reduce " + shell_quoted(log) + learn + " --threads 1 -o " + one);
     const auto run_many = rawlog_reducer(
-        "reduce " + shell_quoted(log) + learn + " --threads 1024 -o " + many, "ulimit -v 3000000;");
+        "reduce " + shell_quoted(log) + learn + " --threads 1024 -o " + many,
+        "ulimit -v " + std::to_string(1000000 + ::sysconf(_SC_NPROCESSORS_ONLN) * 4 * 16384) + ";");
     ASSERT_EQ(run_one.exit_code, 0) << run_one.err;
     ASSERT_EQ(run_many.exit_code, 0) << run_many.err;
     EXPECT_EQ(samplemap::test::slurp(one + ".samplemap"),

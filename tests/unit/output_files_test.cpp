@@ -216,14 +216,17 @@ TEST(OutputFiles, ConcurrentWritersNeverMixTheirOutputs) {
 // output is either the old one or complete.
 TEST(OutputFiles, ASignalWhileWritingLeavesNoTemporary) {
     const fs::path dir = scratch_dir();
-    const std::string out = (dir / "big.bin").string();
     const std::string bytes(64 << 20, 'x');
+    std::vector<std::pair<std::string, std::string>> outputs;  // 256 MB: a long window
+    for (const char* name : {"a.bin", "b.bin", "c.bin", "d.bin"})
+        outputs.emplace_back((dir / name).string(), bytes);
     for (const int signal_number : {SIGTERM, SIGINT}) {
-        fs::remove(out);
+        for (const auto& [out, unused] : outputs)
+            fs::remove(out);
         const pid_t pid = ::fork();
         ASSERT_GE(pid, 0);
         if (pid == 0) {
-            write_files_atomically({{out, bytes}});
+            write_files_atomically(outputs);
             ::_exit(0);
         }
         // As soon as the temporary exists, the child is inside its write.
@@ -236,7 +239,12 @@ TEST(OutputFiles, ASignalWhileWritingLeavesNoTemporary) {
         ASSERT_EQ(::waitpid(pid, &status, 0), pid);
         EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal_number) << status;
         EXPECT_EQ(leftovers(dir), std::vector<std::string>{});
-        if (fs::exists(out)) EXPECT_EQ(fs::file_size(out), bytes.size());
+        bool any = false, all = true;  // all or none, too
+        for (const auto& [out, unused] : outputs) {
+            any = any || fs::exists(out);
+            all = all && fs::exists(out) && fs::file_size(out) == bytes.size();
+        }
+        EXPECT_TRUE(all || !any);
     }
 }
 
