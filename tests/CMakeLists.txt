@@ -27,7 +27,7 @@ function(samplemap_test_program program)
   # With the library's internal headers (the tests check its internals one by one) and the
   # experiment module (its stage runs are compared with learn(): experiment_stages_test).
   target_link_libraries(${program} PRIVATE rawlog_reducer_experiment samplemap::samplemap
-    samplemap::output samplemap_internal_headers ZLIB::ZLIB PkgConfig::CAIRO EXPAT::EXPAT
+    samplemap::output samplemap_internal_headers ZLIB::ZLIB BZip2::BZip2 PkgConfig::CAIRO EXPAT::EXPAT
     GTest::gtest_main nlohmann_json::nlohmann_json ${OCTOMAP_LIBRARIES} mrpt::slam)
   target_include_directories(${program} SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
   target_include_directories(${program} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # shared headers

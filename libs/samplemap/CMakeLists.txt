@@ -1,4 +1,4 @@
-# samplemap::core — the algorithms, MRPT-free (Eigen, zlib), grouped by concern as the thesis
+# samplemap::core — the algorithms, MRPT-free (Eigen, zlib, libbz2), grouped by concern as the thesis
 #   is: io, geometry, evaluation (Ch. 2), reducers (Ch. 3), optimisers (Ch. 4), learning (the
 #   one pipeline and its options), localisation.
 # samplemap::output — pictures and charts of maps, drawn with cairo (PNG, SVG, PDF); cairo
@@ -17,6 +17,7 @@ function(samplemap_library target export_name output_name)
 endfunction()
 
 set(core_sources
+  src/io/bzip2.cpp
   src/io/carmen_reader.cpp
   src/io/file_reader.cpp
   src/io/gzip.cpp
@@ -28,6 +29,7 @@ set(core_sources
   src/io/point_file_reader.cpp
   src/io/point_file_writer.cpp
   src/io/scan_checks.cpp
+  src/io/stream_decoder.cpp
   src/geometry/cell_groups.cpp
   src/geometry/distinct_points.cpp
   src/geometry/point_grid.cpp
@@ -60,7 +62,7 @@ target_include_directories(samplemap_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(samplemap_core PUBLIC Eigen3::Eigen PRIVATE ZLIB::ZLIB OpenMP::OpenMP_CXX)
+target_link_libraries(samplemap_core PUBLIC Eigen3::Eigen PRIVATE ZLIB::ZLIB BZip2::BZip2 OpenMP::OpenMP_CXX)
 
 set(output_sources
   src/output/canvas.cpp

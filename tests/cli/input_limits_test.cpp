@@ -30,8 +30,9 @@ TEST(InputLimits, AGzipBombStopsAtTheBudget) {
         samplemap::read_input_file(bomb.string(), 1 << 20);
         ADD_FAILURE() << "read";
     } catch (const samplemap::InputError& e) {
-        EXPECT_EQ(std::string(e.what()),
-                  bomb.string() + ": decompresses to larger than the input limit of 1 MiB");
+        EXPECT_EQ(
+            std::string(e.what()),
+            bomb.string() + ": gzip data decompresses to larger than the input limit of 1 MiB");
     }
     EXPECT_EQ(samplemap::read_input_file(bomb.string()).size(), zeros.size());
     const auto run = rawlog_reducer("info '" + bomb.string() + "' --max-input-mb 1");
@@ -54,7 +55,7 @@ TEST(InputLimits, AGzipBombThroughAPipeStopsAtTheBudget) {
         rawlog_reducer("info /dev/stdin --max-input-mb 1", "cat '" + bomb.string() + "' |");
     EXPECT_EQ(run.exit_code, 1) << run.err;
     EXPECT_EQ(run.err,
-              "rawlog-reducer: error: /dev/stdin: decompresses to larger than the input "
+              "rawlog-reducer: error: /dev/stdin: gzip data decompresses to larger than the input "
               "limit of 1 MiB\n");
 }
 
@@ -104,7 +105,7 @@ TEST(AddressSpaceLimit, AGzipBombIsOneErrorLine) {
     const auto run = rawlog_reducer("info '" + path.string() + "'", kAddressSpaceLimit);
     EXPECT_EQ(run.exit_code, 1) << run.err;
     EXPECT_EQ(run.err, "rawlog-reducer: error: " + path.string() +
-                           ": decompresses to larger than the input limit of 2048 MiB\n");
+                           ": gzip data decompresses to larger than the input limit of 2048 MiB\n");
 }
 
 // Memory the budget admits but the machine lacks, here MRPT's grid of 4 mm cells over intel
