@@ -34,6 +34,11 @@ inline std::string carmen_log(const std::string& name) {
     return data_dir() + "/carmen/" + name + "-corrected.log.gz";
 }
 
+/// Path of a raw CARMEN log as recorded, e.g. raw_log("intel") -> .../radish-raw/intel.clf.bz2.
+inline std::string raw_log(const std::string& name) {
+    return data_dir() + "/radish-raw/" + name + ".clf.bz2";
+}
+
 /// Path of a file installed by Debian's mrpt-common.
 inline std::string mrpt_dataset(const std::string& file) {
     return "/usr/share/mrpt/datasets/" + file;

@@ -125,14 +125,17 @@ void add_reals(CLI::App& command, const std::string& name, std::vector<double>& 
 
 void InputFlags::add_to(CLI::App& command) {
     command
-        .add_option("INPUT", path, "CARMEN .log/.clf, MRPT .rawlog or .simplemap (gzipped or not)")
+        .add_option("INPUT", path,
+                    "CARMEN .log/.clf, MRPT .rawlog or .simplemap (plain, gzip or bzip2)")
         ->required();
-    command.add_flag("--accept-odometry", accept_odometry,
-                     "accept an MRPT rawlog whose poses are raw odometry (not aligned)");
+    command.add_flag(
+        "--accept-odometry", accept_odometry,
+        "accept a log whose poses are raw odometry, not aligned (an MRPT rawlog, a raw "
+        "CARMEN log)");
     command
         .add_option("--align", align,
                     "align the scans first, their poses taken as odometry: icp (MRPT's "
-                    "CMetricMapBuilderICP; accepts odometry-only rawlogs), or none")
+                    "CMetricMapBuilderICP; accepts logs of raw odometry), or none")
         ->check(CLI::IsMember({"none", "icp"}))
         ->type_name("METHOD");
     command
@@ -145,7 +148,7 @@ void InputFlags::add_to(CLI::App& command) {
             "360; for files from MRPT's carmen2simplemap, 180)")
         ->type_name("DEG");
     add_real(command, "--max-input-mb", max_input_mb, 1, 1 << 20,
-             "the most MiB the input may hold, before and after gunzip");
+             "the most MiB the input may hold, before and after decompression");
 }
 
 std::string InputFlags::read() const {

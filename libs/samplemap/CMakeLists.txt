@@ -18,6 +18,7 @@ endfunction()
 
 set(core_sources
   src/io/bzip2.cpp
+  src/io/carmen_pose_source.cpp
   src/io/carmen_reader.cpp
   src/io/file_reader.cpp
   src/io/gzip.cpp

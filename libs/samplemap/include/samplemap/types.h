@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,10 +36,15 @@ inline Pose2 inverse(const Pose2& a) {
 struct Scan {
     static constexpr double kNoReturn = std::numeric_limits<double>::infinity();
 
-    Pose2 robot_pose;   ///< robot in the world (corrected / aligned)
+    Pose2 robot_pose;   ///< robot in the world (corrected / aligned, or odometry: ScanLog)
     Pose2 sensor_pose;  ///< sensor on the robot
     std::vector<double> angles;
     std::vector<double> ranges;
+    /// The robot's odometry at the scan, as the log records it (CARMEN's odometry fields, an
+    /// MRPT rawlog's pose); absent when the log has none, or only copies of its poses there.
+    std::optional<Pose2> odometry;
+    /// When the scan was taken, seconds on the log's clock (CARMEN's ipc_timestamp), if stated.
+    std::optional<double> time;
 
     Pose2 sensor_in_world() const { return compose(robot_pose, sensor_pose); }
 };
@@ -69,6 +75,13 @@ struct ScanLog {
     std::string source;  ///< file the scans came from
     std::string format;  ///< e.g. "carmen", "mrpt-simplemap", "mrpt-rawlog"
     std::vector<Scan> scans;
+    /// Whether the scans' robot_pose is the robot's raw odometry rather than an aligned pose
+    /// (an MRPT rawlog, a raw CARMEN log): a map of such poses is smeared, so readers refuse
+    /// them unless odometry is accepted or aligned first.
+    bool poses_are_odometry = false;
+    /// Why the reader took the poses as it did, a phrase for the user ("ODOM lines and no NEFF
+    /// line of a mapper"); empty when the format decides.
+    std::string pose_evidence;
     /// What the reader found suspicious but could read, one sentence each, for the user.
     std::vector<std::string> warnings;
 };

@@ -1,10 +1,12 @@
 #include "samplemap/io/carmen_reader.h"
 
+#include "io/carmen_pose_source.h"
 #include "io/number_text.h"
 #include "io/scan_checks.h"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "samplemap/io/file_reader.h"
@@ -87,8 +89,15 @@ Pose2 read_pose(LineParser& p) {
     return pose;
 }
 
+// The ipc_timestamp, when the line goes on to state one.
+std::optional<double> read_time(LineParser& p) {
+    if (p.at_end()) return std::nullopt;
+    return p.number("timestamp");
+}
+
 // FLASER n r1..rn x y θ odom_x odom_y odom_θ [timestamp host logger_timestamp].
-// The first pose is the laser's own (corrected) pose, so the sensor offset is the identity.
+// The first pose is the laser's own pose (corrected, or odometry: classify_carmen_poses), so
+// the sensor offset is the identity.
 Scan parse_old_laser(LineParser& p) {
     Scan scan;
     const std::size_t n = p.count("number of readings");
@@ -96,7 +105,8 @@ Scan parse_old_laser(LineParser& p) {
     for (double& r : scan.ranges)
         r = p.range();
     scan.robot_pose = read_pose(p);
-    read_pose(p);  // raw odometry: not used, but required by the format
+    scan.odometry = read_pose(p);
+    scan.time = read_time(p);
     scan.angles = carmen_laser_angles(n, kPi);  // FLASER/RLASER carry no angles: 180°
     return scan;
 }
@@ -126,6 +136,13 @@ Scan parse_robot_laser(LineParser& p) {
     const Pose2 laser = read_pose(p);
     scan.robot_pose = read_pose(p);
     scan.sensor_pose = compose(inverse(scan.robot_pose), laser);
+    scan.odometry = scan.robot_pose;  // the robot's pose as the line states it
+    if (!p.at_end()) {
+        for (const char* what : {"translational velocity", "rotational velocity",
+                                 "forward safety distance", "side safety distance", "turn axis"})
+            p.number(what);
+        scan.time = read_time(p);
+    }
     return scan;
 }
 
@@ -173,6 +190,7 @@ ScanLog parse_carmen(std::string_view text, const std::string& source,
     log.format = "carmen";
     std::vector<Laser> lasers;                     // which laser each scan came from
     double max_reading[kLaserCount] = {0.0, 0.0};  // from PARAM; 0 = not given
+    CarmenMessages messages;
 
     std::size_t line_number = 0;
     std::size_t pos = 0;
@@ -198,6 +216,10 @@ ScanLog parse_carmen(std::string_view text, const std::string& source,
             const std::string_view name = p.word();
             if (name == "robot_front_laser_max") max_reading[kFront] = p.number("parameter value");
             if (name == "robot_rear_laser_max") max_reading[kRear] = p.number("parameter value");
+        } else if (message == "ODOM") {
+            ++messages.odom_lines;
+        } else if (message == "NEFF") {
+            ++messages.neff_lines;
         }
     }
     if (log.scans.empty())
@@ -213,6 +235,7 @@ ScanLog parse_carmen(std::string_view text, const std::string& source,
             mark_sentinel(log.scans, lasers, laser, options.sentinel_tolerance);
         }
     }
+    classify_carmen_poses(log, messages);
     return log;
 }
 

@@ -1,6 +1,7 @@
 #include "samplemap/io/log_reader.h"
 
 #include "io/log_format.h"
+#include "io/scan_checks.h"
 #include "samplemap/io/input_error.h"
 
 namespace samplemap {
@@ -13,8 +14,11 @@ ScanLog parse_log(const std::string& bytes, const std::string& path,
                   const LogReadOptions& options) {
     const DetectedFormat detected = detect_format(bytes);
     switch (detected.format) {
-        case LogFormat::Carmen:
-            return parse_carmen(bytes, path, options.carmen);
+        case LogFormat::Carmen: {
+            ScanLog log = parse_carmen(bytes, path, options.carmen);
+            require_aligned(log, options.accept_odometry);
+            return log;
+        }
         case LogFormat::MrptArchive:
             throw InputError::at(path, "an MRPT file (its first object is a " +
                                            printable_excerpt(detected.first_class) +

@@ -22,6 +22,10 @@ std::string scan_problem(const Scan& scan) {
     for (const auto& [pose, which] :
          {std::pair{scan.robot_pose, "robot"}, std::pair{scan.sensor_pose, "sensor"}})
         if (std::string problem = pose_problem(pose, which); !problem.empty()) return problem;
+    if (scan.odometry)
+        if (std::string problem = pose_problem(*scan.odometry, "odometry"); !problem.empty())
+            return problem;
+    if (scan.time && !std::isfinite(*scan.time)) return "time stamp is not finite";
     if (scan.angles.size() != scan.ranges.size()) return "bearings and ranges differ in number";
     for (std::size_t i = 0; i < scan.angles.size(); ++i) {
         if (!std::isfinite(scan.angles[i]) || std::abs(scan.angles[i]) > kMaxAngle)
@@ -36,6 +40,15 @@ void check_scans(const ScanLog& log) {
     for (std::size_t s = 0; s < log.scans.size(); ++s)
         if (const std::string problem = scan_problem(log.scans[s]); !problem.empty())
             throw InputError::at(log.source, "scan " + std::to_string(s + 1) + ": " + problem);
+}
+
+void require_aligned(const ScanLog& log, bool accept_odometry) {
+    if (log.poses_are_odometry && !accept_odometry)
+        throw InputError::at(log.source,
+                             log.pose_evidence +
+                                 ", so its scans are not aligned; align them with MRPT's ICP map "
+                                 "builder (--align icp), or accept odometry explicitly "
+                                 "(--accept-odometry)");
 }
 
 }  // namespace samplemap

@@ -21,4 +21,9 @@ std::string scan_problem(const Scan& scan);
 /// with a problem.
 void check_scans(const ScanLog& log);
 
+/// Throws InputError naming log.source when its poses are odometry (ScanLog::
+/// poses_are_odometry) and odometry is not accepted: the one refusal of unaligned logs, with
+/// the remedies, for every format.
+void require_aligned(const ScanLog& log, bool accept_odometry);
+
 }  // namespace samplemap

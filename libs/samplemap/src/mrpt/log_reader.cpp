@@ -373,11 +373,13 @@ ScanLog read_mrpt(const std::string& bytes, const std::string& qualified_class,
         throw InputError::at(path,
                              "no 2-D laser scans (CObservation2DRangeScan) in this " + log.format);
     check_scans(log);
-    if (!simplemap && !options.accept_odometry)
-        throw InputError::at(path,
-                             "rawlog poses come from odometry only, so its scans are not "
-                             "aligned; align them with MRPT's ICP map builder (--align icp), "
-                             "or accept odometry explicitly (--accept-odometry)");
+    if (!simplemap) {
+        log.poses_are_odometry = true;
+        log.pose_evidence = "rawlog poses come from odometry only";
+        for (Scan& scan : log.scans)
+            scan.odometry = scan.robot_pose;
+    }
+    require_aligned(log, options.accept_odometry);
     return log;
 }
 

@@ -91,6 +91,8 @@ AlignedLog align_scans_icp(const ScanLog& log, const IcpAlignmentOptions& option
         scan.robot_pose = to_pose2(pose);
     }
     if (progress) progress({"align icp", "", true});
+    aligned.log.poses_are_odometry = false;
+    aligned.log.pose_evidence = "aligned by ICP";
     return aligned;
 }
 

@@ -11,11 +11,9 @@
 
 namespace samplemap::mrpt_adapter {
 
-/// The core's options (CARMEN's, the input budget) and MRPT's.
+/// The core's options (CARMEN's, the input budget, whether odometry is accepted: MRPT
+/// rawlogs only carry odometry) and MRPT's.
 struct ReadOptions : LogReadOptions {
-    /// MRPT rawlogs only carry odometry, so their scans are not aligned and a map built from
-    /// them is smeared. They are refused unless this is set.
-    bool accept_odometry = false;
     /// MRPT scans only: the aperture (radians) their beams spread over, replacing the one each
     /// CObservation2DRangeScan stores, for files written with a wrong one. The beams are laid
     /// out as CARMEN lays out this field of view (carmen_laser_angles: 1° steps from −90° for
