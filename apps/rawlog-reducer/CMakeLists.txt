@@ -13,7 +13,7 @@ samplemap_warnings(rawlog_reducer_support)
 
 add_subdirectory(experiment)
 
-add_executable(rawlog-reducer main.cpp app_options.cpp info_command.cpp reduce_command.cpp
+add_executable(rawlog-reducer main.cpp app_options.cpp info_command.cpp log_quality.cpp reduce_command.cpp
                size_command.cpp memory_command.cpp evaluate_command.cpp experiment_command.cpp
                map_exports.cpp)
 target_include_directories(rawlog-reducer SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

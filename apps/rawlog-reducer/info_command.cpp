@@ -5,6 +5,7 @@
 #include "app_options.h"
 #include "commands.h"
 #include "geometry/bounding_box.h"
+#include "log_quality.h"
 #include "samplemap/evaluation/dataset_stats.h"
 #include "samplemap/learning/stage_options.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
@@ -28,10 +29,11 @@ struct InfoFlags {
     ProgressFlags progress;
 };
 
-void print_log(const samplemap::ScanLog& log, const samplemap::DatasetStats& s, double max_range,
-               bool json) {
+void print_log(const LoadedInput& input, const LogQuality& quality,
+               const samplemap::DatasetStats& s, double max_range, bool json) {
+    const samplemap::ScanLog& log = input.log;
     if (json) {
-        print_json({{"input", log.source},
+        Json out = {{"input", log.source},
                     {"format", log.format},
                     {"scans", s.scans},
                     {"beams_per_scan", s.beams_per_scan},
@@ -45,7 +47,9 @@ void print_log(const samplemap::ScanLog& log, const samplemap::DatasetStats& s, 
                     {"sample_density_per_m2", s.sample_density()},
                     {"occupied_cells", s.occupied_cells},
                     {"cell_size_m", s.cell_size},
-                    {"occupied_area_m2", s.occupied_area()}});
+                    {"occupied_area_m2", s.occupied_area()}};
+        add_log_quality_json(out, input, quality);
+        print_json(out);
         return;
     }
     std::printf("%s (%s)\n", log.source.c_str(), log.format.c_str());
@@ -60,6 +64,7 @@ void print_log(const samplemap::ScanLog& log, const samplemap::DatasetStats& s, 
     std::printf("  sample density   %.2f samples/m^2\n", s.sample_density());
     std::printf("  occupied area    %.2f m^2 (%zu cells of %g cm)\n", s.occupied_area(),
                 s.occupied_cells, s.cell_size * 100);
+    print_log_quality(input, quality);
 }
 
 void print_map(const std::string& path, const std::string& file_bytes, bool json) {
@@ -124,7 +129,9 @@ void run_info(const InfoFlags& flags) {
     stats_options.memory = samplemap::memory_budget(options);
     const samplemap::DatasetStats stats =
         samplemap::dataset_stats(input.log, input.samples, stats_options);
-    print_log(input.log, stats, options.max_range, flags.json);
+    const LogQuality quality = log_quality(input, options);
+    print_log(input, quality, stats, options.max_range, flags.json);
+    warn_if_unaligned(input, quality);
 }
 
 }  // namespace

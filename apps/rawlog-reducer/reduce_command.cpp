@@ -8,6 +8,8 @@
 #include "commands.h"
 #include "elapsed.h"
 #include "io/output_files.h"
+#include "io/trajectory_file.h"
+#include "log_quality.h"
 #include "map_exports.h"
 #include "samplemap/learning/learn.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
@@ -52,16 +54,19 @@ struct ReduceFlags {
     std::vector<std::string> exports;
     ExportOptions export_options;
     std::string save_aligned;
+    std::string save_poses;
     bool json = false;
     ProgressFlags progress;
 };
 
 Json report_json(const ReduceFlags& flags, const samplemap::LearningOptions& options,
-                 const LoadedInput& input, const samplemap::LearnedMap& learned,
-                 const std::vector<std::string>& outputs, double seconds) {
+                 const LoadedInput& input, const LogQuality& quality,
+                 const samplemap::LearnedMap& learned, const std::vector<std::string>& outputs,
+                 double seconds) {
     const samplemap::LearningReport& r = learned.report;
     Json json;
     json["input"] = flags.input.path;
+    add_log_quality_json(json, input, quality);
     if (input.icp_rejected)
         json["aligned"] = {{"method", "icp"},
                            {"scans", input.log.scans.size()},
@@ -85,8 +90,8 @@ Json report_json(const ReduceFlags& flags, const samplemap::LearningOptions& opt
 }
 
 void print_text(const samplemap::LearningOptions& options, const LoadedInput& input,
-                const samplemap::LearnedMap& learned, const std::vector<std::string>& outputs,
-                double seconds) {
+                const LogQuality& quality, const samplemap::LearnedMap& learned,
+                const std::vector<std::string>& outputs, double seconds) {
     const samplemap::LearningReport& r = learned.report;
     const std::size_t n = r.samples, k = learned.model.size();
     if (input.icp_rejected)
@@ -108,6 +113,7 @@ void print_text(const samplemap::LearningOptions& options, const LoadedInput& in
                     stage.log_likelihood_after, options.sigma, stage.seconds);
     std::printf("  map: log-likelihood %.1f (sigma %g m), squared error %.4g m^2\n",
                 r.log_likelihood, options.sigma, r.squared_error);
+    print_log_quality(input, quality);
     for (const std::string& o : outputs)
         std::printf("  wrote %s\n", o.c_str());
     if (!r.stages.empty()) std::printf("  %.2f s in all\n", seconds);
@@ -125,12 +131,14 @@ void run_reduce(const ReduceFlags& flags) {
     for (const std::string& e : flags.exports)
         outputs.push_back(stem + "." + export_extension(e));
     if (!flags.save_aligned.empty()) outputs.push_back(flags.save_aligned);
+    if (!flags.save_poses.empty()) outputs.push_back(flags.save_poses);
     check_outputs(flags.input.path, outputs);
 
     const auto start = Clock::now();
     const samplemap::ProgressCallback progress = flags.progress.printer();
     const LoadedInput input = load_input(flags.input, options, progress);
     const samplemap::LearnedMap learned = samplemap::learn(input.log, options, progress);
+    const LogQuality quality = log_quality(input, options);
 
     samplemap::mrpt_adapter::CSampleBasedMap map;
     map.setLearnedMap(learned, options,
@@ -142,12 +150,15 @@ void run_reduce(const ReduceFlags& flags) {
     if (!flags.save_aligned.empty())
         files.push_back(
             {flags.save_aligned, samplemap::mrpt_adapter::simplemap_file_bytes(input.log)});
+    if (!flags.save_poses.empty())
+        files.push_back({flags.save_poses, samplemap::tum_trajectory(input.log)});
     samplemap::write_files_atomically(files);
+    warn_if_unaligned(input, quality);
     const double seconds = seconds_since(start);
     if (flags.json)
-        print_json(report_json(flags, options, input, learned, outputs, seconds));
+        print_json(report_json(flags, options, input, quality, learned, outputs, seconds));
     else
-        print_text(options, input, learned, outputs, seconds);
+        print_text(options, input, quality, learned, outputs, seconds);
 }
 
 }  // namespace
@@ -178,6 +189,11 @@ void add_reduce_command(CLI::App& app) {
         ->add_option("--save-aligned", flags->save_aligned,
                      "with --align, also write the aligned scans to FILE, as given, as an MRPT "
                      "simplemap")
+        ->type_name("FILE");
+    command
+        ->add_option("--save-poses", flags->save_poses,
+                     "also write each scan's pose (aligned by --align, else as read) to FILE, as "
+                     "given, as a TUM trajectory: timestamp x y z qx qy qz qw per line")
         ->type_name("FILE");
     command->add_flag("--json", flags->json, "print a JSON summary instead of text");
     flags->progress.add_to(*command);

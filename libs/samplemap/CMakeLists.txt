@@ -31,6 +31,7 @@ set(core_sources
   src/io/point_file_writer.cpp
   src/io/scan_checks.cpp
   src/io/stream_decoder.cpp
+  src/io/trajectory_file.cpp
   src/geometry/cell_groups.cpp
   src/geometry/distinct_points.cpp
   src/geometry/point_grid.cpp
@@ -40,6 +41,7 @@ set(core_sources
   src/evaluation/memory.cpp
   src/evaluation/mixture_neighbourhood.cpp
   src/evaluation/model_size.cpp
+  src/evaluation/scan_consistency.cpp
   src/evaluation/squared_error.cpp
   src/reducers/farthest_point_sampling.cpp
   src/reducers/grid_sampling.cpp

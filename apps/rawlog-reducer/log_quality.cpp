@@ -1,0 +1,70 @@
+#include "log_quality.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "elapsed.h"
+#include "samplemap/learning/stage_options.h"
+
+namespace rawlog_reducer {
+namespace {
+
+const char* pose_source(const LoadedInput& input) {
+    if (input.icp_rejected) return "aligned by ICP";
+    return input.log.poses_are_odometry ? "raw odometry (accepted)" : "as given (aligned)";
+}
+
+}  // namespace
+
+LogQuality log_quality(const LoadedInput& input, const samplemap::LearningOptions& options) {
+    LogQuality quality;
+    quality.scans_with_odometry = static_cast<std::size_t>(
+        std::count_if(input.log.scans.begin(), input.log.scans.end(),
+                      [](const samplemap::Scan& scan) { return scan.odometry.has_value(); }));
+    samplemap::ConsistencyOptions consistency_options;
+    consistency_options.memory = samplemap::memory_budget(options);
+    const auto start = Clock::now();
+    quality.consistency =
+        samplemap::scan_consistency(input.log, input.samples, consistency_options);
+    quality.consistency_seconds = seconds_since(start);
+    return quality;
+}
+
+void add_log_quality_json(Json& json, const LoadedInput& input, const LogQuality& quality) {
+    json["poses"] = pose_source(input);
+    json["scans_with_odometry"] = quality.scans_with_odometry;
+    const samplemap::ScanConsistency& c = quality.consistency;
+    json["consistency"] = {{"probes", c.probes},
+                           {"revisited", c.revisited},
+                           {"agreeing", c.agreeing},
+                           {"share", c.share()},
+                           {"looks_unaligned", c.looks_unaligned()},
+                           {"seconds", quality.consistency_seconds}};
+}
+
+void print_log_quality(const LoadedInput& input, const LogQuality& quality) {
+    std::printf("  poses            %s\n", pose_source(input));
+    std::printf("  odometry         %zu of %zu scans\n", quality.scans_with_odometry,
+                input.log.scans.size());
+    const samplemap::ScanConsistency& c = quality.consistency;
+    if (c.revisited == 0)
+        std::printf("  consistency      no place revisited, not checked\n");
+    else
+        std::printf(
+            "  consistency      %.1f %% of %zu end-points in revisited places agree "
+            "with another visit\n",
+            100.0 * c.share(), c.revisited);
+}
+
+void warn_if_unaligned(const LoadedInput& input, const LogQuality& quality) {
+    if (!quality.consistency.looks_unaligned()) return;
+    const char* advice = input.icp_rejected ? "ICP alignment has no loop closing and has drifted"
+                                            : "looks like raw odometry: try --align icp";
+    std::fprintf(stderr,
+                 "rawlog-reducer: warning: %s: only %.1f %% of the end-points in revisited places "
+                 "agree with another visit; %s\n",
+                 input.log.source.c_str(), 100.0 * quality.consistency.share(), advice);
+}
+
+}  // namespace rawlog_reducer
