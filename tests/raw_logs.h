@@ -1,12 +1,16 @@
 // The raw CARMEN logs of ../shared/datasets/radish-raw/ beside their corrected counterparts,
-// and bzip2 made at test time.
+// bzip2 made at test time, and the TUM trajectories written of them.
 #pragma once
 
 #include <bzlib.h>
 
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "io/number_text.h"
 
 namespace samplemap::test {
 
@@ -42,6 +46,22 @@ inline std::string bzip2_compress(const std::string& bytes) {
         throw std::runtime_error("bzip2 compression failed");
     out.resize(size);
     return out;
+}
+
+/// The numbers of each line of a TUM trajectory's text, comment lines skipped; a field that is
+/// not a number reads as NaN, which fails any comparison.
+inline std::vector<std::vector<double>> tum_lines(const std::string& text) {
+    std::vector<std::vector<double>> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream fields(line);
+        std::vector<double> numbers;
+        for (std::string field; fields >> field;)
+            numbers.push_back(samplemap::parse_real(field).value_or(NAN));
+        lines.push_back(numbers);
+    }
+    return lines;
 }
 
 }  // namespace samplemap::test

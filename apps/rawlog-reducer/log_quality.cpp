@@ -33,6 +33,7 @@ LogQuality log_quality(const LoadedInput& input, const samplemap::LearningOption
 
 void add_log_quality_json(Json& json, const LoadedInput& input, const LogQuality& quality) {
     json["poses"] = pose_source(input);
+    json["pose_evidence"] = input.log.pose_evidence;
     json["scans_with_odometry"] = quality.scans_with_odometry;
     const samplemap::ScanConsistency& c = quality.consistency;
     json["consistency"] = {{"probes", c.probes},
@@ -44,7 +45,9 @@ void add_log_quality_json(Json& json, const LoadedInput& input, const LogQuality
 }
 
 void print_log_quality(const LoadedInput& input, const LogQuality& quality) {
-    std::printf("  poses            %s\n", pose_source(input));
+    const std::string& evidence = input.log.pose_evidence;
+    std::printf("  poses            %s%s%s\n", pose_source(input), evidence.empty() ? "" : "; ",
+                evidence.c_str());
     std::printf("  odometry         %zu of %zu scans\n", quality.scans_with_odometry,
                 input.log.scans.size());
     const samplemap::ScanConsistency& c = quality.consistency;

@@ -3,11 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <sstream>
 
 #include "cli_runner.h"
 #include "io/gzip.h"
-#include "io/number_text.h"
 #include "raw_logs.h"
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/log_reader.h"
@@ -97,23 +95,8 @@ TEST(RawLogsCli, Bzip2BombsAndTruncatedFilesAreOneLineErrors) {
                           cut.string() + ": truncated bzip2 file");
 }
 
-// The numbers of a TUM file's lines, comments skipped.
-std::vector<std::vector<double>> tum_lines(const fs::path& path) {
-    std::vector<std::vector<double>> lines;
-    std::istringstream in(slurp(path));
-    for (std::string line; std::getline(in, line);) {
-        if (line.empty() || line[0] == '#') continue;
-        std::istringstream fields(line);
-        std::vector<double> numbers;
-        for (std::string field; fields >> field;)
-            numbers.push_back(samplemap::parse_real(field).value_or(NAN));
-        lines.push_back(numbers);
-    }
-    return lines;
-}
-
 void expect_poses_of(const fs::path& tum, const samplemap::ScanLog& log) {
-    const auto lines = tum_lines(tum);
+    const auto lines = samplemap::test::tum_lines(slurp(tum));
     ASSERT_EQ(lines.size(), log.scans.size());
     for (std::size_t k = 0; k < lines.size(); ++k) {
         const samplemap::Scan& scan = log.scans[k];

@@ -43,9 +43,12 @@ samplemap::ScanConsistency slow_consistency(const samplemap::ScanLog& log,
         return c.x() >= b.x0 && c.x() <= b.x1 && c.y() >= b.y0 && c.y() <= b.y1;
     };
     samplemap::ScanConsistency result;
-    const std::size_t stride = (samples.size() + options.max_probes - 1) / options.max_probes;
-    for (std::size_t i = 0; i < samples.size(); i += stride) {
-        if (!taken[samples.origins[i].scan]) continue;
+    std::vector<std::size_t> eligible;
+    for (std::size_t i = 0; i < samples.size(); ++i)
+        if (taken[samples.origins[i].scan]) eligible.push_back(i);
+    const std::size_t stride = (eligible.size() + options.max_probes - 1) / options.max_probes;
+    for (std::size_t e = 0; e < eligible.size(); e += stride) {
+        const std::size_t i = eligible[e];
         ++result.probes;
         const Eigen::Vector2i own = grid.cell_of(samples.points[i]);
         const samplemap::CellBox reach =

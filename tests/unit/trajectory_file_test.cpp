@@ -5,31 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <sstream>
 
-#include "io/number_text.h"
+#include "raw_logs.h"
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-// The poses and stamps of a TUM file, its comment lines skipped.
-std::vector<std::vector<double>> tum_lines(const std::string& text) {
-    std::vector<std::vector<double>> lines;
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);) {
-        if (line.empty() || line[0] == '#') continue;
-        std::istringstream fields(line);
-        std::vector<double> numbers;
-        for (std::string field; fields >> field;) {
-            const auto v = samplemap::parse_real(field);
-            EXPECT_TRUE(v.has_value()) << field;
-            numbers.push_back(v.value_or(NAN));
-        }
-        lines.push_back(numbers);
-    }
-    return lines;
-}
 
 samplemap::ScanLog log_of(const std::vector<samplemap::Pose2>& poses, bool timed) {
     samplemap::ScanLog log;
@@ -46,7 +27,7 @@ TEST(TrajectoryFile, OneLinePerScanWithTheHeadingAsARotationAboutZ) {
     const std::vector<samplemap::Pose2> poses = {
         {0, 0, 0}, {1.5, -2.25, kPi / 3}, {-3, 4, -2.9}, {10, 0.1, kPi}, {7, 7, -kPi + 1e-9}};
     const samplemap::ScanLog log = log_of(poses, true);
-    const auto lines = tum_lines(samplemap::tum_trajectory(log));
+    const auto lines = samplemap::test::tum_lines(samplemap::tum_trajectory(log));
     ASSERT_EQ(lines.size(), poses.size());
     for (std::size_t k = 0; k < poses.size(); ++k) {
         const std::vector<double>& f = lines[k];
@@ -66,7 +47,7 @@ TEST(TrajectoryFile, OneLinePerScanWithTheHeadingAsARotationAboutZ) {
 TEST(TrajectoryFile, WithoutTimesEveryScanIsStampedByItsPosition) {
     samplemap::ScanLog log = log_of({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, true);
     log.scans[1].time.reset();
-    const auto lines = tum_lines(samplemap::tum_trajectory(log));
+    const auto lines = samplemap::test::tum_lines(samplemap::tum_trajectory(log));
     ASSERT_EQ(lines.size(), 3u);
     for (std::size_t k = 0; k < 3; ++k)
         EXPECT_EQ(lines[k][0], static_cast<double>(k));

@@ -75,10 +75,14 @@ ScanConsistency scan_consistency(const ScanLog& log, const SampleSet& samples,
             }
         return false;
     };
+    // Probes are spread over the samples of the scans taking part.
+    std::vector<std::size_t> eligible;
+    for (std::size_t i = 0; i < samples.size(); ++i)
+        if (taken[samples.origins[i].scan]) eligible.push_back(i);
     const std::size_t stride =
-        std::max<std::size_t>(1, (samples.size() + options.max_probes - 1) / options.max_probes);
-    for (std::size_t i = 0; i < samples.size(); i += stride) {
-        if (!taken[samples.origins[i].scan]) continue;
+        std::max<std::size_t>(1, (eligible.size() + options.max_probes - 1) / options.max_probes);
+    for (std::size_t e = 0; e < eligible.size(); e += stride) {
+        const std::size_t i = eligible[e];
         const Eigen::Vector2d& p = samples.points[i];
         const double t = travel[samples.origins[i].scan];
         ++result.probes;
