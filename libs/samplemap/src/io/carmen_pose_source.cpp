@@ -6,7 +6,7 @@ namespace samplemap {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-// Digits a log writes poses with (6 decimals) leave the laser offset varying by ~1e-6; a
+// Poses written with 6 decimals leave a fixed laser offset varying in its last digits; a
 // corrector's poses move by centimetres.
 constexpr double kOffsetTolerance = 1e-3;  // m and rad
 
