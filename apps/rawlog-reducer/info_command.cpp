@@ -48,7 +48,7 @@ void print_log(const LoadedInput& input, const LogQuality& quality,
                     {"occupied_cells", s.occupied_cells},
                     {"cell_size_m", s.cell_size},
                     {"occupied_area_m2", s.occupied_area()}};
-        add_log_quality_json(out, input, quality);
+        add_log_quality_json(out, input, quality, false);
         print_json(out);
         return;
     }

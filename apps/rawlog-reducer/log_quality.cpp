@@ -31,7 +31,8 @@ LogQuality log_quality(const LoadedInput& input, const samplemap::LearningOption
     return quality;
 }
 
-void add_log_quality_json(Json& json, const LoadedInput& input, const LogQuality& quality) {
+void add_log_quality_json(Json& json, const LoadedInput& input, const LogQuality& quality,
+                          bool seconds) {
     json["poses"] = pose_source(input);
     json["pose_evidence"] = input.log.pose_evidence;
     json["scans_with_odometry"] = quality.scans_with_odometry;
@@ -40,8 +41,8 @@ void add_log_quality_json(Json& json, const LoadedInput& input, const LogQuality
                            {"revisited", c.revisited},
                            {"agreeing", c.agreeing},
                            {"share", c.share()},
-                           {"looks_unaligned", c.looks_unaligned()},
-                           {"seconds", quality.consistency_seconds}};
+                           {"looks_unaligned", c.looks_unaligned()}};
+    if (seconds) json["consistency"]["seconds"] = quality.consistency_seconds;
 }
 
 void print_log_quality(const LoadedInput& input, const LogQuality& quality) {

@@ -19,8 +19,11 @@ struct LogQuality {
 /// The figures of the loaded input; the check's cells are within the options' memory budget.
 LogQuality log_quality(const LoadedInput& input, const samplemap::LearningOptions& options);
 
-/// The figures as JSON fields of `json`: "poses", "scans_with_odometry", "consistency".
-void add_log_quality_json(Json& json, const LoadedInput& input, const LogQuality& quality);
+/// The figures as JSON fields of `json`: "poses", "pose_evidence", "scans_with_odometry",
+/// "consistency"; with `seconds`, the check's time too (outputs that must be the same on every
+/// run leave it out).
+void add_log_quality_json(Json& json, const LoadedInput& input, const LogQuality& quality,
+                          bool seconds);
 
 /// The figures as indented text lines on stdout.
 void print_log_quality(const LoadedInput& input, const LogQuality& quality);

@@ -66,7 +66,7 @@ Json report_json(const ReduceFlags& flags, const samplemap::LearningOptions& opt
     const samplemap::LearningReport& r = learned.report;
     Json json;
     json["input"] = flags.input.path;
-    add_log_quality_json(json, input, quality);
+    add_log_quality_json(json, input, quality, true);
     if (input.icp_rejected)
         json["aligned"] = {{"method", "icp"},
                            {"scans", input.log.scans.size()},
