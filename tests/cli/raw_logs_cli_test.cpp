@@ -9,6 +9,7 @@
 #include "raw_logs.h"
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/log_reader.h"
+#include "samplemap/mrpt/log_reader.h"
 #include "test_data.h"
 
 namespace {
@@ -134,6 +135,32 @@ TEST(RawLogsCli, SavePosesWritesTheLogsPosesAsATumTrajectory) {
     accept.accept_odometry = true;
     expect_poses_of(raw_poses, samplemap::read_log(csail.string(), accept));
     EXPECT_NE(raw.err.find("looks like raw odometry"), std::string::npos) << raw.err;
+}
+
+// With --align icp the poses written are the aligned ones, those --save-aligned stores; a rawlog
+// states no times, so each line is stamped by the scan's position.
+TEST(RawLogsCli, SavePosesWritesTheAlignedPoses) {
+    const std::string rawlog = samplemap::test::mrpt_dataset("localization_demo.rawlog");
+    SAMPLEMAP_REQUIRE_FILE(rawlog);
+    const fs::path poses = scratch_dir() / "demo-poses.txt";
+    const fs::path aligned = scratch_dir() / "demo.simplemap";
+    const CliResult run =
+        rawlog_reducer("reduce " + samplemap::test::shell_quoted(rawlog) +
+                       " --align icp --save-aligned " + quoted(aligned) + " --save-poses " +
+                       quoted(poses) + " -o " + quoted(scratch_dir() / "demo"));
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const samplemap::ScanLog log = samplemap::mrpt_adapter::read_log(aligned.string());
+    const auto lines = samplemap::test::tum_lines(slurp(poses));
+    ASSERT_EQ(lines.size(), log.scans.size());
+    ASSERT_GT(lines.size(), 1u);
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+        ASSERT_EQ(lines[k].size(), 8u);
+        EXPECT_EQ(lines[k][0], static_cast<double>(k));
+        EXPECT_NEAR(lines[k][1], log.scans[k].robot_pose.x, 1e-9);
+        EXPECT_NEAR(lines[k][2], log.scans[k].robot_pose.y, 1e-9);
+        const double theta = 2 * std::atan2(lines[k][6], lines[k][7]);
+        EXPECT_NEAR(std::remainder(theta - log.scans[k].robot_pose.theta, 2 * kPi), 0.0, 1e-9);
+    }
 }
 
 TEST(RawLogsCli, SavePosesGoesWithTheOtherOutputsOrNotAtAll) {
