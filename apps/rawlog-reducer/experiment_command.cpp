@@ -30,15 +30,16 @@ two models against sigma (Fig. 2.3); and the thesis's claims with our verdicts. 
 the thesis's dataset whose numbers the tables show beside ours. Every stage runs with the
 learning options given, checked as reduce checks them (a budget the data cannot meet is refused
 in the same words); the experiment sets only what it varies: the reducer, its resolution or
-size, the seeds (from --seed up), sigma and p0. The report is the same for the same input and
+size, ogs's threshold (searched over --ogs-thresholds), the seeds (from --seed up), sigma and
+p0. The report is the same for the same input and
 flags, timings aside.)";
 
 /// The learning options the experiment takes from the user: all but those it varies itself
-/// (reducer, size, resolution, optimisers, sa_acceptance). sigma comes first in the command
+/// (reducer, size, resolution, ogs's threshold, optimisers, sa_acceptance). sigma comes first in the command
 /// it records, threads and the memory budget never (results do not depend on them).
 const std::vector<std::string> kLearningKeys = {
     "sigma",       "sa_iterations",    "epsilon",    "max_range", "radius",
-    "threshold",   "fuzzy_iterations", "sa_cooling", "sa_steps",  "sa_final_temperature",
+    "fuzzy_iterations", "sa_cooling", "sa_steps",  "sa_final_temperature",
     "sa_proposal", "sa_seconds",       "seed",       "threads",   "memory_budget_mb"};
 
 struct ExperimentFlags {
@@ -69,6 +70,7 @@ std::string command_text(const ExperimentFlags& flags, const samplemap::Learning
     text += " --resolutions " + list(flags.plan.resolutions);
     text += " --compare-sigmas " + list(flags.plan.compare_sigmas);
     text += " --sa-size " + std::to_string(flags.plan.sa_size);
+    text += " --ogs-thresholds " + list(flags.plan.ogs_thresholds);
     const samplemap::LearningOptions defaults;
     for (const std::string& key : kLearningKeys) {
         if (key == "sigma" || key == "threads" || key == "memory_budget_mb") continue;
@@ -149,6 +151,8 @@ void add_experiment_command(CLI::App& app) {
         ->type_name("NAME");
     add_reals(*command, "--resolutions", flags->plan.resolutions, 1e-3, 100,
               "gbs resolutions giving the reference sizes, metres");
+    add_reals(*command, "--ogs-thresholds", flags->plan.ogs_thresholds, 1e-3, 0.999,
+              "occupancy thresholds psi searched with the resolution for ogs");
     add_reals(*command, "--compare-sigmas", flags->plan.compare_sigmas, 1e-3, 10,
               "other sigmas the main table is repeated at, metres");
     command->add_option("--seeds", flags->plan.seeds, "seeds of ic and fps (default 5)")

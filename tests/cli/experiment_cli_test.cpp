@@ -105,7 +105,8 @@ TEST_F(ExperimentCli, MiniatureReportHasEverySectionAndTheLibrarysNumbers) {
           "### Tables 5.3/5.5: fuzzy k-means iterations",
           "### Tables 5.4/5.6: fuzzy k-means minutes", "## 5. Simulated annealing",
           "## 6. Memory (Sec. 5.5, Fig. 5.15)", "## 7. Likelihood against σ (Fig. 2.3)",
-          "## Thesis claims vs our measurements", "rawlog-reducer experiment seattle-first-30.log"})
+          "## Thesis claims vs our measurements", "rawlog-reducer experiment seattle-first-30.log",
+          "### Where this report departs from the thesis", "### Fig. 3.5", "### Fig. 4.2"})
         EXPECT_NE(report.find(heading), std::string::npos) << "missing: " << heading;
 
     // Every chart the report shows exists, is a PNG and is small.
@@ -118,7 +119,7 @@ TEST_F(ExperimentCli, MiniatureReportHasEverySectionAndTheLibrarysNumbers) {
         EXPECT_EQ(slurp(png).substr(1, 3), "PNG") << png;
         EXPECT_LT(file_size(png), 150u * 1024) << png;
     }
-    EXPECT_EQ(charts, 11);
+    EXPECT_EQ(charts, 13);
 
     // Reference sizes and Table R against learn() with the same options.
     for (const double resolution : {0.2, 0.1}) {
@@ -185,10 +186,11 @@ TEST_F(ExperimentCli, MiniatureReportHasEverySectionAndTheLibrarysNumbers) {
     EXPECT_EQ(std::stoul(fps37[3]), 3000u);
     EXPECT_NEAR(number(fps37[8]), annealed.report.log_likelihood, 0.051);
 
-    // The claims table: every claim has a verdict.
+    // The claims table: every claim has a test and one of the four verdicts.
     const std::size_t claims = report.find("## Thesis claims vs our measurements");
     ASSERT_NE(claims, std::string::npos);
-    const std::regex claim_row(R"(\n\| \d+ \| [^\n]*\| \*\*(agree|disagree|partly)\*\* \|)");
+    const std::regex claim_row(
+        R"(\n\| \d+ \| [^\n]*\| [^|\n]+ \| \*\*(agree|disagree|partly|inconclusive)\*\* \|)");
     const std::string tail = report.substr(claims);
     const auto count = std::distance(std::sregex_iterator(tail.begin(), tail.end(), claim_row),
                                      std::sregex_iterator());

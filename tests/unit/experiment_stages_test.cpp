@@ -4,6 +4,8 @@
 // fuzzy k-means and annealing from its starts give those of learn() with that optimiser added.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "experiment/measurements.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/carmen_reader.h"
@@ -74,13 +76,23 @@ TEST_F(ExperimentStages, EveryMapMeasuredIsTheOneReduceLearns) {
                         << samplemap::describe(run.options);
                     EXPECT_EQ(learned.report.parameter, run.parameter);
                     // Everything the user set reaches the reducer; the experiment varies only
-                    // the reducer, its size or resolution, and the seed.
+                    // the reducer, its size or resolution, ogs's threshold (searched with the
+                    // resolution, over the plan's thresholds), and the seed.
                     LearningOptions expected = options_;
                     expected.reducer = run.options.reducer;
                     expected.optimisers.clear();
                     expected.size = run.options.size;
                     expected.resolution = run.options.resolution;
                     expected.seed = run.options.seed;
+                    if (run.options.reducer == samplemap::ReduceMethod::OccupancyGridSampling &&
+                        !run.options.size.empty()) {
+                        const std::vector<double>& searched =
+                            rawlog_reducer::ExperimentPlan{}.ogs_thresholds;
+                        EXPECT_NE(std::find(searched.begin(), searched.end(),
+                                            run.options.threshold),
+                                  searched.end());
+                        expected.threshold = run.options.threshold;
+                    }
                     EXPECT_TRUE(samplemap::same_recorded_options(run.options, expected))
                         << samplemap::describe(run.options);
                 }

@@ -2,7 +2,7 @@
 # one translation of learning options into each stage's options, the claims judged on them and
 # the report. The app's experiment command parses flags and calls it; tests link it directly.
 add_library(rawlog_reducer_experiment STATIC
-            thesis.cpp statistics.cpp results.cpp stage_runs.cpp measurements.cpp
+            thesis.cpp statistics.cpp verdict.cpp results.cpp stage_runs.cpp measurements.cpp
             claims.cpp claims_reducers.cpp claims_optimisers.cpp claims_annealing.cpp
             claims_memory_sigma.cpp
             charts.cpp report.cpp report_reducers.cpp report_optimisers.cpp report_annealing.cpp

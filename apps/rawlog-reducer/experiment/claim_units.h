@@ -37,11 +37,4 @@ inline std::string without_last_separator(std::string list) {
     return list;
 }
 
-/// Agree when `all` holds, disagree when `none` does, else partly.
-inline std::optional<bool> all_or_none(bool all, bool none) {
-    if (all) return true;
-    if (none) return false;
-    return std::nullopt;
-}
-
 }  // namespace rawlog_reducer

@@ -4,11 +4,6 @@
 
 namespace rawlog_reducer {
 
-std::string verdict(const Claim& c) {
-    if (!c.agree) return "partly";
-    return *c.agree ? "agree" : "disagree";
-}
-
 std::vector<Claim> claims(const Results& r, const ThesisDataset* thesis) {
     std::vector<Claim> out;
     for (const std::vector<ClaimUnit>* part :

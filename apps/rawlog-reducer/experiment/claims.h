@@ -7,18 +7,17 @@
 
 #include "experiment/results.h"
 #include "experiment/thesis.h"
+#include "experiment/verdict.h"
 
 namespace rawlog_reducer {
 
-/// A claim of the thesis (where it stands, what it says) and what our measurements say of it.
+/// A claim of the thesis (where it stands, what it says), the test our measurements put it to
+/// (which sizes, which starts, what threshold and why), and what they say of it.
 struct Claim {
-    std::string where, claim;
-    std::optional<bool> agree;  ///< nullopt: partly
+    std::string where, claim, test;
+    Verdict verdict = Verdict::Inconclusive;
     std::string numbers, why;
 };
-
-/// "agree", "disagree" or "partly".
-std::string verdict(const Claim& c);
 
 /// Every claim, in the report's order, judged on `r`; `thesis` may be nullptr.
 std::vector<Claim> claims(const Results& r, const ThesisDataset* thesis);

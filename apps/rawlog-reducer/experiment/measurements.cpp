@@ -1,7 +1,9 @@
 #include "experiment/measurements.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <optional>
 #include <functional>
 #include <string>
 #include <utility>
@@ -9,6 +11,9 @@
 #include "evaluation/memory.h"
 #include "experiment/stage_runs.h"
 #include "experiment/thesis.h"
+#include "experiment/verdict.h"
+#include "optimisers/snapping.h"
+#include "reducers/farthest_point_sampling.h"
 #include "printf_text.h"
 #include "samplemap/evaluation/likelihood.h"
 #include "samplemap/learning/stage_options.h"
@@ -33,6 +38,9 @@ double Setting::log_likelihood(const samplemap::Model& model, double sigma) cons
 
 namespace {
 
+/// Fig. 3.5's subset: the greedy strategy's O(k n²) must stay within seconds.
+constexpr std::size_t kGreedySamples = 1500;
+
 const std::vector<double> kSweepSigmas = {0.005, 0.01, 0.02, 0.03, 0.05, 0.075,
                                           0.1,   0.15, 0.2,  0.3,  0.5};
 
@@ -54,6 +62,29 @@ ReducerResults gbs_at_resolutions(const Setting& s, const std::vector<double>& r
     return gbs;
 }
 
+/// Sec. 5.1: ogs tuned to size `k` in threshold and resolution, as the thesis tuned both: the
+/// resolution searched for each of the plan's ψ, and of the runs within 1 % of `k` (the size
+/// search's own reach) the one of highest LL kept, else the one nearest `k`.
+SeededRuns ogs_at_size(const Setting& s, const ExperimentPlan& plan,
+                       const samplemap::LearningOptions& options, std::size_t k) {
+    const auto miss = [k](const ReducerRun& run) {
+        const double size = static_cast<double>(run.model.size());
+        return std::abs(size - static_cast<double>(k)) / static_cast<double>(k);
+    };
+    std::optional<ReducerRun> kept;
+    for (const double threshold : plan.ogs_thresholds) {
+        samplemap::LearningOptions o = options;
+        o.threshold = threshold;
+        ReducerRun run = run_reducer(s, o);
+        const bool better =
+            !kept || (miss(run) <= 0.01 && miss(*kept) <= 0.01
+                          ? run.log_likelihood > kept->log_likelihood
+                          : miss(run) < miss(*kept));
+        if (better) kept = std::move(run);
+    }
+    return {{*kept}};
+}
+
 /// `reducers` tuned to (or run at) each of `sizes`.
 std::vector<ReducerResults> reducers_at_sizes(const Setting& s, const ExperimentPlan& plan,
                                               const std::vector<ReduceMethod>& reducers,
@@ -69,10 +100,18 @@ std::vector<ReducerResults> reducers_at_sizes(const Setting& s, const Experiment
         for (ReducerResults& r : out) {
             samplemap::LearningOptions o = reducer_options(s, r.reducer);
             o.size = std::to_string(k);
-            r.at_size.push_back(run_seeds(s, o, seeds_of(r.reducer, plan)));
+            r.at_size.push_back(r.reducer == ReduceMethod::OccupancyGridSampling
+                                    ? ogs_at_size(s, plan, o, k)
+                                    : run_seeds(s, o, seeds_of(r.reducer, plan)));
         }
     }
     return out;
+}
+
+/// Fuzzy k-means's ε at σ = `sigma`: the user's ε scaled by `sigma` over the user's σ, so that
+/// the stop stays the same fraction of the Gaussians' width.
+double compare_epsilon(const Setting& s, double sigma) {
+    return s.options.epsilon * sigma / s.options.sigma;
 }
 
 Start optimised_start(const Setting& s, const ExperimentPlan& plan, const ReducerResults& reducer,
@@ -84,15 +123,91 @@ Start optimised_start(const Setting& s, const ExperimentPlan& plan, const Reduce
     start.ll = s.log_likelihood(start.model, s.options.sigma);
     s.say(format("k-means and fuzzy k-means from %s, k = %zu",
                  samplemap::reduce_method_name(start.reducer), start.model.size()));
-    start.kmeans = run_optimiser(s, start.model, samplemap::Optimiser::KMeans, s.options.sigma);
-    start.fuzzy = run_optimiser(s, start.model, samplemap::Optimiser::Fuzzy, s.options.sigma);
+    const OptimiserSettings timed{s.options.sigma, 0.0, kTimingRepetitions};
+    start.kmeans = run_optimiser(s, start.model, samplemap::Optimiser::KMeans, timed);
+    start.fuzzy = run_optimiser(s, start.model, samplemap::Optimiser::Fuzzy, timed);
     for (const double sigma : plan.compare_sigmas) {
         start.ll_compare.push_back(s.log_likelihood(start.model, sigma));
         start.kmeans_compare.push_back(s.log_likelihood(start.kmeans.model, sigma));
-        start.fuzzy_compare.push_back(
-            run_optimiser(s, start.model, samplemap::Optimiser::Fuzzy, sigma));
+        start.fuzzy_compare.push_back(run_optimiser(s, start.model, samplemap::Optimiser::Fuzzy,
+                                                    {sigma, compare_epsilon(s, sigma)}));
     }
     return start;
+}
+
+/// Fig. 4.2: k-means run one iteration at a time (Lloyd's step depends on the means alone, so
+/// this is the run's own sequence) and fuzzy k-means's own record, each ending with the LL of
+/// the means snapped to samples.
+IterationTraces iteration_traces(const Setting& s, const samplemap::Model& start) {
+    const std::vector<Eigen::Vector2d>& samples = s.samples->points;
+    const samplemap::OptimiseOptions o = samplemap::optimise_options(s.options);
+    const auto ll = [&](const std::vector<Eigen::Vector2d>& means) {
+        return samplemap::log_likelihood(samples, means, o.likelihood).value;
+    };
+    IterationTraces t;
+    std::vector<Eigen::Vector2d> means = samplemap::model_points(samples, start);
+    t.kmeans.push_back(ll(means));
+    samplemap::KMeansOptions one = o.kmeans;
+    one.iterations = 1;
+    for (int i = 0; i < o.kmeans.iterations; ++i) {
+        std::vector<Eigen::Vector2d> next = samplemap::kmeans(samples, means, one).means;
+        if (next == means) break;
+        means = std::move(next);
+        t.kmeans.push_back(ll(means));
+    }
+    t.kmeans.push_back(ll(samplemap::model_points(
+        samples, samplemap::snap_to_distinct_samples(samples, means))));
+    const samplemap::FuzzyKMeansResult fuzzy =
+        samplemap::fuzzy_kmeans(samples, samplemap::model_points(samples, start), o.fuzzy);
+    t.fuzzy = fuzzy.log_likelihood;
+    t.fuzzy.push_back(ll(samplemap::model_points(
+        samples, samplemap::snap_to_distinct_samples(samples, fuzzy.means))));
+    return t;
+}
+
+/// Fig. 3.5: on the log's first samples (a few rooms), farthest-point sampling against the
+/// greedy strategy of Sec. 3.3, which adds the sample that lowers the squared error (Eq. 2.8)
+/// most; both add one sample at a time, so one run of each gives every size.
+GreedyComparison greedy_comparison(const Setting& s) {
+    GreedyComparison g;
+    g.n = std::min<std::size_t>(kGreedySamples, s.samples->size());
+    const std::vector<Eigen::Vector2d> subset(s.samples->points.begin(),
+                                              s.samples->points.begin() + g.n);
+    const std::size_t k_max = std::max<std::size_t>(2, g.n / 10);
+    samplemap::FarthestPointOptions f;
+    f.size = k_max;
+    f.seed = s.options.seed;
+    const samplemap::Model fps = samplemap::farthest_point_sampling(subset, f).order;
+    // Greedy: d[i] is sample i's squared distance to the model; adding c makes it
+    // min(d[i], |x_i - x_c|²). The naive O(n²) step per addition, as the thesis describes it.
+    std::vector<double> d(g.n, INFINITY);
+    std::vector<bool> taken(g.n, false);
+    samplemap::Model greedy;
+    for (std::size_t step = 0; step < k_max; ++step) {
+        std::size_t best = 0;
+        double best_error = INFINITY;
+        for (std::size_t c = 0; c < g.n; ++c) {
+            if (taken[c]) continue;
+            double error = 0;
+            for (std::size_t i = 0; i < g.n; ++i)
+                error += std::min(d[i], (subset[i] - subset[c]).squaredNorm());
+            if (error < best_error) best_error = error, best = c;
+        }
+        taken[best] = true;
+        greedy.push_back(static_cast<samplemap::SampleIndex>(best));
+        for (std::size_t i = 0; i < g.n; ++i)
+            d[i] = std::min(d[i], (subset[i] - subset[best]).squaredNorm());
+    }
+    const samplemap::LikelihoodOptions lo = samplemap::likelihood_options(s.options);
+    for (std::size_t k = 1; k <= k_max; k = std::max(k + 1, k * 5 / 4)) {
+        const auto prefix = [&](const samplemap::Model& m) {
+            return samplemap::model_points(subset, samplemap::Model(m.begin(), m.begin() + k));
+        };
+        const double x = static_cast<double>(k);
+        g.fps.emplace_back(x, samplemap::log_likelihood(subset, prefix(fps), lo).value);
+        g.greedy.emplace_back(x, samplemap::log_likelihood(subset, prefix(greedy), lo).value);
+    }
+    return g;
 }
 
 /// Sec. 5.4: annealing from an fps model and from its k-means and fuzzy k-means results.
@@ -101,8 +216,8 @@ std::vector<AnnealingRun> annealing_runs(const Setting& s, std::size_t sa_size) 
     samplemap::LearningOptions o = reducer_options(s, ReduceMethod::FarthestPoint);
     o.size = std::to_string(sa_size);
     const samplemap::Model fps = run_reducer(s, o).model;
-    const OptimiserRun km = run_optimiser(s, fps, samplemap::Optimiser::KMeans, s.options.sigma);
-    const OptimiserRun fz = run_optimiser(s, fps, samplemap::Optimiser::Fuzzy, s.options.sigma);
+    const OptimiserRun km = run_optimiser(s, fps, samplemap::Optimiser::KMeans, {s.options.sigma});
+    const OptimiserRun fz = run_optimiser(s, fps, samplemap::Optimiser::Fuzzy, {s.options.sigma});
     std::vector<AnnealingRun> runs;
     for (const double p0 : {kThesisAcceptance, kGreedyAcceptance})
         for (const auto& [name, model] :
@@ -154,10 +269,15 @@ Results run_experiment(const Setting& s, const ExperimentPlan& plan) {
             r.starts.push_back(optimised_start(s, plan, reducer, size));
     s.say("k-means and fuzzy k-means again from their own results");
     const Start& smallest_gbs = r.start(ReduceMethod::GridSampling, 0);
-    r.kmeans_again =
-        run_optimiser(s, smallest_gbs.kmeans.model, samplemap::Optimiser::KMeans, s.options.sigma);
-    r.fuzzy_again =
-        run_optimiser(s, smallest_gbs.fuzzy.model, samplemap::Optimiser::Fuzzy, s.options.sigma);
+    r.kmeans_again = run_optimiser(s, smallest_gbs.kmeans.model, samplemap::Optimiser::KMeans,
+                                   {s.options.sigma});
+    r.fuzzy_again = run_optimiser(s, smallest_gbs.fuzzy.model, samplemap::Optimiser::Fuzzy,
+                                  {s.options.sigma});
+    for (const double sigma : plan.compare_sigmas)
+        r.compare_epsilons.push_back(compare_epsilon(s, sigma));
+    s.say("likelihood per iteration (Fig. 4.2) and fps against the greedy strategy (Fig. 3.5)");
+    r.traces = iteration_traces(s, smallest_gbs.model);
+    r.greedy = greedy_comparison(s);
 
     r.sa_size = plan.sa_size;
     r.annealing = annealing_runs(s, r.sa_size);

@@ -20,6 +20,9 @@ struct ExperimentPlan {
     std::vector<double> compare_sigmas = {0.02};
     int seeds = 5;
     std::size_t sa_size = 4500;
+    /// ogs's thresholds ψ: at each reference size the resolution is searched for each ψ, and
+    /// the ψ whose model reaches the size nearest (then: of highest LL) is kept.
+    std::vector<double> ogs_thresholds = {0.1, 0.2, 0.3, 0.4, 0.5};
 };
 
 /// The experiment's data and settings, shared by every part.

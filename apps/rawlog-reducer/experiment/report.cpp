@@ -4,6 +4,8 @@
 
 #include "experiment/claims.h"
 #include "experiment/report_sections.h"
+#include "experiment/verdict.h"
+#include "samplemap/optimisers/kmeans.h"
 #include "printf_text.h"
 
 namespace rawlog_reducer {
@@ -88,32 +90,95 @@ void ReportWriter::write_header(const std::string& input_path, const std::string
         "σ.\n";
     const auto seed = static_cast<unsigned long long>(s.options.seed);
     md += format(
-        "* Log-likelihoods use the 2-D normaliser (Eq. 2.7 minus n·ln(√(2π)σ)); "
-        "differences between models are those of Eq. 2.7.\n"
         "* Seeds: ic and fps seeds %llu-%llu (Fig. 5.3-5.4 average them; the optimisers start "
-        "from seed %llu); annealing seed %llu. fuzzy k-means ε = %g m. Annealing budget: %s.\n",
-        seed, seed + static_cast<unsigned long long>(plan.seeds) - 1, seed, seed, s.options.epsilon,
-        s.options.sa_iterations
-            ? format("%llu iterations", static_cast<unsigned long long>(s.options.sa_iterations))
-                  .c_str()
-            : "the whole schedule");
-    md +=
+        "from seed %llu); annealing seed %llu.\n",
+        seed, seed + static_cast<unsigned long long>(plan.seeds) - 1, seed, seed);
+    md += format(
         "* Everything but the times (seconds, µs, and the verdicts on claims about times) is "
         "the same on every run of this command. Times are wall-clock seconds on the machine "
-        "that made the report, a 2-core machine busy with other work: compare ratios.\n";
+        "that made the report, a 2-core machine busy with other work; each time a claim "
+        "compares is repeated %d times, and a comparison whose min-max spreads overlap is "
+        "inconclusive.\n",
+        kTimingRepetitions);
     md += format("* Total wall time: %.0f s.\n\n", r.seconds);
+    write_deviations();
+}
 
+void ReportWriter::write_deviations() {
+    const TemperatureRange t0 = implied_initial_temperature(kThesisSchedule);
+    std::string compare;
+    for (std::size_t c = 0; c < plan.compare_sigmas.size(); ++c)
+        compare += format("%s%g m (ε %g m)", c ? ", " : "", plan.compare_sigmas[c],
+                          r.compare_epsilons[c]);
+    std::string thresholds;
+    for (std::size_t i = 0; i < plan.ogs_thresholds.size(); ++i)
+        thresholds += format("%s%g", i ? ", " : "", plan.ogs_thresholds[i]);
+    md += "### Where this report departs from the thesis\n\n| what | the thesis | here |\n"
+          "|---|---|---|\n";
+    const auto row = [&](const std::string& what, const std::string& thesis_text,
+                         const std::string& here) {
+        md += "| " + what + " | " + thesis_text + " | " + here + " |\n";
+    };
+    row("σ of the Gaussians", "not stated",
+        format("%g m; the main table repeated at ", sigma) +
+            (compare.empty() ? std::string("no other σ") : compare));
+    row("fuzzy k-means's ε (stop when no mean moves ε)", "not stated",
+        format("%g m; scaled with σ at the other σs", s.options.epsilon));
+    row("fuzzy k-means's stopping rule",
+        "stop when no mean moved ε (Sec. 4.1.2); Alg. 4.2 lines 17-18 also withhold moves "
+        "below ε",
+        "each independent part of the model stops by the ε rule on its own means; every mean "
+        "takes its update (fuzzy_kmeans.h)");
+    row("snapping means to samples (Alg. 4.1 l. 16-19, Alg. 4.2 l. 23-26)",
+        "each mean to its closest sample",
+        "each mean to its closest sample not yet taken, so the map's points stay distinct");
+    row("log-likelihood (Eq. 2.7)", "the sum of Eq. 2.7",
+        "Eq. 2.7 with the 2-D normaliser (minus n·ln(√(2π)σ)), summed over the components "
+        "within the cutoff (bounded error, design.md); differences between models are Eq. "
+        "2.7's");
+    row("iteration caps", "none stated",
+        format("k-means %d, fuzzy k-means %d iterations; annealing: %s",
+               samplemap::KMeansOptions{}.iterations, s.options.fuzzy_iterations,
+               s.options.sa_iterations
+                   ? format("%llu iterations",
+                            static_cast<unsigned long long>(s.options.sa_iterations))
+                         .c_str()
+                   : "the whole schedule"));
+    row("reference sizes", "gbs at resolutions not stated",
+        "gbs at the resolutions of Sec. 1 (chosen for Sieg Hall's sizes)");
+    row("ogs's threshold ψ and resolution", "tuned to reach each size, values not stated",
+        "resolution searched for each ψ in {" + thresholds +
+            "}, the highest-LL model within 1 % of the size kept (Table R gives ψ)");
+    row("annealing's start and schedule",
+        format("Sieg Hall, fps k = 4500; α = %g, m = %llu, t_f = %g; t0 not stated, its "
+               "382,500 iterations imply t0 in (%.2f, %.2f] (Eq. 4.24)",
+               kThesisSchedule.cooling, static_cast<unsigned long long>(kThesisSchedule.steps),
+               kThesisSchedule.final_temperature, t0.low, t0.high),
+        format("this dataset, fps k = %zu; the same α, m = k, t_f; t0 from this data's trial "
+               "moves (Sec. 5)",
+               r.sa_size));
+    row("Fig. 3.5's greedy strategy", "not stated on what data",
+        format("the log's first %zu samples", r.greedy.n));
+    row("times", "one run each on a 2.8 GHz PC",
+        format("the least of %d repetitions on a shared 2-core machine", kTimingRepetitions));
+    md += "\n";
     // Sec. 5.1
 }
 
 void ReportWriter::write_claims_table() {
     md += "## Thesis claims vs our measurements\n\n";
-    md += "| # | thesis | claim | verdict | our numbers | why |\n|---:|---|---|---|---|---|\n";
+    md +=
+        "Four verdicts: agree, partly (some of the cases tested hold), disagree, and "
+        "inconclusive (the numbers compared are all equal, timing spreads overlap, or what "
+        "the claim is about cannot be seen). Each claim states its test.\n\n";
+    md += "| # | thesis | claim | test | verdict | our numbers | why |\n"
+          "|---:|---|---|---|---|---|---|\n";
     int number = 1;
     for (const Claim& c : claims(r, thesis))
         md += format("| %d | ", number++) + markdown_escape_pipe(c.where) + " | " +
-              markdown_escape_pipe(c.claim) + " | **" + verdict(c) + "** | " +
-              markdown_escape_pipe(c.numbers) + " | " + markdown_escape_pipe(c.why) + " |\n";
+              markdown_escape_pipe(c.claim) + " | " + markdown_escape_pipe(c.test) + " | **" +
+              verdict_name(c.verdict) + "** | " + markdown_escape_pipe(c.numbers) + " | " +
+              markdown_escape_pipe(c.why) + " |\n";
     md += "\n";
 }
 

@@ -15,13 +15,23 @@ void ReportWriter::write_annealing_section() {
         "From an fps model of %zu samples (seed %llu) and from its k-means and fuzzy k-means "
         "results; schedule α = %g, m = %s, t_f = %g, t0 so that a mean worse "
         "trial move is accepted with p0 = 37 %% (e^-1) or 1 %%; %s proposal, seed %llu. "
+        "Each run goes to %s, so the p0 = 1 %% runs are the completed runs of Fig. 5.14(a); "
         "\"LL at 110,000\" is the current model's LL at the last temperature step ending "
-        "by iteration 110,000 (Fig. 5.12's cut).\n\n",
+        "by iteration 110,000, the view of Fig. 5.12-5.13 and 5.14(b). The thesis's 382,500 "
+        "iterations (its best case, Eq. 4.24) imply t0 in (%.2f, %.2f] at its α, m = 4500 "
+        "and t_f, beside ours in the t0 column.\n\n",
         r.sa_size, seed, s.options.sa_cooling,
         s.options.sa_steps ? std::to_string(s.options.sa_steps).c_str()
                            : format("k = %zu", r.sa_size).c_str(),
         s.options.sa_final_temperature,
-        samplemap::learning_option_text(s.options, "sa_proposal").c_str(), seed);
+        samplemap::learning_option_text(s.options, "sa_proposal").c_str(), seed,
+        s.options.sa_iterations
+            ? format("at most %llu iterations",
+                     static_cast<unsigned long long>(s.options.sa_iterations))
+                  .c_str()
+            : "the end of its schedule",
+        implied_initial_temperature(kThesisSchedule).low,
+        implied_initial_temperature(kThesisSchedule).high);
     md +=
         "| start | p0 | t0 | iterations | schedule (Eq. 4.24) | accepted | LL start | LL at "
         "110,000 | "

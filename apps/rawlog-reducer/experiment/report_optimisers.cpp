@@ -35,9 +35,12 @@ void ReportWriter::write_optimiser_section() {
     main_table(-1);
     for (std::size_t c = 0; c < plan.compare_sigmas.size(); ++c) {
         md += format("### Table M at σ = %g m\n\n", plan.compare_sigmas[c]);
-        md +=
+        md += format(
             "The same starts and k-means models (k-means does not depend on σ) evaluated at this "
-            "σ; fuzzy k-means run again with this σ as its model.\n\n";
+            "σ; fuzzy k-means run again with this σ as its model and its ε scaled with σ, "
+            "%g m (the header's ε × %g / %g), so that it stops at the same fraction of the "
+            "Gaussians' width.\n\n",
+            r.compare_epsilons[c], plan.compare_sigmas[c], sigma);
         main_table(static_cast<int>(c));
     }
     const auto thesis_grid = [&](const char* title, const ThesisTable& t,
@@ -123,6 +126,27 @@ void ReportWriter::write_optimiser_section() {
         r.sizes.front(), static_cast<unsigned long long>(r.kmeans_again.iterations),
         r.kmeans_again.gain(), static_cast<unsigned long long>(r.fuzzy_again.iterations),
         r.fuzzy_again.gain());
+    md += format(
+        "### Fig. 4.2: likelihood per iteration\n\n"
+        "From the gbs start of k = %zu: the LL of the means after each iteration (the start "
+        "first), and last the LL once the means are snapped to distinct samples, the drop the "
+        "thesis describes. k-means %zu iterations, fuzzy k-means %zu.\n\n",
+        r.sizes.front(), r.traces.kmeans.size() - 2, r.traces.fuzzy.size() - 2);
+    {
+        const auto series = [](const char* label, const std::vector<double>& trace) {
+            samplemap::ChartSeries ser{label, {}, {}, {}};
+            for (std::size_t i = 0; i < trace.size(); ++i)
+                ser.points.emplace_back(static_cast<double>(i), trace[i]);
+            return ser;
+        };
+        figure(Chart{"fig-4.2-iterations.png",
+                     "Fig. 4.2: LL per iteration (last point: snapped to samples)",
+                     "iteration",
+                     "LL, nats",
+                     {series("k-means", r.traces.kmeans), series("fuzzy k-means", r.traces.fuzzy)},
+                     false,
+                     false});
+    }
 }
 
 }  // namespace rawlog_reducer

@@ -3,6 +3,7 @@
 
 #include "experiment/charts.h"
 #include "experiment/report_sections.h"
+#include "experiment/verdict.h"
 #include "memory_figures.h"
 #include "printf_text.h"
 
@@ -14,8 +15,17 @@ void ReportWriter::write_reducer_sections() {
     md += "## 1. Reference sizes (Sec. 5.1)\n\n";
     md +=
         "Grid-based sampling at four resolutions gives the reference sizes every other method "
-        "is compared at. The thesis does not give its resolutions; 15, 10, 5 and 2.5 cm give "
-        "Sieg Hall's sizes within 3 % (below).\n\n";
+        "is compared at. The thesis does not give its resolutions; ours are chosen to give "
+        "Sieg Hall's sizes";
+    if (thesis) {
+        double worst = 0;
+        for (std::size_t i = 0; i < r.sizes.size() && i < 4; ++i)
+            worst = std::max(worst, std::abs(static_cast<double>(r.sizes[i]) /
+                                                 static_cast<double>(thesis->sizes[i]) -
+                                             1));
+        md += format("; here they give %s's sizes within %.1f %%", thesis->name, 100 * worst);
+    }
+    md += " (below).\n\n";
     md +=
         "| resolution, m | gbs size | % of n | thesis size | ours / thesis "
         "|\n|---:|---:|---:|---:|---:|\n";
@@ -35,9 +45,16 @@ void ReportWriter::write_reducer_sections() {
     md += format("### Table R: log-likelihood of the reducers' models (σ = %g m)\n\n", sigma);
     md +=
         "ic and fps: mean ± standard deviation over the seeds; ic and ogs: the size the size "
-        "search reached (nearest to the target) and the radius or resolution it found.\n\n";
+        "search reached (nearest to the target) and the radius or resolution it found. ogs is "
+        "tuned in both its parameters, as the thesis tuned them (Sec. 5.1): its resolution "
+        "is searched for each threshold ψ in {";
+    for (std::size_t i = 0; i < plan.ogs_thresholds.size(); ++i)
+        md += format("%s%g", i ? ", " : "", plan.ogs_thresholds[i]);
+    md +=
+        "}, and of the models within 1 % of the size the one of highest LL is kept (the "
+        "nearest in size when none is within 1 %).\n\n";
     md += "| reference size |" + reducer_cells(r, "") +
-          " ic size (mean), r_max | ogs size, resolution |\n|---:|" +
+          " ic size (mean), r_max | ogs size, resolution, ψ |\n|---:|" +
           right_aligned_cells(r.reducers.size() + 2) + "\n";
     for (std::size_t i = 0; i < r.sizes.size(); ++i) {
         md += "| " + size_header(r, i) + " |";
@@ -45,8 +62,9 @@ void ReportWriter::write_reducer_sections() {
             md += is_seeded(red.reducer) ? format(" %.1f ± %.1f |", red.log_likelihood(i),
                                                   standard_deviation(red.at_size[i].lls()))
                                          : format(" %.1f |", red.log_likelihood(i));
-        md += format(" %.1f, %.4f m | %zu, %.4f m |\n", ic.at_size[i].mean_size(),
-                     ic.first(i).parameter, ogs.first(i).model.size(), ogs.first(i).parameter);
+        md += format(" %.1f, %.4f m | %zu, %.4f m, %g |\n", ic.at_size[i].mean_size(),
+                     ic.first(i).parameter, ogs.first(i).model.size(), ogs.first(i).parameter,
+                     ogs.first(i).options.threshold);
     }
     md += "\n";
     {
@@ -106,11 +124,27 @@ void ReportWriter::write_reducer_sections() {
         figure(c);
     }
 
+    md += format(
+        "### Fig. 3.5: farthest-point sampling against the greedy strategy\n\n"
+        "On the log's first %zu samples (the greedy strategy of Sec. 3.3 costs O(k·n²)): the "
+        "greedy model adds, one sample at a time, the sample that lowers the squared error "
+        "(Eq. 2.8) most; fps (seed %llu) adds the farthest sample. Both LLs at σ = %g m over "
+        "those samples.\n\n",
+        r.greedy.n, static_cast<unsigned long long>(s.options.seed), sigma);
+    figure(Chart{"fig-3.5-fps-greedy.png",
+                 "Fig. 3.5: LL of fps and of the greedy strategy against the size",
+                 "model size k",
+                 "LL, nats",
+                 {{"fps", r.greedy.fps, {}, {}}, {"greedy (min E)", r.greedy.greedy, {}, {}}},
+                 true,
+                 false});
+
     md += "## 3. Reducer execution times (Fig. 5.5, 5.6)\n\n";
     md += format(
-        "Seconds of one run at the parameter found (ic, fps: seed %llu); the size search "
-        "(reducer runs) is shown apart.\n\n",
-        static_cast<unsigned long long>(s.options.seed));
+        "Seconds of a run at the parameter found (ic, fps: seed %llu), the least of %d "
+        "repetitions (the claims compare their min-max spreads); the size search (reducer "
+        "runs) is shown apart.\n\n",
+        static_cast<unsigned long long>(s.options.seed), kTimingRepetitions);
     md += "| reference size |" + reducer_cells(r, " s") +
           " ic search (runs) | ogs search (runs) |\n|---:|" +
           right_aligned_cells(r.reducers.size() + 2) + "\n";

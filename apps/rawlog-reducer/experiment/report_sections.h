@@ -31,6 +31,8 @@ struct ReportWriter {
 
     /// The title, the command that regenerates the report, and the data and settings.
     void write_header(const std::string& input_path, const std::string& command);
+    /// One table of every way the measurements depart from the thesis's.
+    void write_deviations();
     /// Sec. 1-3: the reference sizes, the reducers' likelihoods (Fig. 5.3-5.4) and times
     /// (Fig. 5.5-5.6).
     void write_reducer_sections();

@@ -24,7 +24,9 @@ struct ReducerRun {
     samplemap::Model model;
     double parameter = 0.0;
     int search_runs = 0;
-    double seconds = 0.0;         ///< one run at `parameter` (fps: the run)
+    /// Repeated runs at `parameter` (fps: the run), kTimingRepetitions of them.
+    std::vector<double> repeated_seconds;
+    double seconds = 0.0;         ///< the least of `repeated_seconds`
     double search_seconds = 0.0;  ///< the size search (gbs: the run)
     double log_likelihood = 0.0;
 };
@@ -44,8 +46,12 @@ struct ReducerResults {
     const ReducerRun& first(std::size_t size) const { return at_size[size].runs.front(); }
     /// The mean LL over the seeds at size `size`.
     double log_likelihood(std::size_t size) const { return mean(at_size[size].lls()); }
-    /// The time of the first seed's run at size `size`.
+    /// The time of the first seed's run at size `size` (the least of its repetitions).
     double seconds(std::size_t size) const { return first(size).seconds; }
+    /// The repeated times of the first seed's run at size `size`.
+    const std::vector<double>& repeated_seconds(std::size_t size) const {
+        return first(size).repeated_seconds;
+    }
 };
 
 /// The results of `reducer` among `all`; std::logic_error when it was not run.
@@ -56,7 +62,8 @@ struct OptimiserRun {
     samplemap::Model model;
     std::uint64_t iterations = 0;
     double before = 0.0, after = 0.0;  ///< LL at the optimiser's σ
-    double seconds = 0.0;
+    double seconds = 0.0;              ///< the least of `repeated_seconds`
+    std::vector<double> repeated_seconds;
     double gain() const { return after - before; }
 };
 
@@ -95,6 +102,19 @@ struct AnnealingRun {
     double at(double iteration) const;
 };
 
+/// Fig. 3.5: LL of farthest-point sampling's and the greedy strategy's models against the
+/// size, on a subset of the samples small enough for the greedy strategy.
+struct GreedyComparison {
+    std::size_t n = 0;  ///< the subset: the log's first n samples
+    std::vector<Eigen::Vector2d> fps, greedy;  ///< (k, LL of the subset)
+};
+
+/// Fig. 4.2: LL of the means after each iteration of k-means and fuzzy k-means from one start
+/// (the start's LL first), and last the LL after snapping the means to samples.
+struct IterationTraces {
+    std::vector<double> kmeans, fuzzy;
+};
+
 /// LL of two models and their k-means results at one σ (Fig. 2.3).
 struct SigmaPoint {
     double gbs = 0.0, fps = 0.0, kmeans_gbs = 0.0, kmeans_fps = 0.0;
@@ -110,6 +130,9 @@ struct Results {
     std::vector<std::size_t> sweep_sizes;    ///< Fig. 5.4
     std::vector<ReducerResults> sweep;       ///< ic and fps at the sweep sizes
     std::vector<Start> starts;               ///< reducer-major, in the order of `reducers`
+    std::vector<double> compare_epsilons;    ///< fuzzy k-means's ε at each comparison σ
+    GreedyComparison greedy;                 ///< Fig. 3.5
+    IterationTraces traces;                  ///< Fig. 4.2, from the smallest gbs start
     OptimiserRun kmeans_again, fuzzy_again;  ///< from the smallest gbs start's results
     std::vector<AnnealingRun> annealing;
     std::size_t sa_size = 0;

@@ -1,7 +1,10 @@
 #include "experiment/stage_runs.h"
 
+#include <algorithm>
 #include <stdexcept>
+#include <utility>
 
+#include "experiment/verdict.h"
 #include "samplemap/learning/stage_options.h"
 #include "samplemap/reducers/reduce.h"
 
@@ -26,22 +29,28 @@ ReducerRun run_reducer(const Setting& s, const samplemap::LearningOptions& optio
     run.model = searched.model;
     run.parameter = searched.parameter;
     run.search_runs = searched.evaluations;
-    if (options.size.empty() || method == samplemap::ReduceMethod::FarthestPoint) {
-        run.seconds = run.search_seconds;
-    } else {
-        samplemap::LearningOptions at = options;
+    // The run at the parameter found, repeated for the timing claims (fps: its run is the
+    // search, so the search is repeated); each repetition must give the same model.
+    samplemap::LearningOptions at = options;
+    const bool run_is_search =
+        options.size.empty() || method == samplemap::ReduceMethod::FarthestPoint;
+    if (!run_is_search) {
         at.size.clear();
         if (method == samplemap::ReduceMethod::IncrementalClustering)
             at.radius = searched.parameter;
         else
             at.resolution = searched.parameter;
+    }
+    if (run_is_search) run.repeated_seconds.push_back(run.search_seconds);
+    while (static_cast<int>(run.repeated_seconds.size()) < kTimingRepetitions) {
         t = Clock::now();
         const samplemap::Model again =
             samplemap::reduce(*s.log, *s.samples, samplemap::reduce_options(at, n)).model;
-        run.seconds = seconds_since(t);
+        run.repeated_seconds.push_back(seconds_since(t));
         if (again != run.model)
             throw std::logic_error("a reducer gave another model at the parameter it found");
     }
+    run.seconds = spread_of(run.repeated_seconds).low;
     run.log_likelihood = s.log_likelihood(run.model, options.sigma);
     return run;
 }
@@ -55,18 +64,25 @@ SeededRuns run_seeds(const Setting& s, const samplemap::LearningOptions& options
 }
 
 OptimiserRun run_optimiser(const Setting& s, const samplemap::Model& start,
-                           samplemap::Optimiser optimiser, double sigma) {
+                           samplemap::Optimiser optimiser, const OptimiserSettings& settings) {
     samplemap::LearningOptions o = s.options;
-    o.sigma = sigma;
-    samplemap::OptimiseReport report;
+    o.sigma = settings.sigma;
+    if (settings.epsilon > 0) o.epsilon = settings.epsilon;
     OptimiserRun run;
-    const auto t = Clock::now();
-    run.model = samplemap::optimise(s.samples->points, start, optimiser,
-                                    samplemap::optimise_options(o), report);
-    run.seconds = seconds_since(t);
-    run.iterations = report.iterations;
-    run.before = report.log_likelihood_before;
-    run.after = report.log_likelihood_after;
+    for (int i = 0; i < std::max(1, settings.repetitions); ++i) {
+        samplemap::OptimiseReport report;
+        const auto t = Clock::now();
+        samplemap::Model model = samplemap::optimise(s.samples->points, start, optimiser,
+                                                     samplemap::optimise_options(o), report);
+        run.repeated_seconds.push_back(seconds_since(t));
+        if (i > 0 && model != run.model)
+            throw std::logic_error("an optimiser gave another model from the same start");
+        run.model = std::move(model);
+        run.iterations = report.iterations;
+        run.before = report.log_likelihood_before;
+        run.after = report.log_likelihood_after;
+    }
+    run.seconds = spread_of(run.repeated_seconds).low;
     return run;
 }
 

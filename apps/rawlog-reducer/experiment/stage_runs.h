@@ -22,9 +22,16 @@ ReducerRun run_reducer(const Setting& s, const samplemap::LearningOptions& optio
 /// `run_reducer` for each of `seeds` seeds from the options' seed up.
 SeededRuns run_seeds(const Setting& s, const samplemap::LearningOptions& options, int seeds);
 
-/// k-means or fuzzy k-means from `start` with the user's options at σ = `sigma`.
+/// What an optimiser run sets beyond the user's options.
+struct OptimiserSettings {
+    double sigma = 0.0;
+    double epsilon = 0.0;  ///< fuzzy k-means's ε; 0 keeps the user's
+    int repetitions = 1;   ///< runs timed (the same model each time)
+};
+
+/// k-means or fuzzy k-means from `start` with the user's options and `settings`.
 OptimiserRun run_optimiser(const Setting& s, const samplemap::Model& start,
-                           samplemap::Optimiser optimiser, double sigma);
+                           samplemap::Optimiser optimiser, const OptimiserSettings& settings);
 
 /// Simulated annealing from `start` (named `name`) with the user's options at acceptance p0.
 AnnealingRun run_annealing(const Setting& s, const std::string& name, const samplemap::Model& start,

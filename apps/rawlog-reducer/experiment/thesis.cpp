@@ -1,6 +1,7 @@
 #include "experiment/thesis.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace rawlog_reducer {
 namespace {
@@ -42,9 +43,9 @@ const ThesisDataset kThesisDatasets[] = {
       {fps, {1.76, 2.90, 4.93, 12.68}},
       {ogs, {2.04, 2.63, 9.33, 14.61}}},
      "Tables 5.2, 5.5, 5.6"},
-    // Appendix B: Table B.2 ("ACES" k-means iterations) repeats Table 5.2 digit for digit under
-    // Sieg Hall's sizes, and Table B.6 (ACES fuzzy minutes) is headed by Sieg Hall's sizes; only
-    // Table B.5 carries ACES's own sizes, so only it is used.
+    // Appendix B: Table B.2 ("ACES" k-means iterations) shows Table 5.2's Sieg Hall values digit
+    // for digit under intel's sizes as headers, and Table B.6 (ACES fuzzy minutes) is headed by
+    // Sieg Hall's sizes; only Table B.5 carries ACES's own sizes, so only it is used.
     {"aces",
      "Austin ACES",
      {8433, 13329, 28451, 50352},
@@ -54,7 +55,8 @@ const ThesisDataset kThesisDatasets[] = {
       {fps, {19, 14, 13, 9}},
       {ogs, {38, 39, 23, 22}}},
      {},
-     "Table B.5 (Tables B.2 and B.6 repeat Sieg Hall's headers and are not used)"},
+     "Table B.5 (not used: Table B.2, which shows Table 5.2's Sieg Hall values under intel's "
+     "sizes, and Table B.6, headed by Sieg Hall's sizes)"},
 };
 
 }  // namespace
@@ -67,6 +69,14 @@ bool is_seeded(ReduceMethod reducer) {
 double thesis_number(const ThesisTable& table, ReduceMethod reducer, std::size_t size) {
     const auto row = table.find(reducer);
     return row == table.end() || size >= row->second.size() ? -1.0 : row->second[size];
+}
+
+TemperatureRange implied_initial_temperature(const ThesisSchedule& schedule) {
+    // ⌈log_α(t_f/t0)⌉ = s  ⇔  s - 1 < ln(t0/t_f) / ln(1/α) <= s.
+    const double s = static_cast<double>(schedule.iterations / schedule.steps);
+    const double per_step = -std::log(schedule.cooling);
+    return {schedule.final_temperature * std::exp((s - 1) * per_step),
+            schedule.final_temperature * std::exp(s * per_step)};
 }
 
 const ThesisDataset* find_thesis(const std::string& key) {

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -43,5 +44,22 @@ struct ThesisDataset {
 
 /// The dataset called `key` (intel, seattle, aces); nullptr for another key.
 const ThesisDataset* find_thesis(const std::string& key);
+
+/// Sec. 5.4's schedule: α = 0.95, m = 4500 (the model's size), t_f = 0.05, and the best case's
+/// length by Eq. 4.24.
+struct ThesisSchedule {
+    double cooling = 0.95;
+    std::uint64_t steps = 4500;
+    double final_temperature = 0.05;
+    std::uint64_t iterations = 382500;
+};
+inline constexpr ThesisSchedule kThesisSchedule{};
+
+/// The starting temperatures t0 in (low, high] for which Eq. 4.24, m·⌈log_α(t_f/t0)⌉, gives
+/// the schedule's iterations: the thesis's t0, which it does not state.
+struct TemperatureRange {
+    double low = 0.0, high = 0.0;
+};
+TemperatureRange implied_initial_temperature(const ThesisSchedule& schedule);
 
 }  // namespace rawlog_reducer
