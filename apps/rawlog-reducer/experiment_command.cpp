@@ -35,12 +35,14 @@ p0. The report is the same for the same input and
 flags, timings aside.)";
 
 /// The learning options the experiment takes from the user: all but those it varies itself
-/// (reducer, size, resolution, ogs's threshold, optimisers, sa_acceptance). sigma comes first in the command
-/// it records, threads and the memory budget never (results do not depend on them).
+/// (reducer, size, resolution, ogs's threshold, optimisers, sa_acceptance). sigma comes first in
+/// the command it records, threads and the memory budget never (results do not depend on them).
 const std::vector<std::string> kLearningKeys = {
-    "sigma",       "sa_iterations",    "epsilon",    "max_range", "radius",
-    "fuzzy_iterations", "sa_cooling", "sa_steps",  "sa_final_temperature",
-    "sa_proposal", "sa_seconds",       "seed",       "threads",   "memory_budget_mb"};
+    "sigma",       "sa_iterations",   "epsilon",
+    "max_range",   "radius",          "fuzzy_iterations",
+    "sa_cooling",  "sa_steps",        "sa_final_temperature",
+    "sa_proposal", "sa_seconds",      "seed",
+    "threads",     "memory_budget_mb"};
 
 struct ExperimentFlags {
     InputFlags input;

@@ -97,16 +97,26 @@ TEST_F(ExperimentCli, MiniatureReportHasEverySectionAndTheLibrarysNumbers) {
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const std::string report = slurp(out / "report.md");
 
-    for (const char* heading :
-         {"## 1. Reference sizes (Sec. 5.1)", "## 2. Reducers (Fig. 5.3, 5.4)", "### Table R",
-          "### Table S", "## 3. Reducer execution times (Fig. 5.5, 5.6)", "## 4. The main table",
-          "### Table M: log-likelihood at σ = 0.05 m", "### Table M at σ = 0.1 m",
-          "### Tables 5.1/5.2: k-means iterations", "### k-means seconds (Fig. 5.9)",
-          "### Tables 5.3/5.5: fuzzy k-means iterations",
-          "### Tables 5.4/5.6: fuzzy k-means minutes", "## 5. Simulated annealing",
-          "## 6. Memory (Sec. 5.5, Fig. 5.15)", "## 7. Likelihood against σ (Fig. 2.3)",
-          "## Thesis claims vs our measurements", "rawlog-reducer experiment seattle-first-30.log",
-          "### Where this report departs from the thesis", "### Fig. 3.5", "### Fig. 4.2"})
+    for (const char* heading : {"## 1. Reference sizes (Sec. 5.1)",
+                                "## 2. Reducers (Fig. 5.3, 5.4)",
+                                "### Table R",
+                                "### Table S",
+                                "## 3. Reducer execution times (Fig. 5.5, 5.6)",
+                                "## 4. The main table",
+                                "### Table M: log-likelihood at σ = 0.05 m",
+                                "### Table M at σ = 0.1 m",
+                                "### Tables 5.1/5.2: k-means iterations",
+                                "### k-means seconds (Fig. 5.9)",
+                                "### Tables 5.3/5.5: fuzzy k-means iterations",
+                                "### Tables 5.4/5.6: fuzzy k-means minutes",
+                                "## 5. Simulated annealing",
+                                "## 6. Memory (Sec. 5.5, Fig. 5.15)",
+                                "## 7. Likelihood against σ (Fig. 2.3)",
+                                "## Thesis claims vs our measurements",
+                                "rawlog-reducer experiment seattle-first-30.log",
+                                "### Where this report departs from the thesis",
+                                "### Fig. 3.5",
+                                "### Fig. 4.2"})
         EXPECT_NE(report.find(heading), std::string::npos) << "missing: " << heading;
 
     // Every chart the report shows exists, is a PNG and is small.

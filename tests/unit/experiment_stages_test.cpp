@@ -88,9 +88,9 @@ TEST_F(ExperimentStages, EveryMapMeasuredIsTheOneReduceLearns) {
                         !run.options.size.empty()) {
                         const std::vector<double>& searched =
                             rawlog_reducer::ExperimentPlan{}.ogs_thresholds;
-                        EXPECT_NE(std::find(searched.begin(), searched.end(),
-                                            run.options.threshold),
-                                  searched.end());
+                        EXPECT_NE(
+                            std::find(searched.begin(), searched.end(), run.options.threshold),
+                            searched.end());
                         expected.threshold = run.options.threshold;
                     }
                     EXPECT_TRUE(samplemap::same_recorded_options(run.options, expected))

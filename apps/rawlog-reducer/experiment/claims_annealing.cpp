@@ -32,7 +32,8 @@ std::optional<Claim> annealing_escapes_local_optima(const Results& r, const Thes
                  "fuzzy k-means.",
                  "The best LL of each p0 = 37 % run (each to the end of the iterations of the "
                  "header) against its start's LL; improved: above it.",
-                 by_count(improved, runs), numbers + "(p0 = 37 %)",
+                 by_count(improved, runs),
+                 numbers + "(p0 = 37 %)",
                  improved == runs ? ""
                                   : "The best model seen was the start for some runs within "
                                     "the iterations run."};
@@ -62,7 +63,7 @@ std::optional<Claim> start_affects_annealing(const Results& r, const ThesisDatas
                  km = spread(kmeans) / spread(reducer_starts),
                  fz = spread(fuzzy) / spread(reducer_starts);
     const bool keeps_order = rank_correlation(starts, results) == 1.0;
-    const Verdict v = all_equal(results) ? Verdict::Inconclusive
+    const Verdict v = all_equal(results)                     ? Verdict::Inconclusive
                       : keeps_order && sa < km && sa < fz    ? Verdict::Agree
                       : !keeps_order && sa >= km && sa >= fz ? Verdict::Disagree
                                                              : Verdict::Partly;
@@ -89,7 +90,8 @@ std::optional<Claim> fuzzy_start_first_goes_down(const Results& r, const ThesisD
                  "below the start's: agree when it is, inconclusive when it is not (a dip "
                  "within a step is not seen).",
                  drop > 0 ? Verdict::Agree : Verdict::Inconclusive,
-                 format("lowest LL %.1f below the start", drop), drop > 0 ? "" : kCurveResolution};
+                 format("lowest LL %.1f below the start", drop),
+                 drop > 0 ? "" : kCurveResolution};
 }
 
 std::optional<Claim> greedy_schedule_drops_less(const Results& r, const ThesisDataset*) {
@@ -108,7 +110,8 @@ std::optional<Claim> greedy_schedule_drops_less(const Results& r, const ThesisDa
                  "With the greedier schedule (p0 = 1 %) the curve does not go down as much.",
                  "From each start, the drop of the current model's LL below the start's, p0 = 1 "
                  "% against 37 %; equal drops (both 0 when neither dip shows) decide nothing.",
-                 v, "drop below the start, 1 % vs 37 %: " + without_last_separator(drops),
+                 v,
+                 "drop below the start, 1 % vs 37 %: " + without_last_separator(drops),
                  v == Verdict::Agree ? "" : kCurveResolution};
 }
 

@@ -92,7 +92,7 @@ std::optional<Claim> intel_gains_fix_sigma(const Results& r, const ThesisDataset
     // The two gains fix one σ when they give σs within 10 % of each other; the annealing
     // schedule's t0 (Sec. 5.4, Eq. 4.24 inverted) is a second witness of σ, as t0 follows the
     // size of LL differences.
-    const Verdict gains = !sg || !sf ? Verdict::Inconclusive
+    const Verdict gains = !sg || !sf                                        ? Verdict::Inconclusive
                           : std::abs(*sg - *sf) <= 0.1 * std::max(*sg, *sf) ? Verdict::Agree
                                                                             : Verdict::Disagree;
     const TemperatureRange implied = implied_initial_temperature(kThesisSchedule);
@@ -112,10 +112,9 @@ std::optional<Claim> intel_gains_fix_sigma(const Results& r, const ThesisDataset
         "annealing t0 at that σ (p0 = 37 %) against the t0 the thesis's 382,500 iterations "
         "imply (Eq. 4.24).",
         combined({gains, schedule}),
-        "σ at which our gain equals the thesis's: from gbs " + text(sg) + ", from fps " +
-            text(sf) +
-            format("; t0: ours %.1f-%.1f, the thesis's schedule implies (%.2f, %.2f]", t0_lo,
-                   t0_hi, implied.low, implied.high),
+        "σ at which our gain equals the thesis's: from gbs " + text(sg) + ", from fps " + text(sf) +
+            format("; t0: ours %.1f-%.1f, the thesis's schedule implies (%.2f, %.2f]", t0_lo, t0_hi,
+                   implied.low, implied.high),
         "Our smallest reference size differs from 6970 (Sec. 1 above); the normaliser "
         "cancels in differences. Annealing runs on Sieg Hall in the thesis, at k = 4500, and "
         "here on this dataset, so t0 is a weak witness."};

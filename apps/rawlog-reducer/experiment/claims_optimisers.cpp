@@ -32,7 +32,8 @@ std::optional<Claim> kmeans_improves_every_start(const Results& r, const ThesisD
             worse += format("; %s k = %zu: %.1f", name(s.reducer), s.model.size(), s.kmeans.gain());
     }
     const int all = static_cast<int>(r.starts.size());
-    return Claim{"5.2, Fig. 5.7", "k-means improves the likelihood of every starting model.",
+    return Claim{"5.2, Fig. 5.7",
+                 "k-means improves the likelihood of every starting model.",
                  format("The LL gain of k-means from each of the %d starts (every reducer at "
                         "every size); improved: gain above 0.",
                         all),
@@ -52,11 +53,13 @@ std::optional<Claim> low_starts_gain_most(const Results& r, const ThesisDataset*
     for (std::size_t i = 0; i < r.sizes.size(); ++i)
         matches += argmax_at(r, i, [](const Start& s) { return -s.ll; }) ==
                    argmax_at(r, i, [](const Start& s) { return s.kmeans.gain(); });
-    return Claim{"5.2", "The improvement is in general larger for lower-likelihood starts.",
+    return Claim{"5.2",
+                 "The improvement is in general larger for lower-likelihood starts.",
                  "At every reference size, whether the start of the lowest LL is the one "
                  "k-means gains most from.",
                  by_count(matches, sizes),
-                 format("at %d of %d sizes the lowest-LL start gained most", matches, sizes), ""};
+                 format("at %d of %d sizes the lowest-LL start gained most", matches, sizes),
+                 ""};
 }
 
 std::optional<Claim> kmeans_gain_falls_with_size(const Results& r, const ThesisDataset*) {
@@ -71,7 +74,8 @@ std::optional<Claim> kmeans_gain_falls_with_size(const Results& r, const ThesisD
                  "k-means's gain from the ic start at every reference size must fall at every "
                  "step up in size.",
                  falls_at_every_step(gains),
-                 "k-means gain from ic: " + without_last_separator(numbers), ""};
+                 "k-means gain from ic: " + without_last_separator(numbers),
+                 ""};
 }
 
 std::optional<Claim> iterations_do_not_characterise_gain(const Results& r,
@@ -86,17 +90,18 @@ std::optional<Claim> iterations_do_not_characterise_gain(const Results& r,
     const bool gains_differ = ratio >= 1.5;
     const bool iterations_alike = fi <= 1.2 * gi;
     const Verdict v = all_equal({g.kmeans.gain(), f.kmeans.gain()}) ? Verdict::Inconclusive
-                      : gains_differ && iterations_alike                ? Verdict::Agree
-                      : !gains_differ && !iterations_alike              ? Verdict::Disagree
-                                                                        : Verdict::Partly;
+                      : gains_differ && iterations_alike            ? Verdict::Agree
+                      : !gains_differ && !iterations_alike          ? Verdict::Disagree
+                                                                    : Verdict::Partly;
     const bool intel = thesis && std::string(thesis->key) == "intel";
     return Claim{
         "5.2",
         "At the smallest size (intel 6970), k-means from gbs and from fps takes as many "
         "iterations (54, 54), yet from fps gains more than twice as much (49487 vs 23450): "
         "iterations do not characterise the improvement.",
-        std::string(intel ? "" : "The thesis's numbers are intel's; on this dataset its "
-                                 "substance is tested. ") +
+        std::string(intel ? ""
+                          : "The thesis's numbers are intel's; on this dataset its "
+                            "substance is tested. ") +
             "At the smallest reference size: the gain from fps at least 1.5 times that from gbs "
             "(the thesis: 2.1), with at most 20 % more iterations.",
         v,
@@ -117,7 +122,8 @@ std::optional<Claim> more_gain_more_iterations(const Results& r, const ThesisDat
     const double rho = rank_correlation(its, gains);
     // One-sided 5 % level of Spearman's ρ for n pairs (normal approximation).
     const double critical = 1.645 / std::sqrt(std::max<double>(1, r.starts.size() - 1.0));
-    return Claim{"5.2", "Larger improvements go in general with more iterations.",
+    return Claim{"5.2",
+                 "Larger improvements go in general with more iterations.",
                  format("Spearman's rank correlation of k-means's iterations and gain over the "
                         "%zu starts, against the one-sided 5 %% level for %zu pairs, %.2f: above "
                         "it agree, below its negative disagree, between inconclusive.",
@@ -125,7 +131,8 @@ std::optional<Claim> more_gain_more_iterations(const Results& r, const ThesisDat
                  rho >= critical    ? Verdict::Agree
                  : rho <= -critical ? Verdict::Disagree
                                     : Verdict::Inconclusive,
-                 format("ρ = %.2f", rho), ""};
+                 format("ρ = %.2f", rho),
+                 ""};
 }
 
 std::optional<Claim> kmeans_fewer_iterations_when_large(const Results& r, const ThesisDataset*) {
@@ -138,10 +145,12 @@ std::optional<Claim> kmeans_fewer_iterations_when_large(const Results& r, const 
         per_reducer.push_back(falls_at_every_step(its));
         numbers += format("%s %s; ", name(red.reducer), verdict_name(per_reducer.back()));
     }
-    return Claim{"5.2, Tables 5.1-5.2", "k-means needs fewer iterations for larger models.",
+    return Claim{"5.2, Tables 5.1-5.2",
+                 "k-means needs fewer iterations for larger models.",
                  "For each reducer's starts, k-means's iterations must fall at every step up in "
                  "size (Tables 5.1/5.2 below).",
-                 combined(per_reducer), "falling at every step: " + without_last_separator(numbers),
+                 combined(per_reducer),
+                 "falling at every step: " + without_last_separator(numbers),
                  ""};
 }
 
@@ -158,17 +167,19 @@ std::optional<Claim> longest_runs_most_iterations(const Results& r, const Thesis
                 against.push_back(faster(r.start(red.reducer, i).kmeans.repeated_seconds,
                                          m.kmeans.repeated_seconds));
         per_size.push_back(combined(against));
-        numbers += format("k = %zu: most iterations %s, %s (%s); ", r.sizes[i], name(most),
-                          spread_text(m.kmeans.repeated_seconds).c_str(),
-                          verdict_name(per_size.back()));
+        numbers +=
+            format("k = %zu: most iterations %s, %s (%s); ", r.sizes[i], name(most),
+                   spread_text(m.kmeans.repeated_seconds).c_str(), verdict_name(per_size.back()));
     }
     const Verdict v = combined(per_size);
     return Claim{
-        "5.2, Fig. 5.9", "For a size, the longest k-means runs are those with the most iterations.",
+        "5.2, Fig. 5.9",
+        "For a size, the longest k-means runs are those with the most iterations.",
         "At every reference size, the start of the most k-means iterations must take longer "
         "than every other start; each run repeated 5 times, a comparison inconclusive where "
         "the min-max spreads overlap.",
-        v, without_last_separator(numbers),
+        v,
+        without_last_separator(numbers),
         v == Verdict::Agree ? ""
                             : "Our k-means skips samples whose nearest mean cannot change "
                               "(Hamerly's bounds), so late iterations are cheap and times "
@@ -180,12 +191,14 @@ std::optional<Claim> fuzzy_improves_every_start(const Results& r, const ThesisDa
     for (const Start& s : r.starts)
         improved += s.fuzzy.gain() > 0;
     const int all = static_cast<int>(r.starts.size());
-    return Claim{"5.3, Fig. 5.10", "Fuzzy k-means improves the likelihood of every starting model.",
+    return Claim{"5.3, Fig. 5.10",
+                 "Fuzzy k-means improves the likelihood of every starting model.",
                  format("The LL gain of fuzzy k-means from each of the %d starts; improved: gain "
                         "above 0.",
                         all),
                  by_count(improved, all),
-                 format("improved %d of %zu starts", improved, r.starts.size()), ""};
+                 format("improved %d of %zu starts", improved, r.starts.size()),
+                 ""};
 }
 
 std::optional<Claim> fuzzy_beats_kmeans_mostly(const Results& r, const ThesisDataset*) {
@@ -201,7 +214,8 @@ std::optional<Claim> fuzzy_beats_kmeans_mostly(const Results& r, const ThesisDat
                  2 * better > all   ? Verdict::Agree
                  : 2 * better < all ? Verdict::Disagree
                                     : Verdict::Inconclusive,
-                 format("fuzzy above k-means for %d of %zu starts", better, r.starts.size()), ""};
+                 format("fuzzy above k-means for %d of %zu starts", better, r.starts.size()),
+                 ""};
 }
 
 std::optional<Claim> kmeans_can_beat_fuzzy_from_ogs(const Results& r, const ThesisDataset*) {
@@ -216,11 +230,13 @@ std::optional<Claim> kmeans_can_beat_fuzzy_from_ogs(const Results& r, const Thes
     }
     numbers = format("k-means above fuzzy for %d of %d ogs starts and σ", kmeans_better, compared);
     return Claim{
-        "5.3, Fig. 5.11", "k-means can beat fuzzy k-means when starting from ogs models.",
+        "5.3, Fig. 5.11",
+        "k-means can beat fuzzy k-means when starting from ogs models.",
         "From the ogs start at every reference size, at the header's σ and at every comparison "
         "σ (fuzzy k-means's ε scaled with σ): \"can\" holds when k-means ends above fuzzy "
         "k-means once.",
-        kmeans_better > 0 ? Verdict::Agree : Verdict::Disagree, numbers,
+        kmeans_better > 0 ? Verdict::Agree : Verdict::Disagree,
+        numbers,
         kmeans_better > 0
             ? ""
             : "Both optimisers gain mostly by pulling points into the cells ogs dropped, and "
@@ -244,10 +260,12 @@ std::optional<Claim> fuzzy_advantage_grows_with_size(const Results& r, const The
     const Verdict v = rises_at_every_step(advantage);
     const std::size_t peak = static_cast<std::size_t>(
         std::max_element(advantage.begin(), advantage.end()) - advantage.begin());
-    return Claim{"Ch. 6", "Fuzzy k-means's advantage over k-means is largest for larger models.",
+    return Claim{"Ch. 6",
+                 "Fuzzy k-means's advantage over k-means is largest for larger models.",
                  "The mean of LL(fuzzy) - LL(k-means) over the gbs, ic and fps starts at every "
                  "reference size must rise at every step up in size.",
-                 v, "mean advantage: " + without_last_separator(numbers),
+                 v,
+                 "mean advantage: " + without_last_separator(numbers),
                  v == Verdict::Agree
                      ? ""
                      : format("The advantage peaks at k = %zu; in absolute LL it follows the "

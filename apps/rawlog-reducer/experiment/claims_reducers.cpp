@@ -102,12 +102,14 @@ std::optional<Claim> gbs_is_good_at_every_size(const Results& r, const ThesisDat
                           100 * (best - ll(r, kGbs, i)) / std::abs(best));
     }
     return Claim{
-        "5.1, Fig. 5.3", "Grid-based sampling produces good models for both large and small sizes.",
+        "5.1, Fig. 5.3",
+        "Grid-based sampling produces good models for both large and small sizes.",
         format("gbs's rank among the %zu reducers at every reference size; good: in the better "
                "half (rank %d or better). The thesis ranks the reducers and gives no margin, so "
                "the test is a rank, not a percentage.",
                r.reducers.size(), half),
-        by_count(good, sizes), numbers + format("in the better half at %d of %d sizes", good, sizes),
+        by_count(good, sizes),
+        numbers + format("in the better half at %d of %d sizes", good, sizes),
         good == sizes ? ""
                       : "Its fixed cells cannot follow the walls as ic's clusters do, and fps "
                         "overtakes it at large sizes."};
@@ -132,7 +134,8 @@ std::optional<Claim> ogs_is_lowest(const Results& r, const ThesisDataset*) {
                  "the outliers that matter for the likelihood).",
                  "ogs's LL against every other reducer's at every reference size, ogs tuned in "
                  "threshold and resolution (Table R); lowest is below all others.",
-                 v, numbers + format("ogs lowest at %d of %d sizes", lowest, sizes),
+                 v,
+                 numbers + format("ogs lowest at %d of %d sizes", lowest, sizes),
                  v == Verdict::Disagree ? "ogs is not the lowest at any size here."
                                         : "Its model misses the samples of the cells its "
                                           "occupancy test drops."};
@@ -165,8 +168,7 @@ std::optional<Claim> larger_models_are_better_and_closer(const Results& r, const
                  "the best and the worst reducer must shrink at every step.",
                  combined({better, closer}),
                  format("LL does not rise at every step for: %s; spread between reducers: ",
-                        exceptions.empty() ? "none"
-                                           : without_last_separator(exceptions).c_str()) +
+                        exceptions.empty() ? "none" : without_last_separator(exceptions).c_str()) +
                      without_last_separator(spread_numbers),
                  better == Verdict::Agree
                      ? ""
@@ -199,7 +201,8 @@ std::optional<Claim> spread_grows_when_small(const Results& r, const ThesisDatas
         format("The standard deviation over the seeds of ic and of fps at every size of Table S "
                "(%zu sizes): it must fall at every step up in size.",
                r.sweep_sizes.size()),
-        v, without_last_separator(numbers),
+        v,
+        without_last_separator(numbers),
         v == Verdict::Agree ? "" : "With few seeds the spread is itself noisy."};
 }
 
@@ -234,16 +237,18 @@ std::optional<Claim> fps_is_slowest(const Results& r, const ThesisDataset*) {
             if (red.reducer != kFps)
                 against.push_back(faster(red.repeated_seconds(i), times(r, kFps, i)));
         per_size.push_back(combined(against));
-        numbers += format("k = %zu: fps %s, ogs %s; ", r.sizes[i],
-                          spread_text(times(r, kFps, i)).c_str(),
-                          spread_text(times(r, kOgs, i)).c_str());
+        numbers +=
+            format("k = %zu: fps %s, ogs %s; ", r.sizes[i], spread_text(times(r, kFps, i)).c_str(),
+                   spread_text(times(r, kOgs, i)).c_str());
     }
     const Verdict v = combined(per_size);
-    return Claim{"5.1, Fig. 5.5-5.6", "Farthest-point sampling is by far the slowest reducer.",
+    return Claim{"5.1, Fig. 5.5-5.6",
+                 "Farthest-point sampling is by far the slowest reducer.",
                  std::string("fps's time against every other reducer's at every reference "
                              "size. ") +
                      kTimingTest,
-                 v, without_last_separator(numbers),
+                 v,
+                 without_last_separator(numbers),
                  v == Verdict::Agree ? "Ours is exact but only rescans the buckets a new point "
                                        "can change, so 'by far' shrinks to the ratio shown."
                                      : "Our fps (exact, bucketed, Sec. 3.3 with local updates) "
@@ -263,8 +268,7 @@ std::optional<Claim> gbs_is_fastest_and_flat(const Results& r, const ThesisDatas
         fastest.push_back(combined(against));
         least.push_back(r.reducer(kGbs).seconds(i));
         numbers += format("k = %zu: gbs %s (%s); ", r.sizes[i],
-                          spread_text(times(r, kGbs, i)).c_str(),
-                          verdict_name(fastest.back()));
+                          spread_text(times(r, kGbs, i)).c_str(), verdict_name(fastest.back()));
     }
     const auto [lo, hi] = std::minmax_element(least.begin(), least.end());
     const Verdict flat = *hi < 3 * *lo ? Verdict::Agree : Verdict::Disagree;
@@ -276,7 +280,8 @@ std::optional<Claim> gbs_is_fastest_and_flat(const Results& r, const ThesisDatas
                      format("%.1f", static_cast<double>(r.sizes.back()) /
                                         static_cast<double>(r.sizes.front())) +
                      "x. " + kTimingTest,
-                 combined({combined(fastest), flat}), without_last_separator(numbers),
+                 combined({combined(fastest), flat}),
+                 without_last_separator(numbers),
                  "gbs takes milliseconds, where the timing noise of a loaded machine and the "
                  "number of cells (one bucket each) are felt."};
 }
@@ -299,7 +304,8 @@ std::optional<Claim> ogs_pays_for_ray_casting(const Results& r, const ThesisData
                  std::string("ogs's time at every reference size (finer grids at larger "
                              "sizes) must rise at every step and lie above gbs's. ") +
                      kTimingTest,
-                 v, without_last_separator(numbers),
+                 v,
+                 without_last_separator(numbers),
                  v == Verdict::Agree
                      ? ""
                      : "Our ray casting tallies only the cells that hold samples, so its cost "

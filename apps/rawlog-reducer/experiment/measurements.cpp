@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <optional>
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -13,8 +13,8 @@
 #include "experiment/thesis.h"
 #include "experiment/verdict.h"
 #include "optimisers/snapping.h"
-#include "reducers/farthest_point_sampling.h"
 #include "printf_text.h"
+#include "reducers/farthest_point_sampling.h"
 #include "samplemap/evaluation/likelihood.h"
 #include "samplemap/learning/stage_options.h"
 
@@ -76,10 +76,9 @@ SeededRuns ogs_at_size(const Setting& s, const ExperimentPlan& plan,
         samplemap::LearningOptions o = options;
         o.threshold = threshold;
         ReducerRun run = run_reducer(s, o);
-        const bool better =
-            !kept || (miss(run) <= 0.01 && miss(*kept) <= 0.01
-                          ? run.log_likelihood > kept->log_likelihood
-                          : miss(run) < miss(*kept));
+        const bool better = !kept || (miss(run) <= 0.01 && miss(*kept) <= 0.01
+                                          ? run.log_likelihood > kept->log_likelihood
+                                          : miss(run) < miss(*kept));
         if (better) kept = std::move(run);
     }
     return {{*kept}};
@@ -155,8 +154,8 @@ IterationTraces iteration_traces(const Setting& s, const samplemap::Model& start
         means = std::move(next);
         t.kmeans.push_back(ll(means));
     }
-    t.kmeans.push_back(ll(samplemap::model_points(
-        samples, samplemap::snap_to_distinct_samples(samples, means))));
+    t.kmeans.push_back(
+        ll(samplemap::model_points(samples, samplemap::snap_to_distinct_samples(samples, means))));
     const samplemap::FuzzyKMeansResult fuzzy =
         samplemap::fuzzy_kmeans(samples, samplemap::model_points(samples, start), o.fuzzy);
     t.fuzzy = fuzzy.log_likelihood;
@@ -271,8 +270,8 @@ Results run_experiment(const Setting& s, const ExperimentPlan& plan) {
     const Start& smallest_gbs = r.start(ReduceMethod::GridSampling, 0);
     r.kmeans_again = run_optimiser(s, smallest_gbs.kmeans.model, samplemap::Optimiser::KMeans,
                                    {s.options.sigma});
-    r.fuzzy_again = run_optimiser(s, smallest_gbs.fuzzy.model, samplemap::Optimiser::Fuzzy,
-                                  {s.options.sigma});
+    r.fuzzy_again =
+        run_optimiser(s, smallest_gbs.fuzzy.model, samplemap::Optimiser::Fuzzy, {s.options.sigma});
     for (const double sigma : plan.compare_sigmas)
         r.compare_epsilons.push_back(compare_epsilon(s, sigma));
     s.say("likelihood per iteration (Fig. 4.2) and fps against the greedy strategy (Fig. 3.5)");

@@ -5,8 +5,8 @@
 #include "experiment/claims.h"
 #include "experiment/report_sections.h"
 #include "experiment/verdict.h"
-#include "samplemap/optimisers/kmeans.h"
 #include "printf_text.h"
+#include "samplemap/optimisers/kmeans.h"
 
 namespace rawlog_reducer {
 
@@ -108,13 +108,14 @@ void ReportWriter::write_deviations() {
     const TemperatureRange t0 = implied_initial_temperature(kThesisSchedule);
     std::string compare;
     for (std::size_t c = 0; c < plan.compare_sigmas.size(); ++c)
-        compare += format("%s%g m (ε %g m)", c ? ", " : "", plan.compare_sigmas[c],
-                          r.compare_epsilons[c]);
+        compare +=
+            format("%s%g m (ε %g m)", c ? ", " : "", plan.compare_sigmas[c], r.compare_epsilons[c]);
     std::string thresholds;
     for (std::size_t i = 0; i < plan.ogs_thresholds.size(); ++i)
         thresholds += format("%s%g", i ? ", " : "", plan.ogs_thresholds[i]);
-    md += "### Where this report departs from the thesis\n\n| what | the thesis | here |\n"
-          "|---|---|---|\n";
+    md +=
+        "### Where this report departs from the thesis\n\n| what | the thesis | here |\n"
+        "|---|---|---|\n";
     const auto row = [&](const std::string& what, const std::string& thesis_text,
                          const std::string& here) {
         md += "| " + what + " | " + thesis_text + " | " + here + " |\n";
@@ -139,11 +140,10 @@ void ReportWriter::write_deviations() {
     row("iteration caps", "none stated",
         format("k-means %d, fuzzy k-means %d iterations; annealing: %s",
                samplemap::KMeansOptions{}.iterations, s.options.fuzzy_iterations,
-               s.options.sa_iterations
-                   ? format("%llu iterations",
-                            static_cast<unsigned long long>(s.options.sa_iterations))
-                         .c_str()
-                   : "the whole schedule"));
+               s.options.sa_iterations ? format("%llu iterations", static_cast<unsigned long long>(
+                                                                       s.options.sa_iterations))
+                                             .c_str()
+                                       : "the whole schedule"));
     row("reference sizes", "gbs at resolutions not stated",
         "gbs at the resolutions of Sec. 1 (chosen for Sieg Hall's sizes)");
     row("ogs's threshold ψ and resolution", "tuned to reach each size, values not stated",
@@ -171,8 +171,9 @@ void ReportWriter::write_claims_table() {
         "Four verdicts: agree, partly (some of the cases tested hold), disagree, and "
         "inconclusive (the numbers compared are all equal, timing spreads overlap, or what "
         "the claim is about cannot be seen). Each claim states its test.\n\n";
-    md += "| # | thesis | claim | test | verdict | our numbers | why |\n"
-          "|---:|---|---|---|---|---|---|\n";
+    md +=
+        "| # | thesis | claim | test | verdict | our numbers | why |\n"
+        "|---:|---|---|---|---|---|---|\n";
     int number = 1;
     for (const Claim& c : claims(r, thesis))
         md += format("| %d | ", number++) + markdown_escape_pipe(c.where) + " | " +

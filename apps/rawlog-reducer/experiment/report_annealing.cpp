@@ -25,11 +25,10 @@ void ReportWriter::write_annealing_section() {
                            : format("k = %zu", r.sa_size).c_str(),
         s.options.sa_final_temperature,
         samplemap::learning_option_text(s.options, "sa_proposal").c_str(), seed,
-        s.options.sa_iterations
-            ? format("at most %llu iterations",
-                     static_cast<unsigned long long>(s.options.sa_iterations))
-                  .c_str()
-            : "the end of its schedule",
+        s.options.sa_iterations ? format("at most %llu iterations",
+                                         static_cast<unsigned long long>(s.options.sa_iterations))
+                                      .c_str()
+                                : "the end of its schedule",
         implied_initial_temperature(kThesisSchedule).low,
         implied_initial_temperature(kThesisSchedule).high);
     md +=

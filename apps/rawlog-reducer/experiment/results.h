@@ -105,7 +105,7 @@ struct AnnealingRun {
 /// Fig. 3.5: LL of farthest-point sampling's and the greedy strategy's models against the
 /// size, on a subset of the samples small enough for the greedy strategy.
 struct GreedyComparison {
-    std::size_t n = 0;  ///< the subset: the log's first n samples
+    std::size_t n = 0;                         ///< the subset: the log's first n samples
     std::vector<Eigen::Vector2d> fps, greedy;  ///< (k, LL of the subset)
 };
 

@@ -9,10 +9,14 @@ namespace rawlog_reducer {
 
 const char* verdict_name(Verdict v) {
     switch (v) {
-        case Verdict::Agree: return "agree";
-        case Verdict::Partly: return "partly";
-        case Verdict::Disagree: return "disagree";
-        case Verdict::Inconclusive: break;
+        case Verdict::Agree:
+            return "agree";
+        case Verdict::Partly:
+            return "partly";
+        case Verdict::Disagree:
+            return "disagree";
+        case Verdict::Inconclusive:
+            break;
     }
     return "inconclusive";
 }
@@ -36,8 +40,7 @@ Verdict combined(const std::vector<Verdict>& verdicts) {
 }
 
 bool all_equal(const std::vector<double>& values) {
-    return std::all_of(values.begin(), values.end(),
-                       [&](double v) { return v == values.front(); });
+    return std::all_of(values.begin(), values.end(), [&](double v) { return v == values.front(); });
 }
 
 namespace {
