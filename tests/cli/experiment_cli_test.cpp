@@ -150,7 +150,9 @@ TEST_F(ExperimentCli, MiniatureReportHasEverySectionAndTheLibrarysNumbers) {
         samplemap::LearningOptions fuzzy = gbs_options(resolution);
         fuzzy.optimisers = {samplemap::Optimiser::Fuzzy};
         EXPECT_NEAR(number(main[4]), samplemap::learn(log_, fuzzy).report.log_likelihood, 0.051);
+        // At a comparison σ fuzzy k-means's ε is scaled with σ.
         fuzzy.sigma = 0.1;
+        fuzzy.epsilon = 0.04 * 0.1 / 0.05;
         const auto at_01 = row(report, "### Table M at σ = 0.1 m", "gbs | " + k + " |");
         ASSERT_EQ(at_01.size(), 7u);
         EXPECT_NEAR(number(at_01[4]), samplemap::learn(log_, fuzzy).report.log_likelihood, 0.051);

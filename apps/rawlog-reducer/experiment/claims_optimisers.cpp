@@ -4,6 +4,7 @@
 #include <functional>
 
 #include "experiment/claim_units.h"
+#include "experiment/measurements.h"
 #include "printf_text.h"
 
 namespace rawlog_reducer {
@@ -284,19 +285,22 @@ std::optional<Claim> fuzzy_is_far_slower(const Results& r, const ThesisDataset*)
         ratio_min = std::min(ratio_min, ratio);
         ratio_max = std::max(ratio_max, ratio);
         fuzzy_max = std::max(fuzzy_max, s.fuzzy.seconds);
+        if (s.reducer != kFuzzyTimedReducer) continue;
         const Verdict slower = faster(s.kmeans.repeated_seconds, s.fuzzy.repeated_seconds);
         per_start.push_back(slower == Verdict::Agree && ratio < kFar ? Verdict::Partly : slower);
     }
     return Claim{"5.3; Ch. 6",
                  "Fuzzy k-means is far slower than k-means: from a minute to over an hour, where "
                  "k-means takes a little more than 10 s.",
-                 format("At each of the %zu starts, both timed 5 times: slower where the min-max "
-                        "spreads are apart (inconclusive where they overlap), far slower where "
-                        "the least times' ratio reaches %.0f, the thesis's least.",
-                        r.starts.size(), kFar),
+                 format("From the %s start at every size, both timed 5 times: slower where the "
+                        "min-max spreads are apart (inconclusive where they overlap), far slower "
+                        "where the least times' ratio reaches %.0f, the thesis's least. The "
+                        "ratios over all starts are shown for scale.",
+                        name(kFuzzyTimedReducer), kFar),
                  combined(per_start),
-                 format("fuzzy / k-means time %.1f-%.1fx; slowest fuzzy run %.1f s", ratio_min,
-                        ratio_max, fuzzy_max),
+                 format("fuzzy / k-means time %.1f-%.1fx over all starts; slowest fuzzy run %.1f "
+                        "s",
+                        ratio_min, ratio_max, fuzzy_max),
                  "Our E-step sums only the components within the truncation radius (O(n·m), not "
                  "O(nk)); fuzzy k-means's iterations and time follow its ε and stopping rule "
                  "(header)."};

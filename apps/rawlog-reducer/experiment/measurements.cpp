@@ -122,9 +122,13 @@ Start optimised_start(const Setting& s, const ExperimentPlan& plan, const Reduce
     start.ll = s.log_likelihood(start.model, s.options.sigma);
     s.say(format("k-means and fuzzy k-means from %s, k = %zu",
                  samplemap::reduce_method_name(start.reducer), start.model.size()));
+    // k-means is timed over repetitions from every start (Fig. 5.9's claim compares them all);
+    // fuzzy k-means, which takes far longer, from the starts of kFuzzyTimedReducer only.
     const OptimiserSettings timed{s.options.sigma, 0.0, kTimingRepetitions};
     start.kmeans = run_optimiser(s, start.model, samplemap::Optimiser::KMeans, timed);
-    start.fuzzy = run_optimiser(s, start.model, samplemap::Optimiser::Fuzzy, timed);
+    start.fuzzy = run_optimiser(
+        s, start.model, samplemap::Optimiser::Fuzzy,
+        start.reducer == kFuzzyTimedReducer ? timed : OptimiserSettings{s.options.sigma});
     for (const double sigma : plan.compare_sigmas) {
         start.ll_compare.push_back(s.log_likelihood(start.model, sigma));
         start.kmeans_compare.push_back(s.log_likelihood(start.kmeans.model, sigma));

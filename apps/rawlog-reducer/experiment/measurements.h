@@ -14,6 +14,9 @@
 
 namespace rawlog_reducer {
 
+/// The reducer whose starts fuzzy k-means is timed from over repetitions (the others run once).
+constexpr samplemap::ReduceMethod kFuzzyTimedReducer = samplemap::ReduceMethod::GridSampling;
+
 /// What the experiment measures beyond the learning options.
 struct ExperimentPlan {
     std::vector<double> resolutions = {0.15, 0.1, 0.05, 0.025};
@@ -22,7 +25,7 @@ struct ExperimentPlan {
     std::size_t sa_size = 4500;
     /// ogs's thresholds ψ: at each reference size the resolution is searched for each ψ, and
     /// the ψ whose model reaches the size nearest (then: of highest LL) is kept.
-    std::vector<double> ogs_thresholds = {0.1, 0.2, 0.3, 0.4, 0.5};
+    std::vector<double> ogs_thresholds = {0.1, 0.3, 0.5};
 };
 
 /// The experiment's data and settings, shared by every part.

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "experiment/charts.h"
+#include "experiment/verdict.h"
 #include "memory_figures.h"
 #include "printf_text.h"
 
@@ -73,6 +74,10 @@ void ReportWriter::write_optimiser_section() {
     thesis_grid(
         "Tables 5.4/5.6: fuzzy k-means minutes", thesis ? thesis->fuzzy_minutes : ThesisTable{},
         [](const Start& st) { return format("%.3f", st.fuzzy.seconds / 60); }, "%.2f");
+    md += format(
+        "k-means's times are the least of %d runs from every start; fuzzy k-means's from the "
+        "%s starts, one run from the others.\n\n",
+        kTimingRepetitions, samplemap::reduce_method_name(kFuzzyTimedReducer));
     {
         Chart c{"fig-5.7-kmeans.png",
                 "Fig. 5.7: LL after k-means minus LL of the gbs start",
