@@ -36,6 +36,15 @@ TEST(ExperimentVerdicts, CombinedVerdictsDifferOnlyAsPartly) {
     EXPECT_EQ(combined({}), Verdict::Inconclusive);
 }
 
+TEST(ExperimentVerdicts, AllOfSeveralFailsOnOneDisagreement) {
+    using rawlog_reducer::every;
+    // fps "the slowest": slower than gbs and ic, faster than ogs, is not the slowest.
+    EXPECT_EQ(every({Verdict::Agree, Verdict::Agree, Verdict::Disagree}), Verdict::Disagree);
+    EXPECT_EQ(every({Verdict::Agree, Verdict::Agree}), Verdict::Agree);
+    EXPECT_EQ(every({Verdict::Agree, Verdict::Inconclusive}), Verdict::Inconclusive);
+    EXPECT_EQ(every({}), Verdict::Inconclusive);
+}
+
 TEST(ExperimentVerdicts, EqualNumbersAreInconclusive) {
     // Sieg Hall's old claim 27: drops of 0.0 against 0.0 at every start.
     EXPECT_TRUE(rawlog_reducer::all_equal({0.0, 0.0, 0.0}));

@@ -167,7 +167,7 @@ std::optional<Claim> longest_runs_most_iterations(const Results& r, const Thesis
             if (red.reducer != most)
                 against.push_back(faster(r.start(red.reducer, i).kmeans.repeated_seconds,
                                          m.kmeans.repeated_seconds));
-        per_size.push_back(combined(against));
+        per_size.push_back(every(against));
         numbers +=
             format("k = %zu: most iterations %s, %s (%s); ", r.sizes[i], name(most),
                    spread_text(m.kmeans.repeated_seconds).c_str(), verdict_name(per_size.back()));

@@ -236,7 +236,7 @@ std::optional<Claim> fps_is_slowest(const Results& r, const ThesisDataset*) {
         for (const ReducerResults& red : r.reducers)
             if (red.reducer != kFps)
                 against.push_back(faster(red.repeated_seconds(i), times(r, kFps, i)));
-        per_size.push_back(combined(against));
+        per_size.push_back(every(against));
         numbers +=
             format("k = %zu: fps %s, ogs %s; ", r.sizes[i], spread_text(times(r, kFps, i)).c_str(),
                    spread_text(times(r, kOgs, i)).c_str());
@@ -265,7 +265,7 @@ std::optional<Claim> gbs_is_fastest_and_flat(const Results& r, const ThesisDatas
         for (const ReducerResults& red : r.reducers)
             if (red.reducer != kFps && red.reducer != kGbs)
                 against.push_back(faster(times(r, kGbs, i), red.repeated_seconds(i)));
-        fastest.push_back(combined(against));
+        fastest.push_back(every(against));
         least.push_back(r.reducer(kGbs).seconds(i));
         numbers += format("k = %zu: gbs %s (%s); ", r.sizes[i],
                           spread_text(times(r, kGbs, i)).c_str(), verdict_name(fastest.back()));

@@ -39,6 +39,16 @@ Verdict combined(const std::vector<Verdict>& verdicts) {
     return seen;
 }
 
+Verdict every(const std::vector<Verdict>& verdicts) {
+    if (verdicts.empty()) return Verdict::Inconclusive;
+    bool all = true;
+    for (const Verdict v : verdicts) {
+        if (v == Verdict::Disagree) return Verdict::Disagree;
+        all = all && v == Verdict::Agree;
+    }
+    return all ? Verdict::Agree : Verdict::Inconclusive;
+}
+
 bool all_equal(const std::vector<double>& values) {
     return std::all_of(values.begin(), values.end(), [&](double v) { return v == values.front(); });
 }

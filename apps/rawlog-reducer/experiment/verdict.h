@@ -22,6 +22,10 @@ Verdict by_count(int held, int total);
 /// (inconclusive ones aside: only inconclusive gives inconclusive).
 Verdict combined(const std::vector<Verdict>& verdicts);
 
+/// The verdict on "all of these hold": disagree when one does not, agree when every one does,
+/// else (some undecided, none against) inconclusive.
+Verdict every(const std::vector<Verdict>& verdicts);
+
 /// Whether every value equals the first (a comparison of these can decide nothing).
 bool all_equal(const std::vector<double>& values);
 
