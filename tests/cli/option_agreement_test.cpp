@@ -131,6 +131,7 @@ const std::map<std::string, std::vector<std::string>>& candidates() {
           }()}},
         // [1e-9, 1e3] m
         {"epsilon", {"0.01", "0.002", "1e-9", "1000", "9.9e-10", "1000.1", "0", "-1", "x", ""}},
+        {"fuzzy_rule", {"global", "alg42", "part", "Global", "", "alg4.2", "parts"}},
         // [0, 1e6], whole
         {"fuzzy_iterations",
          {"1000", "20", "3", "0", "1000000", "1000001", "-1", "1.5", "1e3", "x", ""}},
@@ -296,7 +297,10 @@ Outcome load_ini(const OptionSet& set) {
 Outcome load_file(const OptionSet& set) {
     Outcome outcome;
     samplemap::test::Version2Contents contents;
-    contents.options = set;
+    // Today's writers record every key; a file without fuzzy_rule predates the key and keeps
+    // the rule it ran (MapFile tests), which is not the .ini's default.
+    contents.options = {{"fuzzy_rule", "global"}};
+    contents.options.insert(contents.options.end(), set.begin(), set.end());
     const std::string path =
         write_file("options.samplemap",
                    samplemap::gzip_compress(samplemap::test::version_2_archive(contents)))

@@ -176,6 +176,39 @@ TEST(ReduceCli, FuzzyIterationsBoundFuzzyKMeans) {
               2);
 }
 
+// The three stopping rules on seattle (fps 4,500, then k-means, then fuzzy k-means at the
+// default ε = 1 cm and σ = 0.05 m): the map's log-likelihood and fuzzy k-means' iterations as
+// an independent NumPy implementation of each rule gives them, and the rule in the file.
+TEST(ReduceCli, FuzzyRulesGiveTheIndependentNumbersOnSeattle) {
+    const std::string log = samplemap::test::carmen_log("seattle");
+    SAMPLEMAP_REQUIRE_FILE(log);
+    struct Expected {
+        const char* rule;
+        double log_likelihood;
+        int iterations;
+        samplemap::FuzzyRule stored;
+    };
+    for (const Expected& e : {Expected{"global", -288541.0, 56, samplemap::FuzzyRule::Global},
+                              Expected{"alg42", -292712.8, 18, samplemap::FuzzyRule::Alg42},
+                              Expected{"part", -289952.9, 25, samplemap::FuzzyRule::PerPart}}) {
+        SCOPED_TRACE(e.rule);
+        const auto out = (scratch_dir() / "seattle-rule.samplemap").string();
+        const auto run = rawlog_reducer("reduce '" + log +
+                                        "' --reducer fps --size 4500 --optimisers kmeans,fuzzy "
+                                        "--fuzzy-rule " +
+                                        e.rule + " -o '" + out + "' --json");
+        ASSERT_EQ(run.exit_code, 0) << run.err;
+        const auto json = parse_json(run.out);
+        EXPECT_NEAR(json.at("log_likelihood").get<double>(), e.log_likelihood, 0.5) << run.out;
+        ASSERT_EQ(json.at("optimisers").size(), 2u) << run.out;
+        EXPECT_EQ(json.at("optimisers")[1].at("iterations"), e.iterations) << run.out;
+        EXPECT_EQ(json.at("options").at("fuzzy_rule"), e.rule) << run.out;
+        samplemap::mrpt_adapter::CSampleBasedMap map;
+        map.loadFromFile(out);
+        EXPECT_EQ(map.learningOptions.fuzzy_rule, e.stored);
+    }
+}
+
 TEST(ReduceCli, AnnealingIsSeededAndRaisesTheLikelihood) {
     const auto input = write_file("corner.log", corner_log()).string();
     const auto a = (scratch_dir() / "a.samplemap").string(),

@@ -1,6 +1,6 @@
 // Fuzzy k-means (Alg. 4.2, Eq. 4.20-4.21): hand examples, exact EM on subsets of real logs,
-// EM's monotone log-likelihood, independence of the thread count, and the stopping rule per
-// independent part against Alg. 4.2's global rule and a plain per-part EM.
+// EM's monotone log-likelihood, independence of the thread count, and the three stopping rules
+// (global, Alg. 4.2's as printed, per independent part) against plain versions of them.
 #include "samplemap/optimisers/fuzzy_kmeans.h"
 
 #include <gtest/gtest.h>
@@ -155,6 +155,40 @@ PerPartResult per_part_em(const Points& data, Points means, double sigma, double
             means[j] = updated;
         }
         ++r.iterations;
+    }
+    r.means = std::move(means);
+    return r;
+}
+
+/// Fuzzy k-means with the global rule or Alg. 4.2's, plainly: every E-step over all n·k terms
+/// with std::exp (exact EM as exact_em), crediting the terms of at least e^(−c²/2) times the
+/// nearest one (the truncation of fuzzy_kmeans()), then every mean's update; under Alg42 an
+/// update shorter than epsilon is not taken (lines 17-18). Stops after the first iteration in
+/// which no update was epsilon or longer.
+PerPartResult plain_rule_em(const Points& data, Points means, double sigma, double cutoff,
+                            double epsilon, samplemap::FuzzyRule rule, int max_iterations) {
+    const std::size_t k = means.size();
+    const double inv = 1.0 / (2 * sigma * sigma), min_weight = std::exp(-0.5 * cutoff * cutoff);
+    std::vector<double> p(k);
+    PerPartResult r;
+    while (r.iterations < max_iterations) {
+        std::vector<Eigen::Vector3d> sums(k, Eigen::Vector3d::Zero());
+        for (const Eigen::Vector2d& x : data) {
+            const double eta = relative_densities(x, means, inv, p);
+            for (std::size_t j = 0; j < k; ++j)
+                if (p[j] >= min_weight)
+                    sums[j] += (p[j] / eta) * Eigen::Vector3d(1.0, x.x(), x.y());
+        }
+        int changes = 0;
+        for (std::size_t j = 0; j < k; ++j) {
+            if (sums[j].x() == 0.0) continue;
+            const Eigen::Vector2d updated = sums[j].tail<2>() / sums[j].x();
+            const bool change = (updated - means[j]).norm() >= epsilon;
+            changes += change;
+            if (change || rule == samplemap::FuzzyRule::Global) means[j] = updated;
+        }
+        ++r.iterations;
+        if (changes == 0) break;
     }
     r.means = std::move(means);
     return r;
@@ -384,6 +418,7 @@ TEST(FuzzyKMeans, SamePartsStopForAnyThreadCount) {
     const Points data = samplemap::test::every_nth(samplemap::test::carmen_samples("seattle"), 4);
     const Points initial = samplemap::test::every_nth(data, 20, 1);
     FuzzyKMeansOptions options;
+    options.rule = samplemap::FuzzyRule::PerPart;
     options.epsilon = 2e-3;
     options.threads = 1;
     const FuzzyKMeansResult one = fuzzy_kmeans(data, initial, options);
@@ -404,28 +439,33 @@ TEST(FuzzyKMeans, StopsWhenNoMeanMovesByEpsilon) {
     SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log("seattle"));
     const Points data = samplemap::test::every_nth(samplemap::test::carmen_samples("seattle"), 8);
     const Points initial = samplemap::test::every_nth(data, 10);
-    FuzzyKMeansOptions options;
-    options.epsilon = 1e-3;
-    std::vector<double> shifts;
-    options.progress = [&](int, double, double shift) { shifts.push_back(shift); };
-    const FuzzyKMeansResult r = fuzzy_kmeans(data, initial, options);
-    ASSERT_TRUE(r.converged);
-    ASSERT_GE(r.iterations, 3);
-    ASSERT_EQ(shifts.size(), static_cast<std::size_t>(r.iterations));
-    for (int t = 0; t + 1 < r.iterations; ++t)
-        EXPECT_GE(shifts[t], options.epsilon) << "iteration " << t + 1;
-    EXPECT_LT(shifts.back(), options.epsilon);
+    for (const samplemap::FuzzyRule rule :
+         {samplemap::FuzzyRule::Global, samplemap::FuzzyRule::PerPart}) {
+        SCOPED_TRACE(static_cast<int>(rule));
+        FuzzyKMeansOptions options;
+        options.rule = rule;
+        options.epsilon = 1e-3;
+        std::vector<double> shifts;
+        options.progress = [&](int, double, double shift) { shifts.push_back(shift); };
+        const FuzzyKMeansResult r = fuzzy_kmeans(data, initial, options);
+        ASSERT_TRUE(r.converged);
+        ASSERT_GE(r.iterations, 3);
+        ASSERT_EQ(shifts.size(), static_cast<std::size_t>(r.iterations));
+        for (int t = 0; t + 1 < r.iterations; ++t)
+            EXPECT_GE(shifts[t], options.epsilon) << "iteration " << t + 1;
+        EXPECT_LT(shifts.back(), options.epsilon);
 
-    // The same run cut one iteration short: its means are those before the last update (of the
-    // parts that were still running then; the others had stopped in both runs).
-    FuzzyKMeansOptions shorter = options;
-    shorter.progress = nullptr;
-    shorter.iterations = r.iterations - 1;
-    const FuzzyKMeansResult before = fuzzy_kmeans(data, initial, shorter);
-    EXPECT_FALSE(before.converged);
-    EXPECT_DOUBLE_EQ(max_distance(r.means, before.means), shifts.back());
-    EXPECT_EQ(std::vector<double>(r.log_likelihood.begin(), r.log_likelihood.end() - 1),
-              before.log_likelihood);
+        // The same run cut one iteration short: its means are those before the last update (of the
+        // parts that were still running then; the others had stopped in both runs).
+        FuzzyKMeansOptions shorter = options;
+        shorter.progress = nullptr;
+        shorter.iterations = r.iterations - 1;
+        const FuzzyKMeansResult before = fuzzy_kmeans(data, initial, shorter);
+        EXPECT_FALSE(before.converged);
+        EXPECT_DOUBLE_EQ(max_distance(r.means, before.means), shifts.back());
+        EXPECT_EQ(std::vector<double>(r.log_likelihood.begin(), r.log_likelihood.end() - 1),
+                  before.log_likelihood);
+    }
 }
 
 // The fast path skips the samples of stopped parts while no running mean can reach them, keeps
@@ -440,6 +480,7 @@ TEST(FuzzyKMeans, PerPartRuleAgreesWithThePlainOne) {
         const Points data = samplemap::test::every_nth(all, all.size() / 5000);
         const Points initial = samplemap::test::every_nth(data, 10, 3);
         FuzzyKMeansOptions options;
+        options.rule = samplemap::FuzzyRule::PerPart;
         options.epsilon = 1e-3;
         const FuzzyKMeansResult fast = fuzzy_kmeans(data, initial, options);
         ASSERT_TRUE(fast.converged);
@@ -450,6 +491,40 @@ TEST(FuzzyKMeans, PerPartRuleAgreesWithThePlainOne) {
         EXPECT_LE(max_distance(fast.means, plain.means), 1e-6);
         const double exact = samplemap::log_likelihood_exact(data, fast.means, options.sigma);
         EXPECT_NEAR(fast.log_likelihood.back(), exact, 1e-9 * std::abs(exact));
+    }
+}
+
+// The global rule and Alg. 4.2's on real logs of many parts: the same iterations and means as
+// the plain versions above, and the log-likelihood of the exact evaluation. Under Alg42 some
+// means keep their place in the last iterations, so the two rules end apart.
+TEST(FuzzyKMeans, GlobalAndAlg42RulesAgreeWithThePlainOnes) {
+    for (const char* log : {"seattle", "intel"}) {
+        SCOPED_TRACE(log);
+        SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log(log));
+        const Points& all = samplemap::test::carmen_samples(log);
+        const Points data = samplemap::test::every_nth(all, all.size() / 5000);
+        const Points initial = samplemap::test::every_nth(data, 10, 3);
+        std::map<samplemap::FuzzyRule, Points> ends;
+        for (const samplemap::FuzzyRule rule :
+             {samplemap::FuzzyRule::Global, samplemap::FuzzyRule::Alg42}) {
+            SCOPED_TRACE(static_cast<int>(rule));
+            FuzzyKMeansOptions options;
+            options.rule = rule;
+            options.epsilon = 1e-3;
+            const FuzzyKMeansResult fast = fuzzy_kmeans(data, initial, options);
+            ASSERT_TRUE(fast.converged);
+            const PerPartResult plain = plain_rule_em(data, initial, options.sigma, fast.cutoff,
+                                                      options.epsilon, rule, options.iterations);
+            EXPECT_EQ(fast.iterations, plain.iterations);
+            EXPECT_GE(fast.iterations, 3);
+            EXPECT_LE(max_distance(fast.means, plain.means), 1e-6);
+            const double exact = samplemap::log_likelihood_exact(data, fast.means, options.sigma);
+            EXPECT_NEAR(fast.log_likelihood.back(), exact, 1e-9 * std::abs(exact));
+            ends[rule] = fast.means;
+        }
+        EXPECT_GT(
+            max_distance(ends[samplemap::FuzzyRule::Global], ends[samplemap::FuzzyRule::Alg42]),
+            1e-4);
     }
 }
 
@@ -469,9 +544,11 @@ Piece piece(const char* log) {
     return p;
 }
 
-/// σ wide enough that every mean of a piece shares samples with its neighbours.
+/// σ wide enough that every mean of a piece shares samples with its neighbours; the rule per
+/// part.
 FuzzyKMeansOptions piece_options() {
     FuzzyKMeansOptions options;
+    options.rule = samplemap::FuzzyRule::PerPart;
     options.sigma = 0.2;
     options.epsilon = 5e-3;
     return options;

@@ -7,7 +7,10 @@
 #include <mrpt/io/CMemoryStream.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include <algorithm>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "io/gzip.h"
 #include "legacy_samplemap_archives.h"
@@ -71,15 +74,15 @@ std::string gunzipped(const std::string& gzip) {
 }
 
 /// Version 3 as the layout describes it, written with MRPT's archive operators: the reference
-/// the core's encoder is held to.
-std::string version_3_archive(const StoredMap& map) {
+/// the core's encoder is held to. The options as (key, value) text, by default those recorded.
+std::string version_3_archive(const StoredMap& map,
+                              const std::vector<std::pair<std::string, std::string>>& options) {
     mrpt::io::CMemoryStream buffer;
     auto out = mrpt::serialization::archiveFrom(buffer);
     samplemap::test::begin_sample_map_object(out, 3);
     out << static_cast<std::uint64_t>(map.points.size());
     for (const auto& p : map.points)
         out << p.x() << p.y();
-    const auto options = samplemap::recorded_learning_options(map.learning);
     out << static_cast<std::uint32_t>(options.size());
     for (const auto& [key, value] : options)
         out << key << value;
@@ -92,6 +95,10 @@ std::string version_3_archive(const StoredMap& map) {
             << stage.log_likelihood_before << stage.log_likelihood_after;
     out << map.report.log_likelihood << map.report.squared_error;
     return samplemap::test::end_sample_map_object(out, buffer);
+}
+
+std::string version_3_archive(const StoredMap& map) {
+    return version_3_archive(map, samplemap::recorded_learning_options(map.learning));
 }
 
 std::string mrpt_archive_of(const CSampleBasedMap& map) {
@@ -136,6 +143,8 @@ TEST(MapFile, TheCoreReadsTheOlderLayouts) {
     EXPECT_EQ(v0.learning.resolution, 0.1);
     EXPECT_EQ(v0.input, (samplemap::InputFingerprint{"old.log", 1234}));
     EXPECT_EQ(v0.likelihood, samplemap::MapLikelihoodOptions());
+    // Written before the key fuzzy_rule: fuzzy k-means stopped each part on its own then.
+    EXPECT_EQ(v0.learning.fuzzy_rule, samplemap::FuzzyRule::PerPart);
 
     CSampleBasedMap::TLikelihoodOptions likelihood;
     likelihood.decimation = 7;
@@ -143,6 +152,7 @@ TEST(MapFile, TheCoreReadsTheOlderLayouts) {
         samplemap::test::binary_options_archive(points, likelihood), "v1");
     EXPECT_EQ(v1.likelihood, likelihood);
     EXPECT_TRUE(v1.report.stages.empty());
+    EXPECT_EQ(v1.learning.fuzzy_rule, samplemap::FuzzyRule::PerPart);
 
     samplemap::test::Version2Contents contents;
     contents.options = {{"sigma", "0.07"}, {"optimisers", "sa"}};
@@ -153,6 +163,24 @@ TEST(MapFile, TheCoreReadsTheOlderLayouts) {
     ASSERT_EQ(v2.report.stages.size(), 1u);
     EXPECT_EQ(v2.report.stages[0].iterations, 2'000'000'000u);
     EXPECT_EQ(v2.report.samples, contents.input_scans);
+    EXPECT_EQ(v2.learning.fuzzy_rule, samplemap::FuzzyRule::PerPart);
+
+    // Version 3 without the key, as written before it existed: the same. With it, as written.
+    StoredMap v3 = example_map();
+    v3.learning.optimisers = {samplemap::Optimiser::Fuzzy};
+    auto options = samplemap::recorded_learning_options(v3.learning);
+    const auto rule = std::find_if(options.begin(), options.end(),
+                                   [](const auto& option) { return option.first == "fuzzy_rule"; });
+    ASSERT_NE(rule, options.end());
+    EXPECT_EQ(rule->second, "global");
+    EXPECT_EQ(samplemap::parse_map_file(version_3_archive(v3, options), "v3").learning.fuzzy_rule,
+              samplemap::FuzzyRule::Global);
+    rule->second = "alg42";
+    EXPECT_EQ(samplemap::parse_map_file(version_3_archive(v3, options), "v3").learning.fuzzy_rule,
+              samplemap::FuzzyRule::Alg42);
+    options.erase(rule);
+    EXPECT_EQ(samplemap::parse_map_file(version_3_archive(v3, options), "v3").learning.fuzzy_rule,
+              samplemap::FuzzyRule::PerPart);
 }
 
 TEST(MapFile, WritesAndReadsFilesAtomically) {

@@ -295,6 +295,8 @@ TEST_F(SampleMapFiles, LoadsTheVersion0Layout) {
               std::vector<samplemap::Optimiser>{samplemap::Optimiser::KMeans});
     EXPECT_EQ(map.input(), (CSampleBasedMap::TInputFingerprint{"old.log", 1234}));
     EXPECT_EQ(map.likelihoodOptions, CSampleBasedMap::TLikelihoodOptions());
+    // Before the key fuzzy_rule, fuzzy k-means stopped each independent part on its own.
+    EXPECT_EQ(map.learningOptions.fuzzy_rule, samplemap::FuzzyRule::PerPart);
 }
 
 TEST_F(SampleMapFiles, LoadsTheVersion1Layout) {
@@ -333,6 +335,7 @@ TEST_F(SampleMapFiles, LoadsTheVersion2LayoutWithItsInt32Iterations) {
     map.loadFromFile(path);
     EXPECT_EQ(map.points(), (std::vector<Eigen::Vector2d>{{1.5, -2.25}, {0.1, 0.2}}));
     EXPECT_EQ(map.learningOptions.sigma, 0.07);
+    EXPECT_EQ(map.learningOptions.fuzzy_rule, samplemap::FuzzyRule::PerPart);
     EXPECT_EQ(map.input(), (CSampleBasedMap::TInputFingerprint{"v2.log", 99}));
     const samplemap::LearningReport& report = map.learningReport();
     EXPECT_EQ(report.parameter, 0.25);

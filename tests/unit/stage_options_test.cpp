@@ -63,6 +63,9 @@ const std::map<std::string, Case>& cases() {
         {"threshold", {"0.75", [](const Stages& s) { return s.reduce.threshold == 0.75; }}},
         {"size", {"10%", [](const Stages& s) { return s.reduce.size == std::size_t{100}; }}},
         {"epsilon", {"0.003", [](const Stages& s) { return s.optimise.fuzzy.epsilon == 0.003; }}},
+        {"fuzzy_rule",
+         {"alg42",
+          [](const Stages& s) { return s.optimise.fuzzy.rule == samplemap::FuzzyRule::Alg42; }}},
         {"fuzzy_iterations",
          {"17", [](const Stages& s) { return s.optimise.fuzzy.iterations == 17; }}},
         {"sa_cooling",
@@ -129,6 +132,7 @@ TEST(StageOptions, TheDefaultsAreTheStagesOwn) {
     const samplemap::FuzzyKMeansOptions fuzzy;
     EXPECT_EQ(s.optimise.fuzzy.sigma, fuzzy.sigma);
     EXPECT_EQ(s.optimise.fuzzy.epsilon, fuzzy.epsilon);
+    EXPECT_EQ(s.optimise.fuzzy.rule, fuzzy.rule);
     EXPECT_EQ(s.optimise.fuzzy.iterations, fuzzy.iterations);
     const samplemap::AnnealingOptions annealing;
     EXPECT_EQ(s.optimise.annealing.sigma, annealing.sigma);

@@ -102,9 +102,18 @@ Optimiser read_optimiser(Reader& r) {
     return *o;
 }
 
+/// The options of a file before any key is read: a file without fuzzy_rule was written before
+/// the key existed, when fuzzy k-means stopped each independent part on its own. (Every writer
+/// since writes every recorded key.)
+LearningOptions options_before_the_keys() {
+    LearningOptions l;
+    l.fuzzy_rule = FuzzyRule::PerPart;
+    return l;
+}
+
 /// Versions 0 and 1 wrote the learning options as fixed binary fields.
 LearningOptions read_binary_learning_options(Reader& r) {
-    LearningOptions l;
+    LearningOptions l = options_before_the_keys();
     l.sigma = r.finite("sigma");
     const std::string reducer = r.text("reducer");
     if (reducer == "none") {
@@ -131,7 +140,7 @@ LearningOptions read_binary_learning_options(Reader& r) {
 }
 
 LearningOptions read_learning_options(Reader& r) {
-    LearningOptions l;
+    LearningOptions l = options_before_the_keys();
     const auto m = r.value<std::uint32_t>();
     if (m > kMaxListEntries) throw MapPayloadError("claims " + std::to_string(m) + " options");
     std::vector<std::pair<std::string, std::string>> texts;

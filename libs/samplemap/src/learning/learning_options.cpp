@@ -26,6 +26,9 @@ std::vector<std::string> words(const std::string& text) {
 constexpr detail::EnumName<AnnealingProposal> kProposalNames[] = {
     {AnnealingProposal::Uniform, "uniform"}, {AnnealingProposal::Local, "local"}};
 
+constexpr detail::EnumName<FuzzyRule> kFuzzyRuleNames[] = {
+    {FuzzyRule::Global, "global"}, {FuzzyRule::Alg42, "alg42"}, {FuzzyRule::PerPart, "part"}};
+
 /// An interval of allowed values; open ends exclude the bound itself.
 struct Limits {
     double lo, hi;
@@ -214,7 +217,26 @@ const std::vector<Entry>& entries() {
                  return o.optimisers.size() <= 64 ? std::string() : "more than 64 optimisers";
              }});
         t.push_back(real("epsilon", &LearningOptions::epsilon, {1e-9, 1e3, false, false, "m"},
-                         "fuzzy: stop each part when none of its means moves this far", d.epsilon));
+                         "fuzzy: a mean whose update is this long or longer changes (fuzzy_rule)",
+                         d.epsilon));
+        t.push_back(
+            {{"fuzzy_rule", "", "R",
+              std::string("fuzzy: global (stop when no mean changes), alg42 (as global, but a "
+                          "mean that would not change keeps its place: Alg. 4.2 as printed) or "
+                          "part (each independent part stops when none of its means changes) "
+                          "(default ") +
+                  detail::name_of(kFuzzyRuleNames, d.fuzzy_rule) + ")",
+              true},
+             [](LearningOptions& o, const std::string& text) {
+                 const auto rule = detail::enum_from_name(kFuzzyRuleNames, text);
+                 if (!rule)
+                     throw BadText{"expected global, alg42 or part, got " + quoted_excerpt(text)};
+                 o.fuzzy_rule = *rule;
+             },
+             [](const LearningOptions& o) -> std::string {
+                 return detail::name_of(kFuzzyRuleNames, o.fuzzy_rule);
+             },
+             no_problem});
         t.push_back(whole("fuzzy_iterations", &LearningOptions::fuzzy_iterations, 1000000,
                           "fuzzy: iterations at most, a budget for large maps, where some mean "
                           "creeps by epsilon for hundreds of iterations",
@@ -350,6 +372,8 @@ std::string describe(const LearningOptions& o) {
         out += std::string(" > ") + optimiser_name(optimiser);
         if (optimiser == Optimiser::Fuzzy) {
             out += " epsilon=" + text("epsilon");
+            if (o.fuzzy_rule != LearningOptions{}.fuzzy_rule)
+                out += " fuzzy_rule=" + text("fuzzy_rule");
             if (o.fuzzy_iterations != LearningOptions{}.fuzzy_iterations)
                 out += " fuzzy_iterations=" + text("fuzzy_iterations");
         }

@@ -55,6 +55,7 @@ FuzzyKMeansOptions fuzzy_kmeans_options(const LearningOptions& options) {
     FuzzyKMeansOptions f;
     f.sigma = options.sigma;
     f.epsilon = options.epsilon;
+    f.rule = options.fuzzy_rule;
     f.iterations = options.fuzzy_iterations;
     f.threads = options.threads;
     return f;

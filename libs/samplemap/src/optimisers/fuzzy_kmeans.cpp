@@ -295,8 +295,9 @@ bool stop_parts(const std::vector<ChunkSums>& chunks, const std::vector<double>&
 }
 
 /// The M-step, Eq. 4.21, for the running means, from the chunks' sums added in chunk order.
-/// Sets each mean's shift and returns the largest.
-double maximisation(const std::vector<ChunkSums>& chunks, const PartState& parts,
+/// Sets each mean's shift, the distance of its update, and returns the largest. A mean whose
+/// update is shorter than `withheld` keeps its place (Alg. 4.2, lines 17-18).
+double maximisation(const std::vector<ChunkSums>& chunks, const PartState& parts, double withheld,
                     std::vector<Eigen::Vector2d>& means, std::vector<double>& shift) {
     std::vector<Eigen::Vector3d> total(means.size(), Eigen::Vector3d::Zero());
     for (const ChunkSums& chunk : chunks)
@@ -311,7 +312,7 @@ double maximisation(const std::vector<ChunkSums>& chunks, const PartState& parts
         const double shift2 = (updated - means[j]).squaredNorm();
         shift[j] = std::sqrt(shift2);
         max_shift2 = std::max(max_shift2, shift2);
-        means[j] = updated;
+        if (!(shift[j] < withheld)) means[j] = updated;
     }
     return std::sqrt(max_shift2);
 }
@@ -357,16 +358,21 @@ FuzzyKMeansResult fuzzy_kmeans(const std::vector<Eigen::Vector2d>& data,
         }
     };
     expect();
+    const double withheld = options.rule == FuzzyRule::Alg42 ? options.epsilon : 0.0;
     while (result.iterations < options.iterations) {
-        const double max_shift = maximisation(chunks, parts, result.means, shift);
+        const double max_shift = maximisation(chunks, parts, withheld, result.means, shift);
         parts.drift += max_shift;
         ++result.iterations;
         mark_evaluations(data, result.means, threads, parts);
         expect();
         if (options.progress)
             options.progress(result.iterations, result.log_likelihood.back(), max_shift);
-        // Alg. 4.2, line 17, for each part: a mean "changes" if it moved by epsilon or more.
-        if (!stop_parts(chunks, shift, options.epsilon, threads, parts)) {
+        // Alg. 4.2, line 17: a mean "changes" if its update is epsilon or more, globally (line
+        // 22) or for each part.
+        const bool running = options.rule == FuzzyRule::PerPart
+                                 ? stop_parts(chunks, shift, options.epsilon, threads, parts)
+                                 : !(max_shift < options.epsilon);
+        if (!running) {
             result.converged = true;
             break;
         }

@@ -50,8 +50,10 @@ struct LearningOptions {
     /// starting from the one given.
     std::string size;
     std::vector<Optimiser> optimisers;  ///< applied in order after the reducer
-    /// fuzzy: stop a part when no mean of it moves this far, m.
+    /// fuzzy: an update this long or longer is a change (fuzzy_rule), m.
     double epsilon = defaults::epsilon;
+    /// fuzzy: when it stops. A .samplemap without the key predates it: it ran PerPart.
+    FuzzyRule fuzzy_rule = FuzzyKMeansOptions{}.rule;
     int fuzzy_iterations = defaults::fuzzy_iterations;  ///< fuzzy: at most, whatever epsilon
     /// Simulated annealing's schedule (Sec. 4.2.1, 5.4), proposal and budgets.
     double sa_cooling = defaults::sa_cooling;

@@ -11,15 +11,27 @@
 
 namespace samplemap {
 
+/// When fuzzy k-means ends (the key fuzzy_rule). A mean "changes" in an iteration if its update
+/// moves it by epsilon or more (Alg. 4.2, line 17).
+enum class FuzzyRule {
+    /// Sec. 4.1.2's prose: every mean takes its update; stop after the first iteration in which
+    /// no mean changed.
+    Global,
+    /// Alg. 4.2 as printed: a mean whose update moves it less than epsilon keeps its place
+    /// (lines 17-18); stop after the first iteration in which no mean changed (line 22).
+    Alg42,
+    /// Each independent part (see fuzzy_kmeans()) stops by the global rule on its own means.
+    PerPart,
+};
+
 struct FuzzyKMeansOptions {
     /// σ of the Gaussians, metres.
     double sigma = defaults::sigma;
-    /// Each part of the model (see fuzzy_kmeans()) stops after the first iteration in which none
-    /// of its means moved by epsilon or more (Alg. 4.2, line 17, applied to the part), metres;
-    /// the run ends when every part has stopped. The default, 1 cm = σ/5 at the default σ,
-    /// stops where most of EM's gain has been made (docs/results.md); past it EM creeps where
-    /// the Gaussians overlap. 0 runs `iterations`.
+    /// The move that counts as a change for `rule`, metres. The default, 1 cm = σ/5 at the
+    /// default σ, stops where most of EM's gain has been made (docs/results.md); past it EM
+    /// creeps where the Gaussians overlap. 0 runs `iterations`.
     double epsilon = defaults::epsilon;
+    FuzzyRule rule = FuzzyRule::Global;  ///< the key fuzzy_rule's default as well
     /// Iterations at most: on large maps the budget that ends a run (see epsilon). The
     /// pipeline's key fuzzy_iterations (learning_options.h).
     int iterations = defaults::fuzzy_iterations;
@@ -35,7 +47,7 @@ struct FuzzyKMeansOptions {
 struct FuzzyKMeansResult {
     std::vector<Eigen::Vector2d> means;  ///< not snapped to samples (see snapping.h)
     int iterations = 0;                  ///< EM iterations run (mean updates of the last part)
-    bool converged = false;              ///< every part stopped by epsilon, not by `iterations`
+    bool converged = false;              ///< stopped by the rule, not by `iterations`
     /// LL(D|Θ) of the initial means and after each iteration (iterations + 1 values), the fast
     /// log-likelihood with the cutoff below (equal to log_likelihood()'s up to rounding).
     std::vector<double> log_likelihood;
@@ -49,15 +61,15 @@ struct FuzzyKMeansResult {
 /// the terms of the fast log-likelihood (its normaliser η_i is that sum) and credits them to the
 /// components within √(d*² + (cσ)²) of x_i only, d* the distance to the nearest: every
 /// posterior left out is below e^(−c²/2). The M-step moves each mean to the posterior-weighted
-/// mean of the samples, Eq. 4.21. Unlike lines 17-18 of Alg. 4.2, every mean takes its update,
-/// also one below ε: it costs nothing, and as the expected complete-data log-likelihood
-/// separates over the means, it can only raise the likelihood. A mean that no sample credits
-/// keeps its place: exact EM would move it by posteriors below e^(−c²/2), which the truncation
-/// does not resolve (nor, far enough away, does std::exp).
+/// mean of the samples, Eq. 4.21. Unless the rule is Alg42 (lines 17-18 of Alg. 4.2), every
+/// mean takes its update, also one below ε: it costs nothing, and as the expected complete-data
+/// log-likelihood separates over the means, it can only raise the likelihood. A mean that no
+/// sample credits keeps its place: exact EM would move it by posteriors below e^(−c²/2), which
+/// the truncation does not resolve (nor, far enough away, does std::exp).
 ///
-/// Parts: two means are linked when a sample credits both; the parts are the classes of the
-/// links, transitively, in the last E-step. A part's posteriors and updates depend on its own
-/// samples and means only, so EM on the whole is EM on each part, and each part stops by the
+/// Parts (rule PerPart): two means are linked when a sample credits both; the parts are the
+/// classes of the links, transitively, in the last E-step. A part's posteriors and updates depend on its
+/// own samples and means only, so EM on the whole is EM on each part, and each part stops by the
 /// rule of `epsilon` on its own means, as it would alone: a building's map does not wait for
 /// the slowest mean elsewhere in the log. Where all means form one part this is Alg. 4.2's
 /// global rule, bit for bit. A stopped part's means stay; its samples are not evaluated again
