@@ -38,11 +38,9 @@ flags, timings aside.)";
 /// (reducer, size, resolution, ogs's threshold, optimisers, sa_acceptance). sigma comes first in
 /// the command it records, threads and the memory budget never (results do not depend on them).
 const std::vector<std::string> kLearningKeys = {
-    "sigma",       "sa_iterations",   "epsilon",
-    "max_range",   "radius",          "fuzzy_iterations",
-    "sa_cooling",  "sa_steps",        "sa_final_temperature",
-    "sa_proposal", "sa_seconds",      "seed",
-    "threads",     "memory_budget_mb"};
+    "sigma",       "sa_iterations",    "epsilon",    "fuzzy_rule", "max_range",
+    "radius",      "fuzzy_iterations", "sa_cooling", "sa_steps",   "sa_final_temperature",
+    "sa_proposal", "sa_seconds",       "seed",       "threads",    "memory_budget_mb"};
 
 struct ExperimentFlags {
     InputFlags input;

@@ -203,9 +203,11 @@ std::optional<Claim> fuzzy_improves_every_start(const Results& r, const ThesisDa
 }
 
 std::optional<Claim> fuzzy_beats_kmeans_mostly(const Results& r, const ThesisDataset*) {
-    int better = 0;
-    for (const Start& s : r.starts)
+    int better = 0, better_part = 0;
+    for (const Start& s : r.starts) {
         better += s.fuzzy.after > s.kmeans.after;
+        better_part += s.fuzzy_part.after > s.kmeans.after;
+    }
     const int all = static_cast<int>(r.starts.size());
     return Claim{"5.3, Fig. 5.11; Ch. 6",
                  "Fuzzy k-means gives better models than k-means in most cases.",
@@ -215,7 +217,8 @@ std::optional<Claim> fuzzy_beats_kmeans_mostly(const Results& r, const ThesisDat
                  2 * better > all   ? Verdict::Agree
                  : 2 * better < all ? Verdict::Disagree
                                     : Verdict::Inconclusive,
-                 format("fuzzy above k-means for %d of %zu starts", better, r.starts.size()),
+                 format("fuzzy above k-means for %d of %zu starts (with the part rule: %d)", better,
+                        r.starts.size(), better_part),
                  ""};
 }
 

@@ -129,6 +129,8 @@ Start optimised_start(const Setting& s, const ExperimentPlan& plan, const Reduce
     start.fuzzy = run_optimiser(
         s, start.model, samplemap::Optimiser::Fuzzy,
         start.reducer == kFuzzyTimedReducer ? timed : OptimiserSettings{s.options.sigma});
+    start.fuzzy_part = run_optimiser(s, start.model, samplemap::Optimiser::Fuzzy,
+                                     {s.options.sigma, 0.0, 1, samplemap::FuzzyRule::PerPart});
     for (const double sigma : plan.compare_sigmas) {
         start.ll_compare.push_back(s.log_likelihood(start.model, sigma));
         start.kmeans_compare.push_back(s.log_likelihood(start.kmeans.model, sigma));

@@ -128,8 +128,10 @@ void ReportWriter::write_deviations() {
     row("fuzzy k-means's stopping rule",
         "stop when no mean moved ε (Sec. 4.1.2); Alg. 4.2 lines 17-18 also withhold moves "
         "below ε",
-        "each independent part of the model stops by the ε rule on its own means; every mean "
-        "takes its update (fuzzy_kmeans.h)");
+        "fuzzy_rule " + samplemap::learning_option_text(s.options, "fuzzy_rule") +
+            " (global: the prose rule, every mean taking its update; alg42: Alg. 4.2 as "
+            "printed; part: each independent part stops on its own); the part rule is shown "
+            "beside it in Sec. 4");
     row("snapping means to samples (Alg. 4.1 l. 16-19, Alg. 4.2 l. 23-26)",
         "each mean to its closest sample",
         "each mean to its closest sample not yet taken, so the map's points stay distinct");

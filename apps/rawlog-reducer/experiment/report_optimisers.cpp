@@ -44,6 +44,20 @@ void ReportWriter::write_optimiser_section() {
             r.compare_epsilons[c], plan.compare_sigmas[c], sigma);
         main_table(static_cast<int>(c));
     }
+    md += "### Fuzzy k-means by stopping rule\n\n";
+    md += "The rule of the header (" + samplemap::learning_option_text(s.options, "fuzzy_rule") +
+          ") beside the part rule, each independent part of the model stopping on its own "
+          "means (the rule of earlier reports).\n\n";
+    md +=
+        "| start | size | LL fuzzy | iterations | LL fuzzy, part | iterations, part | "
+        "part - rule |\n|---|---:|---:|---:|---:|---:|---:|\n";
+    for (const Start& st : r.starts)
+        md += format("| %s | %zu | %.1f | %llu | %.1f | %llu | %.1f |\n",
+                     samplemap::reduce_method_name(st.reducer), st.model.size(), st.fuzzy.after,
+                     static_cast<unsigned long long>(st.fuzzy.iterations), st.fuzzy_part.after,
+                     static_cast<unsigned long long>(st.fuzzy_part.iterations),
+                     st.fuzzy_part.after - st.fuzzy.after);
+    md += "\n";
     const auto thesis_grid = [&](const char* title, const ThesisTable& t,
                                  const std::function<std::string(const Start&)>& ours,
                                  const char* thesis_pattern) {

@@ -74,6 +74,9 @@ struct Start {
     samplemap::Model model;
     double ll = 0.0;
     OptimiserRun kmeans, fuzzy;
+    /// Fuzzy k-means with the part rule (each independent part stops on its own), beside
+    /// `fuzzy`, which runs with the options' rule.
+    OptimiserRun fuzzy_part;
     /// At each comparison σ: the start's and k-means's LL, and fuzzy k-means run at that σ.
     std::vector<double> ll_compare, kmeans_compare;
     std::vector<OptimiserRun> fuzzy_compare;

@@ -68,6 +68,7 @@ OptimiserRun run_optimiser(const Setting& s, const samplemap::Model& start,
     samplemap::LearningOptions o = s.options;
     o.sigma = settings.sigma;
     if (settings.epsilon > 0) o.epsilon = settings.epsilon;
+    if (settings.rule) o.fuzzy_rule = *settings.rule;
     OptimiserRun run;
     for (int i = 0; i < std::max(1, settings.repetitions); ++i) {
         samplemap::OptimiseReport report;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "experiment/measurements.h"
@@ -27,6 +28,8 @@ struct OptimiserSettings {
     double sigma = 0.0;
     double epsilon = 0.0;  ///< fuzzy k-means's ε; 0 keeps the user's
     int repetitions = 1;   ///< runs timed (the same model each time)
+    std::optional<samplemap::FuzzyRule> rule =
+        std::nullopt;  ///< fuzzy k-means's rule; none keeps the user's
 };
 
 /// k-means or fuzzy k-means from `start` with the user's options and `settings`.
