@@ -97,15 +97,26 @@ TEST_F(ExperimentCli, MiniatureReportHasEverySectionAndTheLibrarysNumbers) {
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const std::string report = slurp(out / "report.md");
 
-    for (const char* heading :
-         {"## 1. Reference sizes (Sec. 5.1)", "## 2. Reducers (Fig. 5.3, 5.4)", "### Table R",
-          "### Table S", "## 3. Reducer execution times (Fig. 5.5, 5.6)", "## 4. The main table",
-          "### Table M: log-likelihood at σ = 0.05 m", "### Table M at σ = 0.1 m",
-          "### Tables 5.1/5.2: k-means iterations", "### k-means seconds (Fig. 5.9)",
-          "### Tables 5.3/5.5: fuzzy k-means iterations",
-          "### Tables 5.4/5.6: fuzzy k-means minutes", "## 5. Simulated annealing",
-          "## 6. Memory (Sec. 5.5, Fig. 5.15)", "## 7. Likelihood against σ (Fig. 2.3)",
-          "## Thesis claims vs our measurements", "rawlog-reducer experiment seattle-first-30.log"})
+    for (const char* heading : {"## 1. Reference sizes (Sec. 5.1)",
+                                "## 2. Reducers (Fig. 5.3, 5.4)",
+                                "### Table R",
+                                "### Table S",
+                                "## 3. Reducer execution times (Fig. 5.5, 5.6)",
+                                "## 4. The main table",
+                                "### Table M: log-likelihood at σ = 0.05 m",
+                                "### Table M at σ = 0.1 m",
+                                "### Tables 5.1/5.2: k-means iterations",
+                                "### k-means seconds (Fig. 5.9)",
+                                "### Tables 5.3/5.5: fuzzy k-means iterations",
+                                "### Tables 5.4/5.6: fuzzy k-means minutes",
+                                "## 5. Simulated annealing",
+                                "## 6. Memory (Sec. 5.5, Fig. 5.15)",
+                                "## 7. Likelihood against σ (Fig. 2.3)",
+                                "## Thesis claims vs our measurements",
+                                "rawlog-reducer experiment seattle-first-30.log",
+                                "### Where this report departs from the thesis",
+                                "### Fig. 3.5",
+                                "### Fig. 4.2"})
         EXPECT_NE(report.find(heading), std::string::npos) << "missing: " << heading;
 
     // Every chart the report shows exists, is a PNG and is small.
@@ -118,7 +129,7 @@ TEST_F(ExperimentCli, MiniatureReportHasEverySectionAndTheLibrarysNumbers) {
         EXPECT_EQ(slurp(png).substr(1, 3), "PNG") << png;
         EXPECT_LT(file_size(png), 150u * 1024) << png;
     }
-    EXPECT_EQ(charts, 11);
+    EXPECT_EQ(charts, 13);
 
     // Reference sizes and Table R against learn() with the same options.
     for (const double resolution : {0.2, 0.1}) {
@@ -139,7 +150,9 @@ TEST_F(ExperimentCli, MiniatureReportHasEverySectionAndTheLibrarysNumbers) {
         samplemap::LearningOptions fuzzy = gbs_options(resolution);
         fuzzy.optimisers = {samplemap::Optimiser::Fuzzy};
         EXPECT_NEAR(number(main[4]), samplemap::learn(log_, fuzzy).report.log_likelihood, 0.051);
+        // At a comparison σ fuzzy k-means's ε is scaled with σ.
         fuzzy.sigma = 0.1;
+        fuzzy.epsilon = 0.04 * 0.1 / 0.05;
         const auto at_01 = row(report, "### Table M at σ = 0.1 m", "gbs | " + k + " |");
         ASSERT_EQ(at_01.size(), 7u);
         EXPECT_NEAR(number(at_01[4]), samplemap::learn(log_, fuzzy).report.log_likelihood, 0.051);
@@ -185,10 +198,11 @@ TEST_F(ExperimentCli, MiniatureReportHasEverySectionAndTheLibrarysNumbers) {
     EXPECT_EQ(std::stoul(fps37[3]), 3000u);
     EXPECT_NEAR(number(fps37[8]), annealed.report.log_likelihood, 0.051);
 
-    // The claims table: every claim has a verdict.
+    // The claims table: every claim has a test and one of the four verdicts.
     const std::size_t claims = report.find("## Thesis claims vs our measurements");
     ASSERT_NE(claims, std::string::npos);
-    const std::regex claim_row(R"(\n\| \d+ \| [^\n]*\| \*\*(agree|disagree|partly)\*\* \|)");
+    const std::regex claim_row(
+        R"(\n\| \d+ \| [^\n]*\| [^|\n]+ \| \*\*(agree|disagree|partly|inconclusive)\*\* \|)");
     const std::string tail = report.substr(claims);
     const auto count = std::distance(std::sregex_iterator(tail.begin(), tail.end(), claim_row),
                                      std::sregex_iterator());

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "experiment/charts.h"
+#include "experiment/verdict.h"
 #include "memory_figures.h"
 #include "printf_text.h"
 
@@ -35,11 +36,28 @@ void ReportWriter::write_optimiser_section() {
     main_table(-1);
     for (std::size_t c = 0; c < plan.compare_sigmas.size(); ++c) {
         md += format("### Table M at σ = %g m\n\n", plan.compare_sigmas[c]);
-        md +=
+        md += format(
             "The same starts and k-means models (k-means does not depend on σ) evaluated at this "
-            "σ; fuzzy k-means run again with this σ as its model.\n\n";
+            "σ; fuzzy k-means run again with this σ as its model and its ε scaled with σ, "
+            "%g m (the header's ε × %g / %g), so that it stops at the same fraction of the "
+            "Gaussians' width.\n\n",
+            r.compare_epsilons[c], plan.compare_sigmas[c], sigma);
         main_table(static_cast<int>(c));
     }
+    md += "### Fuzzy k-means by stopping rule\n\n";
+    md += "The rule of the header (" + samplemap::learning_option_text(s.options, "fuzzy_rule") +
+          ") beside the part rule, each independent part of the model stopping on its own "
+          "means (the rule of earlier reports).\n\n";
+    md +=
+        "| start | size | LL fuzzy | iterations | LL fuzzy, part | iterations, part | "
+        "part - rule |\n|---|---:|---:|---:|---:|---:|---:|\n";
+    for (const Start& st : r.starts)
+        md += format("| %s | %zu | %.1f | %llu | %.1f | %llu | %.1f |\n",
+                     samplemap::reduce_method_name(st.reducer), st.model.size(), st.fuzzy.after,
+                     static_cast<unsigned long long>(st.fuzzy.iterations), st.fuzzy_part.after,
+                     static_cast<unsigned long long>(st.fuzzy_part.iterations),
+                     st.fuzzy_part.after - st.fuzzy.after);
+    md += "\n";
     const auto thesis_grid = [&](const char* title, const ThesisTable& t,
                                  const std::function<std::string(const Start&)>& ours,
                                  const char* thesis_pattern) {
@@ -70,6 +88,10 @@ void ReportWriter::write_optimiser_section() {
     thesis_grid(
         "Tables 5.4/5.6: fuzzy k-means minutes", thesis ? thesis->fuzzy_minutes : ThesisTable{},
         [](const Start& st) { return format("%.3f", st.fuzzy.seconds / 60); }, "%.2f");
+    md += format(
+        "k-means's times are the least of %d runs from every start; fuzzy k-means's from the "
+        "%s starts, one run from the others.\n\n",
+        kTimingRepetitions, samplemap::reduce_method_name(kFuzzyTimedReducer));
     {
         Chart c{"fig-5.7-kmeans.png",
                 "Fig. 5.7: LL after k-means minus LL of the gbs start",
@@ -123,6 +145,27 @@ void ReportWriter::write_optimiser_section() {
         r.sizes.front(), static_cast<unsigned long long>(r.kmeans_again.iterations),
         r.kmeans_again.gain(), static_cast<unsigned long long>(r.fuzzy_again.iterations),
         r.fuzzy_again.gain());
+    md += format(
+        "### Fig. 4.2: likelihood per iteration\n\n"
+        "From the gbs start of k = %zu: the LL of the means after each iteration (the start "
+        "first), and last the LL once the means are snapped to distinct samples, the drop the "
+        "thesis describes. k-means %zu iterations, fuzzy k-means %zu.\n\n",
+        r.sizes.front(), r.traces.kmeans.size() - 2, r.traces.fuzzy.size() - 2);
+    {
+        const auto series = [](const char* label, const std::vector<double>& trace) {
+            samplemap::ChartSeries ser{label, {}, {}, {}};
+            for (std::size_t i = 0; i < trace.size(); ++i)
+                ser.points.emplace_back(static_cast<double>(i), trace[i]);
+            return ser;
+        };
+        figure(Chart{"fig-4.2-iterations.png",
+                     "Fig. 4.2: LL per iteration (last point: snapped to samples)",
+                     "iteration",
+                     "LL, nats",
+                     {series("k-means", r.traces.kmeans), series("fuzzy k-means", r.traces.fuzzy)},
+                     false,
+                     false});
+    }
 }
 
 }  // namespace rawlog_reducer
