@@ -138,4 +138,23 @@ TEST(CarmenReader, ErrorsNameFileAndLine) {
               "test.log: no laser scans (no FLASER, RLASER or ROBOTLASER1 line)");
 }
 
+TEST(CarmenReader, AUtf8ByteOrderMarkIsNotPartOfTheFirstLine) {
+    const std::string text = "PARAM robot_front_laser_max 80 h 0\n" + flaser(3, 2.0);
+    const auto plain = parse_carmen(text, "t");
+    const auto marked = parse_carmen("\xEF\xBB\xBF" + text, "t");
+    ASSERT_EQ(marked.scans.size(), 1u);
+    EXPECT_EQ(marked.scans[0].ranges, plain.scans[0].ranges);
+    EXPECT_EQ(marked.no_return_range, 80.0);  // the PARAM on the marked line was read
+    EXPECT_EQ(parse_error("\xEF\xBB\xBF" + flaser(2, 1.0) + "FLASER 1\n"),
+              "test.log:2: too few numbers: missing range");  // lines as an editor counts them
+}
+
+TEST(CarmenReader, TheNoReturnValueIsKeptForTheMessages) {
+    EXPECT_EQ(parse_carmen(flaser(3, 50.0) + flaser(3, 50.0), "t").no_return_range, 50.0);
+    EXPECT_EQ(
+        parse_carmen("PARAM robot_front_laser_max 30 h 0\n" + flaser(2, 1.0), "t").no_return_range,
+        30.0);
+    EXPECT_EQ(parse_carmen("FLASER 3 1.0 2.0 30.0 0 0 0 0 0 0 1 h 1\n", "t").no_return_range, 0.0);
+}
+
 }  // namespace

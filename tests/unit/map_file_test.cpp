@@ -7,7 +7,11 @@
 #include <mrpt/io/CMemoryStream.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include <cmath>
+#include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "io/gzip.h"
 #include "legacy_samplemap_archives.h"
@@ -71,15 +75,18 @@ std::string gunzipped(const std::string& gzip) {
 }
 
 /// Version 3 as the layout describes it, written with MRPT's archive operators: the reference
-/// the core's encoder is held to.
-std::string version_3_archive(const StoredMap& map) {
+/// the core's encoder is held to. `extra_options` follow the map's own.
+std::string version_3_archive(
+    const StoredMap& map,
+    const std::vector<std::pair<std::string, std::string>>& extra_options = {}) {
     mrpt::io::CMemoryStream buffer;
     auto out = mrpt::serialization::archiveFrom(buffer);
     samplemap::test::begin_sample_map_object(out, 3);
     out << static_cast<std::uint64_t>(map.points.size());
     for (const auto& p : map.points)
         out << p.x() << p.y();
-    const auto options = samplemap::recorded_learning_options(map.learning);
+    auto options = samplemap::recorded_learning_options(map.learning);
+    options.insert(options.end(), extra_options.begin(), extra_options.end());
     out << static_cast<std::uint32_t>(options.size());
     for (const auto& [key, value] : options)
         out << key << value;
@@ -193,6 +200,88 @@ TEST(MapFile, RefusesAMissingEndFlagTrailingBytesAndOtherFiles) {
               "bad.samplemap: not a .samplemap file (no CSampleBasedMap archive)");
     EXPECT_FALSE(samplemap::is_map_file_data("FLASER 0\n"));
     EXPECT_TRUE(samplemap::is_map_file_data(raw));
+}
+
+TEST(MapFile, PointsBeyondTheLogsCoordinateBoundAreRefused) {
+    StoredMap map = example_map();
+    map.points = {{1e6, -1e6}, {-1e6, 1e6}};  // the bound itself is inside
+    EXPECT_EQ(samplemap::parse_map_file(version_3_archive(map), "edge.samplemap").points,
+              map.points);
+    const double inf = std::numeric_limits<double>::infinity();
+    const struct {
+        double x, y;
+        const char* problem;
+    } cases[] = {{std::nextafter(1e6, inf), 0, "lies more than 1e6 m from the origin"},
+                 {0, -std::nextafter(1e6, inf), "lies more than 1e6 m from the origin"},
+                 {1e300, 1e300, "lies more than 1e6 m from the origin"},
+                 {-1.7e308, 1.7e308, "lies more than 1e6 m from the origin"},
+                 {inf, 0, "is not finite"},
+                 {0, std::nan(""), "is not finite"}};
+    for (const auto& c : cases) {
+        map.points = {{1, 2}, {c.x, c.y}};
+        EXPECT_EQ(error_of(version_3_archive(map)),
+                  std::string("bad.samplemap: corrupt .samplemap: point 2 ") + c.problem)
+            << c.x << " " << c.y;
+    }
+}
+
+TEST(MapFile, AnOptionGivenTwiceIsRefusedNotTheLastTaken) {
+    const StoredMap map = example_map();
+    EXPECT_EQ(error_of(version_3_archive(map, {{"sigma", "0.5"}})),
+              "bad.samplemap: corrupt .samplemap: option sigma: given twice");
+}
+
+TEST(MapFile, ADamagedClassNameIsNamedAsADamagedMap) {
+    const std::string raw = gunzipped(samplemap::map_file_bytes(example_map()));
+    std::string flipped = raw;
+    flipped[1 + samplemap::kMapFileClass.size() - 1] ^= 0x01;  // CSampleBasedMap -> ...Maq
+    EXPECT_FALSE(samplemap::is_map_file_data(flipped));
+    EXPECT_TRUE(samplemap::is_map_file(flipped, "m.samplemap"));
+    EXPECT_FALSE(samplemap::is_map_file(flipped, "m.ply"));
+    EXPECT_EQ(error_of(flipped),
+              "bad.samplemap: corrupt .samplemap: unknown class "
+              "'samplemap::mrpt_adapter::CSampleBasedMaq' (expected "
+              "samplemap::mrpt_adapter::CSampleBasedMap)");
+}
+
+TEST(MapFile, EveryDamagedByteSaysWhatIsWrongWithoutMrptsReport) {
+    // Each byte of the framed map flipped in turn: loaded (a number changed within its
+    // limits) or one line saying what is wrong, never MRPT's exception banner.
+    const std::string raw = gunzipped(samplemap::map_file_bytes(example_map()));
+    std::size_t refused = 0;
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+        std::string damaged = raw;
+        damaged[i] = static_cast<char>(~damaged[i]);
+        const std::string message = error_of(damaged);
+        if (message == "(loaded)") continue;
+        ++refused;
+        EXPECT_EQ(message.rfind("bad.samplemap: ", 0), 0u) << i << ": " << message;
+        EXPECT_EQ(message.find("MRPT exception"), std::string::npos) << i << ": " << message;
+        EXPECT_EQ(message.find('\n'), std::string::npos) << i << ": " << message;
+    }
+    EXPECT_GT(refused, raw.size() / 4);
+}
+
+TEST(MapFile, ASecondGzipMemberIsPartOfTheFileAndTrailingBytesAreNot) {
+    const StoredMap map = example_map();
+    const std::string file = samplemap::map_file_bytes(map);
+    const auto read = [](const std::string& bytes) {
+        try {
+            samplemap::read_map_file(samplemap::test::write_file("m.samplemap", bytes).string());
+        } catch (const samplemap::InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("(loaded)");
+    };
+    // Concatenated gzip is one gzip file (RFC 1952): a member after the map is bytes after
+    // the archive, refused as such; zero padding after the stream is not data.
+    EXPECT_NE(read(file + samplemap::gzip_compress("more")).find("4 bytes follow the map"),
+              std::string::npos);
+    EXPECT_EQ(read(file + std::string(512, '\0')), "(loaded)");
+    EXPECT_NE(read(file + "junk")
+                  .find("bytes after the end of the gzip data at byte " +
+                        std::to_string(file.size()) + " are neither"),
+              std::string::npos);
 }
 
 }  // namespace

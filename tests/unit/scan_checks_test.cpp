@@ -49,12 +49,16 @@ TEST(ScanChecks, NamesWhatIsWrongWithAScan) {
 }
 
 TEST(ScanChecks, CarmenLinesWithAbsurdGeometryAreRefusedByLine) {
-    // ROBOTLASER1: type, start angle, fov, angular resolution 1e308 (the bearings overflow),
+    // ROBOTLASER1: type, start angle, fov, angular resolution 1e308 (the bearings leave the limit),
     // max range, accuracy, remission mode, 3 ranges, 0 remissions, laser pose, robot pose ...
     const std::string robot_laser =
         "ROBOTLASER1 0 -1.5 3.14 1e308 10 0 0 3 1 1 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n";
     EXPECT_EQ(parse_error("PARAM x 1\n" + robot_laser),
-              "test.log:2: bearing of beam 2 is not a finite angle");
+              "test.log:2: bearing of beam 2 exceeds 1e4 rad");
+    // A start angle of 1e5 rad: the limit the message states is the one applied.
+    EXPECT_EQ(
+        parse_error("ROBOTLASER1 0 1e5 3.14 1 10 0 0 3 1 1 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n"),
+        "test.log:1: bearing of beam 1 exceeds 1e4 rad");
     EXPECT_EQ(parse_error("FLASER 2 1 1 1e9 0 0 0 0 0 0 h 0\n"),
               "test.log:1: robot pose lies more than 1e6 m from the origin");
 }

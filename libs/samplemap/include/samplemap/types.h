@@ -71,6 +71,10 @@ struct ScanLog {
     std::vector<Scan> scans;
     /// What the reader found suspicious but could read, one sentence each, for the user.
     std::vector<std::string> warnings;
+    /// The reading the reader took to mean "no return" (CARMEN: PARAM's maximum or a repeated
+    /// maximal reading), metres; 0 when there is none. A log whose every reading is a no-return
+    /// is told by it.
+    double no_return_range = 0.0;
 };
 
 /// Where a sample came from: the scan and the beam within it.

@@ -1,5 +1,6 @@
 #include "samplemap/io/carmen_reader.h"
 
+#include "io/log_format.h"
 #include "io/number_text.h"
 #include "io/scan_checks.h"
 
@@ -131,8 +132,9 @@ Scan parse_robot_laser(LineParser& p) {
 
 // Without a PARAM, a log's "no return" is a repeated maximal reading (81.83, 50.0 m …);
 // near-equal values within `tolerance` of it are the same sentinel written with other digits.
-void mark_sentinel(std::vector<Scan>& scans, const std::vector<Laser>& lasers, Laser laser,
-                   double tolerance) {
+// Returns the sentinel, 0 when there is none.
+double mark_sentinel(std::vector<Scan>& scans, const std::vector<Laser>& lasers, Laser laser,
+                     double tolerance) {
     double maximum = -1.0;
     std::size_t times = 0;
     for (std::size_t s = 0; s < scans.size(); ++s) {
@@ -147,12 +149,13 @@ void mark_sentinel(std::vector<Scan>& scans, const std::vector<Laser>& lasers, L
             }
         }
     }
-    if (times < 2) return;
+    if (times < 2) return 0.0;
     const double threshold = maximum * (1.0 - tolerance);
     for (std::size_t s = 0; s < scans.size(); ++s)
         if (lasers[s] == laser)
             for (double& r : scans[s].ranges)
                 if (r >= threshold) r = Scan::kNoReturn;
+    return maximum;
 }
 
 }  // namespace
@@ -168,6 +171,7 @@ std::vector<double> carmen_laser_angles(std::size_t n, double field_of_view) {
 
 ScanLog parse_carmen(std::string_view text, const std::string& source,
                      const CarmenOptions& options) {
+    text = without_utf8_bom(text);  // line and column numbers stay the editor's
     ScanLog log;
     log.source = source;
     log.format = "carmen";
@@ -203,16 +207,20 @@ ScanLog parse_carmen(std::string_view text, const std::string& source,
     if (log.scans.empty())
         throw InputError::at(source, "no laser scans (no FLASER, RLASER or ROBOTLASER1 line)");
 
+    double no_return[kLaserCount] = {0.0, 0.0};
     for (Laser laser : {kFront, kRear}) {
         if (max_reading[laser] > 0) {
             for (std::size_t s = 0; s < log.scans.size(); ++s)
                 if (lasers[s] == laser)
                     for (double& r : log.scans[s].ranges)
                         if (r >= max_reading[laser]) r = Scan::kNoReturn;
+            no_return[laser] = max_reading[laser];
         } else {
-            mark_sentinel(log.scans, lasers, laser, options.sentinel_tolerance);
+            no_return[laser] = mark_sentinel(log.scans, lasers, laser, options.sentinel_tolerance);
         }
     }
+    // What a log whose every reading is a no-return is told by (its first laser's sentinel).
+    if (lasers.front() != kLaserCount) log.no_return_range = no_return[lasers.front()];
     return log;
 }
 

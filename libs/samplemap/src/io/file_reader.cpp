@@ -114,9 +114,10 @@ class Blocks {
     std::size_t size_ = 0;
 };
 
-/// Inflates every gzip member of `file` in turn (concatenated .gz files are valid gzip),
-/// starting with the `prefix` already read from it, handing the output to `sink` piece by
-/// piece; refuses more than `max_bytes` of output. Returns the bytes of output.
+/// Inflates every gzip member of `file` in turn (concatenated .gz files are valid gzip, and
+/// bgzip and pigz write many members), starting with the `prefix` already read from it,
+/// handing the output to `sink` piece by piece; after the last member only zero padding may
+/// follow. Refuses more than `max_bytes` of output. Returns the bytes of output.
 template <class Sink>
 std::size_t gunzip(InputFile& file, const std::string& prefix, const std::string& path,
                    std::size_t max_bytes, const Sink& sink) {
@@ -131,12 +132,28 @@ std::size_t gunzip(InputFile& file, const std::string& prefix, const std::string
     zs.next_in = reinterpret_cast<Bytef*>(in.data());
     zs.avail_in = static_cast<uInt>(prefix.size());
     bool input_ended = false;
+    std::uint64_t fed = prefix.size();  // bytes of the file handed to zlib so far
     const auto refill = [&] {
         if (zs.avail_in > 0 || input_ended) return;
         const std::size_t got = file.read(in.data(), in.size());
         input_ended = got == 0;
+        fed += got;
         zs.next_in = reinterpret_cast<Bytef*>(in.data());
         zs.avail_in = static_cast<uInt>(got);
+    };
+    // After the last member, zero bytes are padding (tapes and block devices add them; gzip(1)
+    // ignores them too); anything else that is not another member is refused, at its offset.
+    const auto expect_padding_only = [&] {
+        const std::uint64_t at = fed - zs.avail_in;
+        for (; zs.avail_in > 0 || !input_ended; refill()) {
+            const Bytef* begin = zs.next_in;
+            const Bytef* end = begin + zs.avail_in;
+            if (std::find_if(begin, end, [](Bytef b) { return b != 0; }) != end)
+                throw InputError::at(path, "bytes after the end of the gzip data at byte " +
+                                               std::to_string(at) +
+                                               " are neither another gzip member nor zero padding");
+            zs.avail_in = 0;
+        }
     };
     std::size_t total = 0;
     int status = Z_OK;
@@ -153,6 +170,10 @@ std::size_t gunzip(InputFile& file, const std::string& prefix, const std::string
         if (status == Z_STREAM_END) {
             refill();
             if (zs.avail_in == 0) break;
+            if (zs.next_in[0] != 0x1f) {
+                expect_padding_only();
+                break;
+            }
             inflateReset(&zs);  // another member follows
             continue;
         }

@@ -55,7 +55,7 @@ std::string_view mrpt_class_name(std::string_view bytes) {
 DetectedFormat detect_format(std::string_view bytes) {
     const std::string_view name = mrpt_class_name(bytes);
     if (!name.empty()) return {LogFormat::MrptArchive, std::string(name)};
-    if (looks_like_carmen(bytes)) return {LogFormat::Carmen, {}};
+    if (looks_like_carmen(without_utf8_bom(bytes))) return {LogFormat::Carmen, {}};
     return {};
 }
 

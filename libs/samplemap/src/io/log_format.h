@@ -19,6 +19,12 @@ struct DetectedFormat {
     std::string first_class;
 };
 
+/// `text` without a leading UTF-8 byte-order mark, which some editors on Windows write at the
+/// start of a text file.
+inline std::string_view without_utf8_bom(std::string_view text) {
+    return text.substr(0, 3) == "\xEF\xBB\xBF" ? text.substr(3) : text;
+}
+
 /// Looks at the first bytes of an (already gunzipped) file.
 DetectedFormat detect_format(std::string_view bytes);
 

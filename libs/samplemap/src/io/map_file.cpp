@@ -23,9 +23,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 
 #include "io/gzip.h"
 #include "io/output_files.h"
+#include "io/scan_checks.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/optimisers/optimise.h"
 #include "samplemap/reducers/reduce.h"
@@ -222,7 +224,9 @@ StoredMap decode_map_payload(const PayloadSource& source, std::uint8_t version) 
     // Grow as the data arrives, so a count the data cannot back is an error, not a huge
     // allocation.
     for (std::uint64_t i = 0; i < k; ++i) {
-        const double x = r.finite("a point"), y = r.finite("a point");
+        const auto x = r.value<double>(), y = r.value<double>();
+        if (const std::string problem = point_problem(x, y); !problem.empty())
+            throw MapPayloadError("point " + std::to_string(i + 1) + " " + problem);
         map.points.emplace_back(x, y);
     }
     map.learning = version >= 2 ? read_learning_options(r) : read_binary_learning_options(r);
@@ -257,9 +261,21 @@ bool is_map_file_data(std::string_view bytes) {
            bytes.substr(1, kMapFileClass.size()) == kMapFileClass;
 }
 
+bool is_map_file(std::string_view bytes, const std::string& path) {
+    return is_map_file_data(bytes) || std::filesystem::path(path).extension() == ".samplemap";
+}
+
 StoredMap parse_map_file(const std::string& bytes, const std::string& path) {
-    if (!is_map_file_data(bytes))
+    if (!is_map_file_data(bytes)) {
+        // MRPT's framing starts with 0x80 | the class name's length: a damaged name, or
+        // another class's object.
+        const auto head = bytes.empty() ? 0u : static_cast<unsigned char>(bytes[0]);
+        if (head & 0x80u)
+            throw InputError::at(path, "corrupt .samplemap: unknown class " +
+                                           quoted_excerpt(bytes.substr(1, head & 0x7fu)) +
+                                           " (expected " + std::string(kMapFileClass) + ")");
         throw InputError::at(path, "not a .samplemap file (no CSampleBasedMap archive)");
+    }
     std::size_t at = 1 + kMapFileClass.size();
     const PayloadSource source = [&](void* out, std::size_t n) {
         const std::size_t got = std::min(n, bytes.size() - at);

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "io/number_text.h"
+#include "io/scan_checks.h"
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/input_error.h"
 
@@ -137,9 +138,11 @@ void read_ascii_points(Lines& lines, const Record& record, std::uint64_t count,
                               std::to_string(words.size()));
         for (const std::string_view w : words)
             if (!parse_number(w)) throw lines.error("not a number: " + quoted_excerpt(w));
-        const auto x = parse_real(words[record.x_value]), y = parse_real(words[record.y_value]);
-        if (!x || !y) throw lines.error("x and y must be finite");
-        points.emplace_back(*x, *y);
+        const double x = *parse_number(words[record.x_value]);
+        const double y = *parse_number(words[record.y_value]);
+        if (const std::string problem = point_problem(x, y); !problem.empty())
+            throw lines.error("the point " + problem);
+        points.emplace_back(x, y);
     }
 }
 
@@ -155,9 +158,9 @@ std::size_t read_binary_points(std::string_view bytes, std::size_t offset, const
     for (std::uint64_t i = 0; i < count; ++i, offset += record.bytes) {
         const double x = read_real(bytes.data() + offset + record.x_byte, record.x_size);
         const double y = read_real(bytes.data() + offset + record.y_byte, record.y_size);
-        if (!std::isfinite(x) || !std::isfinite(y))
+        if (const std::string problem = point_problem(x, y); !problem.empty())
             throw InputError::at(path, "point " + std::to_string(i + 1) + " (byte " +
-                                           std::to_string(offset) + "): x and y must be finite");
+                                           std::to_string(offset) + ") " + problem);
         points.emplace_back(x, y);
     }
     return offset;
@@ -186,16 +189,77 @@ std::optional<Field> ply_scalar(std::string_view type, std::string_view name) {
     return std::nullopt;
 }
 
+/// A little-endian unsigned or signed integer of `size` bytes at p, as PLY's list counts are;
+/// nullopt for a negative one.
+std::optional<std::uint64_t> read_count(const char* p, const Field& type) {
+    std::uint64_t bits = 0;
+    for (int b = type.size - 1; b >= 0; --b)
+        bits = (bits << 8) | static_cast<unsigned char>(p[b]);
+    if (type.type == 'I' && (bits >> (8 * type.size - 1)) != 0) return std::nullopt;
+    return bits;
+}
+
+/// A PLY element: its scalar properties as a record, and its list properties, which make its
+/// records' sizes vary.
+struct PlyElement {
+    std::string name;
+    std::uint64_t count = 0;
+    std::size_t line = 0;
+    Record record;
+    struct List {
+        Field count, item;
+    };
+    std::vector<List> lists;
+    /// Properties in declaration order: index into record.fields (>= 0) or ~index into lists.
+    std::vector<long> order;
+};
+
+/// Skips `element`'s binary records from `offset`, each by the sizes its header declares
+/// (list counts read as they come); returns the offset after them. Every count is bounded by
+/// the bytes left, so a lying header ends in "truncated", never in a long loop.
+std::size_t skip_binary_element(std::string_view bytes, std::size_t offset,
+                                const PlyElement& element, const std::string& path) {
+    const auto ends_inside = [&] {
+        return InputError::at(path, "binary data ends inside element '" +
+                                        printable_excerpt(element.name) + "' (truncated)");
+    };
+    std::size_t fixed = 0;
+    for (const Field& f : element.record.fields)
+        fixed += static_cast<std::size_t>(f.size);
+    if (element.lists.empty()) {
+        if (fixed > 0 && element.count > (bytes.size() - offset) / fixed) throw ends_inside();
+        return offset + static_cast<std::size_t>(element.count) * fixed;
+    }
+    for (std::uint64_t i = 0; i < element.count; ++i) {
+        for (const long index : element.order) {
+            if (index >= 0) {
+                const std::size_t size =
+                    static_cast<std::size_t>(element.record.fields[index].size);
+                if (size > bytes.size() - offset) throw ends_inside();
+                offset += size;
+                continue;
+            }
+            const PlyElement::List& list = element.lists[static_cast<std::size_t>(~index)];
+            const std::size_t count_size = static_cast<std::size_t>(list.count.size);
+            if (count_size > bytes.size() - offset) throw ends_inside();
+            const auto n = read_count(bytes.data() + offset, list.count);
+            if (!n)
+                throw InputError::at(path, "negative list length in element '" +
+                                               printable_excerpt(element.name) + "' at byte " +
+                                               std::to_string(offset));
+            offset += count_size;
+            if (*n > (bytes.size() - offset) / static_cast<std::size_t>(list.item.size))
+                throw ends_inside();
+            offset += static_cast<std::size_t>(*n) * static_cast<std::size_t>(list.item.size);
+        }
+    }
+    return offset;
+}
+
 std::vector<Eigen::Vector2d> read_ply(std::string_view bytes, const std::string& path) {
     Lines lines(bytes, path);
     if (lines.expect("'ply'") != "ply") throw lines.error("not a PLY file (no 'ply' line)");
-    struct Element {
-        std::string name;
-        std::uint64_t count = 0;
-        Record record;
-        bool has_list = false;
-    };
-    std::vector<Element> elements;
+    std::vector<PlyElement> elements;
     std::string format;
     for (;;) {
         const std::string_view line = lines.expect("'end_header'");
@@ -210,50 +274,62 @@ std::vector<Eigen::Vector2d> read_ply(std::string_view bytes, const std::string&
         } else if (w[0] == "element" && w.size() == 3) {
             const auto count = parse_whole(w[2]);
             if (!count) throw lines.error("bad element count " + quoted_excerpt(w[2]));
-            elements.push_back({std::string(w[1]), *count, {}, false});
+            PlyElement element;
+            element.name = std::string(w[1]);
+            element.count = *count;
+            element.line = lines.number();
+            elements.push_back(std::move(element));
         } else if (w[0] == "property" && !elements.empty() && w.size() == 5 && w[1] == "list") {
-            elements.back().has_list = true;
+            const auto count = ply_scalar(w[2], w[4]), item = ply_scalar(w[3], w[4]);
+            if (!count || count->type == 'F')
+                throw lines.error("bad list length type " + quoted_excerpt(w[2]));
+            if (!item) throw lines.error("unknown property type " + quoted_excerpt(w[3]));
+            PlyElement& e = elements.back();
+            e.order.push_back(~static_cast<long>(e.lists.size()));
+            e.lists.push_back({*count, *item});
         } else if (w[0] == "property" && !elements.empty() && w.size() == 3) {
             const auto field = ply_scalar(w[1], w[2]);
             if (!field) throw lines.error("unknown property type " + quoted_excerpt(w[1]));
-            elements.back().record.fields.push_back(*field);
-            elements.back().record.fields.back().line = lines.number();
+            PlyElement& e = elements.back();
+            e.order.push_back(static_cast<long>(e.record.fields.size()));
+            e.record.fields.push_back(*field);
+            e.record.fields.back().line = lines.number();
         } else {
             throw lines.error("not a PLY header line: " + quoted_excerpt(line));
         }
     }
     if (format.empty()) throw lines.error("the PLY header has no format line");
     const auto vertex = std::find_if(elements.begin(), elements.end(),
-                                     [](const Element& e) { return e.name == "vertex"; });
+                                     [](const PlyElement& e) { return e.name == "vertex"; });
     if (vertex == elements.end()) throw lines.error("the PLY header has no vertex element");
-    if (vertex->has_list) throw lines.error("list properties in vertices are not supported");
+    if (!vertex->lists.empty())
+        throw lines.error_at(vertex->line, "list properties in vertices are not supported");
     vertex->record.locate(lines);
 
+    // Elements come in the header's order; those other than the vertices are skipped.
     std::vector<Eigen::Vector2d> points;
-    const bool vertex_last = vertex + 1 == elements.end();
     if (format == "ascii") {
         std::string_view skipped;
-        for (auto e = elements.begin(); e != vertex; ++e)
+        for (auto e = elements.begin(); e != elements.end(); ++e) {
+            if (e == vertex) {
+                read_ascii_points(lines, vertex->record, vertex->count, points);
+                continue;
+            }
             for (std::uint64_t i = 0; i < e->count; ++i)
                 if (!lines.next(skipped))
-                    throw lines.error("file ends inside element '" + e->name + "'");
-        read_ascii_points(lines, vertex->record, vertex->count, points);
-        if (vertex_last) expect_no_more_lines(lines);
+                    throw lines.error("file ends inside element '" + printable_excerpt(e->name) +
+                                      "'");
+        }
+        expect_no_more_lines(lines);
     } else {
         std::size_t offset = lines.offset();
-        for (auto e = elements.begin(); e != vertex; ++e) {
-            if (e->has_list)
-                throw InputError::at(path, "binary element '" + e->name +
-                                               "' with list properties before the vertices");
-            e->record.locate(lines);  // sizes only; a fixed-size record
-            if (e->count > (bytes.size() - offset) / std::max<std::size_t>(e->record.bytes, 1))
-                throw InputError::at(path, "binary data ends inside element '" + e->name + "'");
-            offset += e->count * e->record.bytes;
-        }
-        offset = read_binary_points(bytes, offset, vertex->record, vertex->count, path, points);
-        if (vertex_last && offset != bytes.size())
+        for (auto e = elements.begin(); e != elements.end(); ++e)
+            offset = e == vertex ? read_binary_points(bytes, offset, vertex->record, vertex->count,
+                                                      path, points)
+                                 : skip_binary_element(bytes, offset, *e, path);
+        if (offset != bytes.size())
             throw InputError::at(path, std::to_string(bytes.size() - offset) +
-                                           " bytes of data after the vertices declared");
+                                           " bytes of data after the elements declared");
     }
     return points;
 }
@@ -366,7 +442,10 @@ std::vector<Eigen::Vector2d> read_text_points(std::string_view bytes, const std:
                               " fields");
         for (const std::string_view w : words)
             if (!parse_real(w)) throw lines.error("not a finite number: " + quoted_excerpt(w));
-        points.emplace_back(*parse_real(words[0]), *parse_real(words[1]));
+        const double x = *parse_real(words[0]), y = *parse_real(words[1]);
+        if (const std::string problem = point_problem(x, y); !problem.empty())
+            throw lines.error("the point " + problem);
+        points.emplace_back(x, y);
     }
     return points;
 }

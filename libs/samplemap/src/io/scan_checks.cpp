@@ -8,15 +8,21 @@ namespace samplemap {
 namespace {
 
 std::string pose_problem(const Pose2& pose, const char* which) {
-    if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta))
-        return std::string(which) + " pose is not finite";
-    if (std::abs(pose.x) > kMaxCoordinate || std::abs(pose.y) > kMaxCoordinate)
-        return std::string(which) + " pose lies more than 1e6 m from the origin";
+    if (!std::isfinite(pose.theta)) return std::string(which) + " pose is not finite";
+    if (std::string problem = point_problem(pose.x, pose.y); !problem.empty())
+        return std::string(which) + " pose " + problem;
     if (std::abs(pose.theta) > kMaxAngle) return std::string(which) + " heading exceeds 1e4 rad";
     return {};
 }
 
 }  // namespace
+
+std::string point_problem(double x, double y) {
+    if (!std::isfinite(x) || !std::isfinite(y)) return "is not finite";
+    if (std::abs(x) > kMaxCoordinate || std::abs(y) > kMaxCoordinate)
+        return "lies more than 1e6 m from the origin";
+    return {};
+}
 
 std::string scan_problem(const Scan& scan) {
     for (const auto& [pose, which] :
@@ -24,8 +30,10 @@ std::string scan_problem(const Scan& scan) {
         if (std::string problem = pose_problem(pose, which); !problem.empty()) return problem;
     if (scan.angles.size() != scan.ranges.size()) return "bearings and ranges differ in number";
     for (std::size_t i = 0; i < scan.angles.size(); ++i) {
-        if (!std::isfinite(scan.angles[i]) || std::abs(scan.angles[i]) > kMaxAngle)
+        if (!std::isfinite(scan.angles[i]))
             return "bearing of beam " + std::to_string(i + 1) + " is not a finite angle";
+        if (std::abs(scan.angles[i]) > kMaxAngle)
+            return "bearing of beam " + std::to_string(i + 1) + " exceeds 1e4 rad";
         if (!(scan.ranges[i] >= 0.0))
             return "range of beam " + std::to_string(i + 1) + " is negative or not a number";
     }

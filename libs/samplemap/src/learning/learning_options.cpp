@@ -303,8 +303,13 @@ void set_learning_option(LearningOptions& options, const std::string& key,
 
 void set_learning_options(LearningOptions& options,
                           const std::vector<std::pair<std::string, std::string>>& texts) {
-    for (const auto& [key, text] : texts)
-        entry(key);  // throws for an unknown key before any value is looked at
+    for (auto at = texts.begin(); at != texts.end(); ++at) {
+        entry(at->first);  // throws for an unknown key before any value is looked at
+        // A file that states a key twice is ambiguous (which did its writer mean?), not "the
+        // last wins".
+        if (std::any_of(texts.begin(), at, [&](const auto& t) { return t.first == at->first; }))
+            throw OptionError(at->first, "given twice");
+    }
     for (const Entry& e : entries())
         for (const auto& [key, text] : texts)
             if (key == e.info.key) set_learning_option(options, key, text);

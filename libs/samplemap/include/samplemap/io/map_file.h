@@ -74,9 +74,14 @@ std::string map_file_bytes(const StoredMap& map);
 /// can tell maps from logs.
 bool is_map_file_data(std::string_view bytes);
 
+/// True when parse_map_file() is the reader for a file: its bytes (gunzipped) start like a
+/// map file, or its name ends in ".samplemap", so that a damaged map is named as one rather
+/// than as a log or point file of an unknown format.
+bool is_map_file(std::string_view bytes, const std::string& path);
+
 /// The map of a file's bytes (gunzipped), read by the caller; `path` names it in errors.
 /// Throws InputError, one line: "PATH: not a .samplemap file …" or "PATH: corrupt .samplemap:
-/// what".
+/// what" (an unknown class name, a cut or damaged payload, a point beyond kMaxCoordinate).
 StoredMap parse_map_file(const std::string& bytes, const std::string& path);
 
 /// parse_map_file() of the file at `path` (gzipped or not, within `max_input_bytes`).

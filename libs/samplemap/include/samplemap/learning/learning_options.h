@@ -89,9 +89,9 @@ const std::vector<LearningOptionKey>& learning_option_keys();
 void set_learning_option(LearningOptions& options, const std::string& key, const std::string& text);
 
 /// Sets every (key, text) as set_learning_option does, but in learning_option_keys() order
-/// whatever the order given (a key given twice: the last wins), once every key is known to
-/// exist: of several bad values, the same key is then named wherever they come from (flags, an
-/// .ini section, a file), in whatever order they are listed there.
+/// whatever the order given, once every key is known to exist and given once (OptionError
+/// "given twice" otherwise): of several bad values, the same key is then named wherever they come
+/// from (flags, an .ini section, a file), in whatever order they are listed there.
 void set_learning_options(LearningOptions& options,
                           const std::vector<std::pair<std::string, std::string>>& texts);
 
