@@ -163,6 +163,29 @@ std::string InputFlags::read(const std::string& file) const {
     }
 }
 
+namespace {
+
+/// Why `log` has no sample (Eq. 2.1 keeps readings with 0 < d <= max range): every reading a
+/// no-return, named by its value when the reader knows it, or none in range.
+samplemap::InputError no_samples(const std::string& path, const samplemap::ScanLog& log,
+                                 double max_range) {
+    const bool all_no_return = std::all_of(log.scans.begin(), log.scans.end(), [](const auto& s) {
+        return std::all_of(s.ranges.begin(), s.ranges.end(), samplemap::is_no_return);
+    });
+    const bool any_reading = std::any_of(log.scans.begin(), log.scans.end(),
+                                         [](const auto& s) { return !s.ranges.empty(); });
+    if (all_no_return && any_reading && log.no_return_range > 0)
+        return samplemap::InputError::at(
+            path, "no samples: every reading is the no-return value " +
+                      samplemap::round_trip_decimal(log.no_return_range) + " m");
+    if (all_no_return && any_reading)
+        return samplemap::InputError::at(path, "no samples: every reading is a no-return");
+    return samplemap::InputError::at(path, "no samples: no reading with 0 < d <= " +
+                                               samplemap::round_trip_decimal(max_range) + " m");
+}
+
+}  // namespace
+
 LoadedInput load_input(const InputFlags& input, const samplemap::LearningOptions& options,
                        const samplemap::ProgressCallback& progress) {
     return load_input(input, input.read(), options, progress);
@@ -180,7 +203,8 @@ LoadedInput load_input(const InputFlags& input, const std::string& bytes,
     if (input.aperture_degrees) read_options.aperture = *input.aperture_degrees * M_PI / 180.0;
     loaded.log = samplemap::mrpt_adapter::parse_log(bytes, input.path, read_options);
     for (const std::string& warning : loaded.log.warnings)
-        std::fprintf(stderr, "rawlog-reducer: warning: %s\n", warning.c_str());
+        std::fprintf(stderr, "rawlog-reducer: warning: %s\n",
+                     samplemap::printable_text(warning).c_str());
     if (align) {
         samplemap::mrpt_adapter::IcpAlignmentOptions align_options;
         align_options.range = samplemap::projection_options(options);
@@ -190,10 +214,7 @@ LoadedInput load_input(const InputFlags& input, const std::string& bytes,
         loaded.icp_rejected = aligned.icp_rejected;
     }
     loaded.samples = samplemap::project(loaded.log, samplemap::projection_options(options));
-    if (loaded.samples.empty())
-        throw samplemap::InputError::at(input.path, "no samples: no reading with 0 < d <= " +
-                                                        samplemap::round_trip_decimal(max_range) +
-                                                        " m");
+    if (loaded.samples.empty()) throw no_samples(input.path, loaded.log, max_range);
     return loaded;
 }
 
@@ -206,8 +227,10 @@ void warn_if_other_data(const std::string& map_path, const std::string& learned_
     std::fprintf(stderr,
                  "rawlog-reducer: warning: %s was learned from %s (%llu samples), not from %s "
                  "(%zu samples)\n",
-                 map_path.c_str(), learned_from.c_str(),
-                 static_cast<unsigned long long>(learned_samples), input_name.c_str(), samples);
+                 samplemap::printable_text(map_path).c_str(),
+                 samplemap::printable_text(learned_from).c_str(),
+                 static_cast<unsigned long long>(learned_samples),
+                 samplemap::printable_text(input_name).c_str(), samples);
 }
 
 bool same_file(const std::string& a, const std::string& b) {

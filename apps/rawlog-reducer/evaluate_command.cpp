@@ -10,6 +10,7 @@
 #include "samplemap/evaluation/likelihood.h"
 #include "samplemap/evaluation/squared_error.h"
 #include "samplemap/io/input_error.h"
+#include "samplemap/io/map_file.h"
 #include "samplemap/io/point_file_reader.h"
 #include "samplemap/learning/stage_options.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
@@ -52,7 +53,7 @@ struct LoadedMap {
 LoadedMap load_map(const std::string& path, const InputFlags& flags, const LoadedInput& input) {
     LoadedMap map;
     const std::string bytes = flags.read(path);
-    if (samplemap::mrpt_adapter::CSampleBasedMap::isSampleMapData(bytes)) {
+    if (samplemap::is_map_file(bytes, path)) {
         samplemap::mrpt_adapter::CSampleBasedMap sample_map;
         sample_map.loadFromData(bytes, path);
         warn_if_other_data(path, sample_map.input().name, sample_map.input().samples,

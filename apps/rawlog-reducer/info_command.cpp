@@ -6,6 +6,8 @@
 #include "commands.h"
 #include "geometry/bounding_box.h"
 #include "samplemap/evaluation/dataset_stats.h"
+#include "samplemap/io/input_error.h"
+#include "samplemap/io/map_file.h"
 #include "samplemap/learning/stage_options.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 
@@ -48,7 +50,7 @@ void print_log(const samplemap::ScanLog& log, const samplemap::DatasetStats& s, 
                     {"occupied_area_m2", s.occupied_area()}});
         return;
     }
-    std::printf("%s (%s)\n", log.source.c_str(), log.format.c_str());
+    std::printf("%s (%s)\n", samplemap::printable_text(log.source).c_str(), log.format.c_str());
     std::printf("  scans            %zu\n", s.scans);
     if (s.min_beams == s.max_beams)
         std::printf("  beams per scan   %zu\n", s.beams_per_scan);
@@ -90,11 +92,12 @@ void print_map(const std::string& path, const std::string& file_bytes, bool json
         print_json(out);
         return;
     }
-    std::printf("%s (samplemap)\n", path.c_str());
+    std::printf("%s (samplemap)\n", samplemap::printable_text(path).c_str());
     std::printf("  points           %zu\n", points.size());
     std::printf("  extent           %.1f m x %.1f m\n", box.extent().x(), box.extent().y());
     std::printf("  sigma            %g m\n", options.sigma);
-    std::printf("  learned from     %s (%llu samples)\n", map.input().name.c_str(),
+    std::printf("  learned from     %s (%llu samples)\n",
+                samplemap::printable_text(map.input().name).c_str(),
                 static_cast<unsigned long long>(map.input().samples));
     std::printf("  pipeline         %s\n", samplemap::describe(options).c_str());
     if (parameter && report.reducer_runs > 0)
@@ -114,7 +117,7 @@ void print_map(const std::string& path, const std::string& file_bytes, bool json
 void run_info(const InfoFlags& flags) {
     const samplemap::LearningOptions options = flags.learning.options();
     const std::string bytes = flags.input.read();
-    if (samplemap::mrpt_adapter::CSampleBasedMap::isSampleMapData(bytes)) {
+    if (samplemap::is_map_file(bytes, flags.input.path)) {
         print_map(flags.input.path, bytes, flags.json);
         return;
     }

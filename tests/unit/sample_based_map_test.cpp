@@ -3,6 +3,7 @@
 #include "samplemap/mrpt/CSampleBasedMap.h"
 
 #include <gtest/gtest.h>
+#include <mrpt/config/CConfigFile.h>
 #include <mrpt/io/CMemoryStream.h>
 #include <mrpt/maps/CMultiMetricMap.h>
 #include <mrpt/maps/CSimpleMap.h>
@@ -87,6 +88,30 @@ lattice_step=0
     EXPECT_EQ(m.mixture.lattice_step, 0.0);
     EXPECT_EQ(samplemap::describe(l),
               "ic size=5% seed=42 max_range=8 > kmeans > fuzzy epsilon=0.002");
+}
+
+TEST(CSampleBasedMapIni, AKeyGivenTwiceInASectionIsRefusedNotTheLastTaken) {
+    // MRPT's .ini reading keeps the last of a repeated key; the file's text shows both.
+    const std::string section = "[MetricMap_CSampleBasedMap_00_learningOpts]\n";
+    const std::string repeated = "[MetricMap]\nCSampleBasedMap_count=1\n" + section +
+                                 "sigma=0.1\nreducer=gbs\n\n[Other]\nsigma=3\n" + section +
+                                 "  SIGMA = 0.2\n";
+    const auto path = samplemap::test::write_file("repeated.ini", repeated);
+    const std::string message = error_of([&] {
+        mrpt::config::CConfigFile config(path.string());
+        mrpt::maps::TSetOfMetricMapInitializers initializers;
+        initializers.loadFromConfigFile(config, "MetricMap");
+    });
+    EXPECT_NE(message.find("section MetricMap_CSampleBasedMap_00_learningOpts, key sigma: given "
+                           "twice in the section"),
+              std::string::npos)
+        << message;
+    // One key in two sections, and comments, are no repetition.
+    const auto maps = maps_from_ini("[MetricMap]\nCSampleBasedMap_count=1\n" + section +
+                                    "; sigma=0.3\nsigma=0.1\n[Other]\nsigma=3\n");
+    const auto map = maps.mapByClass<CSampleBasedMap>();
+    ASSERT_TRUE(map);
+    EXPECT_EQ(map->learningOptions.sigma, 0.1);
 }
 
 TEST(CSampleBasedMapIni, DefaultsWithoutOptionSections) {

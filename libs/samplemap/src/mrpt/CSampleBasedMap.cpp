@@ -18,6 +18,7 @@
 #include "io/output_files.h"
 #include "io/scan_checks.h"
 #include "samplemap/geometry/projection.h"
+#include "samplemap/io/input_error.h"
 #include "samplemap/io/point_file_writer.h"
 #include "samplemap/learning/stage_options.h"
 #include "samplemap/mrpt/scan_conversion.h"
@@ -349,9 +350,9 @@ std::string CSampleBasedMap::asString() const {
             << box.hi.y() << "] m";
     }
     out << ", sigma " << learningOptions.sigma << " m, learned from " << m_input.samples
-        << " samples of '" << m_input.name << "' by " << describe(learningOptions);
+        << " samples of '" << printable_text(m_input.name) << "' by " << describe(learningOptions);
     if (m_loaded)
-        out << "; loaded from " << m_loaded->source
+        out << "; loaded from " << printable_text(m_loaded->source)
             << (loadedMapInsertion == TLoadedMapInsertion::Ignore ? ", insertions ignored"
                                                                   : ", insertions appended");
     return out.str();

@@ -1,13 +1,18 @@
 // CSampleBasedMap's .ini sections: reading them strictly (unknown keys and malformed values are
 // errors, named by section and key), writing them back, and the map definition MRPT's factory
 // uses to create the map from `[MetricMap] CSampleBasedMap_count=1`.
+#include <mrpt/config/CConfigFile.h>
 #include <mrpt/config/CConfigFileBase.h>
 #include <mrpt/maps/TMetricMapTypesRegistry.h>
 
 #include <algorithm>
 #include <cctype>
+#include <fstream>
 #include <mutex>
+#include <optional>
+#include <sstream>
 #include <stdexcept>
+#include <unordered_set>
 
 #include "io/number_text.h"
 #include "samplemap/io/input_error.h"
@@ -23,6 +28,50 @@ std::string lower(std::string text) {
     return text;
 }
 
+std::string_view trimmed(std::string_view text) {
+    const std::size_t start = text.find_first_not_of(" \t\r");
+    if (start == std::string_view::npos) return {};
+    return text.substr(start, text.find_last_not_of(" \t\r") - start + 1);
+}
+
+/// The text of an .ini file as written: MRPT's reading keeps only the last of a key given
+/// twice, so duplicates can be seen only there. nullopt for sources other than a file (an
+/// in-memory .ini holds MRPT's parse, without them).
+std::optional<std::string> ini_text(const mrpt::config::CConfigFileBase& source) {
+    const auto* file = dynamic_cast<const mrpt::config::CConfigFile*>(&source);
+    if (!file) return std::nullopt;
+    std::ifstream in(file->getAssociatedFile(), std::ios::binary);
+    if (!in) return std::nullopt;  // MRPT read it; what it read is all there is to check
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+/// The first key that `section` of the .ini `text` states twice (case aside, as MRPT reads
+/// keys), in any of the section's blocks; nullopt if none.
+std::optional<std::string> repeated_key(std::string_view text, const std::string& section) {
+    std::unordered_set<std::string> seen;
+    bool inside = false;
+    for (std::size_t start = 0; start < text.size();) {
+        std::size_t end = text.find('\n', start);
+        if (end == std::string_view::npos) end = text.size();
+        const std::string_view line = trimmed(text.substr(start, end - start));
+        start = end + 1;
+        if (line.empty() || line.front() == ';' || line.front() == '#') continue;
+        if (line.front() == '[') {
+            const std::size_t close = line.find(']');
+            inside = close != std::string_view::npos &&
+                     lower(std::string(trimmed(line.substr(1, close - 1)))) == lower(section);
+            continue;
+        }
+        const std::size_t equals = line.find('=');
+        if (!inside || equals == std::string_view::npos) continue;
+        std::string key = lower(std::string(trimmed(line.substr(0, equals))));
+        if (!seen.insert(key).second) return key;
+    }
+    return std::nullopt;
+}
+
 /// One section of an .ini, read by string and parsed here, so that "0.o5" is an error and not
 /// the 0 that atof would make of it.
 class Section {
@@ -30,6 +79,9 @@ class Section {
     Section(const mrpt::config::CConfigFileBase& source, std::string name,
             std::vector<std::string> known)
         : source_(source), name_(std::move(name)) {
+        if (const auto text = ini_text(source))
+            if (const auto key = repeated_key(*text, name_))
+                fail(*key, "given twice in the section (MRPT would keep only the last)");
         std::vector<std::string> keys;
         source.getAllKeys(name_, keys);
         for (const std::string& key : keys) {
