@@ -1,5 +1,6 @@
-// The readers of other tools' point maps on arbitrary bytes, as .ply, .pcd and .txt: finite
-// points or InputError.
+// A map reader on arbitrary bytes, built once per format (SAMPLEMAP_FUZZ_MAP_NAME names the
+// file: .ply, .pcd, .txt): points within the coordinate bound every reader shares, which the
+// index `evaluate` builds on them accepts, or InputError.
 #include <cstdlib>
 
 #include "fuzz_input.h"
@@ -7,12 +8,10 @@
 #include "samplemap/io/point_file_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    if (size == 0) return 0;
-    const char* names[] = {"fuzz.ply", "fuzz.pcd", "fuzz.txt"};
-    const std::string bytes = samplemap::fuzz::bytes_of(data + 1, size - 1);
     try {
-        for (const Eigen::Vector2d& p : samplemap::parse_point_file(bytes, names[data[0] % 3]))
-            if (!p.allFinite()) std::abort();
+        const std::vector<Eigen::Vector2d> points = samplemap::parse_point_file(
+            samplemap::fuzz::bytes_of(data, size), SAMPLEMAP_FUZZ_MAP_NAME);
+        samplemap::fuzz::check_map_points(points);
     } catch (const samplemap::InputError&) {
     }
     return 0;

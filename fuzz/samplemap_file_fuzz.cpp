@@ -1,5 +1,6 @@
 // The .samplemap loader on arbitrary bytes: a map whose options pass the option table's limits,
-// or InputError, and the map it was loading into unchanged.
+// and whose points lie within the readers' coordinate bound, or InputError, and the map it was
+// loading into unchanged.
 #include <cstdlib>
 
 #include "fuzz_input.h"
@@ -13,8 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         map.loadFromData(samplemap::fuzz::bytes_of(data, size), "fuzz.samplemap");
         samplemap::validate(map.learningOptions);  // throws (and so aborts) if it slipped in
         if (!map.likelihoodOptions.problem().empty()) std::abort();
-        for (const Eigen::Vector2d& p : map.points())
-            if (!p.allFinite()) std::abort();
+        samplemap::fuzz::check_map_points(map.points());
     } catch (const samplemap::InputError&) {
         if (map.points().size() != 1 || map.input().name != "before") std::abort();
     }
