@@ -411,7 +411,10 @@ TEST_F(SampleMapFiles, TruncatedAndCorruptFilesAreOneLineErrorsAndLeaveTheMapAlo
     expect_error("cut-gz", gzipped(raw).substr(0, 200), "truncated");
 
     // A count the file cannot back: an error after reading what is there, no 16 GB allocation.
-    std::string huge = raw;
+    // (Cut after the real points, whose bytes are all in range: what follows them, read as
+    // points, would be refused for lying beyond the coordinate bound first.)
+    const std::size_t points_end = header + 8 + 16 * original.points().size();
+    std::string huge = raw.substr(0, points_end);
     const std::uint64_t billion = 1'000'000'000;
     std::memcpy(&huge[header], &billion, sizeof billion);
     expect_error("billion", gzipped(huge), "truncated");
@@ -425,7 +428,8 @@ TEST_F(SampleMapFiles, TruncatedAndCorruptFilesAreOneLineErrorsAndLeaveTheMapAlo
     expect_error("newer", gzipped(newer), "archive version 7 is newer");
     std::string other_class = raw;
     other_class[5] = 'X';
-    expect_error("other", gzipped(other_class), "not a .samplemap file");
+    expect_error("other", gzipped(other_class),
+                 "corrupt .samplemap: unknown class 'sampXemap::mrpt_adapter::CSampleBasedMap'");
     expect_error("text", "format samplemap-text 1\npoints 3\n1 2 0 0 0\n", "not a .samplemap file");
     expect_error("empty-ish", "hello\n", "not a .samplemap file");
 
