@@ -11,12 +11,15 @@
 #include <utility>
 
 #include "io/number_text.h"
+#include "io/output_files.h"
+#include "memory_figures.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/learning/stage_options.h"
 #include "samplemap/mrpt/log_reader.h"
 #include "samplemap/mrpt/scan_alignment.h"
+#include "samplemap/mrpt/scan_conversion.h"
 
 namespace rawlog_reducer {
 
@@ -125,14 +128,17 @@ void add_reals(CLI::App& command, const std::string& name, std::vector<double>& 
 
 void InputFlags::add_to(CLI::App& command) {
     command
-        .add_option("INPUT", path, "CARMEN .log/.clf, MRPT .rawlog or .simplemap (gzipped or not)")
+        .add_option("INPUT", path,
+                    "CARMEN .log/.clf, MRPT .rawlog or .simplemap (plain, gzip or bzip2)")
         ->required();
-    command.add_flag("--accept-odometry", accept_odometry,
-                     "accept an MRPT rawlog whose poses are raw odometry (not aligned)");
+    command.add_flag(
+        "--accept-odometry", accept_odometry,
+        "accept a log whose poses are raw odometry, not aligned (an MRPT rawlog, a raw "
+        "CARMEN log)");
     command
         .add_option("--align", align,
                     "align the scans first, their poses taken as odometry: icp (MRPT's "
-                    "CMetricMapBuilderICP; accepts odometry-only rawlogs), or none")
+                    "CMetricMapBuilderICP; accepts logs of raw odometry), or none")
         ->check(CLI::IsMember({"none", "icp"}))
         ->type_name("METHOD");
     command
@@ -145,7 +151,7 @@ void InputFlags::add_to(CLI::App& command) {
             "360; for files from MRPT's carmen2simplemap, 180)")
         ->type_name("DEG");
     add_real(command, "--max-input-mb", max_input_mb, 1, 1 << 20,
-             "the most MiB the input may hold, before and after gunzip");
+             "the most MiB the input may hold, before and after decompression");
 }
 
 std::string InputFlags::read() const {
@@ -233,14 +239,31 @@ void warn_if_other_data(const std::string& map_path, const std::string& learned_
                  samplemap::printable_text(input_name).c_str(), samples);
 }
 
+void check_grid_resolutions(const LoadedInput& input, double max_range,
+                            const std::vector<double>& resolutions) {
+    samplemap::mrpt_adapter::check_mrpt_scans(input.log);
+    const samplemap::BoundingBox reach =
+        reach_box(input.log, samplemap::bounding_box(input.samples.points), max_range);
+    for (const double resolution : resolutions)
+        if (const std::string problem = grid_resolution_problem(reach, resolution);
+            !problem.empty())
+            throw UsageError("--resolutions: " + problem);
+}
+
 bool same_file(const std::string& a, const std::string& b) {
     std::error_code ec;
     if (std::filesystem::equivalent(a, b, ec)) return true;
-    return std::filesystem::weakly_canonical(a, ec) == std::filesystem::weakly_canonical(b, ec);
+    // A path that cannot be resolved (too long, say) is not the same file as another: both
+    // failures would give one empty path.
+    const std::filesystem::path canonical_a = std::filesystem::weakly_canonical(a, ec);
+    if (ec) return false;
+    const std::filesystem::path canonical_b = std::filesystem::weakly_canonical(b, ec);
+    return !ec && canonical_a == canonical_b;
 }
 
 void check_outputs(const std::string& input, const std::vector<std::string>& outputs) {
     for (std::size_t i = 0; i < outputs.size(); ++i) {
+        samplemap::check_output_path(outputs[i]);
         if (same_file(outputs[i], input))
             throw UsageError("output " + outputs[i] + " would overwrite the input");
         for (std::size_t j = 0; j < i; ++j)

@@ -150,8 +150,8 @@ TEST(HostileMaps, ADamagedMapIsNamedAsOneByInfoAndEvaluate) {
 
 TEST(HostileMaps, ALogOfNoReturnsIsNamedAndAByteOrderMarkIsRead) {
     const std::string no_returns = write_file("no_returns.log",
-                                              "FLASER 3 50 50 50 0 0 0 0 0 0 h 0\n"
-                                              "FLASER 3 50 50 50 1 0 0 1 0 0 h 1\n")
+                                              "FLASER 3 50 50 50 0 0 0 0 0 0 0 h 0\n"
+                                              "FLASER 3 50 50 50 1 0 0 1 0 0 1 h 1\n")
                                        .string();
     expect_one_error_line(rawlog_reducer("info " + shell_quoted(no_returns)), "info",
                           "no_returns.log: no samples: every reading is the no-return value 50 m");
