@@ -3,6 +3,7 @@
 #include "samplemap/mrpt/CSampleBasedMap.h"
 
 #include <gtest/gtest.h>
+#include <mrpt/config/CConfigFile.h>
 #include <mrpt/io/CMemoryStream.h>
 #include <mrpt/maps/CMultiMetricMap.h>
 #include <mrpt/maps/CSimpleMap.h>
@@ -87,6 +88,30 @@ lattice_step=0
     EXPECT_EQ(m.mixture.lattice_step, 0.0);
     EXPECT_EQ(samplemap::describe(l),
               "ic size=5% seed=42 max_range=8 > kmeans > fuzzy epsilon=0.002");
+}
+
+TEST(CSampleBasedMapIni, AKeyGivenTwiceInASectionIsRefusedNotTheLastTaken) {
+    // MRPT's .ini reading keeps the last of a repeated key; the file's text shows both.
+    const std::string section = "[MetricMap_CSampleBasedMap_00_learningOpts]\n";
+    const std::string repeated = "[MetricMap]\nCSampleBasedMap_count=1\n" + section +
+                                 "sigma=0.1\nreducer=gbs\n\n[Other]\nsigma=3\n" + section +
+                                 "  SIGMA = 0.2\n";
+    const auto path = samplemap::test::write_file("repeated.ini", repeated);
+    const std::string message = error_of([&] {
+        mrpt::config::CConfigFile config(path.string());
+        mrpt::maps::TSetOfMetricMapInitializers initializers;
+        initializers.loadFromConfigFile(config, "MetricMap");
+    });
+    EXPECT_NE(message.find("section MetricMap_CSampleBasedMap_00_learningOpts, key sigma: given "
+                           "twice in the section"),
+              std::string::npos)
+        << message;
+    // One key in two sections, and comments, are no repetition.
+    const auto maps = maps_from_ini("[MetricMap]\nCSampleBasedMap_count=1\n" + section +
+                                    "; sigma=0.3\nsigma=0.1\n[Other]\nsigma=3\n");
+    const auto map = maps.mapByClass<CSampleBasedMap>();
+    ASSERT_TRUE(map);
+    EXPECT_EQ(map->learningOptions.sigma, 0.1);
 }
 
 TEST(CSampleBasedMapIni, DefaultsWithoutOptionSections) {
@@ -389,7 +414,10 @@ TEST_F(SampleMapFiles, TruncatedAndCorruptFilesAreOneLineErrorsAndLeaveTheMapAlo
     expect_error("cut-gz", gzipped(raw).substr(0, 200), "truncated");
 
     // A count the file cannot back: an error after reading what is there, no 16 GB allocation.
-    std::string huge = raw;
+    // (Cut after the real points, whose bytes are all in range: what follows them, read as
+    // points, would be refused for lying beyond the coordinate bound first.)
+    const std::size_t points_end = header + 8 + 16 * original.points().size();
+    std::string huge = raw.substr(0, points_end);
     const std::uint64_t billion = 1'000'000'000;
     std::memcpy(&huge[header], &billion, sizeof billion);
     expect_error("billion", gzipped(huge), "truncated");
@@ -403,7 +431,8 @@ TEST_F(SampleMapFiles, TruncatedAndCorruptFilesAreOneLineErrorsAndLeaveTheMapAlo
     expect_error("newer", gzipped(newer), "archive version 7 is newer");
     std::string other_class = raw;
     other_class[5] = 'X';
-    expect_error("other", gzipped(other_class), "not a .samplemap file");
+    expect_error("other", gzipped(other_class),
+                 "corrupt .samplemap: unknown class 'sampXemap::mrpt_adapter::CSampleBasedMap'");
     expect_error("text", "format samplemap-text 1\npoints 3\n1 2 0 0 0\n", "not a .samplemap file");
     expect_error("empty-ish", "hello\n", "not a .samplemap file");
 

@@ -31,7 +31,8 @@ class StreamDecoder {
 };
 
 /// Decodes every stream of `file` in turn, starting with the `prefix` already read from it,
-/// handing the output to `sink` piece by piece. Throws InputError naming the file and the
+/// handing the output to `sink` piece by piece; after the last stream only zero padding may
+/// follow (anything else is refused, naming its offset). Throws InputError naming the file and the
 /// codec when the data is corrupt or ends mid-stream, and when the output exceeds
 /// `max_bytes` (before allocating for it). Returns the bytes of output.
 std::size_t decode_stream(InputFile& file, const std::string& prefix, StreamDecoder& decoder,
