@@ -24,6 +24,10 @@ target_link_libraries(reducers_bench PRIVATE ${OCTOMAP_LIBRARIES})
 add_executable(annealing_bench annealing_bench.cpp)
 target_link_libraries(annealing_bench PRIVATE samplemap::samplemap samplemap_internal_headers)
 samplemap_warnings(annealing_bench)
+# Fuzzy k-means on one large building, plain and lazy, next to k-means (CPU seconds).
+add_executable(fuzzy_building_bench fuzzy_building_bench.cpp)
+target_link_libraries(fuzzy_building_bench PRIVATE samplemap::samplemap samplemap_internal_headers)
+samplemap_warnings(fuzzy_building_bench)
 # Every reducer and optimiser at 10⁶ and 10⁷ samples (intel tiled), time and peak memory per step.
 add_executable(scale_bench scale_bench.cpp)
 target_link_libraries(scale_bench PRIVATE samplemap::samplemap samplemap_internal_headers)

@@ -528,6 +528,64 @@ TEST(FuzzyKMeans, GlobalAndAlg42RulesAgreeWithThePlainOnes) {
     }
 }
 
+// SQUAREM under the global rule: its log-likelihood never drops (the safeguard), it stops on a
+// plain step whose largest move is below epsilon (a further plain step moves less than epsilon
+// too), run to a tight epsilon it ends at a fixed point of plain EM in fewer iterations, and its
+// result does not depend on the thread count.
+TEST(FuzzyKMeans, AcceleratedGlobalRuleKeepsTheStopAndEndsAtAFixedPoint) {
+    for (const char* log : {"seattle", "intel"}) {
+        SCOPED_TRACE(log);
+        SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log(log));
+        const Points& all = samplemap::test::carmen_samples(log);
+        const Points data = samplemap::test::every_nth(all, all.size() / 5000);
+        const Points initial = samplemap::test::every_nth(data, 10, 3);
+        FuzzyKMeansOptions options;
+        options.epsilon = 1e-3;
+        options.accelerate = true;
+        std::vector<double> shifts;
+        options.progress = [&](int, double, double shift) { shifts.push_back(shift); };
+        const FuzzyKMeansResult fast = fuzzy_kmeans(data, initial, options);
+        ASSERT_TRUE(fast.converged);
+        ASSERT_EQ(fast.log_likelihood.size(), fast.iterations + 1u);
+        ASSERT_EQ(shifts.size(), static_cast<std::size_t>(fast.iterations));
+        EXPECT_LT(shifts.back(), options.epsilon);
+        for (std::size_t t = 1; t < fast.log_likelihood.size(); ++t)
+            EXPECT_GE(fast.log_likelihood[t],
+                      fast.log_likelihood[t - 1] - 1e-12 * std::abs(fast.log_likelihood[t - 1]))
+                << "iteration " << t;
+        const double exact = samplemap::log_likelihood_exact(data, fast.means, options.sigma);
+        EXPECT_NEAR(fast.log_likelihood.back(), exact, 1e-9 * std::abs(exact));
+        // Where it stopped, a plain step moves no mean by epsilon either.
+        FuzzyKMeansOptions one = fixed_iterations(options.sigma, 1);
+        one.cutoff = fast.cutoff;
+        EXPECT_LT(max_distance(fuzzy_kmeans(data, fast.means, one).means, fast.means),
+                  options.epsilon);
+
+        FuzzyKMeansOptions tight;
+        tight.epsilon = 1e-8;
+        tight.iterations = 100000;
+        const FuzzyKMeansResult plain_end = fuzzy_kmeans(data, initial, tight);
+        tight.accelerate = true;
+        const FuzzyKMeansResult fast_end = fuzzy_kmeans(data, initial, tight);
+        ASSERT_TRUE(plain_end.converged);
+        ASSERT_TRUE(fast_end.converged);
+        EXPECT_LT(fast_end.iterations, plain_end.iterations);
+        // A fixed point of plain EM, though not always plain iteration's: an extrapolation can
+        // cross into another basin (on both logs here some mean ends decimetres apart).
+        FuzzyKMeansOptions one_more = fixed_iterations(options.sigma, 1);
+        one_more.cutoff = fast_end.cutoff;
+        EXPECT_LT(max_distance(fuzzy_kmeans(data, fast_end.means, one_more).means, fast_end.means),
+                  tight.epsilon);
+
+        tight.threads = 1;
+        const FuzzyKMeansResult one_thread = fuzzy_kmeans(data, initial, tight);
+        tight.threads = 3;
+        const FuzzyKMeansResult three_threads = fuzzy_kmeans(data, initial, tight);
+        EXPECT_EQ(one_thread.means, three_threads.means);
+        EXPECT_EQ(one_thread.log_likelihood, three_threads.log_likelihood);
+    }
+}
+
 /// Pieces of real logs, each a single part (every mean shares samples with the others,
 /// transitively): the samples within 2.5 m of a sample in the middle of the log.
 struct Piece {

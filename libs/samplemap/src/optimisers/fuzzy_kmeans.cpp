@@ -317,6 +317,59 @@ double maximisation(const std::vector<ChunkSums>& chunks, const PartState& parts
     return std::sqrt(max_shift2);
 }
 
+/// SQUAREM (Varadhan & Roland 2008, scheme S3) over EM's map F of the means, with a monotone
+/// safeguard: from θ0, two plain steps θ1 = F(θ0), θ2 = F(θ1); with r = θ1 − θ0, v = θ2 − θ1 − r
+/// and α = −|r|/|v| (at most −1), the point θ0 − 2αr + α²v, kept if its log-likelihood is at
+/// least θ1's, else θ2; the next cycle starts there. The stop is judged on the plain steps only:
+/// the first whose largest move is below epsilon ends the run, its update taken. Two
+/// iterations and two E-steps per cycle.
+template <class Expect, class Step>
+void squarem(const FuzzyKMeansOptions& options, PartState& parts, std::vector<ChunkSums>& chunks,
+             std::vector<double>& shift, Expect& expect, Step& step, FuzzyKMeansResult& result) {
+    std::vector<Eigen::Vector2d>& means = result.means;
+    const std::size_t k = means.size();
+    std::vector<Eigen::Vector2d> theta0, theta1, theta2;
+    while (result.iterations < options.iterations) {
+        theta0 = means;
+        double max_shift = maximisation(chunks, parts, 0.0, means, shift);
+        expect();
+        step(max_shift);
+        if (max_shift < options.epsilon) {
+            result.converged = true;
+            return;
+        }
+        if (result.iterations >= options.iterations) return;
+        theta1 = means;
+        const double ll1 = result.log_likelihood.back();
+        max_shift = maximisation(chunks, parts, 0.0, means, shift);
+        if (max_shift < options.epsilon || result.iterations + 1 >= options.iterations) {
+            expect();
+            step(max_shift);
+            result.converged = max_shift < options.epsilon;
+            return;
+        }
+        theta2 = means;
+        double rr = 0.0, vv = 0.0;
+        for (std::size_t j = 0; j < k; ++j) {
+            rr += (theta1[j] - theta0[j]).squaredNorm();
+            vv += (theta2[j] - 2 * theta1[j] + theta0[j]).squaredNorm();
+        }
+        const double alpha = vv > 0.0 ? std::min(-std::sqrt(rr / vv), -1.0) : -1.0;
+        for (std::size_t j = 0; j < k; ++j) {
+            const Eigen::Vector2d r = theta1[j] - theta0[j];
+            const Eigen::Vector2d v = theta2[j] - 2 * theta1[j] + theta0[j];
+            means[j] = theta0[j] - 2 * alpha * r + alpha * alpha * v;
+        }
+        expect();
+        if (!(result.log_likelihood.back() >= ll1)) {
+            result.log_likelihood.pop_back();
+            means = theta2;
+            expect();
+        }
+        step(max_shift);
+    }
+}
+
 }  // namespace
 
 FuzzyKMeansResult fuzzy_kmeans(const std::vector<Eigen::Vector2d>& data,
@@ -358,6 +411,15 @@ FuzzyKMeansResult fuzzy_kmeans(const std::vector<Eigen::Vector2d>& data,
         }
     };
     expect();
+    const auto step = [&](double max_shift) {
+        ++result.iterations;
+        if (options.progress)
+            options.progress(result.iterations, result.log_likelihood.back(), max_shift);
+    };
+    if (options.rule == FuzzyRule::Global && options.accelerate) {
+        squarem(options, parts, chunks, shift, expect, step, result);
+        return result;
+    }
     const double withheld = options.rule == FuzzyRule::Alg42 ? options.epsilon : 0.0;
     while (result.iterations < options.iterations) {
         const double max_shift = maximisation(chunks, parts, withheld, result.means, shift);

@@ -32,6 +32,12 @@ struct FuzzyKMeansOptions {
     /// creeps where the Gaussians overlap. 0 runs `iterations`.
     double epsilon = defaults::epsilon;
     FuzzyRule rule = FuzzyRule::Global;  ///< the key fuzzy_rule's default as well
+    /// Global rule only: SQUAREM (Varadhan & Roland 2008) between pairs of plain EM steps, with
+    /// a monotone safeguard. The plain steps still judge the stop, so the run ends on one whose
+    /// largest move is below epsilon, near a fixed point of plain EM, though not always plain
+    /// iteration's (an extrapolation can cross into another basin). Off by default: it ends
+    /// elsewhere than plain iteration, in fewer iterations (docs/results.md).
+    bool accelerate = false;
     /// Iterations at most: on large maps the budget that ends a run (see epsilon). The
     /// pipeline's key fuzzy_iterations (learning_options.h).
     int iterations = defaults::fuzzy_iterations;
@@ -68,9 +74,9 @@ struct FuzzyKMeansResult {
 /// the truncation does not resolve (nor, far enough away, does std::exp).
 ///
 /// Parts (rule PerPart): two means are linked when a sample credits both; the parts are the
-/// classes of the links, transitively, in the last E-step. A part's posteriors and updates depend on its
-/// own samples and means only, so EM on the whole is EM on each part, and each part stops by the
-/// rule of `epsilon` on its own means, as it would alone: a building's map does not wait for
+/// classes of the links, transitively, in the last E-step. A part's posteriors and updates depend
+/// on its own samples and means only, so EM on the whole is EM on each part, and each part stops by
+/// the rule of `epsilon` on its own means, as it would alone: a building's map does not wait for
 /// the slowest mean elsewhere in the log. Where all means form one part this is Alg. 4.2's
 /// global rule, bit for bit. A stopped part's means stay; its samples are not evaluated again
 /// (their log-likelihood terms are kept) while a bound on the moves of the running means shows
