@@ -13,6 +13,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "samplemap/evaluation/likelihood.h"
@@ -192,6 +193,14 @@ PerPartResult plain_rule_em(const Points& data, Points means, double sigma, doub
     }
     r.means = std::move(means);
     return r;
+}
+
+/// About 5,000 samples spread over a real log, and a model of every tenth of them.
+std::pair<Points, Points> five_thousand_samples(const char* log) {
+    const Points& all = samplemap::test::carmen_samples(log);
+    Points data = samplemap::test::every_nth(all, all.size() / 5000);
+    Points initial = samplemap::test::every_nth(data, 10, 3);
+    return {std::move(data), std::move(initial)};
 }
 
 /// The samples of `points` within `radius` of `centre`.
@@ -476,9 +485,7 @@ TEST(FuzzyKMeans, PerPartRuleAgreesWithThePlainOne) {
     for (const char* log : {"seattle", "intel"}) {
         SCOPED_TRACE(log);
         SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log(log));
-        const Points& all = samplemap::test::carmen_samples(log);
-        const Points data = samplemap::test::every_nth(all, all.size() / 5000);
-        const Points initial = samplemap::test::every_nth(data, 10, 3);
+        const auto [data, initial] = five_thousand_samples(log);
         FuzzyKMeansOptions options;
         options.rule = samplemap::FuzzyRule::PerPart;
         options.epsilon = 1e-3;
@@ -501,9 +508,7 @@ TEST(FuzzyKMeans, GlobalAndAlg42RulesAgreeWithThePlainOnes) {
     for (const char* log : {"seattle", "intel"}) {
         SCOPED_TRACE(log);
         SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log(log));
-        const Points& all = samplemap::test::carmen_samples(log);
-        const Points data = samplemap::test::every_nth(all, all.size() / 5000);
-        const Points initial = samplemap::test::every_nth(data, 10, 3);
+        const auto [data, initial] = five_thousand_samples(log);
         std::map<samplemap::FuzzyRule, Points> ends;
         for (const samplemap::FuzzyRule rule :
              {samplemap::FuzzyRule::Global, samplemap::FuzzyRule::Alg42}) {
@@ -536,9 +541,7 @@ TEST(FuzzyKMeans, AcceleratedGlobalRuleKeepsTheStopAndEndsAtAFixedPoint) {
     for (const char* log : {"seattle", "intel"}) {
         SCOPED_TRACE(log);
         SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log(log));
-        const Points& all = samplemap::test::carmen_samples(log);
-        const Points data = samplemap::test::every_nth(all, all.size() / 5000);
-        const Points initial = samplemap::test::every_nth(data, 10, 3);
+        const auto [data, initial] = five_thousand_samples(log);
         FuzzyKMeansOptions options;
         options.epsilon = 1e-3;
         options.accelerate = true;
