@@ -44,6 +44,10 @@ struct DegenerateLog {
     std::string path;
 };
 
+/// The commands take these logs' poses as given: a robot that never moves repeats its pose exactly,
+/// which is how a raw odometry log shows itself.
+constexpr const char* kPosesAsGiven = " --accept-odometry";
+
 std::vector<DegenerateLog> degenerate_logs() {
     std::vector<std::pair<double, double>> point(12, {0.0, 0.0}), line, narrow;
     for (int i = 0; i < 40; ++i)
@@ -59,7 +63,7 @@ TEST(DegenerateDataCli, MemoryMeasuresSamplesWithoutWidthOrHeight) {
     for (const DegenerateLog& log : degenerate_logs()) {
         SCOPED_TRACE(log.what);
         const auto run = rawlog_reducer("memory " + shell_quoted(log.path) +
-                                        " --resolutions 0.05,0.1 --json --quiet");
+                                        " --resolutions 0.05,0.1 --json --quiet" + kPosesAsGiven);
         ASSERT_EQ(run.exit_code, 0) << run.err;
         const nlohmann::json report = nlohmann::json::parse(run.out);
         for (const nlohmann::json& grid : report["grids"]) {
@@ -76,7 +80,8 @@ TEST(DegenerateDataCli, ExperimentOnSamplesWithoutWidthOrHeightEndsOrRefusesInOn
         const auto run = rawlog_reducer(
             "experiment " + shell_quoted(log.path) + " --out " +
             shell_quoted((scratch_dir() / "experiment").string()) +
-            " --resolutions 0.2,0.1 --sa-size 2 --seeds 1 --sa-iterations 20 --quiet");
+            " --resolutions 0.2,0.1 --sa-size 2 --seeds 1 --sa-iterations 20 --quiet" +
+            kPosesAsGiven);
         EXPECT_TRUE(run.exit_code == 0 || run.exit_code == 2) << run.exit_code << run.err;
         EXPECT_EQ(run.err.find("internal error"), std::string::npos) << run.err;
         if (run.exit_code == 2) expect_one_line(run.err);

@@ -299,7 +299,9 @@ Outcome load_file(const OptionSet& set) {
     samplemap::test::Version2Contents contents;
     // Today's writers record every key; a file without fuzzy_rule predates the key and keeps
     // the rule it ran (MapFile tests), which is not the .ini's default.
-    contents.options = {{"fuzzy_rule", "global"}};
+    const bool names_the_rule = std::any_of(
+        set.begin(), set.end(), [](const auto& option) { return option.first == "fuzzy_rule"; });
+    if (!names_the_rule) contents.options = {{"fuzzy_rule", "global"}};
     contents.options.insert(contents.options.end(), set.begin(), set.end());
     const std::string path =
         write_file("options.samplemap",
