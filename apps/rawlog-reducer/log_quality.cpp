@@ -15,6 +15,15 @@ const char* pose_source(const LoadedInput& input) {
     return input.log.poses_are_odometry ? "raw odometry (accepted)" : "as given (aligned)";
 }
 
+/// The warning is for poses no mapper corrected: odometry taken as given, or ICP's chain
+/// without loop closing. A log that states aligned poses is only described: on the first few
+/// hundred scans of a corrected log, before the robot has come back often, the share can fall
+/// below the threshold too (docs/results.md, "Raw logs").
+bool warrants_warning(const LoadedInput& input, const LogQuality& quality) {
+    const bool uncorrected = input.log.poses_are_odometry || input.icp_rejected.has_value();
+    return uncorrected && quality.consistency.looks_unaligned();
+}
+
 }  // namespace
 
 LogQuality log_quality(const LoadedInput& input, const samplemap::LearningOptions& options) {
@@ -41,7 +50,7 @@ void add_log_quality_json(Json& json, const LoadedInput& input, const LogQuality
                            {"revisited", c.revisited},
                            {"agreeing", c.agreeing},
                            {"share", c.share()},
-                           {"looks_unaligned", c.looks_unaligned()}};
+                           {"looks_unaligned", warrants_warning(input, quality)}};
     if (seconds) json["consistency"]["seconds"] = quality.consistency_seconds;
 }
 
@@ -62,7 +71,7 @@ void print_log_quality(const LoadedInput& input, const LogQuality& quality) {
 }
 
 void warn_if_unaligned(const LoadedInput& input, const LogQuality& quality) {
-    if (!quality.consistency.looks_unaligned()) return;
+    if (!warrants_warning(input, quality)) return;
     const char* advice = input.icp_rejected ? "ICP alignment has no loop closing and has drifted"
                                             : "looks like raw odometry: try --align icp";
     std::fprintf(stderr,

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cli_runner.h"
+#include "evaluation/scan_consistency.h"
 #include "io/gzip.h"
 #include "raw_logs.h"
 #include "samplemap/io/file_reader.h"
@@ -78,6 +79,18 @@ TEST(RawLogsCli, CorrectedLogsStayAlignedWithoutAWarning) {
             << run.out;
         EXPECT_NE(run.out.find("odometry         0 of "), std::string::npos) << run.out;
     }
+    // ACES's first 300 corrected scans: few places revisited yet, so the share is low; the log
+    // states aligned poses, so it is described, not called raw odometry.
+    const std::string aces = samplemap::test::carmen_log("aces");
+    SAMPLEMAP_REQUIRE_FILE(aces);
+    const CliResult cut = rawlog_reducer("info /dev/stdin --json --quiet",
+                                         "zcat " + samplemap::test::shell_quoted(aces) +
+                                             " | grep -E '^(FLASER|PARAM)' | head -300 |");
+    ASSERT_EQ(cut.exit_code, 0) << cut.err;
+    const auto json = parse_json(cut.out);
+    EXPECT_LT(json["consistency"]["share"].get<double>(), samplemap::kUnalignedShare) << cut.out;
+    EXPECT_EQ(json["consistency"]["looks_unaligned"], false) << cut.out;
+    EXPECT_TRUE(cut.err.empty()) << cut.err;
 }
 
 TEST(RawLogsCli, Bzip2BombsAndTruncatedFilesAreOneLineErrors) {
