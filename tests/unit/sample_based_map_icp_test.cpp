@@ -1,9 +1,15 @@
-// MRPT's ICP against a CSampleBasedMap: determineMatching2D() against a brute-force reference,
-// and CICP::Align() from offset poses on real scans, next to the same alignment against a
-// CSimplePointsMap of every sample.
+// MRPT's ICP against a CSampleBasedMap: determineMatching2D(), determineMatching3D() and
+// squareDistanceToClosestCorrespondence() against a brute-force reference, CMultiMetricMap's
+// matching ratio, and CICP's classic, Levenberg-Marquardt and 3-D alignments from offset poses
+// on real scans, next to the same alignments against a CSimplePointsMap of every sample.
 #include <gtest/gtest.h>
+#include <mrpt/maps/CMultiMetricMap.h>
+#include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/maps/CSimplePointsMap.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/poses/CPose2D.h>
+#include <mrpt/poses/CPose3D.h>
+#include <mrpt/poses/CPose3DPDF.h>
 #include <mrpt/poses/CPosePDF.h>
 #include <mrpt/slam/CICP.h>
 
@@ -58,11 +64,13 @@ Split split(const samplemap::ScanLog& log, std::size_t step) {
 /// The reference matching, read off every map point: each other point whose nearest map point
 /// lies within CPointsMap's reach pairs with the closest of the virtual points that divide the
 /// segment to its second nearest map point into parts of at most 1 cm (of equidistant map
-/// points, the lower index first).
+/// points, the lower index first). `height` lifts the other points above the map's plane, as a
+/// 3-D pose does: distances and the reach are then measured in space.
 mrpt::tfest::TMatchingPairList brute_force_matching(const std::vector<Eigen::Vector2d>& map,
                                                     const mrpt::maps::CSimplePointsMap& other,
                                                     const mrpt::poses::CPose2D& pose,
-                                                    const mrpt::maps::TMatchingParams& params) {
+                                                    const mrpt::maps::TMatchingParams& params,
+                                                    double height = 0.0) {
     mrpt::tfest::TMatchingPairList pairs;
     const double c = std::cos(pose.phi()), s = std::sin(pose.phi());
     const auto& xs = other.getPointsBufferRef_x();
@@ -77,9 +85,11 @@ mrpt::tfest::TMatchingPairList brute_force_matching(const std::vector<Eigen::Vec
         });
         const double reach = params.maxAngularDistForCorrespondence *
                                  std::hypot(q.x() - params.angularDistPivotPoint.x,
-                                            q.y() - params.angularDistPivotPoint.y) +
+                                            q.y() - params.angularDistPivotPoint.y,
+                                            height - params.angularDistPivotPoint.z) +
                              params.maxDistForCorrespondence;
-        if (order.empty() || !((map[order[0]] - q).squaredNorm() < reach * reach)) continue;
+        if (order.empty() || !((map[order[0]] - q).squaredNorm() + height * height < reach * reach))
+            continue;
         const Eigen::Vector2d a = map[order[0]];
         const Eigen::Vector2d b = order.size() > 1 ? map[order[1]] : a;
         // Every virtual point: the segment divided into equal parts of at most 1 cm.
@@ -89,7 +99,7 @@ mrpt::tfest::TMatchingPairList brute_force_matching(const std::vector<Eigen::Vec
             const Eigen::Vector2d x = a + (k / parts) * (b - a);
             if ((x - q).squaredNorm() < (best - q).squaredNorm()) best = x;
         }
-        const double best_d2 = (best - q).squaredNorm();
+        const double best_d2 = (best - q).squaredNorm() + height * height;
         auto& pair = pairs.emplace_back();
         pair.globalIdx = static_cast<std::uint32_t>(order[0]);
         pair.global = {static_cast<float>(best.x()), static_cast<float>(best.y()), 0.0f};
@@ -167,12 +177,14 @@ TEST(CSampleBasedMapIcp, MatchingEqualsTheBruteForceReferenceOnRealScans) {
 }
 
 TEST(CSampleBasedMapIcp, RefusesWhatItCannotMatch) {
-    CSampleBasedMap map, other;
+    CSampleBasedMap map;
     map.setPoints({{0, 0}, {1, 0}}, {"two", 2});
     mrpt::tfest::TMatchingPairList pairs;
     mrpt::maps::TMatchingExtraResults extra;
     mrpt::maps::TMatchingParams params;
-    EXPECT_THROW(map.determineMatching2D(&other, {}, pairs, params, extra), std::invalid_argument);
+    const mrpt::maps::COccupancyGridMap2D grid;  // no points map
+    EXPECT_THROW(map.determineMatching2D(&grid, {}, pairs, params, extra), std::invalid_argument);
+    EXPECT_THROW(map.determineMatching3D(&grid, {}, pairs, params, extra), std::invalid_argument);
     mrpt::maps::CSimplePointsMap points;
     points.insertPoint(0.1f, 0.0f, 0.0f);
     params.decimation_other_map_points = 0;
@@ -186,12 +198,201 @@ TEST(CSampleBasedMapIcp, RefusesWhatItCannotMatch) {
     EXPECT_TRUE(pairs.empty());
 }
 
+TEST(CSampleBasedMapIcp, Matching3DEqualsTheBruteForceReferenceOnRealScans) {
+    SAMPLEMAP_REQUIRE_FILE(kMalaga);
+    const Split data = split(samplemap::mrpt_adapter::read_log(kMalaga), 5);
+    CSampleBasedMap map;
+    map.setLearnedMap(samplemap::learn(data.training, ten_percent_learning()),
+                      ten_percent_learning(), "malaga");
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<double> offset(-0.3, 0.3), turn(-0.17, 0.17), lift(-0.2, 0.2);
+    std::size_t compared = 0;
+    for (const samplemap::Scan& scan : data.test_scans) {
+        const mrpt::maps::CSimplePointsMap points = robot_frame_points(scan);
+        const mrpt::poses::CPose2D pose(scan.robot_pose.x + offset(rng),
+                                        scan.robot_pose.y + offset(rng),
+                                        scan.robot_pose.theta + turn(rng));
+        const double height = lift(rng);
+        mrpt::maps::TMatchingParams params;
+        params.maxDistForCorrespondence = 0.3;
+        params.maxAngularDistForCorrespondence = 0.02;
+        params.angularDistPivotPoint = {pose.x(), pose.y(), 0};
+        mrpt::tfest::TMatchingPairList pairs;
+        mrpt::maps::TMatchingExtraResults extra;
+        map.determineMatching3D(&points,
+                                mrpt::poses::CPose3D(pose.x(), pose.y(), height, pose.phi(), 0, 0),
+                                pairs, params, extra);
+        const auto reference = brute_force_matching(map.points(), points, pose, params, height);
+        ASSERT_EQ(pairs.size(), reference.size());
+        for (std::size_t k = 0; k < pairs.size(); ++k) {
+            EXPECT_EQ(pairs[k].localIdx, reference[k].localIdx);
+            EXPECT_EQ(pairs[k].globalIdx, reference[k].globalIdx);
+            EXPECT_NEAR(pairs[k].errorSquareAfterTransformation,
+                        reference[k].errorSquareAfterTransformation, 1e-6);
+            EXPECT_NEAR(pairs[k].global.x, reference[k].global.x, 1e-4);
+            EXPECT_NEAR(pairs[k].global.y, reference[k].global.y, 1e-4);
+            EXPECT_EQ(pairs[k].global.z, 0.0f);
+        }
+        EXPECT_FLOAT_EQ(extra.correspondencesRatio,
+                        static_cast<float>(pairs.size()) / static_cast<float>(points.size()));
+        compared += pairs.size();
+    }
+    EXPECT_GT(compared, 1000u);
+}
+
+TEST(CSampleBasedMapIcp, ClosestCorrespondenceDistanceEqualsTheBruteForceReference) {
+    SAMPLEMAP_REQUIRE_FILE(kMalaga);
+    const Split data = split(samplemap::mrpt_adapter::read_log(kMalaga), 5);
+    CSampleBasedMap map;
+    map.setLearnedMap(samplemap::learn(data.training, ten_percent_learning()),
+                      ten_percent_learning(), "malaga");
+    // Every end-point of every 4th held-out scan, at its own pose moved by up to 0.5 m: every
+    // point pairs, at any distance.
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> offset(-0.5, 0.5);
+    mrpt::maps::TMatchingParams everything;
+    everything.maxDistForCorrespondence = 1e6;
+    std::size_t compared = 0;
+    for (std::size_t s = 0; s < data.test_scans.size(); s += 4) {
+        const samplemap::Scan& scan = data.test_scans[s];
+        const mrpt::maps::CSimplePointsMap in_robot = robot_frame_points(scan);
+        const mrpt::poses::CPose2D pose(scan.robot_pose.x + offset(rng),
+                                        scan.robot_pose.y + offset(rng), scan.robot_pose.theta);
+        mrpt::maps::CSimplePointsMap in_world;
+        for (std::size_t i = 0; i < in_robot.size(); ++i) {
+            float x = 0, y = 0;
+            in_robot.getPoint(i, x, y);
+            double gx = 0, gy = 0;
+            pose.composePoint(x, y, gx, gy);
+            in_world.insertPointFast(static_cast<float>(gx), static_cast<float>(gy), 0.0f);
+        }
+        const auto reference = brute_force_matching(map.points(), in_world, {}, everything);
+        ASSERT_EQ(reference.size(), in_world.size());
+        for (const auto& pair : reference) {
+            const float x = in_world.getPointsBufferRef_x()[pair.localIdx];
+            const float y = in_world.getPointsBufferRef_y()[pair.localIdx];
+            EXPECT_NEAR(map.squareDistanceToClosestCorrespondence(x, y),
+                        pair.errorSquareAfterTransformation,
+                        1e-6 * std::max(1.0f, pair.errorSquareAfterTransformation));
+        }
+        compared += reference.size();
+    }
+    EXPECT_GT(compared, 1000u);
+    EXPECT_EQ(CSampleBasedMap().squareDistanceToClosestCorrespondence(0, 0),
+              std::numeric_limits<float>::max());
+}
+
+TEST(CSampleBasedMapIcp, MultiMetricMatchingRatioIsTheSimplePointsMapsOne) {
+    SAMPLEMAP_REQUIRE_FILE(kMalaga);
+    const Split data = split(samplemap::mrpt_adapter::read_log(kMalaga), 5);
+    auto map = std::make_shared<CSampleBasedMap>();
+    map->setLearnedMap(samplemap::learn(data.training, ten_percent_learning()),
+                       ten_percent_learning(), "malaga");
+    auto points = std::make_shared<mrpt::maps::CSimplePointsMap>();
+    for (const Eigen::Vector2d& p : map->points())
+        points->insertPointFast(static_cast<float>(p.x()), static_cast<float>(p.y()), 0.0f);
+    points->mark_as_modified();
+    mrpt::maps::CMultiMetricMap with_sample_map, with_points_map;
+    with_sample_map.maps.push_back(map);
+    with_points_map.maps.push_back(points);
+
+    // Both count the scan points whose nearest map point lies within maxDistForCorr; the
+    // distances differ only by the map's float copy, so a point or two may fall either side.
+    mrpt::maps::TMatchingRatioParams params;
+    params.maxDistForCorr = 0.1f;
+    double sum_at_truth = 0, sum_off = 0;
+    for (const samplemap::Scan& scan : data.test_scans) {
+        const mrpt::maps::CSimplePointsMap scan_points = robot_frame_points(scan);
+        const mrpt::poses::CPose3D truth(scan.robot_pose.x, scan.robot_pose.y, 0,
+                                         scan.robot_pose.theta, 0, 0);
+        const mrpt::poses::CPose3D off(scan.robot_pose.x + 0.5, scan.robot_pose.y, 0,
+                                       scan.robot_pose.theta, 0, 0);
+        for (const auto& [pose, sum] : {std::pair{truth, &sum_at_truth}, {off, &sum_off}}) {
+            const float ratio = with_sample_map.compute3DMatchingRatio(&scan_points, pose, params);
+            ASSERT_TRUE(std::isfinite(ratio));
+            EXPECT_NEAR(ratio, with_points_map.compute3DMatchingRatio(&scan_points, pose, params),
+                        2.0 / static_cast<double>(scan_points.size()));
+            *sum += ratio;
+        }
+    }
+    // Sensible: most held-out points lie near the map at their true pose, fewer half a metre off.
+    const double n = static_cast<double>(data.test_scans.size());
+    EXPECT_GT(sum_at_truth / n, 0.5);
+    EXPECT_LT(sum_off / n, sum_at_truth / n);
+}
+
+TEST(CSampleBasedMapIcp, IsAPointsMapOfItsPoints) {
+    CSampleBasedMap map;
+    EXPECT_TRUE(map.GetRuntimeClass()->derivedFrom(CLASS_ID(mrpt::maps::CPointsMap)));
+    map.setPoints({{0.25, 1.5}, {-2.0, 3.125}}, {"two", 2});
+    const mrpt::maps::CPointsMap& view = map;
+    ASSERT_EQ(view.size(), 2u);
+    EXPECT_EQ(view.getPointsBufferRef_x()[1], -2.0f);
+    EXPECT_EQ(view.getPointsBufferRef_y()[1], 3.125f);
+    EXPECT_EQ(view.getPointsBufferRef_z()[1], 0.0f);
+    // CPointsMap's writers reach the map's points, and a clone holds them.
+    map.insertPoint(4.0f, 5.0f, 1.0f);
+    ASSERT_EQ(map.points().size(), 3u);
+    EXPECT_EQ(map.points()[2], Eigen::Vector2d(4.0, 5.0));
+    const auto clone =
+        std::dynamic_pointer_cast<CSampleBasedMap>(mrpt::rtti::CObject::Ptr(map.clone()));
+    ASSERT_TRUE(clone);
+    EXPECT_EQ(clone->points(), map.points());
+    EXPECT_EQ(static_cast<const mrpt::maps::CPointsMap&>(*clone).size(), 3u);
+    EXPECT_GE(map.pointsBytes(), 3 * (2 * sizeof(double) + 3 * sizeof(float)));
+    // Learned points fill the arrays too.
+    CSampleBasedMap learned;
+    mrpt::obs::CObservation2DRangeScan scan;
+    scan.aperture = static_cast<float>(M_PI);
+    scan.resizeScan(3);
+    for (std::size_t i = 0; i < 3; ++i)
+        scan.setScanRange(i, 2.0f), scan.setScanRangeValidity(i, true);
+    learned.learningOptions.reducer = samplemap::ReduceMethod::GridSampling;
+    learned.learningOptions.resolution = 0.05;
+    learned.insertObservation(scan, mrpt::poses::CPose3D());
+    EXPECT_EQ(learned.points().size(), 3u);
+    EXPECT_EQ(static_cast<const mrpt::maps::CPointsMap&>(learned).size(), 3u);
+}
+
+/// The ways CICP aligns a scan to a map.
+enum class Alignment {
+    Classic,             ///< Align(), CICP's default options (what a user gets)
+    LevenbergMarquardt,  ///< Align() with ICP_algorithm = icpLevenbergMarquardt
+    Classic3D            ///< Align3D() (its one algorithm, icpClassic) from the 3-D pose
+};
+
+const char* alignment_name(Alignment alignment) {
+    switch (alignment) {
+        case Alignment::Classic:
+            return "ICP";
+        case Alignment::LevenbergMarquardt:
+            return "Levenberg-Marquardt ICP";
+        case Alignment::Classic3D:
+            return "3-D ICP";
+    }
+    return "";
+}
+
+/// Where `alignment` takes the scan's points from `start`.
+mrpt::poses::CPose2D align(mrpt::slam::CICP& icp, Alignment alignment,
+                           const mrpt::maps::CMetricMap& map,
+                           const mrpt::maps::CSimplePointsMap& points,
+                           const mrpt::poses::CPose2D& start) {
+    if (alignment != Alignment::Classic3D) return icp.Align(&map, &points, start)->getMeanVal();
+    const mrpt::poses::CPose3D found =
+        icp.Align3D(&map, &points, mrpt::poses::CPose3D(start))->getMeanVal();
+    return {found.x(), found.y(), found.yaw()};
+}
+
 /// Aligns every test scan from `offsets` wrong poses around its true one (drawn from `seed`),
-/// with CICP's default options (what a user gets); counts the alignments that end within
+/// with CICP's default options but for the algorithm; counts the alignments that end within
 /// 0.1 m and 2 degrees of the true pose.
 int converged_alignments(const mrpt::maps::CMetricMap& map,
-                         const std::vector<samplemap::Scan>& scans, int offsets, unsigned seed) {
+                         const std::vector<samplemap::Scan>& scans, int offsets, unsigned seed,
+                         Alignment alignment = Alignment::Classic) {
     mrpt::slam::CICP icp;
+    if (alignment == Alignment::LevenbergMarquardt)
+        icp.options.ICP_algorithm = mrpt::slam::icpLevenbergMarquardt;
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> offset(-0.3, 0.3),
         turn(-10 * M_PI / 180, 10 * M_PI / 180);
@@ -203,7 +404,7 @@ int converged_alignments(const mrpt::maps::CMetricMap& map,
         for (int k = 0; k < offsets; ++k) {
             const mrpt::poses::CPose2D start(truth.x() + offset(rng), truth.y() + offset(rng),
                                              truth.phi() + turn(rng));
-            const mrpt::poses::CPose2D found = icp.Align(&map, &points, start)->getMeanVal();
+            const mrpt::poses::CPose2D found = align(icp, alignment, map, points, start);
             const double error_xy = std::hypot(found.x() - truth.x(), found.y() - truth.y());
             const double error_phi = std::abs(mrpt::math::wrapToPi(found.phi() - truth.phi()));
             if (error_xy < 0.1 && error_phi < 2 * M_PI / 180) ++converged;
@@ -216,7 +417,8 @@ int converged_alignments(const mrpt::maps::CMetricMap& map,
 /// CSimplePointsMap of all the training samples, for each seed of the starts; expects the
 /// sample-based map to converge at least as often for every seed, and for half the starts.
 void expect_aligns_as_often_as_all_samples(const std::string& name, const Split& data, int offsets,
-                                           const std::vector<unsigned>& seeds) {
+                                           const std::vector<unsigned>& seeds,
+                                           Alignment alignment = Alignment::Classic) {
     const samplemap::LearnedMap learned = samplemap::learn(data.training, ten_percent_learning());
     CSampleBasedMap sample_map;
     sample_map.setLearnedMap(learned, ten_percent_learning(), name);
@@ -227,14 +429,16 @@ void expect_aligns_as_often_as_all_samples(const std::string& name, const Split&
 
     const int tries = offsets * static_cast<int>(data.test_scans.size());
     for (const unsigned seed : seeds) {
-        const int on_samples = converged_alignments(sample_map, data.test_scans, offsets, seed);
-        const int on_all = converged_alignments(all_samples, data.test_scans, offsets, seed);
+        const int on_samples =
+            converged_alignments(sample_map, data.test_scans, offsets, seed, alignment);
+        const int on_all =
+            converged_alignments(all_samples, data.test_scans, offsets, seed, alignment);
         std::printf(
-            "ICP from +-0.3 m / +-10 deg on %zu held-out %s scans, %d offsets each (seed %u): "
+            "%s from +-0.3 m / +-10 deg on %zu held-out %s scans, %d offsets each (seed %u): "
             "converged %d of %d against the sample-based map (%zu points), %d of %d "
             "against all %zu samples\n",
-            data.test_scans.size(), name.c_str(), offsets, seed, on_samples, tries,
-            sample_map.size(), on_all, tries, all_samples.size());
+            alignment_name(alignment), data.test_scans.size(), name.c_str(), offsets, seed,
+            on_samples, tries, sample_map.size(), on_all, tries, all_samples.size());
         EXPECT_GE(on_samples, on_all) << name << ", seed " << seed;
         EXPECT_GE(on_samples, tries / 2) << name << ", seed " << seed;  // it does converge
     }
@@ -244,6 +448,20 @@ TEST(CSampleBasedMapIcp, AlignsScansFromOffsetsAsOftenAsAPointsMapOfAllSamples) 
     SAMPLEMAP_REQUIRE_FILE(kMalaga);
     expect_aligns_as_often_as_all_samples(
         "Malaga", split(samplemap::mrpt_adapter::read_log(kMalaga), 5), 25, {11, 12, 13});
+}
+
+TEST(CSampleBasedMapIcp, LevenbergMarquardtAlignsFromOffsetsAsOftenAsAPointsMapOfAllSamples) {
+    SAMPLEMAP_REQUIRE_FILE(kMalaga);
+    expect_aligns_as_often_as_all_samples("Malaga",
+                                          split(samplemap::mrpt_adapter::read_log(kMalaga), 5), 25,
+                                          {11, 12, 13}, Alignment::LevenbergMarquardt);
+}
+
+TEST(CSampleBasedMapIcp, Align3DAlignsFromOffsetsAsOftenAsAPointsMapOfAllSamples) {
+    SAMPLEMAP_REQUIRE_FILE(kMalaga);
+    expect_aligns_as_often_as_all_samples("Malaga",
+                                          split(samplemap::mrpt_adapter::read_log(kMalaga), 5), 25,
+                                          {11, 12, 13}, Alignment::Classic3D);
 }
 
 // Intel's 910 scans, every 10th held out, 10 starts each: a denser map than Malaga's, where

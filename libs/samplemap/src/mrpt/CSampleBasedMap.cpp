@@ -2,13 +2,16 @@
 
 #include <mrpt/maps/CPointsMap.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/obs/CObservation3DRangeScan.h>
 #include <mrpt/opengl/CPointCloud.h>
 #include <mrpt/opengl/CSetOfObjects.h>
 #include <mrpt/poses/CPose2D.h>
+#include <mrpt/poses/CPose3D.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -39,6 +42,142 @@ void CSampleBasedMap::forgetDerivedLocked() const {
 
 // --- data ------------------------------------------------------------------------------------
 
+CSampleBasedMap::CSampleBasedMap(const CSampleBasedMap& other) : CPointsMap() {
+    copyFrom(other);
+}
+
+CSampleBasedMap& CSampleBasedMap::operator=(const CSampleBasedMap& other) {
+    if (this != &other) copyFrom(other);
+    return *this;
+}
+
+void CSampleBasedMap::copyFrom(const CSampleBasedMap& other) {
+    // Under the other map's lock: a lazy learning there may be writing its points.
+    std::lock_guard<std::mutex> lock(other.m_derived->mutex);
+    genericMapParams = other.genericMapParams;
+    learningOptions = other.learningOptions;
+    likelihoodOptions = other.likelihoodOptions;
+    loadedMapInsertion = other.loadedMapInsertion;
+    m_points = other.m_points;
+    m_input = other.m_input;
+    m_report = other.m_report;
+    m_learningError = other.m_learningError;
+    m_learnedScans = other.m_learnedScans;
+    m_scans = other.m_scans;
+    m_loaded = other.m_loaded;
+    m_insertionNoticeGiven = other.m_insertionNoticeGiven;
+    m_emptyNoticeGiven = other.m_emptyNoticeGiven;
+    forgetDerived();
+    storePointsArrays();
+}
+
+void CSampleBasedMap::storePointsArrays() const {
+    // CPointsMap's arrays are not mutable, but learning on first use fills a const map: they
+    // are this map's derived data, as the models in m_derived are.
+    auto& self = const_cast<CSampleBasedMap&>(*this);
+    self.m_x.resize(m_points.size());
+    self.m_y.resize(m_points.size());
+    self.m_z.assign(m_points.size(), 0.0f);
+    for (std::size_t i = 0; i < m_points.size(); ++i) {
+        self.m_x[i] = static_cast<float>(m_points[i].x());
+        self.m_y[i] = static_cast<float>(m_points[i].y());
+    }
+    mark_as_modified();  // MRPT's k-d tree and bounding box follow
+}
+
+void CSampleBasedMap::impl_copyFrom(const mrpt::maps::CPointsMap& other) {
+    if (const auto* map = dynamic_cast<const CSampleBasedMap*>(&other)) {
+        if (map != this) copyFrom(*map);
+        return;
+    }
+    std::vector<Eigen::Vector2d> xy(other.size());
+    for (std::size_t i = 0; i < xy.size(); ++i) {
+        float x = 0, y = 0;
+        other.getPoint(i, x, y);
+        xy[i] = {x, y};
+    }
+    setPoints(std::move(xy), {"a points map", other.size()});
+}
+
+void CSampleBasedMap::addFrom_classSpecific(const mrpt::maps::CPointsMap&, std::size_t, bool) {}
+
+void CSampleBasedMap::reserve(std::size_t newLength) {
+    m_points.reserve(newLength);
+    m_x.reserve(newLength);
+    m_y.reserve(newLength);
+    m_z.reserve(newLength);
+}
+
+void CSampleBasedMap::resize(std::size_t newLength) {
+    m_points.resize(newLength, Eigen::Vector2d::Zero());
+    forgetDerived();
+    storePointsArrays();
+}
+
+void CSampleBasedMap::setSize(std::size_t newLength) {
+    m_points.assign(newLength, Eigen::Vector2d::Zero());
+    forgetDerived();
+    storePointsArrays();
+}
+
+void CSampleBasedMap::insertPointFast(float x, float y, float) {
+    m_points.emplace_back(x, y);
+    m_x.push_back(x);
+    m_y.push_back(y);
+    m_z.push_back(0.0f);
+    forgetDerived();
+}
+
+void CSampleBasedMap::getPointAllFieldsFast(std::size_t index,
+                                            std::vector<float>& point_data) const {
+    point_data = {m_x[index], m_y[index], m_z[index]};
+}
+
+void CSampleBasedMap::setPointAllFieldsFast(std::size_t index,
+                                            const std::vector<float>& point_data) {
+    m_points[index] = {point_data.at(0), point_data.at(1)};
+    setPointFast(index, point_data[0], point_data[1], 0.0f);
+    forgetDerived();
+}
+
+void CSampleBasedMap::PLY_import_set_vertex_count(std::size_t N) {
+    setSize(N);
+}
+
+void CSampleBasedMap::PLY_import_set_vertex(std::size_t idx, const mrpt::math::TPoint3Df& pt,
+                                            const mrpt::img::TColorf*) {
+    setPointAllFieldsFast(idx, {pt.x, pt.y, pt.z});
+    mark_as_modified();
+}
+
+namespace {
+
+/// The end-points a CSimplePointsMap with `options` makes of a scan, added to `map`.
+template <class RangeScan>
+void add_scan_points(mrpt::maps::CPointsMap& map,
+                     const mrpt::maps::CPointsMap::TInsertionOptions& options,
+                     const RangeScan& scan, const std::optional<const mrpt::poses::CPose3D>& pose) {
+    mrpt::maps::CSimplePointsMap points;
+    points.insertionOptions = options;
+    points.loadFromRangeScan(scan, pose);
+    if (!options.addToExistingPointsMap) map.resize(0);  // as a points map's insertion does
+    map.insertAnotherMap(&points, mrpt::poses::CPose3D::Identity());
+}
+
+}  // namespace
+
+void CSampleBasedMap::loadFromRangeScan(
+    const mrpt::obs::CObservation2DRangeScan& rangeScan,
+    const std::optional<const mrpt::poses::CPose3D>& robotPose) {
+    add_scan_points(*this, insertionOptions, rangeScan, robotPose);
+}
+
+void CSampleBasedMap::loadFromRangeScan(
+    const mrpt::obs::CObservation3DRangeScan& rangeScan,
+    const std::optional<const mrpt::poses::CPose3D>& robotPose) {
+    add_scan_points(*this, insertionOptions, rangeScan, robotPose);
+}
+
 void CSampleBasedMap::resetToLoadedLocked() const {
     if (m_loaded) {
         m_points = m_loaded->points;
@@ -50,6 +189,7 @@ void CSampleBasedMap::resetToLoadedLocked() const {
         m_report = {};
     }
     forgetDerivedLocked();
+    storePointsArrays();
 }
 
 void CSampleBasedMap::internal_clear() {
@@ -122,6 +262,7 @@ void CSampleBasedMap::learnLocked() const {
     }
     m_learnedScans = m_scans.scans.size();
     forgetDerivedLocked();
+    storePointsArrays();
 }
 
 void CSampleBasedMap::learnIfPending() const {
@@ -165,6 +306,7 @@ void CSampleBasedMap::setPoints(std::vector<Eigen::Vector2d> points, TInputFinge
     m_learnedScans = 0;
     m_loaded.reset();
     forgetDerived();
+    storePointsArrays();
 }
 
 void CSampleBasedMap::setLearnedMap(const LearnedMap& learned, const LearningOptions& options,
@@ -487,25 +629,47 @@ void CSampleBasedMap::determineMatching2D(const mrpt::maps::CMetricMap* otherMap
                                           mrpt::tfest::TMatchingPairList& correspondences,
                                           const mrpt::maps::TMatchingParams& params,
                                           mrpt::maps::TMatchingExtraResults& extraResults) const {
+    determineMatching(otherMap, mrpt::poses::CPose3D(otherMapPose), false,
+                      "CSampleBasedMap::determineMatching2D", correspondences, params,
+                      extraResults);
+}
+
+void CSampleBasedMap::determineMatching3D(const mrpt::maps::CMetricMap* otherMap,
+                                          const mrpt::poses::CPose3D& otherMapPose,
+                                          mrpt::tfest::TMatchingPairList& correspondences,
+                                          const mrpt::maps::TMatchingParams& params,
+                                          mrpt::maps::TMatchingExtraResults& extraResults) const {
+    determineMatching(otherMap, otherMapPose, true, "CSampleBasedMap::determineMatching3D",
+                      correspondences, params, extraResults);
+}
+
+void CSampleBasedMap::determineMatching(const mrpt::maps::CMetricMap* otherMap,
+                                        const mrpt::poses::CPose3D& otherMapPose, bool in_space,
+                                        const char* caller,
+                                        mrpt::tfest::TMatchingPairList& correspondences,
+                                        const mrpt::maps::TMatchingParams& params,
+                                        mrpt::maps::TMatchingExtraResults& extraResults) const {
     extraResults = {};
     correspondences.clear();
     const auto* other = dynamic_cast<const mrpt::maps::CPointsMap*>(otherMap);
     if (!other)
-        throw std::invalid_argument(
-            "CSampleBasedMap::determineMatching2D: the other map must be a points map (a "
-            "CPointsMap such as CSimplePointsMap)");
+        throw std::invalid_argument(std::string(caller) +
+                                    ": the other map must be a points map (a CPointsMap such as "
+                                    "CSimplePointsMap)");
     if (params.decimation_other_map_points < 1 ||
         params.offset_other_map_points >= params.decimation_other_map_points)
-        throw std::invalid_argument(
-            "CSampleBasedMap::determineMatching2D: need decimation_other_map_points >= 1 and "
-            "offset_other_map_points below it");
+        throw std::invalid_argument(std::string(caller) +
+                                    ": need decimation_other_map_points >= 1 and "
+                                    "offset_other_map_points below it");
     if (params.onlyUniqueRobust && !params.onlyKeepTheClosest)
-        throw std::invalid_argument(
-            "CSampleBasedMap::determineMatching2D: onlyUniqueRobust needs onlyKeepTheClosest");
+        throw std::invalid_argument(std::string(caller) +
+                                    ": onlyUniqueRobust needs onlyKeepTheClosest");
     // Parameters are the caller's to get right (CPointsMap asserts them too); a failure of the
     // map's own (its grid refused, memory) leaves no pairs, as an empty map does.
     try {
-        matchPoints(*other, otherMapPose, correspondences, params, extraResults);
+        // A sample map as the other map reads its float arrays: learn its waiting scans first.
+        if (const auto* samples = dynamic_cast<const CSampleBasedMap*>(other)) samples->points();
+        matchPoints(*other, otherMapPose, in_space, correspondences, params, extraResults);
     } catch (const std::exception& e) {
         correspondences.clear();
         extraResults = {};
@@ -514,7 +678,7 @@ void CSampleBasedMap::determineMatching2D(const mrpt::maps::CMetricMap* otherMap
 }
 
 void CSampleBasedMap::matchPoints(const mrpt::maps::CPointsMap& otherPoints,
-                                  const mrpt::poses::CPose2D& otherMapPose,
+                                  const mrpt::poses::CPose3D& otherMapPose, bool in_space,
                                   mrpt::tfest::TMatchingPairList& correspondences,
                                   const mrpt::maps::TMatchingParams& params,
                                   mrpt::maps::TMatchingExtraResults& extraResults) const {
@@ -524,8 +688,21 @@ void CSampleBasedMap::matchPoints(const mrpt::maps::CPointsMap& otherPoints,
     const std::size_t n_other = other->size();
     if (grid.empty() || n_other == 0) return;
 
-    const double c = std::cos(otherMapPose.phi()), s = std::sin(otherMapPose.phi());
-    const Eigen::Vector2d pivot(params.angularDistPivotPoint.x, params.angularDistPivotPoint.y);
+    // In the plane only the pose's x, y and yaw act and z is ignored, as CPointsMap's 2-D
+    // matching ignores it; in space the full rotation places each point.
+    Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+    if (in_space) {
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c)
+                rotation(r, c) = otherMapPose.getRotationMatrix()(r, c);
+    } else {
+        const double c = std::cos(otherMapPose.yaw()), s = std::sin(otherMapPose.yaw());
+        rotation.topLeftCorner<2, 2>() << c, -s, s, c;
+    }
+    const Eigen::Vector3d translation(otherMapPose.x(), otherMapPose.y(),
+                                      in_space ? otherMapPose.z() : 0.0);
+    const Eigen::Vector3d pivot(params.angularDistPivotPoint.x, params.angularDistPivotPoint.y,
+                                in_space ? params.angularDistPivotPoint.z : 0.0);
     const auto& xs = other->getPointsBufferRef_x();
     const auto& ys = other->getPointsBufferRef_y();
     const auto& zs = other->getPointsBufferRef_z();
@@ -534,23 +711,26 @@ void CSampleBasedMap::matchPoints(const mrpt::maps::CPointsMap& otherPoints,
     double sum_squared = 0.0;
     for (std::size_t i = params.offset_other_map_points; i < n_other;
          i += params.decimation_other_map_points) {
-        const Eigen::Vector2d q(otherMapPose.x() + c * xs[i] - s * ys[i],
-                                otherMapPose.y() + s * xs[i] + c * ys[i]);
+        const Eigen::Vector3d q =
+            translation + rotation * Eigen::Vector3d(xs[i], ys[i], in_space ? zs[i] : 0.0f);
         // The threshold grows with the distance from the pivot, so that a small rotation
         // error still pairs far points (CPointsMap's rule).
         const double reach = params.maxAngularDistForCorrespondence * (q - pivot).norm() +
                              params.maxDistForCorrespondence;
         if (!(reach > 0)) continue;
-        const auto [first, second] = grid.nearest_two(q);
-        if (first.index == PointGrid::kNone || !(first.squared_distance < reach * reach)) continue;
+        const Eigen::Vector2d q_plane = q.head<2>();
+        const double height2 = q.z() * q.z();  // the map lies in z = 0
+        const auto [first, second] = grid.nearest_two(q_plane);
+        if (first.index == PointGrid::kNone || !(first.squared_distance + height2 < reach * reach))
+            continue;
         // A sample-based map is sparse: its nearest point is often well off the surface the
         // scan point lies on, and pairing with it biases the fit. The segment to the second
         // nearest point follows that surface; its nearest endpoint lies on it, so the virtual
         // point is never farther than the nearest map point.
         const Eigen::Vector2d on_map =
-            virtual_map_point(q, here[first.index],
+            virtual_map_point(q_plane, here[first.index],
                               here[second.index == PointGrid::kNone ? first.index : second.index]);
-        const double squared_distance = (q - on_map).squaredNorm();
+        const double squared_distance = (q_plane - on_map).squaredNorm() + height2;
         mrpt::tfest::TMatchingPair& pair = pairs.emplace_back();
         pair.globalIdx = static_cast<std::uint32_t>(first.index);
         pair.global = {static_cast<float>(on_map.x()), static_cast<float>(on_map.y()), 0.0f};
@@ -567,6 +747,46 @@ void CSampleBasedMap::matchPoints(const mrpt::maps::CPointsMap& otherPoints,
         pairs.filterUniqueRobustPairs(here.size(), correspondences);
     else
         correspondences = std::move(pairs);
+}
+
+float CSampleBasedMap::compute3DMatchingRatio(
+    const mrpt::maps::CMetricMap* otherMap, const mrpt::poses::CPose3D& otherMapPose,
+    const mrpt::maps::TMatchingRatioParams& params) const {
+    // CPointsMap's ratio: every point of the other map, the distance threshold alone.
+    const mrpt::maps::CMetricMap* points = dynamic_cast<const mrpt::maps::CPointsMap*>(otherMap);
+    if (!points && otherMap) points = otherMap->getAsSimplePointsMap();
+    if (!points) return 0.0f;
+    mrpt::maps::TMatchingParams matching;
+    matching.maxDistForCorrespondence = params.maxDistForCorr;
+    mrpt::tfest::TMatchingPairList pairs;
+    mrpt::maps::TMatchingExtraResults extra;
+    determineMatching3D(points, otherMapPose, pairs, matching, extra);
+    return extra.correspondencesRatio;
+}
+
+float CSampleBasedMap::squareDistanceToClosestCorrespondence(float x0, float y0) const {
+    try {
+        const PointGrid& grid = pointGrid();
+        const Eigen::Vector2d q(x0, y0);
+        const auto [first, second] = grid.nearest_two(q);
+        if (first.index == PointGrid::kNone) return std::numeric_limits<float>::max();
+        const std::size_t other = second.index == PointGrid::kNone ? first.index : second.index;
+        return static_cast<float>(
+            (q - virtual_map_point(q, m_points[first.index], m_points[other])).squaredNorm());
+    } catch (const std::exception& e) {
+        reportFailureOnce("matching", e);
+        return std::numeric_limits<float>::max();  // as far as an empty map
+    }
+}
+
+std::size_t CSampleBasedMap::pointsBytes() const {
+    learnIfPending();
+    std::lock_guard<std::mutex> lock(m_derived->mutex);
+    std::size_t bytes = m_points.capacity() * sizeof(Eigen::Vector2d) +
+                        (m_x.capacity() + m_y.capacity() + m_z.capacity()) * sizeof(float);
+    if (m_derived->simplePoints) bytes += 3 * m_derived->simplePoints->size() * sizeof(float);
+    if (m_derived->grid) bytes += m_derived->grid->heap_bytes();
+    return bytes;
 }
 
 }  // namespace samplemap::mrpt_adapter

@@ -9,7 +9,7 @@
 #include "samplemap/io/map_file.h"
 #include "samplemap/mrpt/CSampleBasedMap.h"
 
-IMPLEMENTS_SERIALIZABLE(CSampleBasedMap, CMetricMap, samplemap::mrpt_adapter)
+IMPLEMENTS_SERIALIZABLE(CSampleBasedMap, CPointsMap, samplemap::mrpt_adapter)
 
 namespace {
 // Deserialising needs the class in MRPT's registry as soon as the library is loaded. A static

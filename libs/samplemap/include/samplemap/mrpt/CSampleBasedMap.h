@@ -5,6 +5,7 @@
 
 #include <mrpt/config/CLoadableOptions.h>
 #include <mrpt/maps/CMetricMap.h>
+#include <mrpt/maps/CPointsMap.h>
 #include <mrpt/maps/CSimplePointsMap.h>
 #include <mrpt/math/TPoint2D.h>
 #include <mrpt/math/TPoint3D.h>
@@ -35,12 +36,19 @@ namespace samplemap::mrpt_adapter {
 /// A set of real laser end-points (samples) learned from aligned scans, and the mixture of
 /// Gaussians over them (Eq. 2.4) as its observation model.
 ///
-/// Derived from CMetricMap, not CSimplePointsMap: a points map stores float coordinates,
-/// treats every insertion as final map content, and scores scans by clamped nearest-neighbour
-/// distances; this map keeps double coordinates (every point is a measurement, to the bit),
-/// learns its points from the inserted scans with Chapter 3's reducers and Chapter 4's
-/// optimisers, and scores scans by the thesis's mixture. What a points map offers (ICP,
-/// rendering) stays available through getAsSimplePointsMap().
+/// A CPointsMap whose points are the learned samples, so that MRPT code written for points maps
+/// (CICP's Levenberg-Marquardt and 3-D alignment, CMultiMetricMap's matching ratio, k-d tree
+/// queries) takes it. Unlike a points map it keeps double coordinates (every point is a
+/// measurement, to the bit; CPointsMap's float arrays are a copy of them, refreshed whenever the
+/// points change), learns its points from the inserted scans with Chapter 3's reducers and
+/// Chapter 4's optimisers rather than keeping every insertion, and scores scans by the thesis's
+/// mixture rather than clamped nearest-neighbour distances: CPointsMap's insertion, likelihood
+/// and their options (insertionOptions, CPointsMap::likelihoodOptions) are not used. CPointsMap's
+/// writers through its virtual storage (insertPoint, setSize, resize, insertAnotherMap,
+/// addFrom, loadFromRangeScan, PLY import, assignment) change the map's points; those that write
+/// the float arrays directly (setPoint, setPointFast, setAllPoints, changeCoordinatesReference,
+/// applyDeletionMask and the clipping built on it) change that copy only: change the map
+/// through setPoints().
 ///
 /// Life cycle: insertObservation() stores 2-D scans (and throws std::invalid_argument for a
 /// scan with a non-finite or absurd pose or bearing); learn() runs the pipeline of
@@ -68,10 +76,12 @@ namespace samplemap::mrpt_adapter {
 ///     a millimetre from a held one is new data and is added.
 /// setPoints() and setLearnedMap() make a map that is not loaded.
 ///
-/// ICP: determineMatching2D() pairs the points of a points map (a scan's, say) with this map's
-/// points, so mrpt::slam::CICP::Align(&sampleMap, &scanPoints, ...) works with MRPT's classic
-/// ICP (icpClassic, the default; icpLevenbergMarquardt needs a CPointsMap as first map).
-/// size() and getPoint() read the points as CSimplePointsMap's accessors do.
+/// ICP: determineMatching2D() and determineMatching3D() pair the points of a points map (a
+/// scan's, say) with virtual points between this map's points, and
+/// squareDistanceToClosestCorrespondence() measures to the same virtual points, so
+/// mrpt::slam::CICP::Align(&sampleMap, &scanPoints, ...) works with every ICP_algorithm MRPT
+/// has and CICP::Align3D() with its classic one. size() and getPoint() read the points as
+/// CSimplePointsMap's accessors do.
 ///
 /// In an .ini (`[MetricMap] CSampleBasedMap_count=1`), with prefix MetricMap_CSampleBasedMap_00:
 ///   _creationOpts:   file (a learned .samplemap to start from), on_insert (ignore or append:
@@ -83,7 +93,7 @@ namespace samplemap::mrpt_adapter {
 ///   _likelihoodOpts: sigma, cutoff, outlier_weight, decimation, lattice_step (see
 ///                    TLikelihoodOptions)
 /// A key these sections do not know is an error, not silently ignored.
-class CSampleBasedMap : public mrpt::maps::CMetricMap {
+class CSampleBasedMap : public mrpt::maps::CPointsMap {
     DEFINE_SERIALIZABLE(CSampleBasedMap, samplemap::mrpt_adapter)
 
   public:
@@ -132,6 +142,11 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     TLoadedMapInsertion loadedMapInsertion = TLoadedMapInsertion::Ignore;
 
     CSampleBasedMap() = default;
+    /// CPointsMap cannot be copied by the compiler (its copy calls a virtual): a copy holds the
+    /// same points, scans, options and state, and builds its derived models afresh.
+    CSampleBasedMap(const CSampleBasedMap& other);
+    CSampleBasedMap& operator=(const CSampleBasedMap& other);
+    ~CSampleBasedMap() override = default;
 
     /// Runs the learning pipeline over every scan inserted since clear(), replacing the points.
     /// Throws OptionError or std::invalid_argument when the options cannot work on the data
@@ -199,6 +214,10 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     /// (ScanLikelihood::memory_bytes: its lattice, or its search grid), besides the points;
     /// builds the model if it is not built yet.
     std::size_t localisationModelBytes() const;
+    /// Every byte the points take as this map holds them: the double coordinates and
+    /// CPointsMap's float arrays (x, y, z), their capacity counted; and, while MRPT keeps them,
+    /// the simple points map getAsSimplePointsMap() made and the matching grid.
+    std::size_t pointsBytes() const;
 
     // CMetricMap
     bool isEmpty() const override;
@@ -232,6 +251,41 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
                              mrpt::tfest::TMatchingPairList& correspondences,
                              const mrpt::maps::TMatchingParams& params,
                              mrpt::maps::TMatchingExtraResults& extraResults) const override;
+    /// determineMatching2D() in space: the other map's points placed by a 3-D pose, each paired
+    /// as there by its (x, y), with the squared distance and the reach measured in 3-D. The
+    /// map lies in z = 0, so the nearest map point in 3-D is the nearest in the plane.
+    void determineMatching3D(const mrpt::maps::CMetricMap* otherMap,
+                             const mrpt::poses::CPose3D& otherMapPose,
+                             mrpt::tfest::TMatchingPairList& correspondences,
+                             const mrpt::maps::TMatchingParams& params,
+                             mrpt::maps::TMatchingExtraResults& extraResults) const override;
+    /// The share of the other map's points (its getAsSimplePointsMap() when it is no points
+    /// map) placed at otherMapPose with a virtual map point within params.maxDistForCorr in
+    /// 3-D: determineMatching3D()'s ratio, as CPointsMap computes it; 0 for a map that has no
+    /// points to offer.
+    float compute3DMatchingRatio(const mrpt::maps::CMetricMap* otherMap,
+                                 const mrpt::poses::CPose3D& otherMapPose,
+                                 const mrpt::maps::TMatchingRatioParams& params) const override;
+    /// The squared distance from (x0, y0) to the virtual point the matching would pair it with
+    /// (between its two nearest map points), which CICP's Levenberg-Marquardt differentiates;
+    /// the largest float for an empty map.
+    float squareDistanceToClosestCorrespondence(float x0, float y0) const override;
+
+    // CPointsMap's storage, kept equal to points(): z is always 0, a 2-D map's plane.
+    void reserve(std::size_t newLength) override;
+    void resize(std::size_t newLength) override;
+    void setSize(std::size_t newLength) override;
+    void insertPointFast(float x, float y, float z = 0) override;
+    void getPointAllFieldsFast(std::size_t index, std::vector<float>& point_data) const override;
+    void setPointAllFieldsFast(std::size_t index, const std::vector<float>& point_data) override;
+    /// Add the scan's end-points (CPointsMap's insertion options) to the map's points, as a
+    /// points map does; the map's own way to learn from scans is insertObservation().
+    void loadFromRangeScan(
+        const mrpt::obs::CObservation2DRangeScan& rangeScan,
+        const std::optional<const mrpt::poses::CPose3D>& robotPose = std::nullopt) override;
+    void loadFromRangeScan(
+        const mrpt::obs::CObservation3DRangeScan& rangeScan,
+        const std::optional<const mrpt::poses::CPose3D>& robotPose = std::nullopt) override;
 
     MAP_DEFINITION_START(CSampleBasedMap)
     std::string file;  ///< a learned .samplemap the map starts from; empty: start empty
@@ -239,6 +293,16 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     TLearningOptions learningOpts;
     TLikelihoodOptions likelihoodOpts;
     MAP_DEFINITION_END(CSampleBasedMap)
+
+  protected:
+    /// A copy of another points map's (x, y); of a CSampleBasedMap, everything operator= copies.
+    void impl_copyFrom(const mrpt::maps::CPointsMap& other) override;
+    /// Nothing to add: insertAnotherMap() has appended the points through insertPointFast().
+    void addFrom_classSpecific(const mrpt::maps::CPointsMap& anotherMap,
+                               std::size_t nPreviousPoints, bool filterOutPointsAtZero) override;
+    void PLY_import_set_vertex_count(std::size_t N) override;
+    void PLY_import_set_vertex(std::size_t idx, const mrpt::math::TPoint3Df& pt,
+                               const mrpt::img::TColorf* pt_color = nullptr) override;
 
   private:
     void internal_clear() override;
@@ -261,11 +325,23 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     const ScanLikelihood& likelihoodModel() const;
     void noteEmptyOnceLocked() const;
     const PointGrid& pointGrid() const;
-    /// determineMatching2D() past its parameter checks; may throw.
-    void matchPoints(const mrpt::maps::CPointsMap& other, const mrpt::poses::CPose2D& otherMapPose,
-                     mrpt::tfest::TMatchingPairList& correspondences,
+    /// determineMatching2D() and determineMatching3D(): the parameter checks, then
+    /// matchPoints() with failures of the map's own reported; `in_space` measures z too.
+    void determineMatching(const mrpt::maps::CMetricMap* otherMap,
+                           const mrpt::poses::CPose3D& otherMapPose, bool in_space,
+                           const char* caller, mrpt::tfest::TMatchingPairList& correspondences,
+                           const mrpt::maps::TMatchingParams& params,
+                           mrpt::maps::TMatchingExtraResults& extraResults) const;
+    /// The matching past its parameter checks; may throw.
+    void matchPoints(const mrpt::maps::CPointsMap& other, const mrpt::poses::CPose3D& otherMapPose,
+                     bool in_space, mrpt::tfest::TMatchingPairList& correspondences,
                      const mrpt::maps::TMatchingParams& params,
                      mrpt::maps::TMatchingExtraResults& extraResults) const;
+    /// CPointsMap's float arrays from m_points; called wherever m_points changes, under the
+    /// lock when it is a learning (a const map's points are learned on first use).
+    void storePointsArrays() const;
+    /// Copies everything but the derived models (copy construction and assignment).
+    void copyFrom(const CSampleBasedMap& other);
     std::string describeMap() const;                              ///< asString(); may throw
     const mrpt::maps::CSimplePointsMap* simplePointsMap() const;  ///< may throw
     /// One line on stderr, the first time `operation` fails on this map.
@@ -302,8 +378,7 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
         std::shared_ptr<const PointGrid> grid;  ///< over the points, for determineMatching2D()
         std::set<std::string> reported;         ///< operations whose failure was reported
     };
-    /// Holds a Derived that a copied or assigned map starts afresh, so that the map's own
-    /// copy and assignment stay the compiler's (MRPT's clone() copies maps).
+    /// Holds a Derived that a copied or assigned map starts afresh (MRPT's clone() copies maps).
     struct FreshOnCopy {
         std::unique_ptr<Derived> value = std::make_unique<Derived>();
         FreshOnCopy() = default;
