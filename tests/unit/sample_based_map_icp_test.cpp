@@ -246,36 +246,30 @@ TEST(CSampleBasedMapIcp, ClosestCorrespondenceDistanceEqualsTheBruteForceReferen
     CSampleBasedMap map;
     map.setLearnedMap(samplemap::learn(data.training, ten_percent_learning()),
                       ten_percent_learning(), "malaga");
-    // Every end-point of every 4th held-out scan, at its own pose moved by up to 0.5 m: every
-    // point pairs, at any distance.
+    // Every end-point of every 4th held-out scan, at its own pose moved by up to 0.5 m, against
+    // the squared distance to every map point.
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> offset(-0.5, 0.5);
-    mrpt::maps::TMatchingParams everything;
-    everything.maxDistForCorrespondence = 1e6;
     std::size_t compared = 0;
     for (std::size_t s = 0; s < data.test_scans.size(); s += 4) {
         const samplemap::Scan& scan = data.test_scans[s];
         const mrpt::maps::CSimplePointsMap in_robot = robot_frame_points(scan);
         const mrpt::poses::CPose2D pose(scan.robot_pose.x + offset(rng),
                                         scan.robot_pose.y + offset(rng), scan.robot_pose.theta);
-        mrpt::maps::CSimplePointsMap in_world;
         for (std::size_t i = 0; i < in_robot.size(); ++i) {
             float x = 0, y = 0;
             in_robot.getPoint(i, x, y);
             double gx = 0, gy = 0;
             pose.composePoint(x, y, gx, gy);
-            in_world.insertPointFast(static_cast<float>(gx), static_cast<float>(gy), 0.0f);
+            const Eigen::Vector2d q(static_cast<float>(gx), static_cast<float>(gy));
+            double nearest = std::numeric_limits<double>::infinity();
+            for (const Eigen::Vector2d& p : map.points())
+                nearest = std::min(nearest, (p - q).squaredNorm());
+            EXPECT_NEAR(map.squareDistanceToClosestCorrespondence(static_cast<float>(q.x()),
+                                                                  static_cast<float>(q.y())),
+                        nearest, 1e-6 * std::max(1.0, nearest));
+            ++compared;
         }
-        const auto reference = brute_force_matching(map.points(), in_world, {}, everything);
-        ASSERT_EQ(reference.size(), in_world.size());
-        for (const auto& pair : reference) {
-            const float x = in_world.getPointsBufferRef_x()[pair.localIdx];
-            const float y = in_world.getPointsBufferRef_y()[pair.localIdx];
-            EXPECT_NEAR(map.squareDistanceToClosestCorrespondence(x, y),
-                        pair.errorSquareAfterTransformation,
-                        1e-6 * std::max(1.0f, pair.errorSquareAfterTransformation));
-        }
-        compared += reference.size();
     }
     EXPECT_GT(compared, 1000u);
     EXPECT_EQ(CSampleBasedMap().squareDistanceToClosestCorrespondence(0, 0),

@@ -765,14 +765,13 @@ float CSampleBasedMap::compute3DMatchingRatio(
 }
 
 float CSampleBasedMap::squareDistanceToClosestCorrespondence(float x0, float y0) const {
+    // CICP's Levenberg-Marquardt differentiates this by finite steps. The nearest map point's
+    // distance is continuous in (x0, y0); the virtual point's jumps where the second nearest
+    // point changes, and converged less often (docs/results.md, "ICP against the map").
     try {
-        const PointGrid& grid = pointGrid();
-        const Eigen::Vector2d q(x0, y0);
-        const auto [first, second] = grid.nearest_two(q);
-        if (first.index == PointGrid::kNone) return std::numeric_limits<float>::max();
-        const std::size_t other = second.index == PointGrid::kNone ? first.index : second.index;
-        return static_cast<float>(
-            (q - virtual_map_point(q, m_points[first.index], m_points[other])).squaredNorm());
+        const PointGrid::Neighbour nearest = pointGrid().nearest({x0, y0});
+        if (nearest.index == PointGrid::kNone) return std::numeric_limits<float>::max();
+        return static_cast<float>(nearest.squared_distance);
     } catch (const std::exception& e) {
         reportFailureOnce("matching", e);
         return std::numeric_limits<float>::max();  // as far as an empty map

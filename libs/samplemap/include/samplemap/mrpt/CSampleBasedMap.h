@@ -77,8 +77,7 @@ namespace samplemap::mrpt_adapter {
 /// setPoints() and setLearnedMap() make a map that is not loaded.
 ///
 /// ICP: determineMatching2D() and determineMatching3D() pair the points of a points map (a
-/// scan's, say) with virtual points between this map's points, and
-/// squareDistanceToClosestCorrespondence() measures to the same virtual points, so
+/// scan's, say) with virtual points between this map's points, so
 /// mrpt::slam::CICP::Align(&sampleMap, &scanPoints, ...) works with every ICP_algorithm MRPT
 /// has and CICP::Align3D() with its classic one. size() and getPoint() read the points as
 /// CSimplePointsMap's accessors do.
@@ -266,9 +265,9 @@ class CSampleBasedMap : public mrpt::maps::CPointsMap {
     float compute3DMatchingRatio(const mrpt::maps::CMetricMap* otherMap,
                                  const mrpt::poses::CPose3D& otherMapPose,
                                  const mrpt::maps::TMatchingRatioParams& params) const override;
-    /// The squared distance from (x0, y0) to the virtual point the matching would pair it with
-    /// (between its two nearest map points), which CICP's Levenberg-Marquardt differentiates;
-    /// the largest float for an empty map.
+    /// The squared distance from (x0, y0) to its nearest map point, as CPointsMap's (CICP's
+    /// Levenberg-Marquardt differentiates it, and converges more often on it than on the
+    /// distance to the virtual point, which jumps); the largest float for an empty map.
     float squareDistanceToClosestCorrespondence(float x0, float y0) const override;
 
     // CPointsMap's storage, kept equal to points(): z is always 0, a 2-D map's plane.
