@@ -32,8 +32,10 @@ thesis's count; 8 B in float). At each resolution, over the bounding box of the 
   OctoMap        an OcTree with every scan inserted from the sensor at z = 0, the log moved
                  by whole voxels to centre its sensors: memoryUsage(), its nodes, and its .bt
                  file (writeBinary)
-For each --maps file: its points, its file size and every byte of the localisation model it
-builds with its likelihood options (its lattice, or with lattice_step=0 its bucket grid).
+For each --maps file: its points, its file size, every byte of the localisation model it
+builds with its likelihood options (its lattice, or with lattice_step=0 its bucket grid), and
+the bytes of its points as CSampleBasedMap holds them in MRPT (doubles and CPointsMap's float
+x, y, z: 28 B per point).
 Then, for each grid and map, the resolution from which the grid needs less memory than the
 map (16 B per point), interpolated on the log-log line between the two measured resolutions
 around it. A
@@ -94,6 +96,7 @@ MapMemory measure_map(const std::string& path, const InputFlags& flags, const Lo
     const samplemap::ScanLikelihood model(map.points(), map.likelihoodOptions.mixture);
     memory.localisation_bytes = model.memory_bytes();
     memory.lattice_bytes = model.lattice_bytes();
+    memory.mrpt_map_bytes = map.pointsBytes();
     return memory;
 }
 
@@ -173,13 +176,14 @@ std::string grids_csv(const std::vector<GridMemory>& grids) {
 
 std::string maps_csv(const std::vector<MapMemory>& maps) {
     std::string text =
-        "map,points,bytes_double,bytes_float,file_bytes,localisation_bytes,lattice_bytes\n";
+        "map,points,bytes_double,bytes_float,file_bytes,localisation_bytes,lattice_bytes,"
+        "mrpt_map_bytes\n";
     for (const MapMemory& m : maps)
         text += m.path + "," + std::to_string(m.points) + "," +
                 std::to_string(m.points * samplemap::kDoublePointBytes) + "," +
                 std::to_string(m.points * samplemap::kFloatPointBytes) + "," +
                 std::to_string(m.file_bytes) + "," + std::to_string(m.localisation_bytes) + "," +
-                std::to_string(m.lattice_bytes) + "\n";
+                std::to_string(m.lattice_bytes) + "," + std::to_string(m.mrpt_map_bytes) + "\n";
     return text;
 }
 
@@ -205,7 +209,8 @@ Json report_json(const MemoryFlags& flags, const LoadedInput& input,
                              {"bytes_float", m.points * samplemap::kFloatPointBytes},
                              {"file_bytes", m.file_bytes},
                              {"localisation_bytes", m.localisation_bytes},
-                             {"lattice_bytes", m.lattice_bytes}});
+                             {"lattice_bytes", m.lattice_bytes},
+                             {"mrpt_map_bytes", m.mrpt_map_bytes}});
     json["maps"] = maps_json;
     Json grids_json = Json::array();
     for (const GridMemory& g : grids)
@@ -256,10 +261,10 @@ void print_text(const MemoryFlags& flags, const LoadedInput& input,
     for (const MapMemory& m : maps)
         std::printf(
             "  %s: %zu points, %zu B (double), %zu B (float); file %ju B; localisation model "
-            "%zu B (lattice %zu B)\n",
+            "%zu B (lattice %zu B); in MRPT (CSampleBasedMap) %zu B\n",
             m.path.c_str(), m.points, m.points * samplemap::kDoublePointBytes,
             m.points * samplemap::kFloatPointBytes, m.file_bytes, m.localisation_bytes,
-            m.lattice_bytes);
+            m.lattice_bytes, m.mrpt_map_bytes);
     std::printf("%-8s %12s %12s | %12s %12s %12s | %10s %12s %10s\n", "res. m", "count cells",
                 "count B", "MRPT cells", "MRPT mem B", "MRPT file B", "Oct nodes", "Oct mem B",
                 "Oct .bt B");

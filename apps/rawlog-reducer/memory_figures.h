@@ -21,6 +21,8 @@ struct MapMemory {
     std::size_t points = 0;
     std::uintmax_t file_bytes = 0;
     std::size_t localisation_bytes = 0, lattice_bytes = 0;
+    /// The points as CSampleBasedMap holds them in MRPT: doubles and CPointsMap's float arrays.
+    std::size_t mrpt_map_bytes = 0;
     double bytes() const { return static_cast<double>(points * samplemap::kDoublePointBytes); }
 };
 

@@ -14,6 +14,7 @@
 #include "geometry/bounding_box.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/carmen_reader.h"
+#include "samplemap/mrpt/CSampleBasedMap.h"
 #include "samplemap/mrpt/scan_conversion.h"
 #include "samplemap/output/line_chart.h"
 #include "test_data.h"
@@ -125,6 +126,11 @@ TEST_F(MemoryCli, EachFigureMatchesAnIndependentComputation) {
     EXPECT_EQ(m["bytes_float"], m["points"].get<std::size_t>() * 8);
     EXPECT_EQ(m["file_bytes"], samplemap::test::fs::file_size(map));
     EXPECT_GT(m["localisation_bytes"], m["lattice_bytes"]);
+    // In MRPT the map holds its doubles and CPointsMap's three float arrays.
+    samplemap::mrpt_adapter::CSampleBasedMap loaded;
+    loaded.loadFromFile(map);
+    EXPECT_GE(m["mrpt_map_bytes"], m["points"].get<std::size_t>() * (16 + 12));
+    EXPECT_EQ(m["mrpt_map_bytes"], loaded.pointsBytes());
     EXPECT_EQ(report["crossovers"].size(), 5u);
     for (const char* name : {"memory.csv", "memory.json", "memory.png", "memory.svg",
                              "memory_size.png", "memory_size.svg", "memory_maps.csv"})
