@@ -118,22 +118,49 @@ samplemap::LearningOptions ten_percent_learning() {
     return options;
 }
 
+/// The scan's pose moved by up to 0.3 m in x and y and 0.17 rad, drawn from `rng`.
+mrpt::poses::CPose2D moved_pose(const samplemap::Scan& scan, std::mt19937& rng) {
+    std::uniform_real_distribution<double> offset(-0.3, 0.3), turn(-0.17, 0.17);
+    const double x = scan.robot_pose.x + offset(rng), y = scan.robot_pose.y + offset(rng);
+    return {x, y, scan.robot_pose.theta + turn(rng)};
+}
+
+/// Malaga's scans, every 5th held out, and the map learned from the others.
+struct MalagaCase {
+    Split data = split(samplemap::mrpt_adapter::read_log(kMalaga), 5);
+    CSampleBasedMap map;
+    MalagaCase() {
+        map.setLearnedMap(samplemap::learn(data.training, ten_percent_learning()),
+                          ten_percent_learning(), "malaga");
+    }
+};
+
+/// The matching's pairs are the reference's: the same points, virtual map points and errors.
+void expect_pairs_as_the_reference(const mrpt::tfest::TMatchingPairList& pairs,
+                                   const mrpt::tfest::TMatchingPairList& reference) {
+    ASSERT_EQ(pairs.size(), reference.size());
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+        EXPECT_EQ(pairs[k].localIdx, reference[k].localIdx);
+        EXPECT_EQ(pairs[k].globalIdx, reference[k].globalIdx);
+        EXPECT_NEAR(pairs[k].errorSquareAfterTransformation,
+                    reference[k].errorSquareAfterTransformation, 1e-6);
+        EXPECT_NEAR(pairs[k].global.x, reference[k].global.x, 1e-4);
+        EXPECT_NEAR(pairs[k].global.y, reference[k].global.y, 1e-4);
+        EXPECT_EQ(pairs[k].global.z, 0.0f);
+    }
+}
+
 TEST(CSampleBasedMapIcp, MatchingEqualsTheBruteForceReferenceOnRealScans) {
     SAMPLEMAP_REQUIRE_FILE(kMalaga);
-    const Split data = split(samplemap::mrpt_adapter::read_log(kMalaga), 5);
-    CSampleBasedMap map;
-    map.setLearnedMap(samplemap::learn(data.training, ten_percent_learning()),
-                      ten_percent_learning(), "malaga");
+    const MalagaCase malaga;
+    const auto& [data, map] = malaga;
     ASSERT_GT(map.size(), 1000u);
 
     std::mt19937 rng(3);
-    std::uniform_real_distribution<double> offset(-0.3, 0.3), turn(-0.17, 0.17);
     std::size_t compared = 0;
     for (const samplemap::Scan& scan : data.test_scans) {
         const mrpt::maps::CSimplePointsMap points = robot_frame_points(scan);
-        const mrpt::poses::CPose2D pose(scan.robot_pose.x + offset(rng),
-                                        scan.robot_pose.y + offset(rng),
-                                        scan.robot_pose.theta + turn(rng));
+        const mrpt::poses::CPose2D pose = moved_pose(scan, rng);
         mrpt::maps::TMatchingParams params;
         params.maxDistForCorrespondence = 0.5;
         params.maxAngularDistForCorrespondence = 0.02;
@@ -144,17 +171,11 @@ TEST(CSampleBasedMapIcp, MatchingEqualsTheBruteForceReferenceOnRealScans) {
         mrpt::maps::TMatchingExtraResults extra;
         map.determineMatching2D(&points, pose, pairs, params, extra);
         const auto reference = brute_force_matching(map.points(), points, pose, params);
-        ASSERT_EQ(pairs.size(), reference.size());
+        expect_pairs_as_the_reference(pairs, reference);
         double sum = 0;
-        for (std::size_t k = 0; k < pairs.size(); ++k) {
-            EXPECT_EQ(pairs[k].localIdx, reference[k].localIdx);
-            EXPECT_EQ(pairs[k].globalIdx, reference[k].globalIdx);
-            EXPECT_NEAR(pairs[k].errorSquareAfterTransformation,
-                        reference[k].errorSquareAfterTransformation, 1e-6);
-            EXPECT_NEAR(pairs[k].global.x, reference[k].global.x, 1e-4);
-            EXPECT_NEAR(pairs[k].global.y, reference[k].global.y, 1e-4);
-            EXPECT_EQ(pairs[k].local.x, points.getPointsBufferRef_x()[pairs[k].localIdx]);
-            sum += pairs[k].errorSquareAfterTransformation;
+        for (const auto& pair : pairs) {
+            EXPECT_EQ(pair.local.x, points.getPointsBufferRef_x()[pair.localIdx]);
+            sum += pair.errorSquareAfterTransformation;
         }
         if (!pairs.empty()) {
             EXPECT_NEAR(extra.sumSqrDist, sum / pairs.size(), 1e-6);
@@ -200,18 +221,14 @@ TEST(CSampleBasedMapIcp, RefusesWhatItCannotMatch) {
 
 TEST(CSampleBasedMapIcp, Matching3DEqualsTheBruteForceReferenceOnRealScans) {
     SAMPLEMAP_REQUIRE_FILE(kMalaga);
-    const Split data = split(samplemap::mrpt_adapter::read_log(kMalaga), 5);
-    CSampleBasedMap map;
-    map.setLearnedMap(samplemap::learn(data.training, ten_percent_learning()),
-                      ten_percent_learning(), "malaga");
+    const MalagaCase malaga;
+    const auto& [data, map] = malaga;
     std::mt19937 rng(4);
-    std::uniform_real_distribution<double> offset(-0.3, 0.3), turn(-0.17, 0.17), lift(-0.2, 0.2);
+    std::uniform_real_distribution<double> lift(-0.2, 0.2);
     std::size_t compared = 0;
     for (const samplemap::Scan& scan : data.test_scans) {
         const mrpt::maps::CSimplePointsMap points = robot_frame_points(scan);
-        const mrpt::poses::CPose2D pose(scan.robot_pose.x + offset(rng),
-                                        scan.robot_pose.y + offset(rng),
-                                        scan.robot_pose.theta + turn(rng));
+        const mrpt::poses::CPose2D pose = moved_pose(scan, rng);
         const double height = lift(rng);
         mrpt::maps::TMatchingParams params;
         params.maxDistForCorrespondence = 0.3;
@@ -222,17 +239,8 @@ TEST(CSampleBasedMapIcp, Matching3DEqualsTheBruteForceReferenceOnRealScans) {
         map.determineMatching3D(&points,
                                 mrpt::poses::CPose3D(pose.x(), pose.y(), height, pose.phi(), 0, 0),
                                 pairs, params, extra);
-        const auto reference = brute_force_matching(map.points(), points, pose, params, height);
-        ASSERT_EQ(pairs.size(), reference.size());
-        for (std::size_t k = 0; k < pairs.size(); ++k) {
-            EXPECT_EQ(pairs[k].localIdx, reference[k].localIdx);
-            EXPECT_EQ(pairs[k].globalIdx, reference[k].globalIdx);
-            EXPECT_NEAR(pairs[k].errorSquareAfterTransformation,
-                        reference[k].errorSquareAfterTransformation, 1e-6);
-            EXPECT_NEAR(pairs[k].global.x, reference[k].global.x, 1e-4);
-            EXPECT_NEAR(pairs[k].global.y, reference[k].global.y, 1e-4);
-            EXPECT_EQ(pairs[k].global.z, 0.0f);
-        }
+        expect_pairs_as_the_reference(
+            pairs, brute_force_matching(map.points(), points, pose, params, height));
         EXPECT_FLOAT_EQ(extra.correspondencesRatio,
                         static_cast<float>(pairs.size()) / static_cast<float>(points.size()));
         compared += pairs.size();
@@ -242,10 +250,8 @@ TEST(CSampleBasedMapIcp, Matching3DEqualsTheBruteForceReferenceOnRealScans) {
 
 TEST(CSampleBasedMapIcp, ClosestCorrespondenceDistanceEqualsTheBruteForceReference) {
     SAMPLEMAP_REQUIRE_FILE(kMalaga);
-    const Split data = split(samplemap::mrpt_adapter::read_log(kMalaga), 5);
-    CSampleBasedMap map;
-    map.setLearnedMap(samplemap::learn(data.training, ten_percent_learning()),
-                      ten_percent_learning(), "malaga");
+    const MalagaCase malaga;
+    const auto& [data, map] = malaga;
     // Every end-point of every 4th held-out scan, at its own pose moved by up to 0.5 m, against
     // the squared distance to every map point.
     std::mt19937 rng(5);
@@ -278,10 +284,9 @@ TEST(CSampleBasedMapIcp, ClosestCorrespondenceDistanceEqualsTheBruteForceReferen
 
 TEST(CSampleBasedMapIcp, MultiMetricMatchingRatioIsTheSimplePointsMapsOne) {
     SAMPLEMAP_REQUIRE_FILE(kMalaga);
-    const Split data = split(samplemap::mrpt_adapter::read_log(kMalaga), 5);
-    auto map = std::make_shared<CSampleBasedMap>();
-    map->setLearnedMap(samplemap::learn(data.training, ten_percent_learning()),
-                       ten_percent_learning(), "malaga");
+    const MalagaCase malaga;
+    const Split& data = malaga.data;
+    auto map = std::make_shared<CSampleBasedMap>(malaga.map);  // a copy, as MRPT's clone()
     auto points = std::make_shared<mrpt::maps::CSimplePointsMap>();
     for (const Eigen::Vector2d& p : map->points())
         points->insertPointFast(static_cast<float>(p.x()), static_cast<float>(p.y()), 0.0f);
