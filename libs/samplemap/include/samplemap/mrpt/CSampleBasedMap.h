@@ -259,8 +259,8 @@ class CSampleBasedMap : public mrpt::maps::CPointsMap {
                              const mrpt::maps::TMatchingParams& params,
                              mrpt::maps::TMatchingExtraResults& extraResults) const override;
     /// The share of the other map's points (its getAsSimplePointsMap() when it is no points
-    /// map) placed at otherMapPose with a virtual map point within params.maxDistForCorr in
-    /// 3-D: determineMatching3D()'s ratio, as CPointsMap computes it; 0 for a map that has no
+    /// map), placed at otherMapPose, whose nearest map point lies within params.maxDistForCorr
+    /// in 3-D: determineMatching3D()'s ratio, CPointsMap's rule; 0 for a map that has no
     /// points to offer.
     float compute3DMatchingRatio(const mrpt::maps::CMetricMap* otherMap,
                                  const mrpt::poses::CPose3D& otherMapPose,
