@@ -331,7 +331,12 @@ TEST(CSampleBasedMapIcp, IsAPointsMapOfItsPoints) {
     EXPECT_EQ(view.getPointsBufferRef_z()[1], 0.0f);
     // CPointsMap's writers reach the map's points, and a clone holds them.
     map.insertPoint(4.0f, 5.0f, 1.0f);
+    // What enters that way is checked as a map file's points are; a refused point is not added.
+    EXPECT_THROW(map.insertPoint(std::numeric_limits<float>::quiet_NaN(), 0.0f, 0.0f),
+                 std::invalid_argument);
+    EXPECT_THROW(map.insertPoint(0.0f, 1e30f, 0.0f), std::invalid_argument);
     ASSERT_EQ(map.points().size(), 3u);
+    ASSERT_EQ(view.size(), 3u);
     EXPECT_EQ(map.points()[2], Eigen::Vector2d(4.0, 5.0));
     const auto clone =
         std::dynamic_pointer_cast<CSampleBasedMap>(mrpt::rtti::CObject::Ptr(map.clone()));

@@ -120,7 +120,20 @@ void CSampleBasedMap::setSize(std::size_t newLength) {
     storePointsArrays();
 }
 
+namespace {
+
+/// A point written through CPointsMap's interface enters the map as a map file's point does:
+/// finite and within the coordinate bound (point_problem()), else std::invalid_argument.
+void check_point(float x, float y) {
+    if (const std::string problem = point_problem(x, y); !problem.empty())
+        throw std::invalid_argument("CSampleBasedMap: cannot take point (" + std::to_string(x) +
+                                    ", " + std::to_string(y) + "): " + problem);
+}
+
+}  // namespace
+
 void CSampleBasedMap::insertPointFast(float x, float y, float) {
+    check_point(x, y);
     m_points.emplace_back(x, y);
     m_x.push_back(x);
     m_y.push_back(y);
@@ -135,7 +148,8 @@ void CSampleBasedMap::getPointAllFieldsFast(std::size_t index,
 
 void CSampleBasedMap::setPointAllFieldsFast(std::size_t index,
                                             const std::vector<float>& point_data) {
-    m_points[index] = {point_data.at(0), point_data.at(1)};
+    check_point(point_data.at(0), point_data.at(1));
+    m_points[index] = {point_data[0], point_data[1]};
     setPointFast(index, point_data[0], point_data[1], 0.0f);
     forgetDerived();
 }
