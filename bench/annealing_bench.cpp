@@ -108,7 +108,7 @@ int main() {
     const samplemap::SampleSet samples =
         samplemap::project(log, samplemap::projection_options(learning));
     const samplemap::Model fps =
-        samplemap::reduce(log, samples, samplemap::reduce_options(learning, samples.size())).model;
+        samplemap::reduce(log, samples, samplemap::reduce_options(learning, samples.points)).model;
 
     std::printf("seattle: n = %zu, k = %zu, sigma = %.2f m\n", samples.size(), fps.size(),
                 learning.sigma);

@@ -39,7 +39,7 @@ inline const std::vector<Eigen::Vector2d>& intel_grid_model(std::size_t k) {
         LearningOptions learning;
         learning.size = std::to_string(k);
         const Model model =
-            reduce(intel_log(), intel_samples(), reduce_options(learning, intel_samples().size()))
+            reduce(intel_log(), intel_samples(), reduce_options(learning, intel_samples().points))
                 .model;
         it = cache.emplace(k, model_points(intel_samples().points, model)).first;
     }

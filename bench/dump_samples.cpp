@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
         write_points(argv[2], samples.points);
         if (argc == 5) {
             const auto model =
-                samplemap::reduce(log, samples, samplemap::reduce_options(learning, samples.size()))
+                samplemap::reduce(log, samples, samplemap::reduce_options(learning, samples.points))
                     .model;
             write_points(argv[4], samplemap::model_points(samples.points, model));
         }

@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
     const LearningOptions learning;  // gbs at 5 cm, σ 0.05 m, ε 1 cm, the global rule
     const SampleSet samples = project(log, projection_options(learning));
     const std::vector<Eigen::Vector2d>& data = samples.points;
-    const Model start = reduce(log, samples, reduce_options(learning, samples.size())).model;
+    const Model start = reduce(log, samples, reduce_options(learning, samples.points)).model;
     std::printf("%s: n = %zu, gbs 5 cm: k = %zu\n", name.c_str(), data.size(), start.size());
 
     const OptimiseOptions options = optimise_options(learning);

@@ -68,7 +68,7 @@ samplemap::ReduceOptions reducer_options(
     samplemap::set_learning_option(learning, "reducer", reducer);
     samplemap::set_learning_options(learning, keys);
     samplemap::validate(learning);
-    return samplemap::reduce_options(learning, intel().size());
+    return samplemap::reduce_options(learning, intel().points);
 }
 
 /// Times reduce() with `options` and reports the map's size.

@@ -149,7 +149,7 @@ StepResult run_step(const Settings& s) {
         learning.reducer = method;
         learning.size = std::to_string(model_size(r.n));
         const samplemap::Reduction reduction =
-            samplemap::reduce(log, samples, samplemap::reduce_options(learning, r.n));
+            samplemap::reduce(log, samples, samplemap::reduce_options(learning, samples.points));
         r.k = reduction.model.size();
         r.count = reduction.evaluations;
         if (*method == samplemap::ReduceMethod::GridSampling)

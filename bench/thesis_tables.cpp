@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
                 learning.size = std::to_string(size);
                 const auto start_model =
                     samplemap::reduce(log, samples,
-                                      samplemap::reduce_options(learning, samples.size()))
+                                      samplemap::reduce_options(learning, samples.points))
                         .model;
                 std::printf("%-4s %7zu", method, start_model.size());
                 bool first = true;

@@ -45,6 +45,29 @@ TEST(ModelSize, OptimalSizeMinimisesBicAndGrowsWithAlpha) {
     }
 }
 
+TEST(ModelSize, AutoSizeIsTheBicMinimumOverHalfTheSamples) {
+    const std::string path = samplemap::test::carmen_log("aces");
+    SAMPLEMAP_REQUIRE_FILE(path);
+    const auto points = samplemap::project(samplemap::mrpt_adapter::read_log(path)).points;
+    const std::size_t n = points.size();
+    const std::size_t k = samplemap::auto_map_size(points, 7);
+    // Every k on the curve of half the samples, alpha 200 (the largest of Fig. 2.7).
+    const auto curve = samplemap::farthest_point_error_curve(points, n / 2, 7);
+    std::size_t best = 0;
+    double best_bic = 0;
+    for (std::size_t m = 1; m <= curve.squared_error.size(); ++m) {
+        const double bic = samplemap::bic_e(curve.squared_error[m - 1], m, n, 200.0);
+        if (best == 0 || bic < best_bic) {
+            best = m;
+            best_bic = bic;
+        }
+    }
+    EXPECT_EQ(k, best);
+    EXPECT_GT(k, 1u);  // a minimum inside the curve, neither of its ends
+    EXPECT_LT(k, n / 2);
+    EXPECT_THROW(samplemap::auto_map_size({}, 0), std::invalid_argument);
+}
+
 TEST(ModelSize, OptimalSizeIsOnTheCurveEvenWhenEveryBicOverflows) {
     samplemap::ErrorCurve curve;
     curve.squared_error = {4e300, 3e300, 2e300};

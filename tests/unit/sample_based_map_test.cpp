@@ -140,7 +140,8 @@ TEST(CSampleBasedMapIni, ReportsUnknownKeysAndBadValuesByName) {
                  "reducer: expected none, gbs, ogs, ic or fps");
     expect_error("[MetricMap_CSampleBasedMap_00_learningOpts]\noptimisers=fuzzy,em\n",
                  "unknown optimiser 'em'");
-    expect_error("[MetricMap_CSampleBasedMap_00_learningOpts]\nreducer=fps\n",
+    // fps without a size takes the map's default, size=auto; an empty size is none.
+    expect_error("[MetricMap_CSampleBasedMap_00_learningOpts]\nreducer=fps\nsize=\n",
                  "size: reducer fps needs a size");
     expect_error("[MetricMap_CSampleBasedMap_00_likelihoodOpts]\noutlier_weight=1.5\n",
                  "outlier_weight: must be > 0 and <= 1");
@@ -162,6 +163,28 @@ TEST(CSampleBasedMapIni, ReportsUnknownKeysAndBadValuesByName) {
         "[MetricMap_CSampleBasedMap_00_creationOpts]\nfile=x.samplemap\n"
         "[MetricMap_CSampleBasedMap_00_learningOpts]\nsigma=0.1\n",
         "a learned map brings its own learning pipeline");
+}
+
+TEST(CSampleBasedMapIni, SizeFollowsTheDataUnlessTheSectionPicksIt) {
+    const auto size_of = [](const std::string& keys) {
+        const auto maps = maps_from_ini(
+            "[MetricMap]\nCSampleBasedMap_count=1\n[MetricMap_CSampleBasedMap_00_learningOpts]\n" +
+            keys);
+        const auto map = maps.mapByClass<CSampleBasedMap>();
+        return map ? map->learningOptions.size : std::string("no map");
+    };
+    EXPECT_EQ(size_of(""), "auto");
+    EXPECT_EQ(size_of("reducer=ic\n"), "auto");
+    EXPECT_EQ(size_of("reducer=fps\n"), "auto");
+    EXPECT_EQ(size_of("size=5%\n"), "5%");
+    EXPECT_EQ(size_of("reducer=gbs\nresolution=0.05\nsize=auto\n"), "auto");
+    // The reducer's own parameter, or no reducer, picks the size: no target then.
+    EXPECT_EQ(size_of("reducer=gbs\nresolution=0.05\n"), "");
+    EXPECT_EQ(size_of("reducer=ogs\nresolution=0.1\n"), "");
+    EXPECT_EQ(size_of("reducer=ic\nradius=0.1\n"), "");
+    EXPECT_EQ(size_of("reducer=none\n"), "");
+    // A radius means nothing to gbs, so it leaves the data's size in place.
+    EXPECT_EQ(size_of("reducer=gbs\nradius=0.1\n"), "auto");
 }
 
 /// Malaga's scans inserted by MRPT itself, as pf-localization does with map_file=*.simplemap.
@@ -486,7 +509,7 @@ TEST(CSampleBasedMapIni, TheSharedExampleLoadsWithItsComments) {
     const auto map = maps.mapByClass<CSampleBasedMap>();
     ASSERT_TRUE(map);
     EXPECT_EQ(map->learningOptions.reducer, samplemap::ReduceMethod::IncrementalClustering);
-    EXPECT_EQ(map->learningOptions.size, "5%");
+    EXPECT_EQ(map->learningOptions.size, "auto");
     EXPECT_EQ(map->likelihoodOptions.mixture.sigma, 0.10);
     EXPECT_EQ(map->likelihoodOptions.mixture.cutoff, 4.0);  // commented out: the default
 }

@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "samplemap/learning/stage_options.h"
 
@@ -21,8 +22,14 @@ struct Stages {
 
 constexpr std::size_t kSamples = 1000;
 
+/// kSamples points: the translation reads only their count, but size=auto reads them all.
+const std::vector<Eigen::Vector2d>& samples() {
+    static const std::vector<Eigen::Vector2d> points(kSamples, Eigen::Vector2d::Zero());
+    return points;
+}
+
 Stages translate(const LearningOptions& o) {
-    return {samplemap::projection_options(o), samplemap::reduce_options(o, kSamples),
+    return {samplemap::projection_options(o), samplemap::reduce_options(o, samples()),
             samplemap::optimise_options(o)};
 }
 
@@ -150,22 +157,35 @@ TEST(StageOptions, ASizeBeyondTheDataNamesSize) {
     LearningOptions o;
     o.size = std::to_string(kSamples + 1);
     try {
-        samplemap::reduce_options(o, kSamples);
+        samplemap::reduce_options(o, samples());
         FAIL() << "no error";
     } catch (const samplemap::OptionError& e) {
         EXPECT_EQ(e.key(), "size");
         EXPECT_EQ(e.problem(), "asks for 1001 samples but the data has only 1000");
     }
     o.size = "100%";
-    EXPECT_EQ(samplemap::target_size(o, kSamples), kSamples);
+    EXPECT_EQ(samplemap::target_size(o, samples()), kSamples);
     o.size.clear();
-    EXPECT_EQ(samplemap::target_size(o, kSamples), std::nullopt);
+    EXPECT_EQ(samplemap::target_size(o, samples()), std::nullopt);
+}
+
+TEST(StageOptions, AutoSizeNeedsSamplesAndNamesSize) {
+    LearningOptions o;
+    o.size = "auto";
+    try {
+        samplemap::target_size(o, {});
+        FAIL() << "no error";
+    } catch (const samplemap::OptionError& e) {
+        EXPECT_EQ(e.key(), "size");
+        EXPECT_EQ(e.problem(), "auto needs samples; the data has none");
+    }
+    EXPECT_EQ(samplemap::target_size(o, samples()), std::size_t{1});  // all alike: one point
 }
 
 TEST(StageOptions, ReducerNoneHasNoReducerOptions) {
     LearningOptions o;
     o.reducer.reset();
-    EXPECT_THROW(samplemap::reduce_options(o, kSamples), std::invalid_argument);
+    EXPECT_THROW(samplemap::reduce_options(o, samples()), std::invalid_argument);
 }
 
 }  // namespace

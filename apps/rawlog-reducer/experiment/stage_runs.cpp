@@ -19,12 +19,11 @@ samplemap::LearningOptions reducer_options(const Setting& s, samplemap::ReduceMe
 
 ReducerRun run_reducer(const Setting& s, const samplemap::LearningOptions& options) {
     const samplemap::ReduceMethod method = *options.reducer;
-    const std::size_t n = s.samples->size();
     ReducerRun run;
     run.options = options;
     auto t = Clock::now();
-    const samplemap::Reduction searched =
-        samplemap::reduce(*s.log, *s.samples, samplemap::reduce_options(options, n));
+    const samplemap::Reduction searched = samplemap::reduce(
+        *s.log, *s.samples, samplemap::reduce_options(options, s.samples->points));
     run.search_seconds = seconds_since(t);
     run.model = searched.model;
     run.parameter = searched.parameter;
@@ -45,7 +44,8 @@ ReducerRun run_reducer(const Setting& s, const samplemap::LearningOptions& optio
     while (static_cast<int>(run.repeated_seconds.size()) < kTimingRepetitions) {
         t = Clock::now();
         const samplemap::Model again =
-            samplemap::reduce(*s.log, *s.samples, samplemap::reduce_options(at, n)).model;
+            samplemap::reduce(*s.log, *s.samples, samplemap::reduce_options(at, s.samples->points))
+                .model;
         run.repeated_seconds.push_back(seconds_since(t));
         if (again != run.model)
             throw std::logic_error("a reducer gave another model at the parameter it found");

@@ -17,4 +17,14 @@ inline constexpr double sa_cooling = 0.95;                    ///< α (Sec. 5.4)
 inline constexpr double sa_final_temperature = 0.05;          ///< t_f, nats (Sec. 5.4)
 inline constexpr double sa_acceptance = 0.36787944117144233;  ///< p0 = e^-1 (Sec. 5.4)
 
+/// size=auto: the k* minimising BIC_E(k) = α·E(k) + k ln n (Sec. 2.2) along one farthest-point
+/// run over at most this share of the samples, with the largest α of Fig. 2.7, the one that
+/// weighs the error most (a map for localisation is judged by its accuracy).
+inline constexpr const char* auto_size = "auto";
+inline constexpr double auto_size_alpha = 200.0;    ///< α, 1/m²
+inline constexpr double auto_size_max_share = 0.5;  ///< of the n samples
+/// CSampleBasedMap's size when its section picks none (no size, no resolution or radius of
+/// the reducer, a reducer that takes one): a map learned for localisation follows the data.
+inline constexpr const char* localisation_size = auto_size;
+
 }  // namespace samplemap::defaults

@@ -1,10 +1,12 @@
 #include "samplemap/evaluation/model_size.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 #include "reducers/farthest_point_sampling.h"
+#include "samplemap/defaults.h"
 #include "samplemap/evaluation/squared_error.h"
 
 namespace samplemap {
@@ -33,6 +35,16 @@ std::size_t bic_optimal_size(const ErrorCurve& curve, double alpha, std::size_t 
         }
     }
     return best;
+}
+
+std::size_t auto_map_size(const std::vector<Eigen::Vector2d>& points, std::uint64_t seed) {
+    if (points.empty()) throw std::invalid_argument("auto_map_size: no samples");
+    const std::size_t n = points.size();
+    const auto longest =
+        static_cast<std::size_t>(defaults::auto_size_max_share * static_cast<double>(n));
+    const ErrorCurve curve =
+        farthest_point_error_curve(points, std::max<std::size_t>(1, longest), seed);
+    return bic_optimal_size(curve, defaults::auto_size_alpha, n);
 }
 
 }  // namespace samplemap

@@ -40,12 +40,14 @@ LearnedMap learn(const ScanLog& log, const LearningOptions& options,
     report.samples = n;
     if (n == 0) return out;
 
-    report.target_size = target_size(options, n);
     if (!options.reducer) {
         out.model.resize(n);
         std::iota(out.model.begin(), out.model.end(), SampleIndex{0});
     } else {
-        ReduceOptions r = reduce_options(options, n);
+        // Resolves the size once (size=auto runs a farthest-point curve): reducer none takes
+        // no size, so the target is known only here.
+        ReduceOptions r = reduce_options(options, out.samples.points);
+        report.target_size = r.size;
         const char* stage = reduce_method_name(*options.reducer);
         if (progress && r.size)
             r.progress = [&](int run, double parameter, std::size_t size) {

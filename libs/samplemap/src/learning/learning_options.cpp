@@ -168,20 +168,25 @@ const std::vector<Entry>& entries() {
         t.push_back(real("threshold", &LearningOptions::threshold, {0, 1},
                          "ogs: occupancy threshold psi on hits / (hits + misses)", d.threshold));
         const std::string size_syntax =
-            "expected a count from 1 to 2^53 or a percentage in (0, 100], got ";
+            "expected a count from 1 to 2^53 or a percentage in (0, 100], or auto, got ";
+        const auto size_text_ok = [](const std::string& text) {
+            return text == defaults::auto_size || parse_map_size(text, 1).has_value();
+        };
         t.push_back(
-            {{"size", "", "K|P%",
-              "wanted map size, a count or a percentage of the samples; fps needs it, gbs, ogs "
-              "and ic search their resolution or radius for it",
+            {{"size", "", "auto|K|P%",
+              "wanted map size: auto (the BIC_E size of Sec. 2.2, alpha " +
+                  round_trip_decimal(defaults::auto_size_alpha) +
+                  " 1/m^2), a count or a percentage of the samples; fps needs it, gbs, ogs and "
+                  "ic search their resolution or radius for it",
               true},
-             [size_syntax](LearningOptions& o, const std::string& text) {
-                 if (!text.empty() && !parse_map_size(text, 1))
+             [size_syntax, size_text_ok](LearningOptions& o, const std::string& text) {
+                 if (!text.empty() && !size_text_ok(text))
                      throw BadText{size_syntax + quoted_excerpt(text)};
                  o.size = text;
              },
              [](const LearningOptions& o) { return o.size; },
-             [size_syntax](const LearningOptions& o) {
-                 if (!o.size.empty() && !parse_map_size(o.size, 1))
+             [size_syntax, size_text_ok](const LearningOptions& o) {
+                 if (!o.size.empty() && !size_text_ok(o.size))
                      return size_syntax + quoted_excerpt(o.size);
                  if (o.size.empty() && o.reducer == ReduceMethod::FarthestPoint)
                      return std::string("reducer fps needs a size");
@@ -372,7 +377,7 @@ std::string describe(const LearningOptions& o) {
     if (o.reducer == ReduceMethod::IncrementalClustering && o.size.empty())
         out += " radius=" + text("radius");
     if (o.reducer && !o.size.empty()) out += " size=" + o.size;
-    if (o.reducer && !gridded) out += " seed=" + text("seed");
+    if (o.reducer && (!gridded || o.size == defaults::auto_size)) out += " seed=" + text("seed");
     out += " max_range=" + text("max_range");
     for (const Optimiser optimiser : o.optimisers) {
         out += std::string(" > ") + optimiser_name(optimiser);

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "reducers/size_targeting.h"
+#include "samplemap/evaluation/model_size.h"
 
 namespace samplemap {
 
@@ -18,8 +19,14 @@ ProjectionOptions projection_options(const LearningOptions& options) {
     return p;
 }
 
-std::optional<std::size_t> target_size(const LearningOptions& options, std::size_t samples) {
+std::optional<std::size_t> target_size(const LearningOptions& options,
+                                       const std::vector<Eigen::Vector2d>& points) {
     if (options.size.empty()) return std::nullopt;
+    if (options.size == defaults::auto_size) {
+        if (points.empty()) throw OptionError("size", "auto needs samples; the data has none");
+        return auto_map_size(points, options.seed);
+    }
+    const std::size_t samples = points.size();
     const std::optional<std::size_t> size = parse_map_size(options.size, samples);
     if (!size) validate(options);  // refuses the text in the option table's words
     if (!size) throw std::logic_error("target_size: a size validate() accepts but cannot parse");
@@ -29,7 +36,8 @@ std::optional<std::size_t> target_size(const LearningOptions& options, std::size
     return size;
 }
 
-ReduceOptions reduce_options(const LearningOptions& options, std::size_t samples) {
+ReduceOptions reduce_options(const LearningOptions& options,
+                             const std::vector<Eigen::Vector2d>& samples) {
     if (!options.reducer)
         throw std::invalid_argument("reduce_options: reducer none keeps every sample");
     ReduceOptions r;

@@ -153,8 +153,17 @@ void CSampleBasedMap::TLearningOptions::loadFromConfigFile(
     std::vector<std::pair<std::string, std::string>> texts;
     for (const std::string& key : s.keys())
         texts.emplace_back(lower(key), *s.text(key));
+    const auto given = [&](const std::string& key) {
+        return std::any_of(texts.begin(), texts.end(),
+                           [&](const auto& text) { return text.first == key; });
+    };
     try {
         set_learning_options(*this, texts);
+        // The data-driven default gives way to a size the section picks in another way.
+        const char* parameter = size_parameter_name(reducer);
+        if (size == defaults::localisation_size && !given("size") &&
+            (!reducer || (parameter && given(parameter))))
+            size.clear();
         validate(*this);
     } catch (const OptionError& e) {
         s.fail(e.key(), e.problem());

@@ -23,4 +23,9 @@ ErrorCurve farthest_point_error_curve(const std::vector<Eigen::Vector2d>& points
 /// when every BIC_E overflows). Throws std::invalid_argument for an empty curve.
 std::size_t bic_optimal_size(const ErrorCurve& curve, double alpha, std::size_t n);
 
+/// size=auto: bic_optimal_size() with defaults::auto_size_alpha on the farthest-point curve of
+/// `points` up to defaults::auto_size_max_share of them (at least 1), first sample drawn with
+/// `seed`. Throws std::invalid_argument for no points.
+std::size_t auto_map_size(const std::vector<Eigen::Vector2d>& points, std::uint64_t seed);
+
 }  // namespace samplemap

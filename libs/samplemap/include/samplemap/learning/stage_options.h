@@ -24,14 +24,17 @@ MemoryBudget memory_budget(const LearningOptions& options);
 /// Which readings become samples (Eq. 2.1): 0 < d <= max_range.
 ProjectionOptions projection_options(const LearningOptions& options);
 
-/// The wanted map size: `size` ("K" or "P%") resolved against the data's `samples`; nullopt
-/// when no size is given. Throws OptionError naming size when it asks for more than `samples`.
-std::optional<std::size_t> target_size(const LearningOptions& options, std::size_t samples);
+/// The wanted map size: `size` resolved against the data's `samples` ("K", "P%" of them, or
+/// "auto": auto_map_size() of them, evaluation/model_size.h); nullopt when no size is given.
+/// Throws OptionError naming size when it asks for more than the samples, or auto for none.
+std::optional<std::size_t> target_size(const LearningOptions& options,
+                                       const std::vector<Eigen::Vector2d>& samples);
 
 /// The reducer's options: the method of `reducer`, resolution and origin, radius, threshold,
 /// seed, max_range, memory_budget_mb, and size resolved by target_size() against `samples`.
 /// Throws std::invalid_argument for reducer none, which has no reducer to configure.
-ReduceOptions reduce_options(const LearningOptions& options, std::size_t samples);
+ReduceOptions reduce_options(const LearningOptions& options,
+                             const std::vector<Eigen::Vector2d>& samples);
 
 /// threads.
 KMeansOptions kmeans_options(const LearningOptions& options);

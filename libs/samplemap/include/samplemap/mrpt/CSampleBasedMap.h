@@ -90,8 +90,11 @@ class CSampleBasedMap : public mrpt::maps::CMetricMap {
     /// The learning pipeline (samplemap::LearningOptions: σ, reducer, size, optimisers, seed …)
     /// as MRPT loadable options: the .ini section holds the same keys, checked by the same
     /// rules, as rawlog-reducer's flags.
+    /// A map learned for localisation takes its size from the data: size=auto
+    /// (defaults::localisation_size) unless the section picks the size otherwise (size=, the
+    /// reducer's resolution= or radius=, reducer=none).
     struct TLearningOptions : public mrpt::config::CLoadableOptions, public LearningOptions {
-        TLearningOptions() = default;
+        TLearningOptions() { size = defaults::localisation_size; }
         TLearningOptions(const LearningOptions& options) : LearningOptions(options) {}
         /// Throws std::invalid_argument naming section and key for an unknown key or a bad
         /// value.
