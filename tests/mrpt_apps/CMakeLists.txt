@@ -65,6 +65,21 @@ add_test(NAME PfLocalization.SharedExampleConverges
 set_tests_properties(PfLocalization.SharedExampleConverges PROPERTIES SKIP_RETURN_CODE 77
                      TIMEOUT 600)
 
+# Global localisation as shipped: init_PDF_mode=0, MRPT's uniform start over the free cells of
+# the coarse grid beside the sample-based map. pf-localization seeds itself from
+# std::random_device and has no seed option, so five runs, each its own process, stand for five
+# seeds; each must converge and end within 0.3 m and 5 degrees of the demo's final pose.
+foreach(run RANGE 1 5)
+  add_test(NAME PfLocalization.GlobalStartConverges_${run}
+           COMMAND ${pf_dir}/run_pf_localization.sh
+                   --config ${PROJECT_SOURCE_DIR}/share/samplemap/pf-localization-global.ini
+                   --preload $<TARGET_FILE:samplemap::samplemap>
+                   --work-dir ${CMAKE_CURRENT_BINARY_DIR}/pf_localization/global_${run}
+                   ${pf_options})
+  set_tests_properties(PfLocalization.GlobalStartConverges_${run} PROPERTIES
+                       SKIP_RETURN_CODE 77 TIMEOUT 600)
+endforeach()
+
 # file= with the usual map_file= (the loaded map is kept, not relearned from it) and without.
 add_test(NAME PfLocalization.LoadedMapStaysWithMapFile
          COMMAND ${pf_dir}/loaded_map.sh --preload $<TARGET_FILE:samplemap::samplemap>

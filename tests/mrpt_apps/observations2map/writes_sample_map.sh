@@ -37,7 +37,7 @@ points=$(json_number points <<<"$info")
 (($(wc -l <"$map""_points.txt") == points)) || fail "_points.txt and the .samplemap disagree"
 
 # The same learning by rawlog-reducer: one pipeline, one map.
-"$reducer" reduce "$data" --sigma 0.05 --reducer ic --size 5% --optimisers fuzzy --seed 0 \
+"$reducer" reduce "$data" --sigma 0.05 --reducer ic --size auto --optimisers fuzzy --seed 0 \
     -o "$work_dir/reference.samplemap" >/dev/null
 reference=$("$reducer" info "$work_dir/reference.samplemap" --json)
 for key in points log_likelihood squared_error_m2; do
