@@ -40,11 +40,22 @@ std::size_t bic_optimal_size(const ErrorCurve& curve, double alpha, std::size_t 
 std::size_t auto_map_size(const std::vector<Eigen::Vector2d>& points, std::uint64_t seed) {
     if (points.empty()) throw std::invalid_argument("auto_map_size: no samples");
     const std::size_t n = points.size();
-    const auto longest =
-        static_cast<std::size_t>(defaults::auto_size_max_share * static_cast<double>(n));
-    const ErrorCurve curve =
-        farthest_point_error_curve(points, std::max<std::size_t>(1, longest), seed);
-    return bic_optimal_size(curve, defaults::auto_size_alpha, n);
+    const double alpha = defaults::auto_size_alpha;
+    FarthestPointOptions o;
+    o.size = std::max<std::size_t>(
+        1, static_cast<std::size_t>(defaults::auto_size_max_share * static_cast<double>(n)));
+    o.seed = seed;
+    o.record_squared_error = true;
+    // E >= 0, so BIC_E(m) >= m ln n for every m: once (k + 1) ln n reaches the lowest BIC_E so
+    // far, no larger model can beat it, and the curve can stop there with the same k*.
+    double lowest = std::numeric_limits<double>::infinity();
+    o.stop = [&](const std::vector<double>& curve) {
+        const std::size_t k = curve.size();
+        lowest = std::min(lowest, bic_e(curve.back(), k, n, alpha));
+        return bic_e(0.0, k + 1, n, alpha) >= lowest;
+    };
+    FarthestPointResult r = farthest_point_sampling(points, o);
+    return bic_optimal_size({std::move(r.order), std::move(r.squared_error)}, alpha, n);
 }
 
 }  // namespace samplemap

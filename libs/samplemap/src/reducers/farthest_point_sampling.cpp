@@ -198,6 +198,7 @@ FarthestPointResult farthest_point_sampling(const std::vector<Eigen::Vector2d>& 
                 for (double d2 : b.d2)
                     error.add(std::max(d2, 0.0));
             result.squared_error.push_back(error.value());
+            if (options.stop && options.stop(result.squared_error)) break;
         }
         if (complete) break;
         const Candidate& farthest = tournament.root();

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "samplemap/types.h"
@@ -19,6 +20,9 @@ struct FarthestPointOptions {
     /// Also record E(D|X) (Eq. 2.8) after every addition: the error curve of Sec. 2.2 from one
     /// run, accumulated from the distances that shrink (so exact up to rounding).
     bool record_squared_error = false;
+    /// With record_squared_error: asked after each E is recorded, with the curve so far; true
+    /// ends the run there (a size search that knows no later model can win).
+    std::function<bool(const std::vector<double>& squared_error)> stop;
 };
 
 struct FarthestPointResult {
