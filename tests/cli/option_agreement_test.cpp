@@ -118,7 +118,9 @@ const std::map<std::string, std::vector<std::string>>& candidates() {
           "2.5",
           "abc",
           "1e30",
-          "%"}},
+          "%",
+          "auto",
+          "AUTO"}},
         // kmeans, fuzzy, sa; at most 64
         {"optimisers",
          {"kmeans", "fuzzy", "sa", "kmeans,fuzzy", "kmeans,sa", "fuzzy,kmeans", "none", "",
@@ -203,11 +205,29 @@ bool slow(const OptionSet& set) {
     if (!heavy_optimiser) return false;
     const bool small_model =
         o.reducer &&
-        ((!o.size.empty() && o.size.back() != '%' && std::stod(o.size) <= 64) ||
+        ((!o.size.empty() && o.size != "auto" && o.size.back() != '%' && std::stod(o.size) <= 64) ||
          (o.size.empty() && o.reducer != samplemap::ReduceMethod::FarthestPoint &&
           (o.reducer == samplemap::ReduceMethod::IncrementalClustering ? o.radius : o.resolution) >=
               0.1));
     return !small_model || o.sigma > 1 || o.optimisers.size() > 2;
+}
+
+/// CSampleBasedMap's size is auto where its section picks none (its own test:
+/// CSampleBasedMapIni.SizeFollowsTheDataUnlessTheSectionPicksIt), rawlog-reducer's and a
+/// file's is none: such a set states size=auto, so that every door is asked the same.
+void state_the_default_size(OptionSet& set) {
+    const auto given = [&](const std::string& key) {
+        return std::any_of(set.begin(), set.end(), [&](const auto& o) { return o.first == key; });
+    };
+    if (given("size")) return;
+    samplemap::LearningOptions o;
+    try {
+        samplemap::set_learning_option(o, "reducer", value_of(set, "reducer", "gbs"));
+    } catch (const samplemap::OptionError&) {
+        return;  // refused for its reducer, whatever the size
+    }
+    const char* parameter = samplemap::size_parameter_name(o.reducer);
+    if (o.reducer && !(parameter && given(parameter))) set.emplace_back("size", "auto");
 }
 
 OptionSet draw_set(std::mt19937_64& rng) {
@@ -248,6 +268,7 @@ OptionSet draw_set(std::mt19937_64& rng) {
                                  std::to_string(std::uniform_int_distribution<int>(1, 1500)(rng)));
             std::shuffle(set.begin(), set.end(), rng);
         }
+        state_the_default_size(set);
         if (options_accept(set) && slow(set)) continue;
         return set;
     }

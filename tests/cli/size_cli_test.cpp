@@ -74,6 +74,30 @@ TEST(SizeCli, ReportsOptimalSizesAndWritesTheCurve) {
     EXPECT_EQ(slurp(pdf).substr(0, 5), "%PDF-");
 }
 
+// reduce's size=auto is size's k* at alpha 200 over half the samples, the same seed: fps takes
+// it exactly, and both commands name it. A bad size text is refused naming auto too.
+TEST(SizeCli, ReduceSizeAutoIsTheSizeCommandsEstimate) {
+    const std::string seattle = samplemap::test::carmen_log("seattle");
+    SAMPLEMAP_REQUIRE_FILE(seattle);
+    const auto estimate =
+        rawlog_reducer("size '" + seattle + "' --alpha 200 --max-size 50% --seed 3 --json");
+    ASSERT_EQ(estimate.exit_code, 0) << estimate.err;
+    const auto k = parse_json(estimate.out).at("optimal_sizes").at(0).at("size");
+    const auto out = (scratch_dir() / "auto.samplemap").string();
+    const auto run = rawlog_reducer("reduce '" + seattle +
+                                    "' --reducer fps --size auto --seed 3 -o '" + out + "' --json");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto json = parse_json(run.out);
+    EXPECT_EQ(json.at("target_size"), k) << run.out;
+    EXPECT_EQ(json.at("size"), k) << run.out;
+    const auto refused = (scratch_dir() / "refused.samplemap").string();
+    const auto bad =
+        rawlog_reducer("reduce '" + seattle + "' --reducer fps --size autox -o '" + refused + "'");
+    EXPECT_EQ(bad.exit_code, 2) << bad.err;
+    EXPECT_NE(bad.err.find("or auto, got 'autox'"), std::string::npos) << bad.err;
+    EXPECT_FALSE(samplemap::test::fs::exists(refused));
+}
+
 TEST(SizeCli, RefusesBadOptions) {
     const std::string seattle = samplemap::test::carmen_log("seattle");
     SAMPLEMAP_REQUIRE_FILE(seattle);
