@@ -173,18 +173,22 @@ TEST(CSampleBasedMapIni, SizeFollowsTheDataUnlessTheSectionPicksIt) {
         const auto map = maps.mapByClass<CSampleBasedMap>();
         return map ? map->learningOptions.size : std::string("no map");
     };
-    EXPECT_EQ(size_of(""), "auto");
-    EXPECT_EQ(size_of("reducer=ic\n"), "auto");
-    EXPECT_EQ(size_of("reducer=fps\n"), "auto");
-    EXPECT_EQ(size_of("size=5%\n"), "5%");
-    EXPECT_EQ(size_of("reducer=gbs\nresolution=0.05\nsize=auto\n"), "auto");
-    // The reducer's own parameter, or no reducer, picks the size: no target then.
-    EXPECT_EQ(size_of("reducer=gbs\nresolution=0.05\n"), "");
-    EXPECT_EQ(size_of("reducer=ogs\nresolution=0.1\n"), "");
-    EXPECT_EQ(size_of("reducer=ic\nradius=0.1\n"), "");
-    EXPECT_EQ(size_of("reducer=none\n"), "");
-    // A radius means nothing to gbs, so it leaves the data's size in place.
-    EXPECT_EQ(size_of("reducer=gbs\nradius=0.1\n"), "auto");
+    const std::pair<const char*, const char*> cases[] = {
+        {"", "auto"},
+        {"reducer=ic\n", "auto"},
+        {"reducer=fps\n", "auto"},
+        {"size=5%\n", "5%"},
+        {"reducer=gbs\nresolution=0.05\nsize=auto\n", "auto"},
+        // The reducer's own parameter, or no reducer, picks the size: no target then.
+        {"reducer=gbs\nresolution=0.05\n", ""},
+        {"reducer=ogs\nresolution=0.1\n", ""},
+        {"reducer=ic\nradius=0.1\n", ""},
+        {"reducer=none\n", ""},
+        // A radius means nothing to gbs, so it leaves the data's size in place.
+        {"reducer=gbs\nradius=0.1\n", "auto"},
+    };
+    for (const auto& [keys, size] : cases)
+        EXPECT_EQ(size_of(keys), size) << keys;
 }
 
 /// Malaga's scans inserted by MRPT itself, as pf-localization does with map_file=*.simplemap.
