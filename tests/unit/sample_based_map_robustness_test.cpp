@@ -33,6 +33,7 @@ mrpt::obs::CObservation2DRangeScan three_beams() {
 
 TEST(CSampleBasedMapRobustness, AScanAtANonFinitePoseIsRefusedWhereItIsInserted) {
     CSampleBasedMap map;
+    map.learningOptions.size.clear();  // gbs at its 5 cm, not the data's size
     const mrpt::poses::CPose3D nan_pose(std::numeric_limits<double>::quiet_NaN(), 0, 0, 0, 0, 0);
     try {
         map.insertObservation(three_beams(), nan_pose);
