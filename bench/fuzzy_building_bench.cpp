@@ -1,15 +1,20 @@
 // Fuzzy k-means on one large building under the global rule, next to k-means in the same run:
 // freiburg-079 (n = 1,654,968, one part) from its 5 cm grid-sampling model (k ≈ 50,000),
-// k-means, then fuzzy k-means from k-means' snapped map (the pipeline's order), with every term
-// computed in every E-step (staleness 0, plain iteration) and with the default lazy E-step.
-// Printed per run: iterations, CPU seconds of the process (all threads), the log-likelihood of
-// the means and of the snapped map, the samples evaluated per iteration as a fraction of n, and
-// the fuzzy runs' CPU time over k-means'.
+// k-means, then fuzzy k-means from k-means' snapped map (the pipeline's order), by plain EM and
+// by SQUAREM (FuzzyKMeansOptions::accelerate).
+// Printed per run: iterations, CPU seconds of the process (all threads) in all and per
+// iteration, the log-likelihood of the means and of the snapped map, the samples evaluated per
+// iteration as a fraction of n, and the fuzzy runs' CPU time over k-means'.
 //
-//   fuzzy_building_bench [LOG [RUNS]]   LOG default freiburg-079; RUNS a subset of plain,fast
+//   fuzzy_building_bench [LOG [RUNS [ITERATIONS]]]
+//
+// LOG default freiburg-079; RUNS a subset of plain,fast (fast: SQUAREM); ITERATIONS caps the
+// fuzzy runs (default: the pipeline's cap), to time iterations without running to the end.
 //
 // The log is read from $SAMPLEMAP_DATA_DIR/carmen (default ../shared/datasets, as bench/run).
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <string>
 #include <vector>
@@ -31,6 +36,7 @@ int main(int argc, char** argv) {
     using namespace samplemap;
     const std::string name = argc > 1 ? argv[1] : "freiburg-079";
     const std::string runs = argc > 2 ? argv[2] : "plain,fast";
+    const int cap = argc > 3 ? std::atoi(argv[3]) : 0;
     const ScanLog log = mrpt_adapter::read_log(bench::carmen_log_path(name));
     const LearningOptions learning;  // gbs at 5 cm, σ 0.05 m, ε 1 cm, the global rule
     const SampleSet samples = project(log, projection_options(learning));
@@ -51,6 +57,7 @@ int main(int argc, char** argv) {
         if (runs.find(run) == std::string::npos) continue;
         FuzzyKMeansOptions fuzzy = options.fuzzy;
         fuzzy.accelerate = run == "fast";
+        if (cap > 0) fuzzy.iterations = cap;
         t = cpu_seconds();
         const FuzzyKMeansResult r = fuzzy_kmeans(data, model_points(data, kmeans_map), fuzzy);
         const double cpu = cpu_seconds() - t;
@@ -58,10 +65,10 @@ int main(int argc, char** argv) {
         const double map_ll =
             log_likelihood(data, model_points(data, snapped), options.likelihood).value;
         std::printf(
-            "fuzzy %s (global): %d iterations%s, %.1f s CPU (%.1fx kmeans), means LL %.1f, map "
-            "LL %.1f, %.3f of the samples evaluated per iteration\n",
+            "fuzzy %s (global): %d iterations%s, %.1f s CPU (%.1fx kmeans, %.2f s per iteration), "
+            "means LL %.1f, map LL %.1f, %.3f of the samples evaluated per iteration\n",
             run.c_str(), r.iterations, r.converged ? "" : " (not converged)", cpu, cpu / kmeans_cpu,
-            r.log_likelihood.back(), map_ll,
+            cpu / std::max(r.iterations, 1), r.log_likelihood.back(), map_ll,
             static_cast<double>(r.sample_evaluations) /
                 (static_cast<double>(data.size()) * (r.iterations + 1)));
     }

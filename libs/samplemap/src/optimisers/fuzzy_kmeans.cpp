@@ -8,6 +8,7 @@
 
 #include "evaluation/mixture_neighbourhood.h"
 #include "geometry/bounding_box.h"
+#include "geometry/cell_bucketing.h"
 #include "geometry/point_grid.h"
 #include "thread_count.h"
 
@@ -26,6 +27,10 @@ constexpr std::size_t kChunkSize = 2048;
 /// mean index.
 constexpr std::uint32_t kRunning = std::numeric_limits<std::uint32_t>::max();
 constexpr std::uint32_t kNoSlot = std::numeric_limits<std::uint32_t>::max();
+
+/// Side of the tiles that order the samples (tile_order()), in units of the cutoff radius cσ:
+/// a tile's samples share most of their candidate means.
+constexpr double kTileSide = 0.5;
 
 /// Relative widening of the distances that decide whether a sample of a stopped part may have
 /// come to credit a running mean: rounding can only make it evaluate a sample it could skip.
@@ -106,7 +111,10 @@ struct Scratch {
 
 /// Posteriors (Eq. 4.20) and their sums for the samples of [begin, end) marked for evaluation,
 /// crediting the terms of at least min_weight only; the log-sum of the others as last computed.
-/// Each component's sums follow the samples' order, whichever thread runs the chunk.
+/// Each component's sums follow the samples' order, whichever thread runs the chunk. Only the
+/// per-part rule (kParts) skips samples and needs the links between means and the stopped
+/// parts' bookkeeping; the other rules evaluate every sample and credit it alone.
+template <bool kParts>
 void expect_chunk(const std::vector<Eigen::Vector2d>& data, std::size_t begin, std::size_t end,
                   const detail::MixtureNeighbourhood& mixture, double min_weight, PartState& parts,
                   Scratch& scratch, ChunkSums& out) {
@@ -117,31 +125,40 @@ void expect_chunk(const std::vector<Eigen::Vector2d>& data, std::size_t begin, s
     out.evaluated = 0;
     double log_sum = 0.0;
     for (std::size_t i = begin; i < end; ++i) {
-        if (!parts.evaluate[i]) {
+        if (kParts && !parts.evaluate[i]) {
             log_sum += parts.term[i];
             continue;
         }
         ++out.evaluated;
         const double term = mixture.log_sum<true>(data[i], scratch.terms);
-        parts.term[i] = term;
         log_sum += term;
-        parts.reach[i] = std::sqrt(terms.nearest + reach2) * (1 + kLoosen);
         // The terms share the factor that the anchoring took out, so their ratio to their sum is
         // the posterior.
         const double inverse_sum = 1.0 / terms.sum;
         const Eigen::Vector3d x(1.0, data[i].x(), data[i].y());
-        std::uint32_t first = kNoSlot, stopped = kRunning;
-        bool running = false, two_stopped = false;
-        for (std::size_t t = 0; t < terms.count; ++t) {
-            if (!(terms.weight[t] >= min_weight)) continue;
-            const std::uint32_t j = terms.index[t];
+        const auto slot_of = [&](std::uint32_t j) {
             if (scratch.slot[j] == kNoSlot) {
                 const auto s = static_cast<std::uint32_t>(out.moments.size());
                 scratch.slot[j] = s;
                 scratch.parent[s] = s;
                 out.moments.push_back({j, j, Eigen::Vector3d::Zero()});
             }
-            const std::uint32_t s = scratch.slot[j];
+            return scratch.slot[j];
+        };
+        if constexpr (!kParts) {
+            for (std::size_t t = 0; t < terms.count; ++t)
+                if (terms.weight[t] >= min_weight)
+                    out.moments[slot_of(terms.index[t])].sum += (terms.weight[t] * inverse_sum) * x;
+            continue;
+        }
+        parts.term[i] = term;
+        parts.reach[i] = std::sqrt(terms.nearest + reach2) * (1 + kLoosen);
+        std::uint32_t first = kNoSlot, stopped = kRunning;
+        bool running = false, two_stopped = false;
+        for (std::size_t t = 0; t < terms.count; ++t) {
+            if (!(terms.weight[t] >= min_weight)) continue;
+            const std::uint32_t j = terms.index[t];
+            const std::uint32_t s = slot_of(j);
             out.moments[s].sum += (terms.weight[t] * inverse_sum) * x;
             if (first == kNoSlot) {
                 first = s;
@@ -164,8 +181,9 @@ void expect_chunk(const std::vector<Eigen::Vector2d>& data, std::size_t begin, s
         }
         parts.sample_part[i] = running || two_stopped ? kRunning : stopped;
     }
-    for (Moment& m : out.moments)
-        m.linked = out.moments[find_root(scratch.parent, scratch.slot[m.component])].component;
+    if constexpr (kParts)
+        for (Moment& m : out.moments)
+            m.linked = out.moments[find_root(scratch.parent, scratch.slot[m.component])].component;
     for (const Moment& m : out.moments)
         scratch.slot[m.component] = kNoSlot;
     out.log_sum = log_sum;
@@ -175,7 +193,8 @@ void expect_chunk(const std::vector<Eigen::Vector2d>& data, std::size_t begin, s
 /// log-likelihood (Eq. 2.7 with the 2-D normaliser) from the same terms.
 double expectation(const std::vector<Eigen::Vector2d>& data,
                    const detail::MixtureNeighbourhood& mixture, double sigma, double cutoff,
-                   std::size_t k, int threads, PartState& parts, std::vector<ChunkSums>& chunks) {
+                   std::size_t k, int threads, bool per_part, PartState& parts,
+                   std::vector<ChunkSums>& chunks) {
     // e^(−c²/2): the terms of the components within the cutoff, not those of the extra
     // candidates beyond it. At least 1e-300, above the e^−700 at which the fast exp clamps, so
     // that no term it could not resolve is credited even for a huge c.
@@ -185,9 +204,16 @@ double expectation(const std::vector<Eigen::Vector2d>& data,
     {
         Scratch scratch(k);
 #pragma omp for schedule(dynamic)
-        for (std::size_t c = 0; c < chunk_count; ++c)
-            expect_chunk(data, c * kChunkSize, std::min(data.size(), (c + 1) * kChunkSize), mixture,
-                         min_weight, parts, scratch, chunks[c]);
+        for (std::size_t c = 0; c < chunk_count; ++c) {
+            const std::size_t begin = c * kChunkSize,
+                              end = std::min(data.size(), begin + kChunkSize);
+            if (per_part)
+                expect_chunk<true>(data, begin, end, mixture, min_weight, parts, scratch,
+                                   chunks[c]);
+            else
+                expect_chunk<false>(data, begin, end, mixture, min_weight, parts, scratch,
+                                    chunks[c]);
+        }
     }
     double log_sum = 0.0;
     for (const ChunkSums& chunk : chunks)
@@ -317,6 +343,24 @@ double maximisation(const std::vector<ChunkSums>& chunks, const PartState& parts
     return std::sqrt(max_shift2);
 }
 
+/// The samples in tiles of side kTileSide·cσ, in row-major tile order and by index within a
+/// tile: neighbouring samples share their candidate means, which then stay in cache (a log's
+/// order sweeps whole rooms scan by scan). At most 1025 tiles a side, whatever σ, so that the
+/// tile table stays small. Only the order in which sums are added depends on it.
+std::vector<Eigen::Vector2d> tile_order(const std::vector<Eigen::Vector2d>& data, double reach) {
+    const BoundingBox box = bounding_box(data);
+    const Eigen::Vector2d extent = box.extent();
+    const double side = std::max({kTileSide * reach, extent.x() / 1024, extent.y() / 1024,
+                                  std::numeric_limits<double>::min()});
+    const CellGrid tiles(box.lo, side, static_cast<int>(CellGrid::cells_along(extent.x(), side)),
+                         static_cast<int>(CellGrid::cells_along(extent.y(), side)));
+    const BucketTable table = BucketTable::of_points(tiles, data);
+    std::vector<Eigen::Vector2d> ordered(data.size());
+    for (std::size_t a = 0; a < data.size(); ++a)
+        ordered[a] = data[table.items[a]];
+    return ordered;
+}
+
 /// SQUAREM (Varadhan & Roland 2008, scheme S3) over EM's map F of the means, with a monotone
 /// safeguard: from θ0, two plain steps θ1 = F(θ0), θ2 = F(θ1); with r = θ1 − θ0, v = θ2 − θ1 − r
 /// and α = −|r|/|v| (at most −1), the point θ0 − 2αr + α²v, kept if its log-likelihood is at
@@ -390,24 +434,26 @@ FuzzyKMeansResult fuzzy_kmeans(const std::vector<Eigen::Vector2d>& data,
     FuzzyKMeansResult result;
     result.means = std::move(initial_means);
     result.cutoff = cutoff;
+    const std::vector<Eigen::Vector2d> ordered = tile_order(data, cutoff * options.sigma);
     std::vector<ChunkSums> chunks((data.size() + kChunkSize - 1) / kChunkSize);
     PartState parts(data.size(), k);
     std::vector<double> shift(k, 0.0);
+    const bool per_part = options.rule == FuzzyRule::PerPart;
     // Again while the E-step finds a stopped part linked to the rest (rare): the woken part's
     // samples must be credited before the next M-step.
     const auto expect = [&] {
         for (;;) {
             // Rebuilt each time: the means moved.
             const detail::MixtureNeighbourhood mixture(result.means, options.sigma, cutoff);
-            const double log_likelihood =
-                expectation(data, mixture, options.sigma, cutoff, k, threads, parts, chunks);
+            const double log_likelihood = expectation(ordered, mixture, options.sigma, cutoff, k,
+                                                      threads, per_part, parts, chunks);
             for (const ChunkSums& chunk : chunks)
                 result.sample_evaluations += chunk.evaluated;
             if (!wake(chunks, parts)) {
                 result.log_likelihood.push_back(log_likelihood);
                 return;
             }
-            mark_evaluations(data, result.means, threads, parts);
+            mark_evaluations(ordered, result.means, threads, parts);
         }
     };
     expect();
@@ -425,7 +471,7 @@ FuzzyKMeansResult fuzzy_kmeans(const std::vector<Eigen::Vector2d>& data,
         const double max_shift = maximisation(chunks, parts, withheld, result.means, shift);
         parts.drift += max_shift;
         ++result.iterations;
-        mark_evaluations(data, result.means, threads, parts);
+        if (per_part) mark_evaluations(ordered, result.means, threads, parts);
         expect();
         if (options.progress)
             options.progress(result.iterations, result.log_likelihood.back(), max_shift);
