@@ -421,6 +421,27 @@ TEST(FuzzyKMeans, SameResultForAnyThreadCount) {
     }
 }
 
+// The E-step visits the samples tile by tile (tiles of half a cutoff radius, at most 1025 a
+// side): on clusters strewn over 410 km of one line (a box of no height, whose tiles are 400 m
+// wide), in an order unlike the tiles', it still credits every sample once, as exact EM does.
+TEST(FuzzyKMeans, TiledSamplesOfADegenerateExtentAgreeWithExactEM) {
+    Points data, initial;
+    for (int cluster = 0; cluster < 6; ++cluster) {
+        const double at = (cluster % 2 == 0 ? 1.0 : -1.0) * 1e4 * cluster * cluster;
+        for (int i = 0; i < 40; ++i)
+            data.push_back({at + 0.004 * ((i * 7) % 40), 3.0});
+        initial.push_back({at + 0.01, 3.0});
+        initial.push_back({at + 0.12, 3.0});
+    }
+    constexpr int kIterations = 6;
+    const FuzzyKMeansResult fast = fuzzy_kmeans(data, initial, fixed_iterations(0.05, kIterations));
+    const Points exact = exact_em(data, initial, 0.05, kIterations);
+    EXPECT_LE(max_distance(fast.means, exact), 1e-9);
+    EXPECT_GT(max_distance(fast.means, initial), 1e-2);  // the means did move
+    const double ll_exact = samplemap::log_likelihood_exact(data, fast.means, 0.05);
+    EXPECT_NEAR(fast.log_likelihood.back(), ll_exact, 1e-9 * std::abs(ll_exact));
+}
+
 // Parts stop, are skipped and wake in the same iterations for any thread count.
 TEST(FuzzyKMeans, SamePartsStopForAnyThreadCount) {
     SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log("seattle"));

@@ -88,8 +88,9 @@ struct FuzzyKMeansResult {
 /// e^(−c²/2)·(n/W + k) times the extent of the data (the omitted posteriors, and the error of
 /// the others' normaliser): with the automatic c, about 1e-12·(n/(kW) + 1) of it.
 ///
-/// The data are split into chunks of a fixed size, whose sums are added in chunk order, so the
-/// thread count does not change any result. O(n·m) per iteration for m components near a
+/// The samples are taken tile by tile (tiles of cσ/2, so that neighbours share their candidate
+/// means in cache) and split into chunks of a fixed size, whose sums are added in chunk order,
+/// so the thread count does not change any result. O(n·m) per iteration for m components near a
 /// sample, instead of the O(nk) of Alg. 4.2, over the samples of running parts only; O(n)
 /// memory besides. Throws std::invalid_argument for an empty model,
 /// a non-finite point, and options out of range (σ <= 0, cutoff or epsilon negative or not
