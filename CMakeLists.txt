@@ -25,6 +25,7 @@ find_package(OpenMP REQUIRED)
 find_package(mrpt-obs REQUIRED)
 find_package(mrpt-maps REQUIRED)
 find_package(mrpt-slam REQUIRED)  # CMetricMapBuilderICP aligns odometry logs
+find_package(mrpt-graphslam REQUIRED)  # --align slam optimises its pose graph with MRPT's SPA
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 

@@ -137,9 +137,11 @@ void InputFlags::add_to(CLI::App& command) {
         "CARMEN log)");
     command
         .add_option("--align", align,
-                    "align the scans first, their poses taken as odometry: icp (MRPT's "
-                    "CMetricMapBuilderICP; accepts logs of raw odometry), or none")
-        ->check(CLI::IsMember({"none", "icp"}))
+                    "align the scans first, their poses taken as odometry (so logs of raw "
+                    "odometry are accepted): icp (MRPT's CMetricMapBuilderICP, no loop closing), "
+                    "slam (scan matching, loop closing and MRPT's pose-graph optimiser; "
+                    "docs/slam-alignment.md), or none")
+        ->check(CLI::IsMember({"none", "icp", "slam"}))
         ->type_name("METHOD");
     command
         .add_option_function<std::string>(
@@ -203,7 +205,7 @@ LoadedInput load_input(const InputFlags& input, const std::string& bytes,
     const double max_range = options.max_range;
     LoadedInput loaded;
     samplemap::mrpt_adapter::ReadOptions read_options;
-    const bool align = input.align == "icp";
+    const bool align = input.align != "none";
     read_options.accept_odometry = input.accept_odometry || align;
     read_options.memory = samplemap::memory_budget(options);
     if (input.aperture_degrees) read_options.aperture = *input.aperture_degrees * M_PI / 180.0;
@@ -211,13 +213,20 @@ LoadedInput load_input(const InputFlags& input, const std::string& bytes,
     for (const std::string& warning : loaded.log.warnings)
         std::fprintf(stderr, "rawlog-reducer: warning: %s\n",
                      samplemap::printable_text(warning).c_str());
-    if (align) {
+    if (input.align == "icp") {
         samplemap::mrpt_adapter::IcpAlignmentOptions align_options;
         align_options.range = samplemap::projection_options(options);
         samplemap::mrpt_adapter::AlignedLog aligned =
             samplemap::mrpt_adapter::align_scans_icp(loaded.log, align_options, progress);
         loaded.log = std::move(aligned.log);
         loaded.icp_rejected = aligned.icp_rejected;
+    } else if (input.align == "slam") {
+        // Its own range of beams (SlamAlignmentOptions::range): what it matches is not a map.
+        samplemap::mrpt_adapter::AlignedLog aligned =
+            samplemap::mrpt_adapter::align_scans_slam(loaded.log, {}, progress);
+        loaded.log = std::move(aligned.log);
+        loaded.icp_rejected = aligned.icp_rejected;
+        loaded.loops = aligned.loops;
     }
     loaded.samples = samplemap::project(loaded.log, samplemap::projection_options(options));
     if (loaded.samples.empty()) throw no_samples(input.path, loaded.log, max_range);

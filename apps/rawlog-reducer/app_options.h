@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "samplemap/learning/learn.h"
+#include "samplemap/mrpt/scan_alignment.h"
 #include "samplemap/types.h"
 
 namespace rawlog_reducer {
@@ -68,8 +69,9 @@ void add_reals(CLI::App& command, const std::string& name, std::vector<double>& 
 struct InputFlags {
     std::string path;
     bool accept_odometry = false;
-    /// "none", or "icp": align the scans with MRPT's ICP map builder (scan_alignment.h) before
-    /// anything else, taking their poses as odometry (so odometry-only rawlogs are accepted).
+    /// "none", "icp" (MRPT's ICP map builder) or "slam" (scan matching with loop closing):
+    /// align the scans (scan_alignment.h) before anything else, taking their poses as
+    /// odometry (so odometry-only rawlogs are accepted).
     std::string align = "none";
     /// --fix-aperture: the aperture, degrees, MRPT scans are read with (ReadOptions::aperture).
     std::optional<double> aperture_degrees;
@@ -88,6 +90,8 @@ struct LoadedInput {
     samplemap::SampleSet samples;
     /// With --align icp: the scans whose match ICP rejected, left at their odometry prediction.
     std::optional<std::size_t> icp_rejected;
+    /// With --align slam: what loop closing did.
+    std::optional<samplemap::mrpt_adapter::LoopClosing> loops;
 };
 
 /// Reads the log, prints the reader's warnings on stderr, aligns it when --align asks (showing

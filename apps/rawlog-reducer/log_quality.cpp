@@ -11,14 +11,16 @@ namespace rawlog_reducer {
 namespace {
 
 const char* pose_source(const LoadedInput& input) {
+    if (input.loops) return "aligned by scan matching and loop closing";
     if (input.icp_rejected) return "aligned by ICP";
     return input.log.poses_are_odometry ? "raw odometry (accepted)" : "as given (aligned)";
 }
 
-/// The warning is for poses no mapper corrected: odometry taken as given, or ICP's chain
-/// without loop closing. A log that states aligned poses is only described: on the first few
-/// hundred scans of a corrected log, before the robot has come back often, the share can fall
-/// below the threshold too (docs/results.md, "Raw logs").
+/// The warning is for poses no mapper corrected: odometry taken as given, ICP's chain
+/// without loop closing, or loop closing of this program's own that may have failed. A log that
+/// states aligned poses is only described: on the first few hundred scans of a corrected log,
+/// before the robot has come back often, the share can fall below the threshold too
+/// (docs/results.md, "Raw logs").
 bool warrants_warning(const LoadedInput& input, const LogQuality& quality) {
     const bool uncorrected = input.log.poses_are_odometry || input.icp_rejected.has_value();
     return uncorrected && quality.consistency.looks_unaligned();
@@ -72,8 +74,10 @@ void print_log_quality(const LoadedInput& input, const LogQuality& quality) {
 
 void warn_if_unaligned(const LoadedInput& input, const LogQuality& quality) {
     if (!warrants_warning(input, quality)) return;
-    const char* advice = input.icp_rejected ? "ICP alignment has no loop closing and has drifted"
-                                            : "looks like raw odometry: try --align icp";
+    const char* advice = input.loops ? "loop closing has not made the scans agree"
+                         : input.icp_rejected
+                             ? "ICP alignment has no loop closing and has drifted: try --align slam"
+                             : "looks like raw odometry: try --align slam";
     std::fprintf(stderr,
                  "rawlog-reducer: warning: %s: only %.1f %% of the end-points in revisited places "
                  "agree with another visit; %s\n",

@@ -68,9 +68,14 @@ Json report_json(const ReduceFlags& flags, const samplemap::LearningOptions& opt
     json["input"] = flags.input.path;
     add_log_quality_json(json, input, quality, true);
     if (input.icp_rejected)
-        json["aligned"] = {{"method", "icp"},
+        json["aligned"] = {{"method", input.loops ? "slam" : "icp"},
                            {"scans", input.log.scans.size()},
                            {"icp_rejected", *input.icp_rejected}};
+    if (input.loops)
+        json["aligned"].update({{"keyframes", input.loops->keyframes},
+                                {"loop_candidates", input.loops->candidates},
+                                {"loops_accepted", input.loops->accepted},
+                                {"loops_dropped", input.loops->dropped}});
     json["reducer"] = samplemap::learning_option_text(options, "reducer");
     json["samples"] = r.samples;
     json["size"] = learned.model.size();
@@ -94,7 +99,14 @@ void print_text(const samplemap::LearningOptions& options, const LoadedInput& in
                 const std::vector<std::string>& outputs, double seconds) {
     const samplemap::LearningReport& r = learned.report;
     const std::size_t n = r.samples, k = learned.model.size();
-    if (input.icp_rejected)
+    if (input.loops)
+        std::printf(
+            "aligned %zu scans by scan matching (%zu matches rejected, left at odometry) and "
+            "loop closing: %zu keyframes, %zu of %zu loop candidates accepted, %zu of those "
+            "dropped as false\n",
+            input.log.scans.size(), *input.icp_rejected, input.loops->keyframes,
+            input.loops->accepted, input.loops->candidates, input.loops->dropped);
+    else if (input.icp_rejected)
         std::printf("aligned %zu scans by ICP (%zu matches rejected, left at odometry)\n",
                     input.log.scans.size(), *input.icp_rejected);
     std::printf("%s: %zu of %zu samples (%.2f %%)",

@@ -81,12 +81,14 @@ set(mrpt_sources
   src/mrpt/isolated_decoding.cpp
   src/mrpt/log_reader.cpp
   src/mrpt/odometry_rawlog.cpp
+  src/mrpt/pose_graph.cpp
   src/mrpt/scan_alignment.cpp
+  src/mrpt/slam_alignment.cpp
   src/mrpt/scene_export.cpp
   src/mrpt/scan_conversion.cpp)
 samplemap_library(samplemap_mrpt samplemap samplemap ${mrpt_sources})
 target_link_libraries(samplemap_mrpt PUBLIC samplemap_core mrpt::obs mrpt::maps
-  PRIVATE samplemap_output mrpt::slam ZLIB::ZLIB)
+  PRIVATE samplemap_output mrpt::slam mrpt::graphslam ZLIB::ZLIB)
 # MRPT finds CSampleBasedMap through registration that runs when the library loads; a consumer
 # that only uses MRPT's generic API names no symbol of it, and a linker run with --as-needed
 # (Ubuntu's default) drops it. This source, compiled into every consumer, calls

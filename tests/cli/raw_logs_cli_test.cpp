@@ -52,7 +52,7 @@ TEST(RawLogsCli, InfoReadsEveryRawLogPlainGzippedAndBzip2) {
             EXPECT_EQ(json["scans_with_odometry"], pair.raw_scans) << path;
             EXPECT_EQ(json["poses"], "raw odometry (accepted)") << path;
             EXPECT_EQ(json["consistency"]["looks_unaligned"], true) << path;
-            EXPECT_NE(run.err.find("looks like raw odometry: try --align icp"), std::string::npos)
+            EXPECT_NE(run.err.find("looks like raw odometry: try --align slam"), std::string::npos)
                 << run.err;
         }
     }

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "io/gzip.h"
+#include "mrpt/icp_parameters.h"
 #include "mrpt/odometry_rawlog.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/mrpt/scan_conversion.h"
@@ -19,7 +20,6 @@
 namespace samplemap::mrpt_adapter {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kTimeStep = 0.1;  // s, within CRobot2DPoseEstimator's odometry age (1 s)
 
 // The stamp of scan k (from 0), seconds: the log's own stamps, if any, are not used.
@@ -42,16 +42,7 @@ AlignedLog align_scans_icp(const ScanLog& log, const IcpAlignmentOptions& option
     builder.ICP_options.localizationLinDistance = 0.0;
     builder.ICP_options.localizationAngDistance = 0.0;
     builder.ICP_options.minICPgoodnessToAccept = options.min_goodness;
-    // ICP as MRPT's icp-slam demo configures it (icp-slam_demo_classic.ini). With CICP's
-    // defaults (0.75 m initial matching distance, ALFA 0.5) intel's scans slide along its
-    // corridors: 2 m mean pose error on the noisy-odometry test log instead of 0.3 m.
-    mrpt::slam::CICP::TConfigParams& icp = builder.ICP_params;
-    icp.maxIterations = 80;
-    icp.thresholdDist = 0.3;
-    icp.thresholdAng = 5.0 * kPi / 180.0;
-    icp.ALFA = 0.8;
-    icp.smallestThresholdDist = 0.05;
-    icp.corresponding_points_decimation = 5;
+    builder.ICP_params = scan_matching_icp();
     mrpt::maps::CSimplePointsMap::TMapDefinition points_map;
     points_map.insertionOpts.minDistBetweenLaserPoints = 0.05f;
     builder.ICP_options.mapInitializers.push_back(points_map);

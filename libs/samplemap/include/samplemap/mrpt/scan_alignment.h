@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include "samplemap/geometry/projection.h"
@@ -25,9 +26,61 @@ struct IcpAlignmentOptions {
     double min_goodness = 0.4;
 };
 
+/// --align slam: scan matching against the last keyframes (the local map), keyframes as the
+/// nodes of a pose graph, loop closures found by matching each new keyframe against the map
+/// around earlier ones, and the graph optimised by MRPT's sparse pose adjustment
+/// (mrpt::graphslam::optimize_graph_spa_levmarq) with false loops dropped by their residuals.
+struct SlamAlignmentOptions {
+    /// The beams matched: every reading up to 40 m, beyond the maps' 10 m, since what the far
+    /// beams see (a corridor's end) holds the scans in place along corridors.
+    ProjectionOptions range{0.0, 40.0};
+    /// A scan becomes a keyframe when the robot has moved this far (m) or turned this much
+    /// (rad) since the last one, as the scan matcher estimates.
+    double keyframe_distance = 0.5;
+    double keyframe_angle = 0.35;  // 20°
+    /// The scan matcher's reference: the points of the last so many keyframes.
+    std::size_t local_map_keyframes = 10;
+    /// Scan matches with a lower ICP goodness (share of points matched) keep the odometry's
+    /// prediction.
+    double min_goodness = 0.4;
+    /// Only keyframes this far apart along the path (m) can close a loop: nearer ones are
+    /// already linked by the scan matcher.
+    double loop_min_travel = 10.0;
+    /// The search radius (m) around a new keyframe's estimate: `loop_radius` plus
+    /// `loop_radius_growth` per metre travelled since the last accepted loop (odometry's
+    /// uncertainty grows with the path), at most `loop_max_radius`.
+    double loop_radius = 1.0;
+    double loop_radius_growth = 0.05;
+    double loop_max_radius = 8.0;
+    /// Each earlier keyframe is matched with the map of this many keyframes on either side.
+    std::size_t loop_map_keyframes = 3;
+    /// Candidates matched per new keyframe (nearest first, from different places), and in all.
+    std::size_t loop_candidates = 3;
+    std::size_t loop_candidate_budget = 50000;
+    /// A loop match is accepted with at least this ICP goodness.
+    double loop_min_goodness = 0.7;
+    /// Standard deviations (m, rad) weighting the scan matcher's and the loops' edges.
+    double chain_sigma_xy = 0.02;
+    double chain_sigma_theta = 0.01;
+    double loop_sigma_xy = 0.1;
+    double loop_sigma_theta = 0.03;
+    /// Loops whose χ² after optimisation exceeds this are dropped as false (χ² with 3 degrees
+    /// of freedom, 99.9 %).
+    double loop_max_chi2 = 16.27;
+};
+
+/// What loop closing did.
+struct LoopClosing {
+    std::size_t keyframes = 0;
+    std::size_t candidates = 0;  ///< keyframe pairs matched as possible loops
+    std::size_t accepted = 0;    ///< loop edges the matches verified and added to the graph
+    std::size_t dropped = 0;     ///< of those, dropped as false by their residuals
+};
+
 struct AlignedLog {
-    ScanLog log;                   ///< every scan of the input, at its aligned pose
-    std::size_t icp_rejected = 0;  ///< scans whose ICP result was rejected (see min_goodness)
+    ScanLog log;                       ///< every scan of the input, at its aligned pose
+    std::size_t icp_rejected = 0;      ///< scans whose ICP result was rejected (see min_goodness)
+    std::optional<LoopClosing> loops;  ///< --align slam only
 };
 
 /// Aligns every scan of `log`, whose robot poses are taken as odometry, with
@@ -41,6 +94,13 @@ struct AlignedLog {
 /// that are not evenly spaced).
 AlignedLog align_scans_icp(const ScanLog& log, const IcpAlignmentOptions& options = {},
                            const ProgressCallback& progress = {});
+
+/// Aligns every scan of `log`, whose robot poses are taken as odometry, by
+/// SlamAlignmentOptions's method, in the odometry's frame (the first scan keeps its pose).
+/// Scans between keyframes follow the scan matcher, their correction interpolated between the
+/// keyframes'. Deterministic. `progress` sees "scan k of n" and then "keyframe k of n".
+AlignedLog align_scans_slam(const ScanLog& log, const SlamAlignmentOptions& options = {},
+                            const ProgressCallback& progress = {});
 
 /// `log` as an MRPT simplemap (robot pose + a sensory frame with the scan, all beams, no-returns
 /// invalid, scan k stamped (k+1)·0.1 s), in the gzipped archive MRPT's apps read as .simplemap.
