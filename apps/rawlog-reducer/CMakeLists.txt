@@ -15,7 +15,7 @@ add_subdirectory(experiment)
 
 add_executable(rawlog-reducer main.cpp app_options.cpp info_command.cpp log_quality.cpp reduce_command.cpp
                size_command.cpp memory_command.cpp evaluate_command.cpp experiment_command.cpp
-               map_exports.cpp)
+               score_poses_command.cpp map_exports.cpp)
 target_include_directories(rawlog-reducer SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(rawlog-reducer PRIVATE rawlog_reducer_experiment rawlog_reducer_support
                       samplemap::samplemap samplemap::output samplemap_internal_headers CLI11::CLI11

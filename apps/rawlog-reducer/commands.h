@@ -12,6 +12,7 @@ void add_experiment_command(CLI::App& app);
 void add_info_command(CLI::App& app);
 void add_memory_command(CLI::App& app);
 void add_reduce_command(CLI::App& app);
+void add_score_poses_command(CLI::App& app);
 void add_size_command(CLI::App& app);
 
 }  // namespace rawlog_reducer

@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
     rawlog_reducer::add_memory_command(app);
     rawlog_reducer::add_evaluate_command(app);
     rawlog_reducer::add_experiment_command(app);
+    rawlog_reducer::add_score_poses_command(app);
     try {
         app.parse(argc, argv);  // runs the chosen command's callback
         return 0;

@@ -41,6 +41,7 @@ set(core_sources
   src/evaluation/memory.cpp
   src/evaluation/mixture_neighbourhood.cpp
   src/evaluation/model_size.cpp
+  src/evaluation/relation_error.cpp
   src/evaluation/scan_consistency.cpp
   src/evaluation/squared_error.cpp
   src/reducers/farthest_point_sampling.cpp
