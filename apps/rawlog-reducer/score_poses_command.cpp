@@ -27,7 +27,7 @@ the pose nearest in time within 0.1 s, as the benchmark's metricEvaluator matche
 --relations FILE: the benchmark's relations ("t1 t2 x y z roll pitch yaw" a line; the Freiburg
 SLAM evaluation publishes aces.relations). --corrected LOG --raw LOG: relations taken from a
 corrected log's poses instead (between each two consecutive scans it keeps; POSES must be the
-raw log's trajectory, one pose per scan), the corrected scans found in the raw log by identical
+raw log's trajectory, one pose per scan, matched by position), the corrected scans found in the raw log by identical
 ranges; it also compares the occupied area (--cell-size cells) of the kept scans at POSES' poses
 with that at the corrected poses.)";
 
@@ -73,14 +73,17 @@ void run_score(const ScoreFlags& flags) {
     const std::vector<samplemap::TimedPose> trajectory =
         samplemap::parse_tum_trajectory(read_file(flags, flags.poses), flags.poses);
 
-    std::vector<samplemap::Relation> relations;
     std::string source;
+    samplemap::RelationScore score;
+    std::vector<samplemap::Pose2> estimated, measured;  // --corrected
     Json json;
     json["poses"] = flags.poses;
     std::optional<std::pair<double, double>> areas;  // with POSES, with the corrected poses
     std::size_t kept = 0;
     if (!flags.relations.empty()) {
-        relations = samplemap::parse_relations(read_file(flags, flags.relations), flags.relations);
+        const std::vector<samplemap::Relation> relations =
+            samplemap::parse_relations(read_file(flags, flags.relations), flags.relations);
+        score = samplemap::score_relations(trajectory, relations);
         source = flags.relations;
         json["relations"] = flags.relations;
     } else {
@@ -95,22 +98,24 @@ void run_score(const ScoreFlags& flags) {
         const std::vector<std::size_t> match =
             samplemap::match_scans_by_ranges(corrected, raw, flags.corrected);
         kept = match.size();
+        // Matched by index, not time: raw logs' clocks can repeat or step back.
         for (std::size_t s = 1; s < match.size(); ++s) {
-            const samplemap::Pose2 motion =
+            measured.push_back(
                 samplemap::compose(samplemap::inverse(corrected.scans[s - 1].robot_pose),
-                                   corrected.scans[s].robot_pose);
-            relations.push_back({trajectory[match[s - 1]].time, trajectory[match[s]].time, motion});
+                                   corrected.scans[s].robot_pose));
+            estimated.push_back(samplemap::compose(
+                samplemap::inverse(trajectory[match[s - 1]].pose), trajectory[match[s]].pose));
         }
-        if (relations.empty())
+        if (measured.empty())
             throw samplemap::InputError::at(flags.corrected, "fewer than two scans: no relation");
         const double with_corrected = occupied_area(corrected, flags.cell_size);
         for (std::size_t s = 0; s < match.size(); ++s)
             corrected.scans[s].robot_pose = trajectory[match[s]].pose;
         areas = {occupied_area(corrected, flags.cell_size), with_corrected};
+        score = samplemap::score_motions(estimated, measured);
         source = "relations from the corrected poses of " + flags.corrected;
         json["relations"] = {{"corrected", flags.corrected}, {"raw", flags.raw}, {"scans", kept}};
     }
-    const samplemap::RelationScore score = samplemap::score_relations(trajectory, relations);
     if (score.scored == 0)
         throw samplemap::InputError::at(flags.poses,
                                         "no pose within 0.1 s of any relation's times");

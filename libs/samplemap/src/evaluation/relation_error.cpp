@@ -129,47 +129,59 @@ std::vector<TimedPose> parse_tum_trajectory(std::string_view text, const std::st
         if (std::abs(v[3]) > 1e-9 || std::abs(v[4]) > 1e-9 || std::abs(v[5]) > 1e-9)
             throw InputError::at(source, line.number, "not a planar pose: z, qx and qy must be 0");
         check_position(v[1], v[2], line, source);
-        if (!trajectory.empty() && v[0] < trajectory.back().time)
-            throw InputError::at(source, line.number, "timestamp earlier than the line before");
         trajectory.push_back({v[0], {v[1], v[2], 2 * std::atan2(v[6], v[7])}});
     }
     if (trajectory.empty()) throw InputError::at(source, "no poses");
     return trajectory;
 }
 
-RelationScore score_relations(const std::vector<TimedPose>& trajectory,
-                              const std::vector<Relation>& relations, double tolerance) {
-    // The pose nearest `time` (the earlier on a tie), if within the tolerance.
-    const auto pose_at = [&](double time) -> const Pose2* {
-        const auto after =
-            std::lower_bound(trajectory.begin(), trajectory.end(), time,
-                             [](const TimedPose& p, double t) { return p.time < t; });
-        const TimedPose* best = nullptr;
-        if (after != trajectory.end()) best = &*after;
-        if (after != trajectory.begin() &&
-            (!best || time - std::prev(after)->time <= best->time - time))
-            best = &*std::prev(after);
-        return best && std::abs(best->time - time) <= tolerance ? &best->pose : nullptr;
-    };
+RelationScore score_motions(const std::vector<Pose2>& estimated,
+                            const std::vector<Pose2>& measured) {
     RelationScore score;
-    score.relations = relations.size();
+    score.relations = score.scored = estimated.size();
     std::vector<double> translation, translation_squared, rotation, rotation_squared;
-    for (const Relation& r : relations) {
-        const Pose2* a = pose_at(r.time1);
-        const Pose2* b = pose_at(r.time2);
-        if (!a || !b) continue;
-        const Pose2 e = compose(inverse(r.motion), compose(inverse(*a), *b));
+    for (std::size_t r = 0; r < estimated.size(); ++r) {
+        const Pose2 e = compose(inverse(measured[r]), estimated[r]);
         const double t = std::hypot(e.x, e.y), q = std::abs(wrap(e.theta));
         translation.push_back(t);
         translation_squared.push_back(t * t);
         rotation.push_back(q);
         rotation_squared.push_back(q * q);
     }
-    score.scored = translation.size();
     score.translation = statistics(translation);
     score.translation_squared = statistics(translation_squared);
     score.rotation = statistics(rotation);
     score.rotation_squared = statistics(rotation_squared);
+    return score;
+}
+
+RelationScore score_relations(const std::vector<TimedPose>& trajectory,
+                              const std::vector<Relation>& relations, double tolerance) {
+    std::vector<TimedPose> by_time = trajectory;
+    std::stable_sort(by_time.begin(), by_time.end(),
+                     [](const TimedPose& a, const TimedPose& b) { return a.time < b.time; });
+    // The pose nearest `time` (the earlier on a tie), if within the tolerance.
+    const auto pose_at = [&](double time) -> const Pose2* {
+        const auto after =
+            std::lower_bound(by_time.begin(), by_time.end(), time,
+                             [](const TimedPose& p, double t) { return p.time < t; });
+        const TimedPose* best = nullptr;
+        if (after != by_time.end()) best = &*after;
+        if (after != by_time.begin() &&
+            (!best || time - std::prev(after)->time <= best->time - time))
+            best = &*std::prev(after);
+        return best && std::abs(best->time - time) <= tolerance ? &best->pose : nullptr;
+    };
+    std::vector<Pose2> estimated, measured;
+    for (const Relation& r : relations) {
+        const Pose2* a = pose_at(r.time1);
+        const Pose2* b = pose_at(r.time2);
+        if (!a || !b) continue;
+        estimated.push_back(compose(inverse(*a), *b));
+        measured.push_back(r.motion);
+    }
+    RelationScore score = score_motions(estimated, measured);
+    score.relations = relations.size();
     return score;
 }
 

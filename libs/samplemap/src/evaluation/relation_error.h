@@ -37,9 +37,9 @@ struct TimedPose {
 
 /// A TUM trajectory ("timestamp x y z qx qy qz qw" a line, '#' comments), as --save-poses
 /// writes it: planar poses only (z, qx, qy 0 within 1e-9 of the quaternion's norm), the
-/// quaternion of unit length within 1e-6, timestamps finite and never decreasing, x and y
-/// within kMaxCoordinate. Throws InputError "source:line: what" otherwise, and for a file
-/// without a pose.
+/// quaternion of unit length within 1e-6, timestamps finite (in file order: raw logs' clocks
+/// can step back), x and y within kMaxCoordinate. Throws InputError "source:line: what" otherwise,
+/// and for a file without a pose.
 std::vector<TimedPose> parse_tum_trajectory(std::string_view text, const std::string& source);
 
 /// Mean and standard deviation (over the n values, divided by n) of one error.
@@ -56,6 +56,10 @@ struct RelationScore {
     /// measured one: |e.xy| (m) and |e.θ| (rad, wrapped), and their squares (m², rad²).
     ErrorStatistics translation, translation_squared, rotation, rotation_squared;
 };
+
+/// The statistics of the errors e = measured[r]⁻¹ ⊕ estimated[r], every relation scored.
+RelationScore score_motions(const std::vector<Pose2>& estimated,
+                            const std::vector<Pose2>& measured);
 
 /// Scores `trajectory` on `relations`: each relation's times are matched to the pose nearest in
 /// time, within `tolerance` seconds (the Freiburg metricEvaluator's 0.1 s); relations with a
