@@ -1,0 +1,156 @@
+// --align slam and score-poses through the command line: ACES's raw log aligned within the
+// benchmark's bounds, its map's area as the corrected poses', its consistency apart from the
+// odometry's; a short prefix; hostile relation and trajectory files.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cli_runner.h"
+#include "samplemap/io/file_reader.h"
+#include "test_data.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using samplemap::test::CliResult;
+using samplemap::test::parse_json;
+using samplemap::test::rawlog_reducer;
+using samplemap::test::scratch_dir;
+using samplemap::test::shell_quoted;
+using samplemap::test::write_file;
+
+std::string quoted(const fs::path& path) {
+    return shell_quoted(path.string());
+}
+
+std::string aces_relations() {
+    return samplemap::test::data_dir() + "/radish-raw/aces.relations";
+}
+
+void expect_one_error_line(const CliResult& run, int exit_code, const std::string& what) {
+    EXPECT_EQ(run.exit_code, exit_code) << run.err;
+    EXPECT_TRUE(run.out.empty()) << run.out;
+    EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << "not one line:\n" << run.err;
+    EXPECT_NE(run.err.find(what), std::string::npos) << run.err;
+}
+
+// The targets on the whole of ACES: the benchmark's relations (mean translational error
+// at most 0.06 m, rotational at most 1.5°), the occupied area of the scans the corrected log
+// keeps within 5 % of the corrected poses', and a consistency figure apart from raw odometry's.
+TEST(SlamAlignmentCli, AcesMeetsTheBenchmarkBoundsAndTheCorrectedArea) {
+    const std::string raw = samplemap::test::raw_log("aces");
+    const std::string corrected = samplemap::test::carmen_log("aces");
+    SAMPLEMAP_REQUIRE_FILE(raw);
+    SAMPLEMAP_REQUIRE_FILE(corrected);
+    SAMPLEMAP_REQUIRE_FILE(aces_relations());
+    const fs::path poses = scratch_dir() / "aces-slam.txt";
+    const CliResult reduce =
+        rawlog_reducer("reduce " + shell_quoted(raw) +
+                       " --align slam --reducer gbs --resolution 0.2 "
+                       "--save-poses " +
+                       quoted(poses) + " -o " + quoted(scratch_dir() / "aces-slam") + " --json");
+    ASSERT_EQ(reduce.exit_code, 0) << reduce.err;
+    const auto aligned = parse_json(reduce.out);
+    EXPECT_EQ(aligned["aligned"]["method"], "slam");
+    EXPECT_EQ(aligned["aligned"]["scans"], 7374);
+    EXPECT_GT(aligned["aligned"]["loops_accepted"].get<int>(), 50);
+    EXPECT_EQ(aligned["poses"], "aligned by scan matching and loop closing");
+
+    const CliResult benchmark = rawlog_reducer("score-poses " + quoted(poses) + " --relations " +
+                                               shell_quoted(aces_relations()) + " --json");
+    ASSERT_EQ(benchmark.exit_code, 0) << benchmark.err;
+    const auto score = parse_json(benchmark.out);
+    EXPECT_EQ(score["relation_count"], 1279);
+    EXPECT_EQ(score["scored"], 1279);
+    EXPECT_LE(score["translation_m"]["mean"].get<double>(), 0.06);
+    EXPECT_LE(score["rotation_deg"]["mean"].get<double>(), 1.5);
+
+    const CliResult against =
+        rawlog_reducer("score-poses " + quoted(poses) + " --corrected " + shell_quoted(corrected) +
+                       " --raw " + shell_quoted(raw) + " --json");
+    ASSERT_EQ(against.exit_code, 0) << against.err;
+    const auto area = parse_json(against.out)["occupied_area_m2"];
+    EXPECT_NEAR(area["poses"].get<double>() / area["corrected"].get<double>(), 1.0, 0.05);
+
+    const CliResult odometry =
+        rawlog_reducer("info " + shell_quoted(raw) + " --accept-odometry --json");
+    ASSERT_EQ(odometry.exit_code, 0) << odometry.err;
+    const double raw_share = parse_json(odometry.out)["consistency"]["share"].get<double>();
+    const double slam_share = aligned["consistency"]["share"].get<double>();
+    EXPECT_GT(slam_share, raw_share + 0.3) << slam_share << " vs " << raw_share;
+}
+
+/// The lines of ACES's raw log up to its `scans`-th FLASER line.
+fs::path aces_prefix(std::size_t scans) {
+    const std::string text = samplemap::read_input_file(samplemap::test::raw_log("aces"));
+    std::size_t at = 0, seen = 0;
+    while (at < text.size()) {
+        if (text.compare(at, 7, "FLASER ") == 0 && ++seen > scans) break;
+        const std::size_t end = text.find('\n', at);
+        at = end == std::string::npos ? text.size() : end + 1;
+    }
+    return write_file("aces-" + std::to_string(scans) + ".clf", text.substr(0, at));
+}
+
+TEST(SlamAlignmentCli, AShortRawPrefixIsAlignedWithOnePosePerScan) {
+    SAMPLEMAP_REQUIRE_FILE(samplemap::test::raw_log("aces"));
+    SAMPLEMAP_REQUIRE_FILE(aces_relations());
+    const fs::path log = aces_prefix(1200);
+    const fs::path poses = scratch_dir() / "prefix-poses.txt";
+    const CliResult run =
+        rawlog_reducer("reduce " + quoted(log) + " --align slam --save-poses " + quoted(poses) +
+                       " --reducer gbs --resolution 0.2 -o " + quoted(scratch_dir() / "prefix"));
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_NE(run.out.find("aligned 1200 scans by scan matching"), std::string::npos) << run.out;
+    const CliResult score = rawlog_reducer("score-poses " + quoted(poses) + " --relations " +
+                                           shell_quoted(aces_relations()));
+    ASSERT_EQ(score.exit_code, 0) << score.err;
+    EXPECT_NE(score.out.find("relations        1279, "), std::string::npos) << score.out;
+    EXPECT_NE(score.out.find("  translation      mean "), std::string::npos) << score.out;
+    const CliResult help = rawlog_reducer("reduce --help");
+    EXPECT_NE(help.out.find("slam (scan matching, loop closing"), std::string::npos) << help.out;
+}
+
+TEST(ScorePosesCli, HostileRelationsAndTrajectoriesAreOneLineErrors) {
+    const fs::path poses = write_file("poses.txt", "1 0 0 0 0 0 0 1\n2 1 0 0 0 0 0 1\n");
+    const auto score = [&](const std::string& relations_text) {
+        const fs::path relations = write_file("hostile.relations", relations_text);
+        return rawlog_reducer("score-poses " + quoted(poses) + " --relations " + quoted(relations));
+    };
+    expect_one_error_line(score("garbage\n"), 1, "hostile.relations:1: expected 8 numbers");
+    expect_one_error_line(score("1 2 nan 0 0 0 0 0\n"), 1, "hostile.relations:1: not a finite");
+    expect_one_error_line(score("1 2 1 0 0 0 0 0\n1 2 1 0"), 1,
+                          "hostile.relations:2: expected 8 numbers");  // truncated
+    expect_one_error_line(score("1 2 1e300 0 0 0 0 0\n"), 1, "position beyond");
+    expect_one_error_line(score(""), 1, "hostile.relations: empty file");
+    expect_one_error_line(score("# no relation\n"), 1, "hostile.relations: no relations");
+    expect_one_error_line(score("50 60 1 0 0 0 0 0\n"), 1, "no pose within 0.1 s");
+    // Huge: beyond --max-input-mb, refused before it is parsed.
+    const fs::path huge = write_file("huge.relations", std::string(3 << 20, '1'));
+    expect_one_error_line(rawlog_reducer("score-poses " + quoted(poses) + " --relations " +
+                                         quoted(huge) + " --max-input-mb 1"),
+                          1, "huge.relations");
+    const fs::path bad_poses = write_file("bad-poses.txt", "1 0 0 0 0 0 0.6 0.6\n");
+    const fs::path relations = write_file("one.relations", "1 2 1 0 0 0 0 0\n");
+    expect_one_error_line(
+        rawlog_reducer("score-poses " + quoted(bad_poses) + " --relations " + quoted(relations)), 1,
+        "bad-poses.txt:1: the quaternion is not of unit length");
+    expect_one_error_line(rawlog_reducer("score-poses " + quoted(poses)), 2,
+                          "give either --relations, or --corrected and --raw");
+    expect_one_error_line(
+        rawlog_reducer("score-poses " + quoted(poses) + " --corrected " + quoted(relations)), 2,
+        "--corrected and --raw go together");
+}
+
+TEST(ScorePosesCli, ATrajectoryOfAnotherLogIsRefused) {
+    const std::string raw = samplemap::test::raw_log("aces");
+    const std::string corrected = samplemap::test::carmen_log("aces");
+    SAMPLEMAP_REQUIRE_FILE(raw);
+    SAMPLEMAP_REQUIRE_FILE(corrected);
+    const fs::path poses = write_file("two-poses.txt", "1 0 0 0 0 0 0 1\n2 1 0 0 0 0 0 1\n");
+    expect_one_error_line(rawlog_reducer("score-poses " + quoted(poses) + " --corrected " +
+                                         shell_quoted(corrected) + " --raw " + shell_quoted(raw)),
+                          1, "two-poses.txt: holds 2 poses, but ");
+}
+
+}  // namespace
