@@ -51,6 +51,14 @@ inline CliResult rawlog_reducer(const std::string& arguments,
     return run;
 }
 
+/// A refused run: exit status `exit_code`, nothing on stdout, one line on stderr holding `what`.
+inline void expect_error_line(const CliResult& run, int exit_code, const std::string& what) {
+    EXPECT_EQ(run.exit_code, exit_code) << run.err;
+    EXPECT_TRUE(run.out.empty()) << run.out;
+    EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << "not one line:\n" << run.err;
+    EXPECT_NE(run.err.find(what), std::string::npos) << run.err;
+}
+
 /// The standard output of a --json run, parsed: one JSON document on one line. Anything else
 /// fails the test (nlohmann::json::parse throws on text that is not exactly one document).
 inline nlohmann::json parse_json(const std::string& out) {

@@ -30,10 +30,7 @@ std::string quoted(const fs::path& path) {
 }
 
 void expect_one_error_line(const CliResult& run, const std::string& what) {
-    EXPECT_EQ(run.exit_code, 1) << run.err;
-    EXPECT_TRUE(run.out.empty()) << run.out;
-    EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << "not one line:\n" << run.err;
-    EXPECT_NE(run.err.find(what), std::string::npos) << run.err;
+    samplemap::test::expect_error_line(run, 1, what);
 }
 
 TEST(RawLogsCli, InfoReadsEveryRawLogPlainGzippedAndBzip2) {

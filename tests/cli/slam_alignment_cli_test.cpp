@@ -13,6 +13,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using samplemap::test::CliResult;
+using samplemap::test::expect_error_line;
 using samplemap::test::parse_json;
 using samplemap::test::rawlog_reducer;
 using samplemap::test::scratch_dir;
@@ -25,13 +26,6 @@ std::string quoted(const fs::path& path) {
 
 std::string aces_relations() {
     return samplemap::test::data_dir() + "/radish-raw/aces.relations";
-}
-
-void expect_one_error_line(const CliResult& run, int exit_code, const std::string& what) {
-    EXPECT_EQ(run.exit_code, exit_code) << run.err;
-    EXPECT_TRUE(run.out.empty()) << run.out;
-    EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << "not one line:\n" << run.err;
-    EXPECT_NE(run.err.find(what), std::string::npos) << run.err;
 }
 
 // The targets on the whole of ACES: the benchmark's relations (mean translational error
@@ -117,27 +111,27 @@ TEST(ScorePosesCli, HostileRelationsAndTrajectoriesAreOneLineErrors) {
         const fs::path relations = write_file("hostile.relations", relations_text);
         return rawlog_reducer("score-poses " + quoted(poses) + " --relations " + quoted(relations));
     };
-    expect_one_error_line(score("garbage\n"), 1, "hostile.relations:1: expected 8 numbers");
-    expect_one_error_line(score("1 2 nan 0 0 0 0 0\n"), 1, "hostile.relations:1: not a finite");
-    expect_one_error_line(score("1 2 1 0 0 0 0 0\n1 2 1 0"), 1,
-                          "hostile.relations:2: expected 8 numbers");  // truncated
-    expect_one_error_line(score("1 2 1e300 0 0 0 0 0\n"), 1, "position beyond");
-    expect_one_error_line(score(""), 1, "hostile.relations: empty file");
-    expect_one_error_line(score("# no relation\n"), 1, "hostile.relations: no relations");
-    expect_one_error_line(score("50 60 1 0 0 0 0 0\n"), 1, "no pose within 0.1 s");
+    expect_error_line(score("garbage\n"), 1, "hostile.relations:1: expected 8 numbers");
+    expect_error_line(score("1 2 nan 0 0 0 0 0\n"), 1, "hostile.relations:1: not a finite");
+    expect_error_line(score("1 2 1 0 0 0 0 0\n1 2 1 0"), 1,
+                      "hostile.relations:2: expected 8 numbers");  // truncated
+    expect_error_line(score("1 2 1e300 0 0 0 0 0\n"), 1, "position beyond");
+    expect_error_line(score(""), 1, "hostile.relations: empty file");
+    expect_error_line(score("# no relation\n"), 1, "hostile.relations: no relations");
+    expect_error_line(score("50 60 1 0 0 0 0 0\n"), 1, "no pose within 0.1 s");
     // Huge: beyond --max-input-mb, refused before it is parsed.
     const fs::path huge = write_file("huge.relations", std::string(3 << 20, '1'));
-    expect_one_error_line(rawlog_reducer("score-poses " + quoted(poses) + " --relations " +
-                                         quoted(huge) + " --max-input-mb 1"),
-                          1, "huge.relations");
+    expect_error_line(rawlog_reducer("score-poses " + quoted(poses) + " --relations " +
+                                     quoted(huge) + " --max-input-mb 1"),
+                      1, "huge.relations");
     const fs::path bad_poses = write_file("bad-poses.txt", "1 0 0 0 0 0 0.6 0.6\n");
     const fs::path relations = write_file("one.relations", "1 2 1 0 0 0 0 0\n");
-    expect_one_error_line(
+    expect_error_line(
         rawlog_reducer("score-poses " + quoted(bad_poses) + " --relations " + quoted(relations)), 1,
         "bad-poses.txt:1: the quaternion is not of unit length");
-    expect_one_error_line(rawlog_reducer("score-poses " + quoted(poses)), 2,
-                          "give either --relations, or --corrected and --raw");
-    expect_one_error_line(
+    expect_error_line(rawlog_reducer("score-poses " + quoted(poses)), 2,
+                      "give either --relations, or --corrected and --raw");
+    expect_error_line(
         rawlog_reducer("score-poses " + quoted(poses) + " --corrected " + quoted(relations)), 2,
         "--corrected and --raw go together");
 }
@@ -148,9 +142,9 @@ TEST(ScorePosesCli, ATrajectoryOfAnotherLogIsRefused) {
     SAMPLEMAP_REQUIRE_FILE(raw);
     SAMPLEMAP_REQUIRE_FILE(corrected);
     const fs::path poses = write_file("two-poses.txt", "1 0 0 0 0 0 0 1\n2 1 0 0 0 0 0 1\n");
-    expect_one_error_line(rawlog_reducer("score-poses " + quoted(poses) + " --corrected " +
-                                         shell_quoted(corrected) + " --raw " + shell_quoted(raw)),
-                          1, "two-poses.txt: holds 2 poses, but ");
+    expect_error_line(rawlog_reducer("score-poses " + quoted(poses) + " --corrected " +
+                                     shell_quoted(corrected) + " --raw " + shell_quoted(raw)),
+                      1, "two-poses.txt: holds 2 poses, but ");
 }
 
 }  // namespace

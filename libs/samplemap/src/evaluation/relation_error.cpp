@@ -5,19 +5,13 @@
 #include <map>
 #include <optional>
 
+#include "geometry/angle.h"
 #include "io/number_text.h"
 #include "io/scan_checks.h"
 #include "samplemap/io/input_error.h"
 
 namespace samplemap {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-double wrap(double a) {
-    a = std::remainder(a, 2 * kPi);
-    return a <= -kPi ? a + 2 * kPi : a;
-}
 
 /// The lines of `text` that hold data, each as its fields and its line number (from 1).
 struct Line {
@@ -142,7 +136,7 @@ RelationScore score_motions(const std::vector<Pose2>& estimated,
     std::vector<double> translation, translation_squared, rotation, rotation_squared;
     for (std::size_t r = 0; r < estimated.size(); ++r) {
         const Pose2 e = compose(inverse(measured[r]), estimated[r]);
-        const double t = std::hypot(e.x, e.y), q = std::abs(wrap(e.theta));
+        const double t = std::hypot(e.x, e.y), q = std::abs(wrap_angle(e.theta));
         translation.push_back(t);
         translation_squared.push_back(t * t);
         rotation.push_back(q);

@@ -6,15 +6,10 @@
 
 #include <cmath>
 
+#include "geometry/angle.h"
+
 namespace samplemap::mrpt_adapter {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-double wrap_angle(double a) {
-    a = std::remainder(a, 2 * kPi);
-    return a <= -kPi ? a + 2 * kPi : a;
-}
 
 double angle_between(const Pose2& a, const Pose2& b) {
     return std::abs(wrap_angle(b.theta - a.theta));

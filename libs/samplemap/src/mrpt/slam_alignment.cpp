@@ -9,6 +9,7 @@
 #include <deque>
 #include <string>
 
+#include "geometry/angle.h"
 #include "mrpt/icp_parameters.h"
 #include "mrpt/pose_graph.h"
 #include "samplemap/mrpt/scan_alignment.h"
@@ -17,11 +18,6 @@ namespace samplemap::mrpt_adapter {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-double wrap(double a) {
-    a = std::remainder(a, 2 * kPi);
-    return a <= -kPi ? a + 2 * kPi : a;
-}
 
 using Points = std::vector<Eigen::Vector2d>;
 
@@ -144,7 +140,8 @@ AlignedLog align_scans_slam(const ScanLog& log, const SlamAlignmentOptions& opti
         const Pose2& last = front[keyframes.scan.back()];
         const bool far =
             std::hypot(front[k].x - last.x, front[k].y - last.y) >= options.keyframe_distance;
-        const bool turned = std::abs(wrap(front[k].theta - last.theta)) >= options.keyframe_angle;
+        const bool turned =
+            std::abs(wrap_angle(front[k].theta - last.theta)) >= options.keyframe_angle;
         if (!far && !turned) continue;
         keyframes.scan.push_back(k);
         keyframes.travel.push_back(travel[k]);
@@ -261,10 +258,10 @@ AlignedLog align_scans_slam(const ScanLog& log, const SlamAlignmentOptions& opti
                                  (keyframes.travel[i + 1] - keyframes.travel[i]);
                 const Pose2& d = correction[i + 1];
                 c = {c.x + s * (d.x - c.x), c.y + s * (d.y - c.y),
-                     c.theta + s * wrap(d.theta - c.theta)};
+                     c.theta + s * wrap_angle(d.theta - c.theta)};
             }
             Pose2 pose = compose(c, front[k]);
-            pose.theta = wrap(pose.theta);
+            pose.theta = wrap_angle(pose.theta);
             aligned.log.scans[k].robot_pose = pose;
         }
     }
