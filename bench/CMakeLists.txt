@@ -61,3 +61,8 @@ samplemap_benchmark(spatial_index_bench)
 target_include_directories(spatial_index_bench SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR}
                                                               ${FLANN_INCLUDE_DIR})
 target_link_libraries(spatial_index_bench PRIVATE ${LZ4_LIBRARY})
+
+# The free space's tiles next to run-length rows: bytes and point-query time on real logs.
+add_executable(free_space_bench free_space_bench.cpp)
+target_link_libraries(free_space_bench PRIVATE samplemap::samplemap samplemap_internal_headers)
+samplemap_warnings(free_space_bench)

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "samplemap/io/point_file_writer.h"
+#include "samplemap/mrpt/occupancy_grid.h"
 #include "samplemap/mrpt/scene_export.h"
 #include "samplemap/output/map_picture.h"
 
@@ -17,22 +18,28 @@ std::string map_figure(const samplemap::SampleSet& samples, const samplemap::Mod
 }
 
 const std::vector<std::string>& export_format_list() {
-    static const std::vector<std::string> formats = {"ply", "txt", "png", "svg", "pdf", "3dscene"};
+    static const std::vector<std::string> formats = {"ply", "txt",     "png",    "svg",
+                                                     "pdf", "3dscene", "gridmap"};
     return formats;
 }
 
 std::string export_formats() {
     return "ply (binary; x, y, z, scan, beam, sample), txt (x y), png, svg or pdf (the map "
            "over all samples, with axes in metres and a scale bar), and 3dscene (OUT.3Dscene, "
-           "an mrpt::opengl scene for SceneViewer3D)";
+           "an mrpt::opengl scene for SceneViewer3D), and gridmap (OUT.gridmap.gz, an MRPT "
+           "COccupancyGridMap2D of the map and its free space at the free space's resolution)";
 }
 
 std::string export_extension(const std::string& format) {
-    return format == "3dscene" ? "3Dscene" : format;
+    if (format == "3dscene") return "3Dscene";
+    if (format == "gridmap") return "gridmap.gz";
+    return format;
 }
 
-std::string export_bytes(const std::string& format, const samplemap::SampleSet& samples,
-                         const samplemap::Model& model, const ExportOptions& options) {
+std::string export_bytes(const std::string& format, const samplemap::LearnedMap& learned,
+                         const ExportOptions& options) {
+    const samplemap::SampleSet& samples = learned.samples;
+    const samplemap::Model& model = learned.model;
     if (format == "ply") return samplemap::ply_bytes(samples, model);
     if (format == "txt") return samplemap::xy_text(samplemap::model_points(samples.points, model));
     if (format == "3dscene") {
@@ -40,6 +47,12 @@ std::string export_bytes(const std::string& format, const samplemap::SampleSet& 
         scene.likelihood_field = options.scene_likelihood;
         return samplemap::mrpt_adapter::scene_file_bytes(
             samplemap::model_points(samples.points, model), scene);
+    }
+    if (format == "gridmap") {
+        const auto& free_space = learned.report.free_space;
+        if (!free_space) throw std::invalid_argument("--export gridmap needs the free space");
+        return samplemap::mrpt_adapter::gridmap_file_bytes(samplemap::mrpt_adapter::occupancy_grid(
+            learned.points(), *free_space, free_space->frame().resolution));
     }
     if (const auto figure = samplemap::parse_figure_format(format))
         return map_figure(samples, model, *figure);

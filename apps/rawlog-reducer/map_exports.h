@@ -1,11 +1,12 @@
 // The exports `reduce` writes beside the map: PLY, text (samplemap/io/point_file_writer.h), a
-// picture (PNG, SVG or PDF) and an mrpt::opengl scene.
+// picture (PNG, SVG or PDF), an mrpt::opengl scene and an MRPT occupancy grid.
 #pragma once
 
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "samplemap/learning/learn.h"
 #include "samplemap/output/figure.h"
 #include "samplemap/types.h"
 
@@ -21,15 +22,16 @@ struct ExportOptions {
     bool scene_likelihood = false;
 };
 
-/// The formats --export knows: ply, txt, the picture's formats and 3dscene.
+/// The formats --export knows: ply, txt, the picture's formats, 3dscene and gridmap.
 const std::vector<std::string>& export_format_list();
 /// The same as one phrase for help texts.
 std::string export_formats();
 /// The file name extension of `format`: the format itself, but "3Dscene" for 3dscene (the
-/// extension SceneViewer3D looks for).
+/// extension SceneViewer3D looks for) and "gridmap.gz" for gridmap (MRPT's apps' name).
 std::string export_extension(const std::string& format);
-/// The bytes of the map in `format`, one of export_format_list().
-std::string export_bytes(const std::string& format, const samplemap::SampleSet& samples,
-                         const samplemap::Model& model, const ExportOptions& options = {});
+/// The bytes of the map in `format`, one of export_format_list(). gridmap needs the learned
+/// free space (std::invalid_argument otherwise) and is drawn at its resolution.
+std::string export_bytes(const std::string& format, const samplemap::LearnedMap& learned,
+                         const ExportOptions& options = {});
 
 }  // namespace rawlog_reducer

@@ -28,12 +28,14 @@ thesis's Sec. 5.5 and Fig. 5.15 do. A sample-based map stores 2 doubles per poin
 thesis's count; 8 B in float). At each resolution, over the bounding box of the samples:
   counting grid  the thesis's counting model, hits and misses per cell, 2 x 4 B per cell
   MRPT           a COccupancyGridMap2D with every scan inserted: its cells x 1 B, the bytes
-                 the object holds, and its .gridmap.gz (the serialised map, gzip level 1)
+                 the object holds, the likelihood cache its first likelihood allocates, and
+                 its .gridmap.gz (the serialised map, gzip level 1)
   OctoMap        an OcTree with every scan inserted from the sensor at z = 0, the log moved
                  by whole voxels to centre its sensors: memoryUsage(), its nodes, and its .bt
                  file (writeBinary)
-For each --maps file: its points, its file size and every byte of the localisation model it
-builds with its likelihood options (its lattice, or with lattice_step=0 its bucket grid).
+For each --maps file: its points, its file size, every byte of the localisation model it
+builds with its likelihood options (its lattice, or with lattice_step=0 its bucket grid) and
+of its free space.
 Then, for each grid and map, the resolution from which the grid needs less memory than the
 map (16 B per point), interpolated on the log-log line between the two measured resolutions
 around it. A
@@ -94,6 +96,8 @@ MapMemory measure_map(const std::string& path, const InputFlags& flags, const Lo
     const samplemap::ScanLikelihood model(map.points(), map.likelihoodOptions.mixture);
     memory.localisation_bytes = model.memory_bytes();
     memory.lattice_bytes = model.lattice_bytes();
+    if (const auto& free_space = map.learningReport().free_space)
+        memory.free_space_bytes = free_space->memory_bytes();
     return memory;
 }
 
@@ -158,13 +162,15 @@ std::string resolution_chart(const std::vector<GridMemory>& grids,
 std::string grids_csv(const std::vector<GridMemory>& grids) {
     std::string text =
         "resolution_m,counting_cells,counting_bytes,mrpt_cells,mrpt_cell_bytes,mrpt_bytes,"
-        "mrpt_file_bytes,octomap_nodes,octomap_bytes,octomap_file_bytes\n";
+        "mrpt_likelihood_cache_bytes,mrpt_file_bytes,octomap_nodes,octomap_bytes,octomap_file_"
+        "bytes\n";
     for (const GridMemory& g : grids)
         text += samplemap::round_trip_decimal(g.resolution) + "," +
                 std::to_string(g.counting.count()) + "," +
                 std::to_string(g.counting.count() * samplemap::kCountingCellBytes) + "," +
                 std::to_string(g.mrpt.cells_x * g.mrpt.cells_y) + "," +
                 std::to_string(g.mrpt.cell_bytes) + "," + std::to_string(g.mrpt.bytes) + "," +
+                std::to_string(g.mrpt.likelihood_cache_bytes) + "," +
                 std::to_string(g.mrpt.file_bytes) + "," + std::to_string(g.octree.nodes) + "," +
                 std::to_string(g.octree.memory_bytes) + "," + std::to_string(g.octree.file_bytes) +
                 "\n";
@@ -173,13 +179,14 @@ std::string grids_csv(const std::vector<GridMemory>& grids) {
 
 std::string maps_csv(const std::vector<MapMemory>& maps) {
     std::string text =
-        "map,points,bytes_double,bytes_float,file_bytes,localisation_bytes,lattice_bytes\n";
+        "map,points,bytes_double,bytes_float,file_bytes,localisation_bytes,lattice_bytes,"
+        "free_space_bytes\n";
     for (const MapMemory& m : maps)
         text += m.path + "," + std::to_string(m.points) + "," +
                 std::to_string(m.points * samplemap::kDoublePointBytes) + "," +
                 std::to_string(m.points * samplemap::kFloatPointBytes) + "," +
                 std::to_string(m.file_bytes) + "," + std::to_string(m.localisation_bytes) + "," +
-                std::to_string(m.lattice_bytes) + "\n";
+                std::to_string(m.lattice_bytes) + "," + std::to_string(m.free_space_bytes) + "\n";
     return text;
 }
 
@@ -205,7 +212,8 @@ Json report_json(const MemoryFlags& flags, const LoadedInput& input,
                              {"bytes_float", m.points * samplemap::kFloatPointBytes},
                              {"file_bytes", m.file_bytes},
                              {"localisation_bytes", m.localisation_bytes},
-                             {"lattice_bytes", m.lattice_bytes}});
+                             {"lattice_bytes", m.lattice_bytes},
+                             {"free_space_bytes", m.free_space_bytes}});
     json["maps"] = maps_json;
     Json grids_json = Json::array();
     for (const GridMemory& g : grids)
@@ -220,6 +228,7 @@ Json report_json(const MemoryFlags& flags, const LoadedInput& input,
                                 {"cells_y", g.mrpt.cells_y},
                                 {"cell_bytes", g.mrpt.cell_bytes},
                                 {"bytes", g.mrpt.bytes},
+                                {"likelihood_cache_bytes", g.mrpt.likelihood_cache_bytes},
                                 {"file_bytes", g.mrpt.file_bytes},
                                 {"seconds", g.mrpt_seconds}}},
                               {"octomap",
@@ -256,19 +265,20 @@ void print_text(const MemoryFlags& flags, const LoadedInput& input,
     for (const MapMemory& m : maps)
         std::printf(
             "  %s: %zu points, %zu B (double), %zu B (float); file %ju B; localisation model "
-            "%zu B (lattice %zu B)\n",
+            "%zu B (lattice %zu B); free space %zu B\n",
             m.path.c_str(), m.points, m.points * samplemap::kDoublePointBytes,
             m.points * samplemap::kFloatPointBytes, m.file_bytes, m.localisation_bytes,
-            m.lattice_bytes);
-    std::printf("%-8s %12s %12s | %12s %12s %12s | %10s %12s %10s\n", "res. m", "count cells",
-                "count B", "MRPT cells", "MRPT mem B", "MRPT file B", "Oct nodes", "Oct mem B",
-                "Oct .bt B");
+            m.lattice_bytes, m.free_space_bytes);
+    std::printf("%-8s %12s %12s | %12s %12s %12s %12s | %10s %12s %10s\n", "res. m", "count cells",
+                "count B", "MRPT cells", "MRPT mem B", "MRPT lik. B", "MRPT file B", "Oct nodes",
+                "Oct mem B", "Oct .bt B");
     for (const GridMemory& g : grids)
-        std::printf("%-8g %12ju %12ju | %12ju %12zu %12zu | %10zu %12zu %10zu\n", g.resolution,
-                    static_cast<std::uintmax_t>(g.counting.count()),
+        std::printf("%-8g %12ju %12ju | %12ju %12zu %12zu %12zu | %10zu %12zu %10zu\n",
+                    g.resolution, static_cast<std::uintmax_t>(g.counting.count()),
                     static_cast<std::uintmax_t>(g.counting.count() * samplemap::kCountingCellBytes),
                     static_cast<std::uintmax_t>(g.mrpt.cells_x * g.mrpt.cells_y), g.mrpt.bytes,
-                    g.mrpt.file_bytes, g.octree.nodes, g.octree.memory_bytes, g.octree.file_bytes);
+                    g.mrpt.likelihood_cache_bytes, g.mrpt.file_bytes, g.octree.nodes,
+                    g.octree.memory_bytes, g.octree.file_bytes);
     if (!maps.empty())
         std::printf(
             "where each grid needs less memory than a map (16 B/point), interpolated on log-log "

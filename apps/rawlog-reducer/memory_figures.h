@@ -21,6 +21,7 @@ struct MapMemory {
     std::size_t points = 0;
     std::uintmax_t file_bytes = 0;
     std::size_t localisation_bytes = 0, lattice_bytes = 0;
+    std::size_t free_space_bytes = 0;  ///< FreeSpace::memory_bytes(); 0 for a map without one
     double bytes() const { return static_cast<double>(points * samplemap::kDoublePointBytes); }
 };
 

@@ -3,9 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include <mrpt/io/CMemoryStream.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
-#include <mrpt/serialization/CArchive.h>
 #include <octomap/OcTree.h>
 
 #include <algorithm>
@@ -17,8 +15,8 @@
 #include <utility>
 #include <vector>
 
-#include "io/gzip.h"
 #include "samplemap/geometry/projection.h"
+#include "samplemap/mrpt/occupancy_grid.h"
 #include "samplemap/mrpt/scan_conversion.h"
 
 namespace rawlog_reducer {
@@ -39,13 +37,22 @@ std::pair<float, float> float_span(double lo, double hi, double resolution) {
     return {a, b};
 }
 
+/// A COccupancyGridMap2D whose likelihood cache can be measured (MRPT keeps it protected).
+class MeasuredGrid : public mrpt::maps::COccupancyGridMap2D {
+  public:
+    using COccupancyGridMap2D::COccupancyGridMap2D;
+    std::size_t likelihood_cache_bytes() const {
+        return m_precomputedLikelihood.capacity() * sizeof(m_precomputedLikelihood[0]);
+    }
+};
+
 }  // namespace
 
 MrptGridMemory mrpt_grid_memory(const samplemap::ScanLog& log, const samplemap::BoundingBox& box,
                                 double resolution, double max_range) {
     const auto [x0, x1] = float_span(box.lo.x(), box.hi.x(), resolution);
     const auto [y0, y1] = float_span(box.lo.y(), box.hi.y(), resolution);
-    mrpt::maps::COccupancyGridMap2D grid(x0, x1, y0, y1, static_cast<float>(resolution));
+    MeasuredGrid grid(x0, x1, y0, y1, static_cast<float>(resolution));
     grid.insertionOptions.maxDistanceInsertion = static_cast<float>(max_range);
     grid.insertionOptions.considerInvalidRangesAsFreeSpace = true;
     for (const samplemap::Scan& scan : log.scans) {
@@ -64,11 +71,14 @@ MrptGridMemory mrpt_grid_memory(const samplemap::ScanLog& log, const samplemap::
                    basis.getSizeX() * basis.getSizeY() * sizeof(std::uint8_t) +
                    voronoi.getSizeX() * voronoi.getSizeY() * sizeof(std::uint16_t);
 
-    mrpt::io::CMemoryStream stream;
-    mrpt::serialization::archiveFrom(stream) << grid;
-    const std::string archive(static_cast<const char*>(stream.getRawBufferData()),
-                              static_cast<std::size_t>(stream.getTotalBytesCount()));
-    memory.file_bytes = samplemap::gzip_compress(archive, 1).size();
+    memory.file_bytes = samplemap::mrpt_adapter::gridmap_file_bytes(grid).size();
+    if (!log.scans.empty()) {
+        const samplemap::Pose2& p = log.scans.front().robot_pose;
+        grid.computeObservationLikelihood(
+            samplemap::mrpt_adapter::to_observation(log.scans.front()),
+            mrpt::poses::CPose3D(p.x, p.y, 0.0, p.theta, 0.0, 0.0));
+    }
+    memory.likelihood_cache_bytes = grid.likelihood_cache_bytes();
     return memory;
 }
 

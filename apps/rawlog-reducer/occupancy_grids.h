@@ -18,6 +18,9 @@ struct MrptGridMemory {
     /// Voronoi diagram (2 B per cell) and basis map (1 B per cell), which MRPT allocates at
     /// 200 x 200 cells on construction (120 kB) even when they are never built.
     std::size_t bytes = 0;
+    /// Its likelihood-field cache (precomputed per cell, in double), as allocated by the first
+    /// likelihood MRPT computes with its default options (the likelihood field, cache on).
+    std::size_t likelihood_cache_bytes = 0;
     /// Its .gridmap.gz: the map serialised as MRPT archives it, gzipped at level 1, the default
     /// of the CFileGZOutputStream MRPT's tools save grids with (done in memory here).
     std::size_t file_bytes = 0;
@@ -28,7 +31,8 @@ struct MrptGridMemory {
 /// since MRPT needs xmax > xmin in float),
 /// with every scan inserted as a CObservation2DRangeScan at its robot pose; beams beyond
 /// `max_range` and no-return beams clear their first max_range metres (maxDistanceInsertion,
-/// considerInvalidRangesAsFreeSpace), as the counting model does.
+/// considerInvalidRangesAsFreeSpace), as the counting model does; then the likelihood of the
+/// first scan, which allocates the likelihood cache a particle filter uses.
 MrptGridMemory mrpt_grid_memory(const samplemap::ScanLog& log, const samplemap::BoundingBox& box,
                                 double resolution, double max_range);
 

@@ -126,6 +126,9 @@ void run_reduce(const ReduceFlags& flags) {
     if (flags.export_options.scene_likelihood &&
         std::find(flags.exports.begin(), flags.exports.end(), "3dscene") == flags.exports.end())
         throw UsageError("--scene-likelihood needs --export 3dscene");
+    if (!options.free_space &&
+        std::find(flags.exports.begin(), flags.exports.end(), "gridmap") != flags.exports.end())
+        throw UsageError("--export gridmap needs the free space: --free-space on");
     const std::string stem = output_stem(flags.output);
     std::vector<std::string> outputs = {stem + kMapExtension};
     for (const std::string& e : flags.exports)
@@ -145,8 +148,8 @@ void run_reduce(const ReduceFlags& flags) {
                       std::filesystem::path(flags.input.path).filename().string());
     std::vector<std::pair<std::string, std::string>> files = {{outputs[0], map.toFileBytes()}};
     for (std::size_t e = 0; e < flags.exports.size(); ++e)
-        files.push_back({outputs[e + 1], export_bytes(flags.exports[e], learned.samples,
-                                                      learned.model, flags.export_options)});
+        files.push_back(
+            {outputs[e + 1], export_bytes(flags.exports[e], learned, flags.export_options)});
     if (!flags.save_aligned.empty())
         files.push_back(
             {flags.save_aligned, samplemap::mrpt_adapter::simplemap_file_bytes(input.log)});

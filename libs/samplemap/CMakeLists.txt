@@ -32,6 +32,8 @@ set(core_sources
   src/io/scan_checks.cpp
   src/io/stream_decoder.cpp
   src/io/trajectory_file.cpp
+  src/freespace/free_space.cpp
+  src/freespace/space_queries.cpp
   src/geometry/cell_groups.cpp
   src/geometry/distinct_points.cpp
   src/geometry/point_grid.cpp
@@ -80,6 +82,7 @@ set(mrpt_sources
   src/mrpt/CSampleBasedMap_options.cpp
   src/mrpt/isolated_decoding.cpp
   src/mrpt/log_reader.cpp
+  src/mrpt/occupancy_grid.cpp
   src/mrpt/odometry_rawlog.cpp
   src/mrpt/scan_alignment.cpp
   src/mrpt/scene_export.cpp

@@ -14,6 +14,7 @@
 #include "geometry/bounding_box.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/carmen_reader.h"
+#include "samplemap/io/map_file.h"
 #include "samplemap/mrpt/scan_conversion.h"
 #include "samplemap/output/line_chart.h"
 #include "test_data.h"
@@ -130,6 +131,36 @@ TEST_F(MemoryCli, EachFigureMatchesAnIndependentComputation) {
                              "memory_size.png", "memory_size.svg", "memory_maps.csv"})
         EXPECT_TRUE(exists(dir / name)) << name;
     EXPECT_EQ(slurp(dir / "memory.csv").rfind("resolution_m,counting_cells,", 0), 0u);
+}
+
+TEST_F(MemoryCli, PointsFreeSpaceAndCachesAreATenthOfMrptsGridWithItsCache) {
+    // The 5 % map of intel with its free space at 5 cm against MRPT's 5 cm grid, each with
+    // what localisation adds: the map's likelihood lattice, the grid's likelihood cache.
+    const std::string map = (scratch_dir() / "intel-ic5.samplemap").string();
+    ASSERT_EQ(
+        rawlog_reducer("reduce '" + intel_ + "' --reducer ic --size 5% -o '" + map + "' --quiet")
+            .exit_code,
+        0);
+    const auto run =
+        rawlog_reducer("memory '" + intel_ + "' --resolutions 0.05 --maps '" + map + "' --json");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const nlohmann::json report = nlohmann::json::parse(run.out);
+    const nlohmann::json& m = report["maps"][0];
+    const nlohmann::json& mrpt = report["grids"][0]["mrpt"];
+    // The free space as the file holds it, measured here.
+    const samplemap::StoredMap stored = samplemap::read_map_file(map);
+    ASSERT_TRUE(stored.report.free_space.has_value());
+    EXPECT_EQ(m["free_space_bytes"], stored.report.free_space->memory_bytes());
+    EXPECT_GT(m["free_space_bytes"], 0u);
+    // MRPT's cache: one double per cell.
+    EXPECT_EQ(
+        mrpt["likelihood_cache_bytes"],
+        mrpt["cells_x"].get<std::size_t>() * mrpt["cells_y"].get<std::size_t>() * sizeof(double));
+    const double sample_map = m["bytes_double"].get<double>() +
+                              m["free_space_bytes"].get<double>() +
+                              m["localisation_bytes"].get<double>();
+    const double grid = mrpt["bytes"].get<double>() + mrpt["likelihood_cache_bytes"].get<double>();
+    EXPECT_LE(sample_map, grid / 10) << sample_map << " B against " << grid << " B";
 }
 
 TEST_F(MemoryCli, RefusesBadCallsWithOneLineAndNoFiles) {

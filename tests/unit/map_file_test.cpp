@@ -27,6 +27,18 @@ namespace {
 using samplemap::StoredMap;
 using samplemap::mrpt_adapter::CSampleBasedMap;
 
+/// A small free space: a 20 x 11 cell grid with a free disc, tiles of every kind.
+samplemap::FreeSpace example_free_space() {
+    const Eigen::Vector2i cells(20, 11);
+    std::vector<bool> free(static_cast<std::size_t>(cells.x() * cells.y()));
+    for (int y = 0; y < cells.y(); ++y)
+        for (int x = 0; x < cells.x(); ++x)
+            free[static_cast<std::size_t>(x + cells.x() * y)] = std::hypot(x - 9, y - 5) < 7;
+    samplemap::GridFrame frame;
+    frame.resolution = 0.05;
+    return samplemap::FreeSpace::from_cells(frame, {-4, 30}, cells, free, 0.125);
+}
+
 StoredMap example_map() {
     StoredMap map;
     map.points = {{1.5, -2.25}, {0.1, 0.2}, {1e-17, 3e5}};
@@ -47,6 +59,7 @@ StoredMap example_map() {
         {samplemap::Optimiser::Annealing, 5'000'000'000'123, -150.25, -149.0, 0.0}};
     map.report.log_likelihood = -149.0;
     map.report.squared_error = 0.003;
+    map.report.free_space = example_free_space();
     return map;
 }
 
@@ -68,6 +81,7 @@ void expect_same(const StoredMap& a, const StoredMap& b) {
     }
     EXPECT_EQ(a.report.log_likelihood, b.report.log_likelihood);
     EXPECT_EQ(a.report.squared_error, b.report.squared_error);
+    EXPECT_EQ(a.report.free_space, b.report.free_space);
 }
 
 std::string gunzipped(const std::string& gzip) {
@@ -75,13 +89,15 @@ std::string gunzipped(const std::string& gzip) {
     return samplemap::read_input_file(path.string());
 }
 
-/// Version 3 as the layout describes it, written with MRPT's archive operators: the reference
-/// the core's encoder is held to. The options as (key, value) text, by default those recorded.
+/// Version 3, or version 4 (version 3 and the free space), as the layout describes it, written
+/// with MRPT's archive operators: the reference the core's encoder is held to. The options as
+/// (key, value) text, by default those recorded.
 std::string version_3_archive(const StoredMap& map,
-                              const std::vector<std::pair<std::string, std::string>>& options) {
+                              const std::vector<std::pair<std::string, std::string>>& options,
+                              std::uint8_t version = 3) {
     mrpt::io::CMemoryStream buffer;
     auto out = mrpt::serialization::archiveFrom(buffer);
-    samplemap::test::begin_sample_map_object(out, 3);
+    samplemap::test::begin_sample_map_object(out, version);
     out << static_cast<std::uint64_t>(map.points.size());
     for (const auto& p : map.points)
         out << p.x() << p.y();
@@ -96,11 +112,25 @@ std::string version_3_archive(const StoredMap& map,
         out << std::string(samplemap::optimiser_name(stage.optimiser)) << stage.iterations
             << stage.log_likelihood_before << stage.log_likelihood_after;
     out << map.report.log_likelihood << map.report.squared_error;
+    if (version >= 4) {
+        const auto& f = map.report.free_space;
+        out << static_cast<std::uint8_t>(f.has_value());
+        if (f) {
+            out << f->frame().resolution << f->frame().origin.x() << f->frame().origin.y()
+                << static_cast<std::int32_t>(f->first_cell().x())
+                << static_cast<std::int32_t>(f->first_cell().y())
+                << static_cast<std::int32_t>(f->cells().x())
+                << static_cast<std::int32_t>(f->cells().y()) << f->occupied_radius();
+            for (const auto* words : {&f->tiles().all_free, &f->tiles().mixed, &f->tiles().masks})
+                for (const std::uint64_t w : *words)
+                    out << w;
+        }
+    }
     return samplemap::test::end_sample_map_object(out, buffer);
 }
 
-std::string version_3_archive(const StoredMap& map) {
-    return version_3_archive(map, samplemap::recorded_learning_options(map.learning));
+std::string version_4_archive(const StoredMap& map) {
+    return version_3_archive(map, samplemap::recorded_learning_options(map.learning), 4);
 }
 
 std::string mrpt_archive_of(const CSampleBasedMap& map) {
@@ -110,11 +140,16 @@ std::string mrpt_archive_of(const CSampleBasedMap& map) {
     return std::string(data, data + buffer.getTotalBytesCount());
 }
 
-TEST(MapFile, TheCoreWritesTheVersion3LayoutByteForByte) {
-    const StoredMap map = example_map();
+TEST(MapFile, TheCoreWritesTheVersion4LayoutByteForByte) {
+    StoredMap map = example_map();
     const std::string file = samplemap::map_file_bytes(map);
     EXPECT_EQ(static_cast<unsigned char>(file[0]), 0x1f);  // gzip
-    EXPECT_EQ(gunzipped(file), version_3_archive(map));
+    EXPECT_EQ(gunzipped(file), version_4_archive(map));
+    const StoredMap read = samplemap::parse_map_file(version_4_archive(map), "v4");
+    ASSERT_TRUE(read.report.free_space.has_value());
+    EXPECT_EQ(*read.report.free_space, *map.report.free_space);
+    map.report.free_space.reset();  // learned with free_space=off
+    EXPECT_EQ(gunzipped(samplemap::map_file_bytes(map)), version_4_archive(map));
 }
 
 TEST(MapFile, MrptsArchiveOfTheMapIsTheCoresFile) {
@@ -171,6 +206,11 @@ TEST(MapFile, TheCoreReadsTheOlderLayouts) {
     StoredMap v3 = example_map();
     v3.learning.optimisers = {samplemap::Optimiser::Fuzzy};
     auto options = samplemap::recorded_learning_options(v3.learning);
+    // Version 3 files predate the free space's keys.
+    options.erase(
+        std::remove_if(options.begin(), options.end(),
+                       [](const auto& option) { return option.first.rfind("free_space", 0) == 0; }),
+        options.end());
     const auto rule = std::find_if(options.begin(), options.end(),
                                    [](const auto& option) { return option.first == "fuzzy_rule"; });
     ASSERT_NE(rule, options.end());
@@ -183,6 +223,13 @@ TEST(MapFile, TheCoreReadsTheOlderLayouts) {
     options.erase(rule);
     EXPECT_EQ(samplemap::parse_map_file(version_3_archive(v3, options), "v3").learning.fuzzy_rule,
               samplemap::FuzzyRule::PerPart);
+
+    // Files before version 4 have no free space, and say free_space=off whatever their keys.
+    for (const StoredMap& old :
+         {v0, v1, v2, samplemap::parse_map_file(version_3_archive(v3, options), "v3")}) {
+        EXPECT_FALSE(old.report.free_space.has_value());
+        EXPECT_FALSE(old.learning.free_space);
+    }
 }
 
 TEST(MapFile, WritesAndReadsFilesAtomically) {
@@ -228,7 +275,7 @@ TEST(MapFile, RefusesAMissingEndFlagTrailingBytesAndOtherFiles) {
 TEST(MapFile, PointsBeyondTheLogsCoordinateBoundAreRefused) {
     StoredMap map = example_map();
     map.points = {{1e6, -1e6}, {-1e6, 1e6}};  // the bound itself is inside
-    EXPECT_EQ(samplemap::parse_map_file(version_3_archive(map), "edge.samplemap").points,
+    EXPECT_EQ(samplemap::parse_map_file(version_4_archive(map), "edge.samplemap").points,
               map.points);
     const double inf = std::numeric_limits<double>::infinity();
     const struct {
@@ -242,7 +289,7 @@ TEST(MapFile, PointsBeyondTheLogsCoordinateBoundAreRefused) {
                  {0, std::nan(""), "is not finite"}};
     for (const auto& c : cases) {
         map.points = {{1, 2}, {c.x, c.y}};
-        EXPECT_EQ(error_of(version_3_archive(map)),
+        EXPECT_EQ(error_of(version_4_archive(map)),
                   std::string("bad.samplemap: corrupt .samplemap: point 2 ") + c.problem)
             << c.x << " " << c.y;
     }

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "samplemap/learning/stage_options.h"
@@ -17,13 +18,14 @@ struct Stages {
     samplemap::ProjectionOptions projection;
     samplemap::ReduceOptions reduce;
     samplemap::OptimiseOptions optimise;
+    std::optional<samplemap::FreeSpaceOptions> free_space;
 };
 
 constexpr std::size_t kSamples = 1000;
 
 Stages translate(const LearningOptions& o) {
     return {samplemap::projection_options(o), samplemap::reduce_options(o, kSamples),
-            samplemap::optimise_options(o)};
+            samplemap::optimise_options(o), samplemap::free_space_options(o)};
 }
 
 bool same(const samplemap::MemoryBudget& budget, std::uint64_t mib) {
@@ -48,7 +50,8 @@ const std::map<std::string, Case>& cases() {
          {"7.5",
           [](const Stages& s) {
               return s.projection.min_range == 0.0 && s.projection.max_range == 7.5 &&
-                     s.reduce.ranges.min_range == 0.0 && s.reduce.ranges.max_range == 7.5;
+                     s.reduce.ranges.min_range == 0.0 && s.reduce.ranges.max_range == 7.5 &&
+                     s.free_space->ranges.max_range == 7.5;
           }}},
         {"reducer",
          {"ogs",
@@ -87,6 +90,10 @@ const std::map<std::string, Case>& cases() {
         {"seed",
          {"99",
           [](const Stages& s) { return s.reduce.seed == 99 && s.optimise.annealing.seed == 99; }}},
+        {"free_space", {"off", [](const Stages& s) { return !s.free_space; }}},
+        {"free_space_resolution",
+         {"0.125",
+          [](const Stages& s) { return s.free_space && s.free_space->resolution == 0.125; }}},
         {"threads",
          {"3",
           [](const Stages& s) {
@@ -96,7 +103,8 @@ const std::map<std::string, Case>& cases() {
         {"memory_budget_mb",
          {"77",
           [](const Stages& s) {
-              return same(s.reduce.memory, 77) && same(s.optimise.annealing.memory, 77);
+              return same(s.reduce.memory, 77) && same(s.optimise.annealing.memory, 77) &&
+                     same(s.free_space->memory, 77);
           }}},
     };
     return table;
@@ -144,6 +152,11 @@ TEST(StageOptions, TheDefaultsAreTheStagesOwn) {
     EXPECT_EQ(s.optimise.annealing.seconds, annealing.seconds);
     EXPECT_EQ(s.optimise.annealing.memory.bytes, annealing.memory.bytes);
     EXPECT_EQ(s.optimise.likelihood.sigma, samplemap::LikelihoodOptions{}.sigma);
+    const samplemap::FreeSpaceOptions free_space;
+    ASSERT_TRUE(s.free_space.has_value());
+    EXPECT_EQ(s.free_space->resolution, free_space.resolution);
+    EXPECT_EQ(s.free_space->ranges.max_range, free_space.ranges.max_range);
+    EXPECT_EQ(s.free_space->memory.bytes, free_space.memory.bytes);
 }
 
 TEST(StageOptions, ASizeBeyondTheDataNamesSize) {

@@ -4,6 +4,7 @@
 
 #include "samplemap/mrpt/CSampleBasedMap.h"
 #include "samplemap/mrpt/log_reader.h"
+#include "samplemap/mrpt/occupancy_grid.h"
 #include "samplemap/mrpt/register_classes.h"
 #include "samplemap/mrpt/scan_alignment.h"
 #include "samplemap/mrpt/scan_conversion.h"

@@ -11,6 +11,8 @@
 #include "samplemap/evaluation/likelihood.h"
 #include "samplemap/evaluation/model_size.h"
 #include "samplemap/evaluation/squared_error.h"
+#include "samplemap/freespace/free_space.h"
+#include "samplemap/freespace/space_queries.h"
 #include "samplemap/geometry/grid_frame.h"
 #include "samplemap/geometry/memory_budget.h"
 #include "samplemap/geometry/projection.h"

@@ -6,6 +6,8 @@
 #include <limits>
 
 #include "geometry/cell_groups.h"
+#include "samplemap/geometry/projection.h"
+#include "samplemap/types.h"
 
 namespace samplemap {
 
@@ -44,6 +46,34 @@ void for_each_cell_on_segment(const GridFrame& frame, const Eigen::Vector2d& a,
             --left_y;
         }
         f(cell);
+    }
+}
+
+/// The counting model's casting of a log (Alg. 3.2, Eq. 3.2): every beam from its sensor's
+/// position, miss(cell) for each cell it traverses and hit(cell) for the cell of its end-point.
+/// A beam longer than ranges.max_range, or with no return, misses along its first max_range
+/// metres and hits nothing; beams of at most min_range add nothing. Occupancy grid sampling
+/// and the free-space model both count through it.
+template <class Miss, class Hit>
+void cast_beams(const ScanLog& log, const GridFrame& frame, const ProjectionOptions& ranges,
+                Miss&& miss, Hit&& hit) {
+    for (const Scan& scan : log.scans) {
+        const Pose2 sensor = scan.sensor_in_world();
+        const Eigen::Vector2d origin(sensor.x, sensor.y);
+        for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
+            const double d = scan.ranges[b];
+            if (is_sample_range(d, ranges)) {
+                const Eigen::Vector2d end = beam_end(sensor, scan.angles[b], d);
+                const Eigen::Vector2i end_cell = frame.cell_of(end);
+                for_each_cell_on_segment(frame, origin, end, [&](const Eigen::Vector2i& c) {
+                    if (c != end_cell) miss(c);
+                });
+                hit(end_cell);
+            } else if (is_no_return(d) || d > ranges.max_range) {
+                const Eigen::Vector2d end = beam_end(sensor, scan.angles[b], ranges.max_range);
+                for_each_cell_on_segment(frame, origin, end, miss);
+            }
+        }
     }
 }
 

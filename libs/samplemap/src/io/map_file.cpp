@@ -1,5 +1,10 @@
 // The .samplemap payload, little-endian, strings as uint32 length + bytes:
-//   version 3: uint64 k, k × (double x, double y);
+//   version 4: as version 3, then the free space: uint8 0 (none) or 1, and then double
+//              resolution, origin x, origin y; int32 first cell x, y; int32 cells x, y (at most
+//              2^28 cells); double occupied radius; the tiles' words (FreeSpace::Tiles): w ×
+//              uint64 all free, w × uint64 mixed (w = ⌈tiles / 64⌉), one uint64 mask per mixed
+//              tile.
+//   version 3 (read only): uint64 k, k × (double x, double y);
 //              learning options: uint32 m, m × (string key, string value), the recorded keys of
 //              samplemap::learning_option_keys() in their text form;
 //              input: string name, uint64 samples;
@@ -105,11 +110,12 @@ Optimiser read_optimiser(Reader& r) {
 }
 
 /// The options of a file before any key is read: a file without fuzzy_rule was written before
-/// the key existed, when fuzzy k-means stopped each independent part on its own. (Every writer
-/// since writes every recorded key.)
+/// the key existed, when fuzzy k-means stopped each independent part on its own; one without
+/// free_space before maps had a free space. (Every writer since writes every recorded key.)
 LearningOptions options_before_the_keys() {
     LearningOptions l;
     l.fuzzy_rule = FuzzyRule::PerPart;
+    l.free_space = false;
     return l;
 }
 
@@ -168,6 +174,60 @@ MapLikelihoodOptions read_likelihood_options(Reader& r) {
     return likelihood;
 }
 
+void write_free_space(Writer& out, const std::optional<FreeSpace>& free_space) {
+    out << static_cast<std::uint8_t>(free_space ? 1 : 0);
+    if (!free_space) return;
+    const FreeSpace& f = *free_space;
+    out << f.frame().resolution << f.frame().origin.x() << f.frame().origin.y()
+        << static_cast<std::int32_t>(f.first_cell().x())
+        << static_cast<std::int32_t>(f.first_cell().y()) << static_cast<std::int32_t>(f.cells().x())
+        << static_cast<std::int32_t>(f.cells().y()) << f.occupied_radius();
+    for (const auto* words : {&f.tiles().all_free, &f.tiles().mixed, &f.tiles().masks})
+        for (const std::uint64_t w : *words)
+            out << w;
+}
+
+std::optional<FreeSpace> read_free_space(Reader& r) {
+    const auto present = r.value<std::uint8_t>();
+    if (present > 1) throw MapPayloadError("free space flag " + std::to_string(present));
+    if (present == 0) return std::nullopt;
+    GridFrame frame;
+    frame.resolution = r.finite("free space resolution");
+    const double ox = r.finite("free space origin"), oy = r.finite("free space origin");
+    frame.origin = {ox, oy};
+    Eigen::Vector2i first, cells;
+    first.x() = r.value<std::int32_t>();
+    first.y() = r.value<std::int32_t>();
+    cells.x() = r.value<std::int32_t>();
+    cells.y() = r.value<std::int32_t>();
+    const double radius = r.finite("free space occupied radius");
+    // The size bounds the words before any is read; they still arrive one by one.
+    if (cells.x() < 0 || cells.y() < 0 ||
+        static_cast<double>(cells.x()) * cells.y() > static_cast<double>(FreeSpace::kMaxCells))
+        throw MapPayloadError("free space claims " + std::to_string(cells.x()) + " x " +
+                              std::to_string(cells.y()) + " cells (at most 2^28)");
+    const std::uint64_t side = FreeSpace::kTileSide;
+    const std::uint64_t tiles = ((static_cast<std::uint64_t>(cells.x()) + side - 1) / side) *
+                                ((static_cast<std::uint64_t>(cells.y()) + side - 1) / side);
+    FreeSpace::Tiles t;
+    for (std::uint64_t i = 0; i < (tiles + 63) / 64; ++i)
+        t.all_free.push_back(r.value<std::uint64_t>());
+    std::uint64_t mixed = 0;
+    for (std::uint64_t i = 0; i < (tiles + 63) / 64; ++i) {
+        t.mixed.push_back(r.value<std::uint64_t>());
+        for (std::uint64_t bits = t.mixed.back(); bits; bits &= bits - 1)
+            ++mixed;
+    }
+    if (mixed > tiles) throw MapPayloadError("free space claims more mixed tiles than tiles");
+    for (std::uint64_t i = 0; i < mixed; ++i)
+        t.masks.push_back(r.value<std::uint64_t>());
+    try {
+        return FreeSpace::from_tiles(frame, first, cells, std::move(t), radius);
+    } catch (const std::invalid_argument& e) {
+        throw MapPayloadError(e.what());
+    }
+}
+
 LearningReport read_report(Reader& r, std::uint8_t version, std::uint64_t samples) {
     LearningReport report;
     report.samples = samples;
@@ -218,6 +278,7 @@ std::string encode_map_payload(const StoredMap& map) {
         out << std::string(optimiser_name(stage.optimiser)) << stage.iterations
             << stage.log_likelihood_before << stage.log_likelihood_after;
     out << r.log_likelihood << r.squared_error;
+    write_free_space(out, r.free_space);
     return out.take();
 }
 
@@ -244,6 +305,7 @@ StoredMap decode_map_payload(const PayloadSource& source, std::uint8_t version) 
     // Version 0 maps get today's likelihood defaults.
     if (version >= 1) map.likelihood = read_likelihood_options(r);
     if (version >= 2) map.report = read_report(r, version, map.input.samples);
+    if (version >= 4) map.report.free_space = read_free_space(r);
     // The same checks as the .ini's: a file must not smuggle in what a user could not set.
     try {
         validate(map.learning);

@@ -103,6 +103,16 @@ LearnedMap learn(const ScanLog& log, const LearningOptions& options,
         report.log_likelihood =
             log_likelihood(out.samples.points, points, likelihood_options(options)).value;
         report.squared_error = squared_error(out.samples.points, points);
+        if (const auto free_space = free_space_options(options)) {
+            try {
+                report.free_space = learn_free_space(log, points, *free_space);
+            } catch (const MemoryBudgetError& e) {
+                throw OptionError("memory_budget_mb", std::string(e.what()) + "; raise it");
+            } catch (const std::length_error& e) {
+                throw OptionError("free_space_resolution", e.what());
+            }
+            if (progress) progress({"free space", "", true});
+        }
     }
     report.seconds = seconds_since(start);
     return out;

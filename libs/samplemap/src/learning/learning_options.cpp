@@ -275,6 +275,23 @@ const std::vector<Entry>& entries() {
                          d.sa_seconds));
         t.push_back(whole("seed", &LearningOptions::seed, ~std::uint64_t{0},
                           "seed of ic's and fps's first sample and of annealing", d.seed));
+        t.push_back(
+            {{"free_space", "", "on|off",
+              "learn the free space with the map: free, occupied and unknown places, "
+              "poses over free space, occupancy grids (default on)",
+              true},
+             [](LearningOptions& o, const std::string& text) {
+                 if (text != "on" && text != "off")
+                     throw BadText{"expected on or off, got " + quoted_excerpt(text)};
+                 o.free_space = text == "on";
+             },
+             [](const LearningOptions& o) -> std::string { return o.free_space ? "on" : "off"; },
+             no_problem});
+        t.push_back(real("free_space_resolution", &LearningOptions::free_space_resolution,
+                         {1e-3, 1e2, false, false, "m"},
+                         "free_space: cell side of the free space (at most 2^28 cells over the "
+                         "rays' extent)",
+                         d.free_space_resolution));
         Entry threads = whole(
             "threads", &LearningOptions::threads, 1024,
             "threads; 0 = all; at most 4 per processor start; results do not depend on it", 0);

@@ -92,4 +92,13 @@ OptimiseOptions optimise_options(const LearningOptions& options) {
     return o;
 }
 
+std::optional<FreeSpaceOptions> free_space_options(const LearningOptions& options) {
+    if (!options.free_space) return std::nullopt;
+    FreeSpaceOptions f;
+    f.resolution = options.free_space_resolution;
+    f.ranges = projection_options(options);
+    f.memory = memory_budget(options);
+    return f;
+}
+
 }  // namespace samplemap

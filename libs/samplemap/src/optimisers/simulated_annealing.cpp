@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <random>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -15,6 +14,7 @@
 #include "geometry/cell_groups.h"
 #include "geometry/point_grid.h"
 #include "optimisers/snapping.h"
+#include "random_draws.h"
 
 namespace samplemap {
 namespace {
@@ -55,30 +55,6 @@ double squared_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
     const double dx = p.x() - q.x(), dy = p.y() - q.y();
     return dx * dx + dy * dy;
 }
-
-/// The run's randomness: one std::mt19937_64, whose output the standard fixes, turned into
-/// integers and reals by the formulas below rather than by std::uniform_*_distribution, whose
-/// algorithms each standard library chooses. So the draws are the same everywhere.
-class Random {
-  public:
-    explicit Random(std::uint64_t seed) : engine_(seed) {}
-
-    /// Uniform in [0, n) for n > 0: outputs below 2^64 mod n are rejected, so that the others
-    /// fall into the n residues equally often.
-    std::uint64_t below(std::uint64_t n) {
-        const std::uint64_t rejected = (std::uint64_t{0} - n) % n;
-        for (;;) {
-            const std::uint64_t x = engine_();
-            if (x >= rejected) return x % n;
-        }
-    }
-
-    /// Uniform in [0, 1) on the multiples of 2^-53.
-    double unit() { return static_cast<double>(engine_() >> 11) * 0x1p-53; }
-
-  private:
-    std::mt19937_64 engine_;
-};
 
 /// The model's points in a grid of cells over the samples' bounding box (model points are
 /// samples, so they never leave it); each cell an unordered list that an insertion appends to

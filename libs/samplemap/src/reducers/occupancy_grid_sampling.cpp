@@ -77,25 +77,10 @@ CellCounts count_hits_and_misses(const ScanLog& log, const std::vector<Eigen::Ve
         const std::int64_t slot = index.find(c);
         if (slot >= 0) ++counts.misses[static_cast<std::size_t>(slot)];
     };
-    for (const Scan& scan : log.scans) {
-        const Pose2 sensor = scan.sensor_in_world();
-        const Eigen::Vector2d origin(sensor.x, sensor.y);
-        for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
-            const double d = scan.ranges[b];
-            if (is_sample_range(d, ranges)) {
-                const Eigen::Vector2d end = beam_end(sensor, scan.angles[b], d);
-                const Eigen::Vector2i end_cell = frame.cell_of(end);
-                for_each_cell_on_segment(frame, origin, end, [&](const Eigen::Vector2i& c) {
-                    if (c != end_cell) miss(c);
-                });
-                const std::int64_t slot = index.find(end_cell);
-                if (slot >= 0) ++counts.hits[static_cast<std::size_t>(slot)];
-            } else if (is_no_return(d) || d > ranges.max_range) {
-                const Eigen::Vector2d end = beam_end(sensor, scan.angles[b], ranges.max_range);
-                for_each_cell_on_segment(frame, origin, end, miss);
-            }
-        }
-    }
+    cast_beams(log, frame, ranges, miss, [&](const Eigen::Vector2i& c) {
+        const std::int64_t slot = index.find(c);
+        if (slot >= 0) ++counts.hits[static_cast<std::size_t>(slot)];
+    });
     return counts;
 }
 

@@ -5,7 +5,7 @@
 // (CSampleBasedMap's serialisation) and this code read and write the same bytes:
 //   uint8 0x80 | n, n bytes of class name (kMapFileClass), uint8 payload version, the payload,
 //   uint8 0x88 (MRPT's end-of-object flag).
-// The payload's layouts (version 3 written, 0 to 3 read) are described in map_file.cpp.
+// The payload's layouts (version 4 written, 0 to 4 read) are described in map_file.cpp.
 #pragma once
 
 #include <Eigen/Core>
@@ -40,14 +40,14 @@ struct StoredMap {
     LearningOptions learning;
     InputFingerprint input;
     MapLikelihoodOptions likelihood;
-    /// Without timings; report.samples is input.samples.
+    /// Without timings; report.samples is input.samples; report.free_space when learned.
     LearningReport report;
 };
 
 /// The class name the file's object carries: CSampleBasedMap's, which MRPT's archives look up.
 inline constexpr std::string_view kMapFileClass = "samplemap::mrpt_adapter::CSampleBasedMap";
 /// The payload version written; older ones are read.
-inline constexpr std::uint8_t kMapPayloadVersion = 3;
+inline constexpr std::uint8_t kMapPayloadVersion = 4;
 
 /// A defect in a payload, as one line without the file's name ("truncated", "option sigma: …").
 class MapPayloadError : public std::runtime_error {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "samplemap/freespace/free_space.h"
 #include "samplemap/learning/learning_options.h"
 #include "samplemap/types.h"
 
@@ -38,6 +39,9 @@ struct LearningReport {
     double log_likelihood = 0.0;  ///< of the final map (Eq. 2.7, fast evaluation)
     double squared_error = 0.0;   ///< of the final map (Eq. 2.8), m²
     double seconds = 0.0;         ///< the whole pipeline
+    /// The free space learned with the map (key free_space), from the same scans; stored in
+    /// the .samplemap file.
+    std::optional<FreeSpace> free_space;
 };
 
 struct LearnedMap {
@@ -65,7 +69,8 @@ const char* size_parameter_name(const std::optional<ReduceMethod>& reducer);
 /// an empty map. Throws OptionError for a size larger than the data and for a grid (gbs, ogs)
 /// whose cells, counted from the origin, would be too many for the data's extent (the key named
 /// is origin when one is set, else resolution), for a reducer's grid beyond the memory budget
-/// (memory_budget_mb), and std::invalid_argument
+/// (memory_budget_mb) or for the free space's tallies (memory_budget_mb, or
+/// free_space_resolution beyond 2^28 cells), and std::invalid_argument
 /// when the data cannot be reduced (e.g. non-finite samples). The same log, options and seed
 /// give the same map bit for bit, for any thread count (sa_seconds aside).
 LearnedMap learn(const ScanLog& log, const LearningOptions& options,

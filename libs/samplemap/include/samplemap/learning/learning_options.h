@@ -64,6 +64,10 @@ struct LearningOptions {
     std::uint64_t sa_iterations = 0;  ///< 0 = the schedule's own length
     double sa_seconds = 0.0;          ///< wall-time budget; 0 = none (then reproducible)
     std::uint64_t seed = 0;           ///< ic, fps, sa
+    /// Learn the free space with the map (freespace/free_space.h). A .samplemap without the
+    /// key predates it and has none.
+    bool free_space = true;
+    double free_space_resolution = defaults::free_space_resolution;  ///< its cell side, metres
     /// Threads for the parallel loops of k-means, fuzzy k-means and the log-likelihood (the
     /// reducers and annealing run on one); 0 = all. Results do not depend on it, so it is never
     /// recorded in a map file.

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "samplemap/evaluation/likelihood.h"
+#include "samplemap/freespace/free_space.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/learning/learning_options.h"
 #include "samplemap/optimisers/fuzzy_kmeans.h"
@@ -45,6 +46,10 @@ AnnealingOptions annealing_options(const LearningOptions& options);
 
 /// sigma and threads: the log-likelihood learn() and the optimisers report.
 LikelihoodOptions likelihood_options(const LearningOptions& options);
+
+/// free_space_resolution (as resolution), max_range and memory_budget_mb; nullopt when
+/// free_space is off.
+std::optional<FreeSpaceOptions> free_space_options(const LearningOptions& options);
 
 /// The three optimisers' options above and the reported likelihood's.
 OptimiseOptions optimise_options(const LearningOptions& options);

@@ -1,0 +1,50 @@
+// Queries on a sample-based map with its free space: what a point is (free, occupied, unknown),
+// how far the nearest map point lies, and poses drawn uniformly over free space (the uniform
+// start of a global localisation).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "samplemap/freespace/free_space.h"
+#include "samplemap/types.h"
+
+namespace samplemap {
+
+class PointGrid;
+
+enum class SpaceState : std::uint8_t {
+    Unknown,   ///< no beam crossed it and no map point is near
+    Free,      ///< in a free cell of the free space
+    Occupied,  ///< not free, within the free space's occupied radius of a map point
+};
+
+const char* space_state_name(SpaceState state);
+
+class SpaceQueries {
+  public:
+    /// Copies the points into a spatial index and the free space.
+    SpaceQueries(const std::vector<Eigen::Vector2d>& map_points, FreeSpace free_space);
+    ~SpaceQueries();
+    SpaceQueries(SpaceQueries&&) noexcept;
+    SpaceQueries& operator=(SpaceQueries&&) noexcept;
+
+    const FreeSpace& free_space() const { return free_space_; }
+
+    /// Free space first: a point in a free cell is free even beside a map point.
+    SpaceState state(const Eigen::Vector2d& p) const;
+    /// Distance to the nearest map point; +inf for a map without points.
+    double distance_to_nearest_point(const Eigen::Vector2d& p) const;
+    /// `n` poses uniform over the free space's area (a free cell chosen uniformly, a point
+    /// uniform in it) with headings uniform in [-pi, pi); the same seed gives the same poses.
+    /// Throws std::invalid_argument when there is no free cell (and n > 0).
+    std::vector<Pose2> draw_free_poses(std::size_t n, std::uint64_t seed) const;
+
+  private:
+    std::unique_ptr<PointGrid> grid_;
+    FreeSpace free_space_;
+};
+
+}  // namespace samplemap
