@@ -43,6 +43,8 @@ class RunLengthRows {
                 }
         }
         row_start_.push_back(static_cast<std::uint32_t>(toggles_.size()));
+        row_start_.shrink_to_fit();  // as FreeSpace trims its words: sizes, not growth, compared
+        toggles_.shrink_to_fit();
     }
 
     bool is_free(const Eigen::Vector2d& p) const {

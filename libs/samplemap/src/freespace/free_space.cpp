@@ -143,6 +143,9 @@ FreeSpace FreeSpace::from_tiles(const GridFrame& frame, const Eigen::Vector2i& f
 }
 
 void FreeSpace::index() {
+    // Grown word by word, the vectors hold spare capacity that memory_bytes() would count.
+    for (auto* words : {&tiles_.all_free, &tiles_.mixed, &tiles_.masks})
+        words->shrink_to_fit();
     const std::size_t words = tiles_.mixed.size();
     masks_before_.assign(words, 0);
     free_before_.assign(words, 0);

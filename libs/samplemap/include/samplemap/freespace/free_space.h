@@ -72,7 +72,7 @@ class FreeSpace {
 
   private:
     Eigen::Vector2i tiles_size() const;
-    void index();  // the per-word counts, from tiles_
+    void index();  // the per-word counts, from tiles_, which it trims to their size
 
     GridFrame frame_;
     Eigen::Vector2i first_cell_ = Eigen::Vector2i::Zero();
