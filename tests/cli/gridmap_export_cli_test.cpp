@@ -119,6 +119,10 @@ TEST(GridmapExport, AgreesWithTheCountingGridAndPlansAPath) {
             free_agreed += value_at(centre) > 0.5f;
         }
     }
+    // The shares, for --gtest_output=xml (docs/results.md).
+    RecordProperty("free_cells", std::to_string(free_agreed) + " of " + std::to_string(free));
+    RecordProperty("occupied_cells",
+                   std::to_string(occupied_near) + " of " + std::to_string(occupied));
     ASSERT_GT(free, 100000u);
     ASSERT_GT(occupied, 5000u);
     EXPECT_GE(static_cast<double>(free_agreed) / free, 0.95)
