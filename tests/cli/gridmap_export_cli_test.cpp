@@ -79,13 +79,18 @@ mrpt::maps::COccupancyGridMap2D load_gridmap(const std::string& path) {
     return grid;
 }
 
+/// rawlog-reducer reduce LOG FLAGS --export gridmap --quiet -o OUT.
+samplemap::test::CliResult reduce_to_gridmap(const std::string& log, const std::string& flags,
+                                             const samplemap::test::fs::path& out) {
+    return rawlog_reducer("reduce " + shell_quoted(log) + " " + flags +
+                          " --export gridmap --quiet -o " + shell_quoted(out.string()));
+}
+
 TEST(GridmapExport, AgreesWithTheCountingGridAndPlansAPath) {
     const std::string log_path = samplemap::test::carmen_log("intel");
     SAMPLEMAP_REQUIRE_FILE(log_path);
     const auto out = scratch_dir() / "intel-gridmap";
-    const auto run = rawlog_reducer("reduce " + shell_quoted(log_path) +
-                                    " --reducer ic --size 5% --export gridmap --quiet -o " +
-                                    shell_quoted(out.string()));
+    const auto run = reduce_to_gridmap(log_path, "--reducer ic --size 5%", out);
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const std::string gridmap = out.string() + ".gridmap.gz";
     ASSERT_NE(run.out.find("wrote " + gridmap), std::string::npos) << run.out;
@@ -156,9 +161,7 @@ TEST(GridmapExport, NeedsTheFreeSpace) {
     const std::string log_path = samplemap::test::carmen_log("intel");
     SAMPLEMAP_REQUIRE_FILE(log_path);
     const auto out = scratch_dir() / "intel-no-free-space";
-    const auto run = rawlog_reducer("reduce " + shell_quoted(log_path) +
-                                    " --free-space off --export gridmap --quiet -o " +
-                                    shell_quoted(out.string()));
+    const auto run = reduce_to_gridmap(log_path, "--free-space off", out);
     EXPECT_EQ(run.exit_code, 2);
     EXPECT_NE(run.err.find("--export gridmap needs the free space"), std::string::npos) << run.err;
     EXPECT_FALSE(samplemap::test::fs::exists(out.string() + ".samplemap"));

@@ -57,20 +57,30 @@ Eigen::Vector2i FreeSpace::tiles_size() const {
     return {(cells_.x() + kTileSide - 1) / kTileSide, (cells_.y() + kTileSide - 1) / kTileSide};
 }
 
-FreeSpace FreeSpace::from_cells(const GridFrame& frame, const Eigen::Vector2i& first_cell,
-                                const Eigen::Vector2i& cells, const std::vector<bool>& free,
-                                double occupied_radius) {
+FreeSpace FreeSpace::empty_grid(const GridFrame& frame, const Eigen::Vector2i& first_cell,
+                                const Eigen::Vector2i& cells, double occupied_radius) {
     check_grid(frame, first_cell, cells, occupied_radius);
-    if (free.size() != static_cast<std::size_t>(cells.x()) * static_cast<std::size_t>(cells.y()))
-        throw std::invalid_argument("free space: the cell flags do not match the grid's size");
     FreeSpace space;
     space.frame_ = frame;
     space.first_cell_ = first_cell;
     space.cells_ = cells;
     space.occupied_radius_ = occupied_radius;
+    return space;
+}
+
+std::size_t FreeSpace::tile_words() const {
+    const Eigen::Vector2i size = tiles_size();
+    return static_cast<std::size_t>((static_cast<std::uint64_t>(size.x()) * size.y() + 63) / 64);
+}
+
+FreeSpace FreeSpace::from_cells(const GridFrame& frame, const Eigen::Vector2i& first_cell,
+                                const Eigen::Vector2i& cells, const std::vector<bool>& free,
+                                double occupied_radius) {
+    FreeSpace space = empty_grid(frame, first_cell, cells, occupied_radius);
+    if (free.size() != static_cast<std::size_t>(cells.x()) * static_cast<std::size_t>(cells.y()))
+        throw std::invalid_argument("free space: the cell flags do not match the grid's size");
     const Eigen::Vector2i tiles = space.tiles_size();
-    const std::uint64_t count = static_cast<std::uint64_t>(tiles.x()) * tiles.y();
-    const std::size_t words = static_cast<std::size_t>((count + 63) / 64);
+    const std::size_t words = space.tile_words();
     space.tiles_.all_free.assign(words, 0);
     space.tiles_.mixed.assign(words, 0);
     for (int ty = 0; ty < tiles.y(); ++ty)
@@ -98,15 +108,10 @@ FreeSpace FreeSpace::from_cells(const GridFrame& frame, const Eigen::Vector2i& f
 
 FreeSpace FreeSpace::from_tiles(const GridFrame& frame, const Eigen::Vector2i& first_cell,
                                 const Eigen::Vector2i& cells, Tiles tiles, double occupied_radius) {
-    check_grid(frame, first_cell, cells, occupied_radius);
-    FreeSpace space;
-    space.frame_ = frame;
-    space.first_cell_ = first_cell;
-    space.cells_ = cells;
-    space.occupied_radius_ = occupied_radius;
+    FreeSpace space = empty_grid(frame, first_cell, cells, occupied_radius);
     const Eigen::Vector2i size = space.tiles_size();
     const std::uint64_t count = static_cast<std::uint64_t>(size.x()) * size.y();
-    const std::size_t words = static_cast<std::size_t>((count + 63) / 64);
+    const std::size_t words = space.tile_words();
     if (tiles.all_free.size() != words || tiles.mixed.size() != words)
         throw std::invalid_argument("free space: the tile words do not match the grid's size");
     std::size_t mixed = 0;

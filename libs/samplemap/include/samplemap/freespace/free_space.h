@@ -71,7 +71,11 @@ class FreeSpace {
     bool operator!=(const FreeSpace& other) const { return !(*this == other); }
 
   private:
+    /// The grid's checked frame and size, without tiles.
+    static FreeSpace empty_grid(const GridFrame& frame, const Eigen::Vector2i& first_cell,
+                                const Eigen::Vector2i& cells, double occupied_radius);
     Eigen::Vector2i tiles_size() const;
+    std::size_t tile_words() const;  ///< 64 tiles a word
     void index();  // the per-word counts, from tiles_, which it trims to their size
 
     GridFrame frame_;
