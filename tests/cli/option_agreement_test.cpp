@@ -95,6 +95,8 @@ const std::map<std::string, std::vector<std::string>>& candidates() {
         {"radius",
          {"0.05", "0.1", "0.5", "0.0001", "10000", "0.00009", "10000.5", "0", "-0.2", "r", ""}},
         // [0, 1]
+        {"free_space", {"on", "off", "yes", ""}},
+        {"free_space_resolution", {"0.05", "0.2", "0", "-1", "x", ""}},
         {"threshold", {"0.5", "0.1", "0", "1", "-0.0001", "1.0001", "2", "x", ""}},
         // a count in [1, 2^53] or a percentage in (0, 100]; learn() needs it <= the samples
         {"size",
