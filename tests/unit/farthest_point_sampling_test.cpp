@@ -49,7 +49,7 @@ TEST(FarthestPointSampling, HandExample) {
     // From 0: the farthest is 3 (x = 10), then 2 (x = 6 is 4 from 10, 6 from 0), then 1.
     const Points points = {{0, 0}, {2, 0}, {6, 0}, {10, 0}};
     EXPECT_EQ(fps(points, 4, 0), (Model{0, 3, 2, 1}));
-    const auto r = samplemap::farthest_point_sampling(points, {4, 0, 0, 0});
+    const auto r = samplemap::farthest_point_sampling(points, {4, 0, 0, 0, false, {}});
     EXPECT_TRUE(std::isinf(r.squared_radius[0]));
     EXPECT_EQ(r.squared_radius[1], 100.0);
     EXPECT_EQ(r.squared_radius[2], 16.0);
