@@ -320,11 +320,14 @@ Outcome load_ini(const OptionSet& set) {
 Outcome load_file(const OptionSet& set) {
     Outcome outcome;
     samplemap::test::Version2Contents contents;
-    // Today's writers record every key; a file without fuzzy_rule predates the key and keeps
-    // the rule it ran (MapFile tests), which is not the .ini's default.
-    const bool names_the_rule = std::any_of(
-        set.begin(), set.end(), [](const auto& option) { return option.first == "fuzzy_rule"; });
-    if (!names_the_rule) contents.options = {{"fuzzy_rule", "global"}};
+    // Today's writers record every key; a file without fuzzy_rule or free_space predates the
+    // key and keeps what it meant then (MapFile tests), which is not the .ini's default.
+    for (const auto& [key, today] :
+         {std::pair<std::string, std::string>{"fuzzy_rule", "global"}, {"free_space", "on"}}) {
+        const bool names_it = std::any_of(set.begin(), set.end(),
+                                          [&](const auto& option) { return option.first == key; });
+        if (!names_it) contents.options.emplace_back(key, today);
+    }
     contents.options.insert(contents.options.end(), set.begin(), set.end());
     const std::string path =
         write_file("options.samplemap",
