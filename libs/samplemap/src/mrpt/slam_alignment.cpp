@@ -127,7 +127,17 @@ AlignedLog align_scans_slam(const ScanLog& log, const SlamAlignmentOptions& opti
         if (points[k].size() >= 3 && local_map.size() >= 3) {
             mrpt::maps::CSimplePointsMap scan_map;
             add_points(scan_map, points[k], {});
-            const Match m = match(chain_icp, local_map, scan_map, guess);
+            Match m = match(chain_icp, local_map, scan_map, guess);
+            if (m.goodness < options.min_goodness && k >= 2) {
+                // Odometry that stalls and then catches up in one reading (csail's) predicts
+                // a step the scans do not show, outside ICP's reach: start again from the
+                // matcher's own last step and from no motion, and keep the best match.
+                const Pose2 last_step = compose(inverse(front[k - 2]), front[k - 1]);
+                for (const Pose2& start : {compose(front[k - 1], last_step), front[k - 1]}) {
+                    const Match restarted = match(chain_icp, local_map, scan_map, start);
+                    if (restarted.goodness > m.goodness) m = restarted;
+                }
+            }
             if (m.goodness >= options.min_goodness)
                 front[k] = m.pose;
             else
