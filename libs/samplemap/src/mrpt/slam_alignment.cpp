@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <optional>
 #include <string>
 
 #include "geometry/angle.h"
@@ -86,6 +87,22 @@ struct Keyframes {
     std::vector<std::size_t> scan;  ///< scan index of each keyframe
     std::vector<double> travel;     ///< path length (m) at each keyframe
 };
+
+/// The points of keyframe j and of `half` keyframes on either side of it, in the frame
+/// `frame_inverse` maps to, leaving out those within `min_travel` of keyframe i along the path
+/// (the scan matcher already links them to i).
+mrpt::maps::CSimplePointsMap loop_reference(const std::vector<Points>& points,
+                                            const Keyframes& keyframes,
+                                            const std::vector<Pose2>& estimate, std::size_t j,
+                                            std::size_t half, std::size_t i, double min_travel,
+                                            const Pose2& frame_inverse) {
+    mrpt::maps::CSimplePointsMap reference;
+    for (std::size_t w = j >= half ? j - half : 0; w <= j + half && w < i; ++w) {
+        if (keyframes.travel[i] - keyframes.travel[w] < min_travel) break;
+        add_points(reference, points[keyframes.scan[w]], compose(frame_inverse, estimate[w]));
+    }
+    return reference;
+}
 
 }  // namespace
 
@@ -217,20 +234,24 @@ AlignedLog align_scans_slam(const ScanLog& log, const SlamAlignmentOptions& opti
             if (loops.candidates >= options.loop_candidate_budget) break;
             ++loops.candidates;
             // The map around keyframe j, in j's frame, from the keyframes old enough to be
-            // outside the path the scan matcher links to i.
-            mrpt::maps::CSimplePointsMap reference;
-            const std::size_t first =
-                j >= options.loop_map_keyframes ? j - options.loop_map_keyframes : 0;
-            const Pose2 j_inverse = inverse(estimate[j]);
-            for (std::size_t w = first; w <= j + options.loop_map_keyframes && w < i; ++w) {
-                if (keyframes.travel[i] - keyframes.travel[w] < options.loop_min_travel) break;
-                add_points(reference, points[keyframes.scan[w]], compose(j_inverse, estimate[w]));
+            // outside the path the scan matcher links to i; a wider one where the narrow one
+            // does not verify the loop.
+            std::optional<Match> accepted;
+            for (const std::size_t half :
+                 {options.loop_map_keyframes, options.loop_wide_map_keyframes}) {
+                if (accepted) break;
+                const Pose2 j_inverse = inverse(estimate[j]);
+                const mrpt::maps::CSimplePointsMap reference = loop_reference(
+                    points, keyframes, estimate, j, half, i, options.loop_min_travel, j_inverse);
+                if (reference.size() < 3 || scan_map.size() < 3) continue;
+                const Pose2 guess = compose(j_inverse, estimate[i]);
+                const Match loop = match(icp, reference, scan_map, guess);
+                if (loop.goodness < options.loop_min_goodness) continue;
+                if (std::hypot(loop.pose.x - guess.x, loop.pose.y - guess.y) > radius) continue;
+                accepted = loop;
             }
-            if (reference.size() < 3 || scan_map.size() < 3) continue;
-            const Pose2 guess = compose(j_inverse, estimate[i]);
-            const Match loop = match(icp, reference, scan_map, guess);
-            if (loop.goodness < options.loop_min_goodness) continue;
-            if (std::hypot(loop.pose.x - guess.x, loop.pose.y - guess.y) > radius) continue;
+            if (!accepted) continue;
+            const Match& loop = *accepted;
             edges.push_back({j, i, loop.pose, loop_information, true});
             kept.push_back(true);
             ++loops.accepted;

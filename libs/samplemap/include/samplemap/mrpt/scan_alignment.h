@@ -52,8 +52,13 @@ struct SlamAlignmentOptions {
     double loop_radius = 1.0;
     double loop_radius_growth = 0.05;
     double loop_max_radius = 8.0;
-    /// Each earlier keyframe is matched with the map of this many keyframes on either side.
+    /// Each earlier keyframe is matched with the map of this many keyframes on either side;
+    /// a candidate that map does not verify is matched again with `loop_wide_map_keyframes` on
+    /// either side: where the log holds few scans per metre of path (MIT CSAIL's), the narrow
+    /// map covers too little of what the new scan sees to reach the goodness, and a wide map
+    /// for every candidate (carrying the drift of a longer stretch) loosens ACES's loops.
     std::size_t loop_map_keyframes = 3;
+    std::size_t loop_wide_map_keyframes = 6;
     /// Candidates matched per new keyframe (nearest first, from different places), and in all.
     std::size_t loop_candidates = 3;
     std::size_t loop_candidate_budget = 50000;
