@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "evaluation/relation_error.h"
+#include "geometry/angle.h"
 #include "io/trajectory_file.h"
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/log_reader.h"
@@ -158,6 +159,38 @@ TEST(SlamAlignment, ClosesLoopsOnAPrefixOfAcesDeterministically) {
     EXPECT_LT(slam.translation.mean, 0.06);
     EXPECT_LT(slam.rotation.mean, 1.5 * kPi / 180);
     EXPECT_LT(slam.translation.mean * 3, raw.translation.mean);
+}
+
+// Odometry that stalls and then catches up in one reading (as MIT CSAIL's does): the scan
+// matcher follows the scans while the odometry stands still, so the catch-up predicts the turn a
+// second time, beyond ICP's reach; the match restarted from the matcher's own step keeps the
+// path as without the stall.
+TEST(SlamAlignment, AStalledOdometryThatCatchesUpKeepsThePath) {
+    SAMPLEMAP_REQUIRE_FILE(samplemap::test::raw_log("aces"));
+    const samplemap::ScanLog odometry = aces_prefix(600);
+    ASSERT_EQ(odometry.scans.size(), 600u);
+    // From scan 141 to 157 the robot turns by more than 70° while it drives most of a metre;
+    // its odometry stands still from 142 to 156 and reports the whole motion at 157.
+    samplemap::ScanLog stalled = odometry;
+    for (std::size_t k = 142; k < 157; ++k)
+        stalled.scans[k].robot_pose = odometry.scans[141].robot_pose;
+    const double turn = std::abs(samplemap::wrap_angle(odometry.scans[157].robot_pose.theta -
+                                                       odometry.scans[141].robot_pose.theta));
+    ASSERT_GT(turn, 60 * kPi / 180);
+    const auto smooth = samplemap::mrpt_adapter::align_scans_slam(odometry).log;
+    const auto restarted = samplemap::mrpt_adapter::align_scans_slam(stalled).log;
+    // The turn as the matcher saw it, and the heading after it, as without the stall.
+    const auto turned = [](const samplemap::ScanLog& log) {
+        return compose(inverse(log.scans[141].robot_pose), log.scans[158].robot_pose);
+    };
+    const Pose2 a = turned(smooth), b = turned(restarted);
+    EXPECT_LT(std::abs(samplemap::wrap_angle(a.theta - b.theta)), 1 * kPi / 180);
+    EXPECT_LT(std::hypot(a.x - b.x, a.y - b.y), 0.05);
+    for (std::size_t k = 157; k < 600; ++k)
+        ASSERT_LT(std::abs(samplemap::wrap_angle(smooth.scans[k].robot_pose.theta -
+                                                 restarted.scans[k].robot_pose.theta)),
+                  2 * kPi / 180)
+            << k;
 }
 
 }  // namespace
