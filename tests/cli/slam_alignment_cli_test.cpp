@@ -1,6 +1,7 @@
 // --align slam and score-poses through the command line: ACES's raw log aligned within the
 // benchmark's bounds, its map's area as the corrected poses', its consistency apart from the
-// odometry's; a short prefix; hostile relation and trajectory files.
+// odometry's; MIT CSAIL's area as its corrected poses'; a short prefix; hostile relation and
+// trajectory files.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -64,6 +65,42 @@ TEST(SlamAlignmentCli, AcesMeetsTheBenchmarkBoundsAndTheCorrectedArea) {
                        " --raw " + shell_quoted(raw) + " --json");
     ASSERT_EQ(against.exit_code, 0) << against.err;
     const auto area = parse_json(against.out)["occupied_area_m2"];
+    EXPECT_NEAR(area["poses"].get<double>() / area["corrected"].get<double>(), 1.0, 0.05);
+
+    const CliResult odometry =
+        rawlog_reducer("info " + shell_quoted(raw) + " --accept-odometry --json");
+    ASSERT_EQ(odometry.exit_code, 0) << odometry.err;
+    const double raw_share = parse_json(odometry.out)["consistency"]["share"].get<double>();
+    const double slam_share = aligned["consistency"]["share"].get<double>();
+    EXPECT_GT(slam_share, raw_share + 0.3) << slam_share << " vs " << raw_share;
+}
+
+// MIT CSAIL's raw log, few scans per metre and an odometry that stalls and catches up: over the
+// scans the corrected log keeps, the occupied area within 5 % of the corrected poses', no turn
+// left wrong (a 70° relation error broke its middle), and a consistency apart from the raw
+// odometry's.
+TEST(SlamAlignmentCli, CsailMatchesTheCorrectedArea) {
+    const std::string raw = samplemap::test::raw_log("mit-csail");
+    const std::string corrected = samplemap::test::carmen_log("csail");
+    SAMPLEMAP_REQUIRE_FILE(raw);
+    SAMPLEMAP_REQUIRE_FILE(corrected);
+    const fs::path poses = scratch_dir() / "csail-slam.txt";
+    const CliResult reduce =
+        rawlog_reducer("reduce " + shell_quoted(raw) +
+                       " --align slam --reducer gbs --resolution 0.2 --save-poses " +
+                       quoted(poses) + " -o " + quoted(scratch_dir() / "csail-slam") + " --json");
+    ASSERT_EQ(reduce.exit_code, 0) << reduce.err;
+    const auto aligned = parse_json(reduce.out);
+    EXPECT_EQ(aligned["aligned"]["scans"], 1988);
+
+    const CliResult against =
+        rawlog_reducer("score-poses " + quoted(poses) + " --corrected " + shell_quoted(corrected) +
+                       " --raw " + shell_quoted(raw) + " --json");
+    ASSERT_EQ(against.exit_code, 0) << against.err;
+    const auto score = parse_json(against.out);
+    EXPECT_EQ(score["relations"]["scans"], 406);
+    EXPECT_LT(score["rotation_deg"]["max"].get<double>(), 45.0);
+    const auto area = score["occupied_area_m2"];
     EXPECT_NEAR(area["poses"].get<double>() / area["corrected"].get<double>(), 1.0, 0.05);
 
     const CliResult odometry =
