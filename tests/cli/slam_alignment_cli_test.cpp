@@ -29,6 +29,26 @@ std::string aces_relations() {
     return samplemap::test::data_dir() + "/radish-raw/aces.relations";
 }
 
+/// score-poses' JSON for `poses` on relations from the corrected log's poses.
+nlohmann::json scored_on_corrected(const fs::path& poses, const std::string& corrected,
+                                   const std::string& raw) {
+    const CliResult against =
+        rawlog_reducer("score-poses " + quoted(poses) + " --corrected " + shell_quoted(corrected) +
+                       " --raw " + shell_quoted(raw) + " --json");
+    EXPECT_EQ(against.exit_code, 0) << against.err;
+    return against.exit_code == 0 ? parse_json(against.out) : nlohmann::json{};
+}
+
+/// The aligned log's consistency share (`reduce --json`'s) apart from the raw odometry's.
+void expect_consistency_apart_from_odometry(const std::string& raw, const nlohmann::json& aligned) {
+    const CliResult odometry =
+        rawlog_reducer("info " + shell_quoted(raw) + " --accept-odometry --json");
+    ASSERT_EQ(odometry.exit_code, 0) << odometry.err;
+    const double raw_share = parse_json(odometry.out)["consistency"]["share"].get<double>();
+    const double slam_share = aligned["consistency"]["share"].get<double>();
+    EXPECT_GT(slam_share, raw_share + 0.3) << slam_share << " vs " << raw_share;
+}
+
 // The targets on the whole of ACES: the benchmark's relations (mean translational error
 // at most 0.06 m, rotational at most 1.5°), the occupied area of the scans the corrected log
 // keeps within 5 % of the corrected poses', and a consistency figure apart from raw odometry's.
@@ -60,19 +80,11 @@ TEST(SlamAlignmentCli, AcesMeetsTheBenchmarkBoundsAndTheCorrectedArea) {
     EXPECT_LE(score["translation_m"]["mean"].get<double>(), 0.06);
     EXPECT_LE(score["rotation_deg"]["mean"].get<double>(), 1.5);
 
-    const CliResult against =
-        rawlog_reducer("score-poses " + quoted(poses) + " --corrected " + shell_quoted(corrected) +
-                       " --raw " + shell_quoted(raw) + " --json");
-    ASSERT_EQ(against.exit_code, 0) << against.err;
-    const auto area = parse_json(against.out)["occupied_area_m2"];
+    const auto area = scored_on_corrected(poses, corrected, raw)["occupied_area_m2"];
+    ASSERT_FALSE(area.is_null());
     EXPECT_NEAR(area["poses"].get<double>() / area["corrected"].get<double>(), 1.0, 0.05);
 
-    const CliResult odometry =
-        rawlog_reducer("info " + shell_quoted(raw) + " --accept-odometry --json");
-    ASSERT_EQ(odometry.exit_code, 0) << odometry.err;
-    const double raw_share = parse_json(odometry.out)["consistency"]["share"].get<double>();
-    const double slam_share = aligned["consistency"]["share"].get<double>();
-    EXPECT_GT(slam_share, raw_share + 0.3) << slam_share << " vs " << raw_share;
+    expect_consistency_apart_from_odometry(raw, aligned);
 }
 
 // MIT CSAIL's raw log, few scans per metre and an odometry that stalls and catches up: over the
@@ -93,22 +105,14 @@ TEST(SlamAlignmentCli, CsailMatchesTheCorrectedArea) {
     const auto aligned = parse_json(reduce.out);
     EXPECT_EQ(aligned["aligned"]["scans"], 1988);
 
-    const CliResult against =
-        rawlog_reducer("score-poses " + quoted(poses) + " --corrected " + shell_quoted(corrected) +
-                       " --raw " + shell_quoted(raw) + " --json");
-    ASSERT_EQ(against.exit_code, 0) << against.err;
-    const auto score = parse_json(against.out);
+    const auto score = scored_on_corrected(poses, corrected, raw);
+    ASSERT_FALSE(score.is_null());
     EXPECT_EQ(score["relations"]["scans"], 406);
     EXPECT_LT(score["rotation_deg"]["max"].get<double>(), 45.0);
     const auto area = score["occupied_area_m2"];
     EXPECT_NEAR(area["poses"].get<double>() / area["corrected"].get<double>(), 1.0, 0.05);
 
-    const CliResult odometry =
-        rawlog_reducer("info " + shell_quoted(raw) + " --accept-odometry --json");
-    ASSERT_EQ(odometry.exit_code, 0) << odometry.err;
-    const double raw_share = parse_json(odometry.out)["consistency"]["share"].get<double>();
-    const double slam_share = aligned["consistency"]["share"].get<double>();
-    EXPECT_GT(slam_share, raw_share + 0.3) << slam_share << " vs " << raw_share;
+    expect_consistency_apart_from_odometry(raw, aligned);
 }
 
 /// The lines of ACES's raw log up to its `scans`-th FLASER line.
