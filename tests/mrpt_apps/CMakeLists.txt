@@ -66,22 +66,20 @@ set_tests_properties(PfLocalization.SharedExampleConverges PROPERTIES SKIP_RETUR
                      TIMEOUT 600)
 
 # Global localisation as shipped: init_PDF_mode=0, MRPT's uniform start over the free cells of
-# the coarse grid beside the sample-based map, runs to the end and its cloud converges. Where
-# it converges is not asserted here: pf-localization seeds itself from std::random_device (no
-# seed option), and some runs settle on an alike corridor place (docs/results.md, "Global
-# localisation"), so no fixed number of runs is a deterministic test of the pose.
-set(pf_global_options)
-if(SAMPLEMAP_PF_LOCALIZATION)
-  list(APPEND pf_global_options --pf-localization ${SAMPLEMAP_PF_LOCALIZATION})
-endif()
-add_test(NAME PfLocalization.GlobalStartRunsToTheEndAndConverges
-         COMMAND ${pf_dir}/run_pf_localization.sh
-                 --config ${PROJECT_SOURCE_DIR}/share/samplemap/pf-localization-global.ini
-                 --preload $<TARGET_FILE:samplemap::samplemap>
-                 --work-dir ${CMAKE_CURRENT_BINARY_DIR}/pf_localization/global_start
-                 ${pf_global_options})
-set_tests_properties(PfLocalization.GlobalStartRunsToTheEndAndConverges PROPERTIES
-                     SKIP_RETURN_CODE 77 TIMEOUT 600)
+# the coarse grid beside the sample-based map. pf-localization seeds itself from
+# std::random_device and has no seed option, so five runs, each its own process and folder,
+# stand for five seeds; each must converge and end within 0.3 m and 5 degrees of the demo's
+# final pose (docs/results.md, "Global localisation", counts the runs behind the ini's values).
+foreach(run RANGE 1 5)
+  add_test(NAME PfLocalization.GlobalStartEndsAtTheDemosPose_${run}
+           COMMAND ${pf_dir}/run_pf_localization.sh
+                   --config ${PROJECT_SOURCE_DIR}/share/samplemap/pf-localization-global.ini
+                   --preload $<TARGET_FILE:samplemap::samplemap>
+                   --work-dir ${CMAKE_CURRENT_BINARY_DIR}/pf_localization/global_${run}
+                   ${pf_options})
+  set_tests_properties(PfLocalization.GlobalStartEndsAtTheDemosPose_${run} PROPERTIES
+                       SKIP_RETURN_CODE 77 TIMEOUT 600)
+endforeach()
 
 # file= with the usual map_file= (the loaded map is kept, not relearned from it) and without.
 add_test(NAME PfLocalization.LoadedMapStaysWithMapFile
