@@ -60,6 +60,7 @@ set(core_sources
   src/learning/learn.cpp
   src/learning/learning_options.cpp
   src/learning/stage_options.cpp
+  src/localisation/raw_odometry.cpp
   src/localisation/scan_likelihood.cpp)
 samplemap_library(samplemap_core core samplemap-core ${core_sources})
 # samplemap/version.h, generated: the project's version for the headers' users.
