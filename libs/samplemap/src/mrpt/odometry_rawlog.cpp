@@ -4,6 +4,8 @@
 #include <mrpt/obs/CSensoryFrame.h>
 
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "samplemap/mrpt/scan_conversion.h"
 
@@ -26,15 +28,27 @@ std::vector<OdometryEntry> write_odometry_rawlog(mrpt::serialization::CArchive& 
                                                  const std::vector<const Scan*>& scans,
                                                  const OdometryRawlogOptions& options) {
     std::mt19937_64 random(options.seed);
+    std::vector<Pose2> steps(scans.size());  // steps[0] stays zero
+    for (std::size_t k = 1; k < scans.size(); ++k)
+        steps[k] =
+            noisy_step(scans[k - 1]->robot_pose, scans[k]->robot_pose, options.noise, random);
+    return write_odometry_rawlog(out, scans, steps, options);
+}
+
+std::vector<OdometryEntry> write_odometry_rawlog(mrpt::serialization::CArchive& out,
+                                                 const std::vector<const Scan*>& scans,
+                                                 const std::vector<Pose2>& steps,
+                                                 const OdometryRawlogOptions& options) {
+    if (steps.size() != scans.size())
+        throw std::invalid_argument("write_odometry_rawlog: " + std::to_string(steps.size()) +
+                                    " odometry steps for " + std::to_string(scans.size()) +
+                                    " scans");
     std::vector<OdometryEntry> entries;
     entries.reserve(scans.size());
     Pose2 dead_reckoning = scans.empty() ? Pose2{} : scans.front()->robot_pose;
     for (std::size_t k = 0; k < scans.size(); ++k) {
         const double time = options.time0 + options.time_step * static_cast<double>(k);
-        Pose2 step;  // zero for the first entry
-        if (k > 0)
-            step =
-                noisy_step(scans[k - 1]->robot_pose, scans[k]->robot_pose, options.noise, random);
+        const Pose2& step = steps[k];
         dead_reckoning = compose(dead_reckoning, step);
         dead_reckoning.theta = wrap_angle(dead_reckoning.theta);
 
