@@ -44,7 +44,7 @@ if(PCL_FOUND)
   target_link_libraries(pcl_bench PRIVATE ${PCL_LIBRARIES})
 endif()
 
-# The inputs of bench/localisation_experiment (MRPT's pf-localization on intel).
+# The inputs of bench/localisation_experiment (MRPT's pf-localization on four logs).
 add_executable(localisation_data localisation_data.cpp)
 target_link_libraries(localisation_data PRIVATE samplemap::samplemap samplemap_internal_headers)
 samplemap_warnings(localisation_data)
