@@ -51,6 +51,9 @@ samplemap_warnings(localisation_data)
 add_executable(localisation_model_bytes localisation_model_bytes.cpp)
 target_link_libraries(localisation_model_bytes PRIVATE samplemap::samplemap)
 samplemap_warnings(localisation_model_bytes)
+add_executable(localisation_profile localisation_profile.cpp)
+target_link_libraries(localisation_profile PRIVATE samplemap::samplemap samplemap_internal_headers)
+samplemap_warnings(localisation_profile)
 
 # PointGrid next to nanoflann's and FLANN's k-d trees, checked to agree before it is timed. Both
 # are header libraries used here only (scripts/setup installs them); the library links neither.
