@@ -121,8 +121,20 @@ int main(int argc, char** argv) {
                 field.push_back(field_log_likelihood(sample_grid, ends, sensor, sigma));
                 model.push_back(mixture.log_likelihood(ends, sensor));
             }
-            std::printf("step %zu (scan %zu at %.2f, %.2f), %zu beams:\n", step, index,
-                        scan.sensor_in_world().x, scan.sensor_in_world().y, ends.size());
+            // The map scans either side, along this scan's heading: where a density's pull
+            // would take it.
+            const Pose2 here = scan.sensor_in_world();
+            const auto along = [&](const Scan& other) {
+                const Pose2 there = other.sensor_in_world();
+                return std::cos(here.theta) * (there.x - here.x) +
+                       std::sin(here.theta) * (there.y - here.y);
+            };
+            std::printf(
+                "step %zu (scan %zu at %.2f, %.2f), %zu beams; map scans %zu and %zu at "
+                "%+.2f and %+.2f m along:\n",
+                step, index, here.x, here.y, ends.size(), index - 1, index + 1,
+                along(log.scans[index - 1]),
+                index + 1 < log.scans.size() ? along(log.scans[index + 1]) : NAN);
             print_relative("likelihood field", field);
             print_relative("sample-based mixture", model);
         }
