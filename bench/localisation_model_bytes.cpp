@@ -6,26 +6,17 @@
 // Usage: localisation_model_bytes POINTS_TXT SIGMA [LATTICE_STEP]   (default: the library's)
 #include <cstdio>
 #include <exception>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "localisation_points.h"
 #include "samplemap/localisation/scan_likelihood.h"
 
 int main(int argc, char** argv) {
     try {
         if (argc != 3 && argc != 4) throw std::invalid_argument("wrong number of arguments");
-        std::ifstream in(argv[1]);
-        if (!in) throw std::runtime_error(std::string("cannot read ") + argv[1]);
-        std::vector<Eigen::Vector2d> points;
-        std::string line;
-        while (std::getline(in, line)) {
-            std::istringstream fields(line);
-            double x, y;
-            if (fields >> x >> y) points.emplace_back(x, y);
-        }
+        const std::vector<Eigen::Vector2d> points = samplemap::bench::read_saved_points(argv[1]);
         samplemap::ScanLikelihoodOptions options;
         options.sigma = std::stod(argv[2]);
         if (argc == 4) options.lattice_step = std::stod(argv[3]);

@@ -15,13 +15,13 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "geometry/point_grid.h"
+#include "localisation_points.h"
 #include "samplemap/geometry/projection.h"
 #include "samplemap/io/log_reader.h"
 #include "samplemap/localisation/scan_likelihood.h"
@@ -34,20 +34,6 @@ using samplemap::Scan;
 constexpr double kHit = 0.95, kRandomOverRange = 0.05 / 10.0, kMaxCorrespondence = 0.6;
 constexpr int kShifts = 10;         // each side
 constexpr double kShiftStep = 0.1;  // m
-
-std::vector<Eigen::Vector2d> read_points(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error("cannot read " + path);
-    std::vector<Eigen::Vector2d> points;
-    std::string line;
-    while (std::getline(in, line)) {
-        std::istringstream fields(line);
-        double x, y;
-        if (fields >> x >> y) points.emplace_back(x, y);
-    }
-    if (points.empty()) throw std::runtime_error(path + ": no points");
-    return points;
-}
 
 /// End-points of every `decimation`-th sample beam, in the sensor's frame.
 std::vector<Eigen::Vector2d> sensor_end_points(const Scan& scan, unsigned decimation) {
@@ -85,7 +71,8 @@ int main(int argc, char** argv) {
     try {
         if (argc != 5 && argc != 6) throw std::invalid_argument("wrong number of arguments");
         const samplemap::ScanLog log = samplemap::read_log(argv[1]);
-        const std::vector<Eigen::Vector2d> points = read_points(argv[2]);
+        const std::vector<Eigen::Vector2d> points = samplemap::bench::read_saved_points(argv[2]);
+        if (points.empty()) throw std::runtime_error(std::string(argv[2]) + ": no points");
         const double sigma = std::stod(argv[3]);
         const unsigned decimation = argc == 6 ? static_cast<unsigned>(std::stoul(argv[5])) : 10;
         if (decimation == 0) throw std::invalid_argument("decimation must be positive");
