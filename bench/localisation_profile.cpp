@@ -35,6 +35,26 @@ constexpr double kHit = 0.95, kRandomOverRange = 0.05 / 10.0, kMaxCorrespondence
 constexpr int kShifts = 10;         // each side
 constexpr double kShiftStep = 0.1;  // m
 
+double number(const std::string& text, const char* what) {
+    std::size_t used = 0;
+    double value = 0;
+    try {
+        value = std::stod(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used == 0 || used != text.size() || !std::isfinite(value))
+        throw std::invalid_argument(std::string(what) + " '" + text + "' is not a number");
+    return value;
+}
+
+std::size_t whole_number(const std::string& text, const char* what) {
+    const double value = number(text, what);
+    if (value < 0 || value != std::floor(value) || value > 1e9)
+        throw std::invalid_argument(std::string(what) + " '" + text + "' is not a count");
+    return static_cast<std::size_t>(value);
+}
+
 /// End-points of every `decimation`-th sample beam, in the sensor's frame.
 std::vector<Eigen::Vector2d> sensor_end_points(const Scan& scan, unsigned decimation) {
     std::vector<Eigen::Vector2d> out;
@@ -73,9 +93,21 @@ int main(int argc, char** argv) {
         const samplemap::ScanLog log = samplemap::read_log(argv[1]);
         const std::vector<Eigen::Vector2d> points = samplemap::bench::read_saved_points(argv[2]);
         if (points.empty()) throw std::runtime_error(std::string(argv[2]) + ": no points");
-        const double sigma = std::stod(argv[3]);
-        const unsigned decimation = argc == 6 ? static_cast<unsigned>(std::stoul(argv[5])) : 10;
+        const double sigma = number(argv[3], "SIGMA");
+        const unsigned decimation =
+            argc == 6 ? static_cast<unsigned>(whole_number(argv[5], "DECIMATION")) : 10;
         if (decimation == 0) throw std::invalid_argument("decimation must be positive");
+
+        // Every step is checked before anything is printed: no partial output.
+        std::vector<std::size_t> steps;
+        std::stringstream step_list(argv[4]);
+        std::string item;
+        while (std::getline(step_list, item, ',')) {
+            const std::size_t step = whole_number(item, "step");
+            if (2 * step + 1 >= log.scans.size())
+                throw std::invalid_argument("step " + item + " is not in the log");
+            steps.push_back(step);
+        }
 
         std::vector<Eigen::Vector2d> samples;
         for (std::size_t i = 0; i < log.scans.size(); i += 2)
@@ -92,12 +124,8 @@ int main(int argc, char** argv) {
 
         std::printf("shifts along the heading: %+.1f … %+.1f m by %.1f m; ln p minus its best\n",
                     -kShifts * kShiftStep, kShifts * kShiftStep, kShiftStep);
-        std::stringstream steps(argv[4]);
-        std::string item;
-        while (std::getline(steps, item, ',')) {
-            const std::size_t step = std::stoul(item), index = 2 * step + 1;
-            if (index >= log.scans.size())
-                throw std::invalid_argument("step " + item + " is not in the log");
+        for (const std::size_t step : steps) {
+            const std::size_t index = 2 * step + 1;
             const Scan& scan = log.scans[index];
             const std::vector<Eigen::Vector2d> ends = sensor_end_points(scan, decimation);
             std::vector<double> field, model;
