@@ -66,3 +66,10 @@ target_link_libraries(spatial_index_bench PRIVATE ${LZ4_LIBRARY})
 add_executable(free_space_bench free_space_bench.cpp)
 target_link_libraries(free_space_bench PRIVATE samplemap::samplemap samplemap_internal_headers)
 samplemap_warnings(free_space_bench)
+
+# Kidnapped-robot trials (bench/global_localisation): the sample map next to MRPT's 5 cm grid,
+# from a uniform start over each map's free space, on bench/localisation_data's inputs.
+add_executable(global_localisation global_localisation.cpp)
+target_link_libraries(global_localisation PRIVATE samplemap::samplemap samplemap_internal_headers
+                      mrpt::slam)
+samplemap_warnings(global_localisation)
