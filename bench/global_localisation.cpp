@@ -4,7 +4,8 @@
 // CMonteCarloLocalization2D and CParticleFilter with the same particle count.
 //
 // Usage: global_localisation DATA_DIR [--trials T] [--updates U] [--particles N |
-//            --particles-per-m2 D] [--sigma S] [--outlier-weight W] [--seed K] [--trials-out FILE]
+//            --particles-per-m2 D] [--sigma S] [--outlier-weight W] [--size S]
+//            [--rank-poses M] [--seed K] [--trials-out FILE]
 //
 // DATA_DIR is what bench/localisation_data writes: map.simplemap and map-grid.simplemap (the
 // even scans), localise.rawlog (per odd scan its odometry step and the scan) and
@@ -17,9 +18,11 @@
 // then U updates run with entries s_t + 1 ... s_t + U. MRPT's random generator is seeded with
 // K + t before each trial, so every trial is repeatable.
 //
-// Prints, per map, one markdown row (see kHeader) to stdout; with --trials-out, one line per
-// trial and map: map, trial, start entry, updates to converge (0: not converged), the
-// translation error after each update.
+// Prints, per map, one markdown row to stdout (the columns of
+// bench/global_localisation_experiment's HEADER, the log's aside); with --rank-poses M, per map a
+// line "rank | map | trials in which a pose more than 1 m off scores at least the truth | share of
+// such poses |"; with --trials-out, one line per trial and map: map, trial, start entry, updates to
+// converge (0: not converged), the translation error after each update.
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/obs/CActionCollection.h>
@@ -71,6 +74,8 @@ struct Options {
     double particles_per_m2 = 10.0;
     double sigma = 0.20;
     double outlier_weight = 0.05;
+    std::string size = "auto";  ///< the sample map's learning size (size=auto: its default)
+    std::size_t rank_poses = 0;
     unsigned seed = 0;
     std::optional<fs::path> trials_out;
 };
@@ -104,6 +109,10 @@ Options parse(int argc, char** argv) {
             o.sigma = positive<double>(arg, value);
         } else if (arg == "--outlier-weight") {
             o.outlier_weight = positive<double>(arg, value);
+        } else if (arg == "--size") {
+            o.size = value;
+        } else if (arg == "--rank-poses") {
+            o.rank_poses = positive<std::size_t>(arg, value);
         } else if (arg == "--seed") {
             o.seed = static_cast<unsigned>(std::stoul(value));
         } else if (arg == "--trials-out") {
@@ -152,12 +161,13 @@ std::vector<Entry> read_entries(const fs::path& dir) {
 
 /// The likelihood of both maps: 18 beams of intel's 180 (every 10th), each a Gaussian of
 /// `sigma` with 5 % outliers, as in bench/localisation_experiment.
-mrpt::config::CConfigFileMemory map_config(double sigma, double outlier_weight) {
-    const std::string s = std::to_string(sigma);
+mrpt::config::CConfigFileMemory map_config(const Options& o) {
+    const std::string s = std::to_string(o.sigma);
     return mrpt::config::CConfigFileMemory(
-        "[learning]\nsigma=0.05\nreducer=ic\noptimisers=fuzzy\nseed=0\n"
+        "[learning]\nsigma=0.05\nreducer=ic\noptimisers=fuzzy\nseed=0\nsize=" + o.size +
+        "\n"
         "[likelihood]\nsigma=" +
-        s + "\ndecimation=10\noutlier_weight=" + std::to_string(outlier_weight) +
+        s + "\ndecimation=10\noutlier_weight=" + std::to_string(o.outlier_weight) +
         "\n"
         "[grid_insert]\nmaxDistanceInsertion=15\nconsiderInvalidRangesAsFreeSpace=1\n"
         "[grid_likelihood]\nlikelihoodMethod=4\nLF_decimation=10\nLF_stdHit=" +
@@ -203,7 +213,7 @@ TrialMap sample_map(const mrpt::maps::CSimpleMap& scans,
     const std::size_t model = map->localisationModelBytes();
     TrialMap t;
     t.build_seconds = seconds_since(began);
-    t.label = "CSampleBasedMap (size=auto, ic + fuzzy)";
+    t.label = "CSampleBasedMap (size=" + map->learningOptions.size + ", ic + fuzzy)";
     t.map = map;
     const double cell = free_space->frame().resolution;
     t.free_area = static_cast<double>(free_space->free_cells()) * cell * cell;
@@ -303,6 +313,36 @@ TrialResult run_trial(const TrialMap& m, const std::vector<Entry>& entries, std:
     return r;
 }
 
+/// Why a map misleads a uniform start: at the first update of each trial, `poses` poses drawn
+/// over the grid's free cells (the same for both maps) are scored by each map; counted are those
+/// more than 1 m from the truth that score at least as high as the truth itself.
+void rank_truth(const std::vector<TrialMap>& maps, const std::vector<Entry>& entries,
+                const std::vector<std::size_t>& starts, std::size_t poses, unsigned seed) {
+    for (std::size_t m = 0; m < maps.size(); ++m) {
+        std::size_t trials_beaten = 0, far_above = 0, far = 0;
+        for (std::size_t t = 0; t < starts.size(); ++t) {
+            const Entry& e = entries[starts[t] + 1];
+            const mrpt::obs::CObservation& scan = *e.frame->getObservationByIndex(0);
+            mrpt::slam::CMonteCarloLocalization2D drawn;
+            mrpt::random::getRandomGenerator().randomize(seed + static_cast<unsigned>(t));
+            maps[1].start(drawn, poses, seed);
+            const double at_truth = maps[m].map->computeObservationLikelihood(
+                scan, mrpt::poses::CPose3D(e.truth.x, e.truth.y, 0, e.truth.theta, 0, 0));
+            std::size_t above = 0;
+            for (const auto& p : drawn.m_particles) {
+                if (std::hypot(p.d.x - e.truth.x, p.d.y - e.truth.y) <= 1.0) continue;
+                ++far;
+                const mrpt::poses::CPose3D pose(p.d.x, p.d.y, 0, p.d.phi, 0, 0);
+                above += maps[m].map->computeObservationLikelihood(scan, pose) >= at_truth;
+            }
+            far_above += above;
+            trials_beaten += above > 0;
+        }
+        std::printf("rank | %s | %zu/%zu | %.4f %% |\n", maps[m].label.c_str(), trials_beaten,
+                    starts.size(), 100.0 * static_cast<double>(far_above) / far);
+    }
+}
+
 double median(std::vector<double> v) {
     if (v.empty()) return std::nan("");
     std::sort(v.begin(), v.end());
@@ -319,7 +359,7 @@ int main(int argc, char** argv) {
         const std::size_t horizon = static_cast<std::size_t>(o.updates);
         if (entries.size() <= horizon + 1)
             throw std::runtime_error(o.data.string() + ": fewer entries than --updates + 2");
-        const auto ini = map_config(o.sigma, o.outlier_weight);
+        const auto ini = map_config(o);
         std::vector<TrialMap> maps;
         maps.push_back(sample_map(read_simplemap(o.data / "map.simplemap"), ini));
         maps.push_back(grid_map(read_simplemap(o.data / "map-grid.simplemap"), ini));
@@ -334,10 +374,14 @@ int main(int argc, char** argv) {
             throw std::runtime_error("cannot write " + o.trials_out->string());
         // Start entries spread evenly over [0, entries - updates - 1).
         const std::size_t last_start = entries.size() - horizon - 1;
+        std::vector<std::size_t> starts;
+        for (int t = 0; t < o.trials; ++t)
+            starts.push_back(o.trials == 1 ? 0
+                                           : last_start * static_cast<std::size_t>(t) /
+                                                 static_cast<std::size_t>(o.trials - 1));
         std::vector<std::vector<TrialResult>> results(maps.size());
         for (int t = 0; t < o.trials; ++t) {
-            const std::size_t start =
-                o.trials == 1 ? 0 : last_start * static_cast<std::size_t>(t) / (o.trials - 1);
+            const std::size_t start = starts[static_cast<std::size_t>(t)];
             for (std::size_t m = 0; m < maps.size(); ++m) {
                 results[m].push_back(run_trial(maps[m], entries, start, particles, o.updates,
                                                o.seed + static_cast<unsigned>(t)));
@@ -366,8 +410,6 @@ int main(int argc, char** argv) {
                 seconds += r.seconds;
             per_update[m] = seconds / (o.trials * o.updates);
         }
-        // "map | size | particles | per m² free | converged | updates to converge (median) |
-        //  tracking error (cm) | ms/update | time ratio | bytes"
         for (std::size_t m = 0; m < maps.size(); ++m) {
             std::vector<double> updates, tracking;
             for (const TrialResult& r : results[m]) {
@@ -388,12 +430,14 @@ int main(int argc, char** argv) {
                 mean_tracking, 1e3 * per_update[m], per_update[m] / per_update[1],
                 static_cast<double>(maps[m].bytes) / 1e6, maps[m].bytes_note.c_str());
         }
+        if (o.rank_poses) rank_truth(maps, entries, starts, o.rank_poses, o.seed);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "global_localisation: %s\n", e.what());
         std::fprintf(
             stderr,
             "usage: global_localisation DATA_DIR [--trials T] [--updates U] "
-            "[--particles N | --particles-per-m2 D] [--sigma S] [--outlier-weight W] [--seed K] "
+            "[--particles N | --particles-per-m2 D] [--sigma S] [--outlier-weight W] [--size S] "
+            "[--rank-poses M] [--seed K] "
             "[--trials-out FILE]\n");
         return 1;
     }
