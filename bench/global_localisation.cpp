@@ -5,7 +5,7 @@
 //
 // Usage: global_localisation DATA_DIR [--trials T] [--updates U] [--particles N |
 //            --particles-per-m2 D] [--sigma S] [--outlier-weight W] [--size S]
-//            [--rank-poses M] [--seed K] [--trials-out FILE]
+//            [--start own|grid] [--rank-poses M] [--seed K] [--trials-out FILE]
 //
 // DATA_DIR is what bench/localisation_data writes: map.simplemap and map-grid.simplemap (the
 // even scans), localise.rawlog (per odd scan its odometry step and the scan) and
@@ -76,6 +76,9 @@ struct Options {
     double outlier_weight = 0.05;
     std::string size = "auto";  ///< the sample map's learning size (size=auto: its default)
     std::size_t rank_poses = 0;
+    /// Draw the sample map's start over the grid's free cells instead of its own free space:
+    /// separates what the start costs from what the likelihood does.
+    bool sample_start_on_grid = false;
     unsigned seed = 0;
     std::optional<fs::path> trials_out;
 };
@@ -109,6 +112,10 @@ Options parse(int argc, char** argv) {
             o.sigma = positive<double>(arg, value);
         } else if (arg == "--outlier-weight") {
             o.outlier_weight = positive<double>(arg, value);
+        } else if (arg == "--start") {
+            if (value != "own" && value != "grid")
+                throw std::invalid_argument("--start takes own or grid, not '" + value + "'");
+            o.sample_start_on_grid = value == "grid";
         } else if (arg == "--size") {
             o.size = value;
         } else if (arg == "--rank-poses") {
@@ -363,6 +370,10 @@ int main(int argc, char** argv) {
         std::vector<TrialMap> maps;
         maps.push_back(sample_map(read_simplemap(o.data / "map.simplemap"), ini));
         maps.push_back(grid_map(read_simplemap(o.data / "map-grid.simplemap"), ini));
+        if (o.sample_start_on_grid) {
+            maps[0].start = maps[1].start;
+            maps[0].label += ", started over the grid's free cells";
+        }
         // One count for both maps: a density over the grid's free area (MRPT's reference).
         const std::size_t particles =
             o.particles
@@ -437,7 +448,7 @@ int main(int argc, char** argv) {
             stderr,
             "usage: global_localisation DATA_DIR [--trials T] [--updates U] "
             "[--particles N | --particles-per-m2 D] [--sigma S] [--outlier-weight W] [--size S] "
-            "[--rank-poses M] [--seed K] "
+            "[--start own|grid] [--rank-poses M] [--seed K] "
             "[--trials-out FILE]\n");
         return 1;
     }
