@@ -47,6 +47,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "evaluation/memory.h"
@@ -83,12 +84,22 @@ struct Options {
     std::optional<fs::path> trials_out;
 };
 
+/// A positive number, and a whole one below 2^31 for an integer T.
 template <class T>
 T positive(const std::string& key, const std::string& text) {
     std::size_t used = 0;
-    const double value = std::stod(text, &used);
-    if (used != text.size() || !(value > 0.0) || !std::isfinite(value))
-        throw std::invalid_argument(key + " needs a positive number, not '" + text + "'");
+    double value = 0.0;
+    try {
+        value = std::stod(text, &used);
+    } catch (const std::logic_error&) {
+        used = 0;  // not a number: refused below
+    }
+    const bool whole =
+        !std::is_integral_v<T> || (value == std::floor(value) && value < 2147483648.0);
+    if (used != text.size() || !(value > 0.0) || !std::isfinite(value) || !whole)
+        throw std::invalid_argument(key + " needs a positive " +
+                                    (std::is_integral_v<T> ? "whole number" : "number") +
+                                    ", not '" + text + "'");
     return static_cast<T>(value);
 }
 
@@ -146,6 +157,11 @@ struct Entry {
 };
 
 std::vector<Entry> read_entries(const fs::path& dir) {
+    for (const char* name :
+         {"map.simplemap", "map-grid.simplemap", "localise.rawlog", "ground_truth.txt"})
+        if (!fs::is_regular_file(dir / name))
+            throw std::runtime_error((dir / name).string() +
+                                     " not found (bench/localisation_data writes it)");
     mrpt::obs::CRawlog rawlog;
     if (!rawlog.loadFromRawLogFile((dir / "localise.rawlog").string()))
         throw std::runtime_error("cannot read " + (dir / "localise.rawlog").string());
@@ -350,11 +366,18 @@ void rank_truth(const std::vector<TrialMap>& maps, const std::vector<Entry>& ent
     }
 }
 
-double median(std::vector<double> v) {
-    if (v.empty()) return std::nan("");
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+/// "median of `sorted` | mean of `averaged`" to one decimal; "– | –" when both are empty (no
+/// trial converged).
+std::string median_and_mean(std::vector<double> sorted, const std::vector<double>& averaged) {
+    if (sorted.empty()) return "– | –";
+    std::sort(sorted.begin(), sorted.end());
+    const std::size_t n = sorted.size();
+    const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+    const double mean = std::accumulate(averaged.begin(), averaged.end(), 0.0) /
+                        static_cast<double>(averaged.size());
+    char text[64];
+    std::snprintf(text, sizeof text, "%.1f | %.1f", median, mean);
+    return text;
 }
 
 }  // namespace
@@ -428,18 +451,15 @@ int main(int argc, char** argv) {
                 updates.push_back(r.converged_at);
                 tracking.push_back(100.0 * r.tracking_error);
             }
-            const double mean_tracking =
-                tracking.empty() ? std::nan("")
-                                 : std::accumulate(tracking.begin(), tracking.end(), 0.0) /
-                                       static_cast<double>(tracking.size());
             std::printf(
-                "| %s | %s | %.0f m² | %zu | %.1f | %zu/%d (%.0f %%) | %.1f | %.1f | %.2f | "
+                "| %s | %s | %.0f m² | %zu | %.1f | %zu/%d (%.0f %%) | %s | %.2f | "
                 "%.2f | %.2f MB (%s) |\n",
                 maps[m].label.c_str(), maps[m].size_note.c_str(), maps[m].free_area, particles,
                 particles / maps[m].free_area, updates.size(), o.trials,
-                100.0 * static_cast<double>(updates.size()) / o.trials, median(updates),
-                mean_tracking, 1e3 * per_update[m], per_update[m] / per_update[1],
-                static_cast<double>(maps[m].bytes) / 1e6, maps[m].bytes_note.c_str());
+                100.0 * static_cast<double>(updates.size()) / o.trials,
+                median_and_mean(updates, tracking).c_str(), 1e3 * per_update[m],
+                per_update[m] / per_update[1], static_cast<double>(maps[m].bytes) / 1e6,
+                maps[m].bytes_note.c_str());
         }
         if (o.rank_poses) rank_truth(maps, entries, starts, o.rank_poses, o.seed);
     } catch (const std::exception& e) {
