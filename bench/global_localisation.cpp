@@ -395,6 +395,7 @@ int main(int argc, char** argv) {
         maps.push_back(grid_map(read_simplemap(o.data / "map-grid.simplemap"), ini));
         if (o.sample_start_on_grid) {
             maps[0].start = maps[1].start;
+            maps[0].free_area = maps[1].free_area;  // the area its particles are spread over
             maps[0].label += ", started over the grid's free cells";
         }
         // One count for both maps: a density over the grid's free area (MRPT's reference).
