@@ -179,11 +179,15 @@ std::vector<Entry> read_entries(const fs::path& dir) {
     }
     if (entries.size() * 2 != rawlog.size())
         throw std::runtime_error("localise.rawlog is not action/observation pairs");
+    if (double extra = 0.0; truth >> extra)
+        throw std::runtime_error("ground_truth.txt: more lines than rawlog entries");
     return entries;
 }
 
-/// The likelihood of both maps: 18 beams of intel's 180 (every 10th), each a Gaussian of
-/// `sigma` with 5 % outliers, as in bench/localisation_experiment.
+/// The maps' options as .ini sections, read by the maps' own loaders: the sample map learned as
+/// in bench/localisation_experiment (ic + fuzzy k-means, σ = 0.05 m, seed 0) at --size; both
+/// likelihoods read every 10th beam and score it as a Gaussian of --sigma with outliers (5 % for
+/// the grid, --outlier-weight for the sample map).
 mrpt::config::CConfigFileMemory map_config(const Options& o) {
     const std::string s = std::to_string(o.sigma);
     return mrpt::config::CConfigFileMemory(
