@@ -4,8 +4,8 @@
 // CMonteCarloLocalization2D and CParticleFilter with the same particle count.
 //
 // Usage: global_localisation DATA_DIR [--trials T] [--updates U] [--particles N |
-//            --particles-per-m2 D] [--sigma S] [--outlier-weight W] [--size S]
-//            [--start own|grid] [--rank-poses M] [--seed K] [--trials-out FILE]
+//            --particles-per-m2 D] [--sigma S] [--outlier-weight W] [--pow-factor P]
+//            [--size S] [--start own|grid] [--rank-poses M] [--seed K] [--trials-out FILE]
 //
 // DATA_DIR is what bench/localisation_data writes: map.simplemap and map-grid.simplemap (the
 // even scans), localise.rawlog (per odd scan its odometry step and the scan) and
@@ -75,6 +75,9 @@ struct Options {
     double particles_per_m2 = 10.0;
     double sigma = 0.20;
     double outlier_weight = 0.05;
+    /// MRPT's PF_options.powFactor for both maps: each scan's log-likelihood times P, so a first
+    /// scan over a uniform cloud does not leave a handful of effective particles.
+    double pow_factor = 1.0;
     std::string size = "auto";  ///< the sample map's learning size (size=auto: its default)
     std::size_t rank_poses = 0;
     /// Draw the sample map's start over the grid's free cells instead of its own free space:
@@ -123,6 +126,8 @@ Options parse(int argc, char** argv) {
             o.sigma = positive<double>(arg, value);
         } else if (arg == "--outlier-weight") {
             o.outlier_weight = positive<double>(arg, value);
+        } else if (arg == "--pow-factor") {
+            o.pow_factor = positive<double>(arg, value);
         } else if (arg == "--start") {
             if (value != "own" && value != "grid")
                 throw std::invalid_argument("--start takes own or grid, not '" + value + "'");
@@ -299,7 +304,7 @@ struct TrialResult {
 };
 
 TrialResult run_trial(const TrialMap& m, const std::vector<Entry>& entries, std::size_t start,
-                      std::size_t particles, int updates, unsigned seed) {
+                      std::size_t particles, int updates, double pow_factor, unsigned seed) {
     mrpt::bayes::CParticleFilter filter;
     filter.setMinLoggingLevel(mrpt::system::LVL_ERROR);
     // As bench/localisation_experiment: the standard proposal, systematic resampling when the
@@ -308,6 +313,7 @@ TrialResult run_trial(const TrialMap& m, const std::vector<Entry>& entries, std:
     filter.m_options.resamplingMethod = mrpt::bayes::CParticleFilter::prSystematic;
     filter.m_options.BETA = 0.5;
     filter.m_options.adaptiveSampleSize = false;
+    filter.m_options.powFactor = pow_factor;
     mrpt::slam::CMonteCarloLocalization2D pdf(particles);
     pdf.setMinLoggingLevel(mrpt::system::LVL_ERROR);
     pdf.options.metricMap = m.map;
@@ -423,7 +429,7 @@ int main(int argc, char** argv) {
             const std::size_t start = starts[static_cast<std::size_t>(t)];
             for (std::size_t m = 0; m < maps.size(); ++m) {
                 results[m].push_back(run_trial(maps[m], entries, start, particles, o.updates,
-                                               o.seed + static_cast<unsigned>(t)));
+                                               o.pow_factor, o.seed + static_cast<unsigned>(t)));
                 const TrialResult& r = results[m].back();
                 std::fprintf(stderr, "trial %d/%d start %zu %s: %s (%.0f ms/update)\n", t + 1,
                              o.trials, start, m == 0 ? "sample map" : "grid",
@@ -469,12 +475,12 @@ int main(int argc, char** argv) {
         if (o.rank_poses) rank_truth(maps, entries, starts, o.rank_poses, o.seed);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "global_localisation: %s\n", e.what());
-        std::fprintf(
-            stderr,
-            "usage: global_localisation DATA_DIR [--trials T] [--updates U] "
-            "[--particles N | --particles-per-m2 D] [--sigma S] [--outlier-weight W] [--size S] "
-            "[--start own|grid] [--rank-poses M] [--seed K] "
-            "[--trials-out FILE]\n");
+        std::fprintf(stderr,
+                     "usage: global_localisation DATA_DIR [--trials T] [--updates U] "
+                     "[--particles N | --particles-per-m2 D] [--sigma S] [--outlier-weight W] "
+                     "[--pow-factor P] "
+                     "[--size S] [--start own|grid] [--rank-poses M] [--seed K] "
+                     "[--trials-out FILE]\n");
         return 1;
     }
     return 0;
