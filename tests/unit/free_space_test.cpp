@@ -202,6 +202,39 @@ TEST_F(IntelFreeSpace, DrawnPosesAreThoseOfAPlainListOfFreeCells) {
     EXPECT_NE(poses.front().x, other.front().x);
 }
 
+TEST_F(IntelFreeSpace, ClearCellsAndTheirPosesAreThoseOfABruteForceDistance) {
+    const SpaceQueries queries(map_points_, space_);
+    const double clearance = 0.2;
+    const GridFrame& f = space_.frame();
+    std::vector<std::uint64_t> expected;
+    for (std::uint64_t i = 0; i < space_.free_cells(); ++i) {
+        const Eigen::Vector2i c = space_.free_cell(i) + space_.first_cell();
+        const Eigen::Vector2d centre =
+            f.origin + (c.cast<double>() + Eigen::Vector2d(0.5, 0.5)) * f.resolution;
+        double nearest = INFINITY;
+        for (const Eigen::Vector2d& p : map_points_)
+            nearest = std::min(nearest, (p - centre).norm());
+        if (nearest >= clearance) expected.push_back(i);
+    }
+    const std::vector<std::uint64_t> clear = queries.clear_free_cells(clearance);
+    EXPECT_EQ(clear, expected);
+    // A clearance removes cells beside the walls, and not all of them.
+    EXPECT_LT(clear.size(), space_.free_cells());
+    EXPECT_GT(clear.size(), space_.free_cells() / 2);
+    EXPECT_EQ(queries.clear_free_cells(0.0).size(), space_.free_cells());
+
+    samplemap::Random random(5);
+    for (const samplemap::Pose2& pose : queries.draw_free_poses(2000, 5, clearance)) {
+        const Eigen::Vector2i c =
+            space_.free_cell(expected[random.below(expected.size())]) + space_.first_cell();
+        EXPECT_EQ(pose.x, f.origin.x() + (c.x() + random.unit()) * f.resolution);
+        EXPECT_EQ(pose.y, f.origin.y() + (c.y() + random.unit()) * f.resolution);
+        EXPECT_EQ(pose.theta, -M_PI + 2 * M_PI * random.unit());
+    }
+    for (const double bad : {-0.1, double(NAN), double(INFINITY)})
+        EXPECT_THROW(queries.clear_free_cells(bad), std::invalid_argument);
+}
+
 TEST_F(IntelFreeSpace, TheMapFileKeepsTheFreeSpaceAndRefusesItDamaged) {
     samplemap::StoredMap map;
     map.points = map_points_;

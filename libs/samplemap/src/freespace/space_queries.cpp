@@ -40,17 +40,32 @@ double SpaceQueries::distance_to_nearest_point(const Eigen::Vector2d& p) const {
     return std::sqrt(grid_->nearest(p).squared_distance);
 }
 
-std::vector<Pose2> SpaceQueries::draw_free_poses(std::size_t n, std::uint64_t seed) const {
+std::vector<std::uint64_t> SpaceQueries::clear_free_cells(double clearance) const {
+    if (!(clearance >= 0.0) || !std::isfinite(clearance))
+        throw std::invalid_argument("a clearance must be a finite distance of at least 0");
+    const GridFrame& frame = free_space_.frame();
+    std::vector<std::uint64_t> clear;
+    for (std::uint64_t i = 0; i < free_space_.free_cells(); ++i) {
+        const Eigen::Vector2i c = free_space_.free_cell(i) + free_space_.first_cell();
+        const Eigen::Vector2d centre =
+            frame.origin + (c.cast<double>() + Eigen::Vector2d(0.5, 0.5)) * frame.resolution;
+        if (distance_to_nearest_point(centre) >= clearance) clear.push_back(i);
+    }
+    return clear;
+}
+
+std::vector<Pose2> SpaceQueries::draw_free_poses(std::size_t n, std::uint64_t seed,
+                                                 double clearance) const {
     std::vector<Pose2> poses;
     if (n == 0) return poses;
-    const std::uint64_t cells = free_space_.free_cells();
-    if (cells == 0) throw std::invalid_argument("the map has no free space to draw poses from");
+    const std::vector<std::uint64_t> cells = clear_free_cells(clearance);
+    if (cells.empty()) throw std::invalid_argument("the map has no free space to draw poses from");
     Random random(seed);
     const GridFrame& frame = free_space_.frame();
     poses.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
         const Eigen::Vector2i c =
-            free_space_.free_cell(random.below(cells)) + free_space_.first_cell();
+            free_space_.free_cell(cells[random.below(cells.size())]) + free_space_.first_cell();
         const double x = frame.origin.x() + (c.x() + random.unit()) * frame.resolution;
         const double y = frame.origin.y() + (c.y() + random.unit()) * frame.resolution;
         poses.push_back({x, y, -M_PI + 2 * M_PI * random.unit()});

@@ -37,10 +37,15 @@ class SpaceQueries {
     SpaceState state(const Eigen::Vector2d& p) const;
     /// Distance to the nearest map point; +inf for a map without points.
     double distance_to_nearest_point(const Eigen::Vector2d& p) const;
-    /// `n` poses uniform over the free space's area (a free cell chosen uniformly, a point
-    /// uniform in it) with headings uniform in [-pi, pi); the same seed gives the same poses.
-    /// Throws std::invalid_argument when there is no free cell (and n > 0).
-    std::vector<Pose2> draw_free_poses(std::size_t n, std::uint64_t seed) const;
+    /// The free cells (their free_cell() indices, ascending) whose centre lies at least
+    /// `clearance` from every map point: where a robot of that radius can stand. A cell that one
+    /// beam crossed beside a wall is free but not clear.
+    std::vector<std::uint64_t> clear_free_cells(double clearance) const;
+    /// `n` poses uniform over the clear free cells' area (a cell of clear_free_cells(clearance)
+    /// chosen uniformly, a point uniform in it) with headings uniform in [-pi, pi); the same seed
+    /// gives the same poses. Throws std::invalid_argument when no cell is clear (and n > 0).
+    std::vector<Pose2> draw_free_poses(std::size_t n, std::uint64_t seed,
+                                       double clearance = 0.0) const;
 
   private:
     std::unique_ptr<PointGrid> grid_;
