@@ -5,7 +5,8 @@
 //
 // Usage: global_localisation DATA_DIR [--trials T] [--updates U] [--particles N |
 //            --particles-per-m2 D] [--sigma S] [--outlier-weight W] [--pow-factor P]
-//            [--size S] [--start own|grid] [--rank-poses M] [--seed K] [--trials-out FILE]
+//            [--size S] [--start own|grid] [--clearance R] [--rank-poses M] [--seed K]
+//            [--trials-out FILE]
 //
 // DATA_DIR is what bench/localisation_data writes: map.simplemap and map-grid.simplemap (the
 // even scans), localise.rawlog (per odd scan its odometry step and the scan) and
@@ -83,6 +84,9 @@ struct Options {
     /// Draw the sample map's start over the grid's free cells instead of its own free space:
     /// separates what the start costs from what the likelihood does.
     bool sample_start_on_grid = false;
+    /// The sample map's own start only over free cells at least this far from every map point
+    /// (SpaceQueries::clear_free_cells): not where a robot cannot stand or one beam grazed a wall.
+    double clearance = 0.0;
     unsigned seed = 0;
     std::optional<fs::path> trials_out;
 };
@@ -132,6 +136,8 @@ Options parse(int argc, char** argv) {
             if (value != "own" && value != "grid")
                 throw std::invalid_argument("--start takes own or grid, not '" + value + "'");
             o.sample_start_on_grid = value == "grid";
+        } else if (arg == "--clearance") {
+            o.clearance = positive<double>(arg, value);
         } else if (arg == "--size") {
             o.size = value;
         } else if (arg == "--rank-poses") {
@@ -231,8 +237,8 @@ std::string kilobytes(std::size_t bytes) {
     return text;
 }
 
-TrialMap sample_map(const mrpt::maps::CSimpleMap& scans,
-                    const mrpt::config::CConfigFileMemory& ini) {
+TrialMap sample_map(const mrpt::maps::CSimpleMap& scans, const mrpt::config::CConfigFileMemory& ini,
+                    double clearance) {
     const auto began = std::chrono::steady_clock::now();
     auto map = std::make_shared<CSampleBasedMap>();
     map->learningOptions.loadFromConfigFile(ini, "learning");
@@ -248,14 +254,18 @@ TrialMap sample_map(const mrpt::maps::CSimpleMap& scans,
     t.label = "CSampleBasedMap (size=" + map->learningOptions.size + ", ic + fuzzy)";
     t.map = map;
     const double cell = free_space->frame().resolution;
-    t.free_area = static_cast<double>(free_space->free_cells()) * cell * cell;
+    // The area the start is drawn over: the clear free cells.
+    t.free_area = static_cast<double>(queries->clear_free_cells(clearance).size()) * cell * cell;
     const std::size_t points = map->points().size() * samplemap::kDoublePointBytes;
     t.bytes = points + model + free_space->memory_bytes();
     t.bytes_note = kilobytes(points) + " points + " + kilobytes(model) + " likelihood lattice + " +
                    kilobytes(free_space->memory_bytes()) + " free space";
     t.size_note = std::to_string(map->points().size()) + " points";
-    t.start = [queries](mrpt::slam::CMonteCarloLocalization2D& pdf, std::size_t n, unsigned seed) {
-        const std::vector<Pose2> poses = queries->draw_free_poses(n, seed);
+    if (clearance > 0.0)
+        t.label += ", start clear by " + std::to_string(clearance).substr(0, 4) + " m";
+    t.start = [queries, clearance](mrpt::slam::CMonteCarloLocalization2D& pdf, std::size_t n,
+                                   unsigned seed) {
+        const std::vector<Pose2> poses = queries->draw_free_poses(n, seed, clearance);
         pdf.resetDeterministic(mrpt::math::TPose2D(0, 0, 0), n);
         for (std::size_t i = 0; i < n; ++i) {
             pdf.m_particles[i].d = mrpt::math::TPose2D(poses[i].x, poses[i].y, poses[i].theta);
@@ -401,7 +411,7 @@ int main(int argc, char** argv) {
             throw std::runtime_error(o.data.string() + ": fewer entries than --updates + 2");
         const auto ini = map_config(o);
         std::vector<TrialMap> maps;
-        maps.push_back(sample_map(read_simplemap(o.data / "map.simplemap"), ini));
+        maps.push_back(sample_map(read_simplemap(o.data / "map.simplemap"), ini, o.clearance));
         maps.push_back(grid_map(read_simplemap(o.data / "map-grid.simplemap"), ini));
         if (o.sample_start_on_grid) {
             maps[0].start = maps[1].start;
