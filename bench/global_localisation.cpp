@@ -15,7 +15,8 @@
 //
 // Trial t starts at entry s_t, spread evenly over the entries that leave U updates; the particles
 // are drawn uniformly over the map's own free space (the sample map: SpaceQueries over its
-// learned free space; the grid: MRPT's resetUniformFreeSpace over cells with p(free) >= 0.7),
+// learned free cells, with --clearance only those that far from its points; the grid: MRPT's
+// resetUniformFreeSpace over cells with p(free) >= 0.7),
 // then U updates run with entries s_t + 1 ... s_t + U. MRPT's random generator is seeded with
 // K + t before each trial, so every trial is repeatable.
 //
