@@ -49,7 +49,8 @@ std::vector<std::uint64_t> SpaceQueries::clear_free_cells(double clearance) cons
         const Eigen::Vector2i c = free_space_.free_cell(i) + free_space_.first_cell();
         const Eigen::Vector2d centre =
             frame.origin + (c.cast<double>() + Eigen::Vector2d(0.5, 0.5)) * frame.resolution;
-        if (distance_to_nearest_point(centre) >= clearance) clear.push_back(i);
+        // No clearance keeps every free cell without asking the point index.
+        if (clearance == 0.0 || distance_to_nearest_point(centre) >= clearance) clear.push_back(i);
     }
     return clear;
 }
