@@ -28,6 +28,8 @@ find_package(mrpt-slam REQUIRED)  # CMetricMapBuilderICP aligns odometry logs
 find_package(mrpt-graphslam REQUIRED)  # --align slam optimises its pose graph with MRPT's SPA
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# L-BFGS for fuzzy k-means' quasi-Newton acceleration (FuzzyAcceleration::QuasiNewton).
+pkg_check_modules(LBFGS REQUIRED IMPORTED_TARGET liblbfgs)
 
 # Warnings apply to the project's own targets only, not to the dependencies' headers.
 function(samplemap_warnings target)

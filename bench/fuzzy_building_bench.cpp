@@ -1,15 +1,15 @@
 // Fuzzy k-means on one large building under the global rule, next to k-means in the same run:
 // freiburg-079 (n = 1,654,968, one part) from its 5 cm grid-sampling model (k ≈ 50,000),
-// k-means, then fuzzy k-means from k-means' snapped map (the pipeline's order), by plain EM and
-// by SQUAREM (FuzzyKMeansOptions::accelerate).
+// k-means, then fuzzy k-means from k-means' snapped map (the pipeline's order), by plain EM, by
+// SQUAREM and by quasi-Newton EM (FuzzyKMeansOptions::acceleration).
 // Printed per run: iterations, CPU seconds of the process (all threads) in all and per
 // iteration, the log-likelihood of the means and of the snapped map, the samples evaluated per
 // iteration as a fraction of n, and the fuzzy runs' CPU time over k-means'.
 //
 //   fuzzy_building_bench [LOG [RUNS [ITERATIONS]]]
 //
-// LOG default freiburg-079; RUNS a subset of plain,fast (fast: SQUAREM); ITERATIONS caps the
-// fuzzy runs (default: the pipeline's cap), to time iterations without running to the end.
+// LOG default freiburg-079; RUNS a subset of plain,squarem,qn (default plain,qn); ITERATIONS caps
+// the fuzzy runs (default: the pipeline's cap), to time iterations without running to the end.
 //
 // The log is read from $SAMPLEMAP_DATA_DIR/carmen (default ../shared/datasets, as bench/run).
 #include <algorithm>
@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bench_data.h"
@@ -35,7 +36,7 @@ double cpu_seconds() {
 int main(int argc, char** argv) {
     using namespace samplemap;
     const std::string name = argc > 1 ? argv[1] : "freiburg-079";
-    const std::string runs = argc > 2 ? argv[2] : "plain,fast";
+    const std::string runs = argc > 2 ? argv[2] : "plain,qn";
     const int cap = argc > 3 ? std::atoi(argv[3]) : 0;
     const ScanLog log = mrpt_adapter::read_log(bench::carmen_log_path(name));
     const LearningOptions learning;  // gbs at 5 cm, σ 0.05 m, ε 1 cm, the global rule
@@ -53,12 +54,22 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(kmeans_report.iterations), kmeans_cpu,
                 kmeans_report.log_likelihood_before, kmeans_report.log_likelihood_after);
 
-    for (const std::string run : {"plain", "fast"}) {
+    const std::pair<const char*, FuzzyAcceleration> methods[] = {
+        {"plain", FuzzyAcceleration::None},
+        {"squarem", FuzzyAcceleration::Squarem},
+        {"qn", FuzzyAcceleration::QuasiNewton}};
+    for (const auto& method : methods) {
+        const char* const run = method.first;
         if (runs.find(run) == std::string::npos) continue;
         FuzzyKMeansOptions fuzzy = options.fuzzy;
-        fuzzy.accelerate = run == "fast";
+        fuzzy.acceleration = method.second;
         if (cap > 0) fuzzy.iterations = cap;
         t = cpu_seconds();
+        // One line per iteration on stderr, to follow a long run and chart LL against CPU.
+        fuzzy.progress = [&](int iteration, double ll, double max_shift) {
+            std::fprintf(stderr, "%s %d %.1f %.3f %.6f\n", run, iteration, cpu_seconds() - t, ll,
+                         max_shift);
+        };
         const FuzzyKMeansResult r = fuzzy_kmeans(data, model_points(data, kmeans_map), fuzzy);
         const double cpu = cpu_seconds() - t;
         const Model snapped = snap_to_distinct_samples(data, r.means);
@@ -67,7 +78,7 @@ int main(int argc, char** argv) {
         std::printf(
             "fuzzy %s (global): %d iterations%s, %.1f s CPU (%.1fx kmeans, %.2f s per iteration), "
             "means LL %.1f, map LL %.1f, %.3f of the samples evaluated per iteration\n",
-            run.c_str(), r.iterations, r.converged ? "" : " (not converged)", cpu, cpu / kmeans_cpu,
+            run, r.iterations, r.converged ? "" : " (not converged)", cpu, cpu / kmeans_cpu,
             cpu / std::max(r.iterations, 1), r.log_likelihood.back(), map_ll,
             static_cast<double>(r.sample_evaluations) /
                 (static_cast<double>(data.size()) * (r.iterations + 1)));

@@ -68,7 +68,8 @@ target_include_directories(samplemap_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(samplemap_core PUBLIC Eigen3::Eigen PRIVATE ZLIB::ZLIB BZip2::BZip2 OpenMP::OpenMP_CXX)
+target_link_libraries(samplemap_core PUBLIC Eigen3::Eigen PRIVATE ZLIB::ZLIB BZip2::BZip2 OpenMP::OpenMP_CXX
+  PkgConfig::LBFGS)
 
 set(output_sources
   src/output/canvas.cpp

@@ -565,7 +565,7 @@ TEST(FuzzyKMeans, AcceleratedGlobalRuleKeepsTheStopAndEndsAtAFixedPoint) {
         const auto [data, initial] = five_thousand_samples(log);
         FuzzyKMeansOptions options;
         options.epsilon = 1e-3;
-        options.accelerate = true;
+        options.acceleration = samplemap::FuzzyAcceleration::Squarem;
         std::vector<double> shifts;
         options.progress = [&](int, double, double shift) { shifts.push_back(shift); };
         const FuzzyKMeansResult fast = fuzzy_kmeans(data, initial, options);
@@ -589,7 +589,7 @@ TEST(FuzzyKMeans, AcceleratedGlobalRuleKeepsTheStopAndEndsAtAFixedPoint) {
         tight.epsilon = 1e-8;
         tight.iterations = 100000;
         const FuzzyKMeansResult plain_end = fuzzy_kmeans(data, initial, tight);
-        tight.accelerate = true;
+        tight.acceleration = samplemap::FuzzyAcceleration::Squarem;
         const FuzzyKMeansResult fast_end = fuzzy_kmeans(data, initial, tight);
         ASSERT_TRUE(plain_end.converged);
         ASSERT_TRUE(fast_end.converged);
@@ -607,6 +607,51 @@ TEST(FuzzyKMeans, AcceleratedGlobalRuleKeepsTheStopAndEndsAtAFixedPoint) {
         const FuzzyKMeansResult three_threads = fuzzy_kmeans(data, initial, tight);
         EXPECT_EQ(one_thread.means, three_threads.means);
         EXPECT_EQ(one_thread.log_likelihood, three_threads.log_likelihood);
+    }
+}
+
+// Quasi-Newton EM under the global rule, against plain iteration of the same rule (the
+// reference): it stops on an EM step that moves no mean by epsilon (a further plain step moves
+// less than epsilon too), takes that step, reaches at least plain iteration's log-likelihood in
+// fewer E-steps, and its result does not depend on the thread count.
+TEST(FuzzyKMeans, QuasiNewtonGlobalRuleKeepsTheStopAndReachesPlainLikelihood) {
+    for (const char* log : {"seattle", "intel"}) {
+        SCOPED_TRACE(log);
+        SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log(log));
+        const auto [data, initial] = five_thousand_samples(log);
+        for (const double epsilon : {1e-2, 1e-3}) {
+            SCOPED_TRACE(epsilon);
+            FuzzyKMeansOptions options;
+            options.epsilon = epsilon;
+            options.iterations = 100000;
+            const FuzzyKMeansResult plain = fuzzy_kmeans(data, initial, options);
+            options.acceleration = samplemap::FuzzyAcceleration::QuasiNewton;
+            std::vector<double> shifts;
+            options.progress = [&](int, double, double shift) { shifts.push_back(shift); };
+            const FuzzyKMeansResult fast = fuzzy_kmeans(data, initial, options);
+            ASSERT_TRUE(plain.converged);
+            ASSERT_TRUE(fast.converged);
+            ASSERT_EQ(fast.log_likelihood.size(), fast.iterations + 1u);
+            ASSERT_EQ(shifts.size(), static_cast<std::size_t>(fast.iterations));
+            EXPECT_LT(shifts.back(), options.epsilon);
+            EXPECT_LT(fast.iterations, plain.iterations);
+            EXPECT_GE(fast.log_likelihood.back(), plain.log_likelihood.back());
+            const double exact = samplemap::log_likelihood_exact(data, fast.means, options.sigma);
+            EXPECT_NEAR(fast.log_likelihood.back(), exact, 1e-9 * std::abs(exact));
+            FuzzyKMeansOptions one = fixed_iterations(options.sigma, 1);
+            one.cutoff = fast.cutoff;
+            EXPECT_LT(max_distance(fuzzy_kmeans(data, fast.means, one).means, fast.means),
+                      options.epsilon);
+
+            options.progress = nullptr;
+            options.threads = 1;
+            const FuzzyKMeansResult one_thread = fuzzy_kmeans(data, initial, options);
+            options.threads = 3;
+            const FuzzyKMeansResult three_threads = fuzzy_kmeans(data, initial, options);
+            EXPECT_EQ(one_thread.means, three_threads.means);
+            EXPECT_EQ(one_thread.log_likelihood, fast.log_likelihood);
+            EXPECT_EQ(three_threads.log_likelihood, fast.log_likelihood);
+        }
     }
 }
 

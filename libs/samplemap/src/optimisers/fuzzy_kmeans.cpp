@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
+#include <memory>
 #include <stdexcept>
+
+#include <lbfgs.h>
 
 #include "evaluation/mixture_neighbourhood.h"
 #include "geometry/bounding_box.h"
@@ -320,15 +324,22 @@ bool stop_parts(const std::vector<ChunkSums>& chunks, const std::vector<double>&
     return running;
 }
 
+/// Per component, (Σ_i P(ω_j|x_i), Σ_i P(ω_j|x_i)·x_i) over all samples, from the chunks' sums
+/// added in chunk order.
+std::vector<Eigen::Vector3d> component_totals(const std::vector<ChunkSums>& chunks, std::size_t k) {
+    std::vector<Eigen::Vector3d> total(k, Eigen::Vector3d::Zero());
+    for (const ChunkSums& chunk : chunks)
+        for (const Moment& m : chunk.moments)
+            total[m.component] += m.sum;
+    return total;
+}
+
 /// The M-step, Eq. 4.21, for the running means, from the chunks' sums added in chunk order.
 /// Sets each mean's shift, the distance of its update, and returns the largest. A mean whose
 /// update is shorter than `withheld` keeps its place (Alg. 4.2, lines 17-18).
 double maximisation(const std::vector<ChunkSums>& chunks, const PartState& parts, double withheld,
                     std::vector<Eigen::Vector2d>& means, std::vector<double>& shift) {
-    std::vector<Eigen::Vector3d> total(means.size(), Eigen::Vector3d::Zero());
-    for (const ChunkSums& chunk : chunks)
-        for (const Moment& m : chunk.moments)
-            total[m.component] += m.sum;
+    const std::vector<Eigen::Vector3d> total = component_totals(chunks, means.size());
     double max_shift2 = 0.0;
     for (std::size_t j = 0; j < means.size(); ++j) {
         shift[j] = 0.0;
@@ -414,6 +425,164 @@ void squarem(const FuzzyKMeansOptions& options, PartState& parts, std::vector<Ch
     }
 }
 
+/// Quasi-Newton EM (in the sense of Jamshidian & Jennrich 1997): L-BFGS (libLBFGS) on −LL(μ).
+/// With S_j, N_j the sums of Eq. 4.21, ∂LL/∂μ_j = (S_j − N_j·μ_j)/σ², so EM's step of mean j,
+/// S_j/N_j − μ_j, is that gradient times σ²/N_j: EM is gradient ascent preconditioned by
+/// σ²/N_j, and it creeps where the components overlap. L-BFGS runs in the variables
+/// y_j = μ_j·√N⁰_j/σ (N⁰ at the start), in which that step is about the gradient step, and
+/// learns the coupling between overlapping means that EM ignores. Each evaluation is one E-step
+/// (one iteration of the result), which also gives the EM step from the evaluated point. The
+/// global rule judges that step at each point L-BFGS accepts: the first from which no mean's EM
+/// step is epsilon or more ends the run, that step taken, as plain iteration ends. L-BFGS hands
+/// over to plain EM, which then goes on to the rule's stop, once its gain per E-step since the
+/// last accepted point is below the gain an EM step from there guarantees, Σ_j N_j·|Δ_j|²/2σ²
+/// (the rise of the expected complete-data log-likelihood, a lower bound on LL's): L-BFGS
+/// neglects the means of little weight, whose EM steps the rule still counts. It hands over as
+/// well if its line search fails (on the truncated sum's rounding). Then `means` and the chunks
+/// hold the last point it accepted. Returns whether the run ended.
+template <class Expect, class Step>
+class QuasiNewtonEm {
+  public:
+    QuasiNewtonEm(const FuzzyKMeansOptions& options, std::vector<ChunkSums>& chunks, Expect& expect,
+                  Step& step, FuzzyKMeansResult& result)
+        : options_(options),
+          chunks_(chunks),
+          expect_(expect),
+          step_(step),
+          result_(result),
+          k_(result.means.size()),
+          scale_(k_),
+          update_(k_),
+          evaluated_(2 * k_) {
+        const std::vector<Eigen::Vector3d> total = component_totals(chunks_, k_);
+        for (std::size_t j = 0; j < k_; ++j)  // a mean without credit: N⁰ taken as 1
+            scale_[j] = options_.sigma / std::sqrt(total[j].x() > 0.0 ? total[j].x() : 1.0);
+    }
+
+    bool run() {
+        const auto n = static_cast<int>(2 * k_);
+        const std::unique_ptr<lbfgsfloatval_t, void (*)(lbfgsfloatval_t*)> y(lbfgs_malloc(n),
+                                                                             lbfgs_free);
+        if (!y) throw std::bad_alloc();
+        accepted_log_likelihood_ = result_.log_likelihood.back();
+        accepted_iterations_ = result_.iterations;
+        for (std::size_t j = 0; j < k_; ++j)
+            for (int d = 0; d < 2; ++d)
+                y.get()[2 * j + d] = result_.means[j][d] / scale_[j];
+        lbfgs_parameter_t parameters;
+        lbfgs_parameter_init(&parameters);
+        parameters.m = kCorrections;
+        parameters.epsilon = 0.0;  // the rule ends the run, not the gradient's norm
+        lbfgsfloatval_t value = 0.0;
+        lbfgs(n, y.get(), &value, &QuasiNewtonEm::evaluate, &QuasiNewtonEm::progress, this,
+              &parameters);
+        if (ended_) {
+            if (converged_) {  // the EM step that met the rule, taken
+                result_.means = update_;
+                expect_();
+                step_(shift_);
+                result_.converged = true;
+            }
+            return true;
+        }
+        // Back at the last accepted point, whose E-step may not be the last one run.
+        if (std::memcmp(y.get(), evaluated_.data(), sizeof(double) * evaluated_.size()) != 0) {
+            set_means(y.get());
+            expect_();
+            step_(em_shift());
+        }
+        return result_.iterations >= options_.iterations;
+    }
+
+    /// LL's rise per E-step from the last accepted point but one to the last.
+    double gain_per_e_step() const { return gain_per_e_step_; }
+
+  private:
+    /// Pairs (s, y) of L-BFGS's inverse-Hessian estimate.
+    static constexpr int kCorrections = 10;
+
+    void set_means(const lbfgsfloatval_t* y) {
+        for (std::size_t j = 0; j < k_; ++j)
+            result_.means[j] = Eigen::Vector2d(y[2 * j], y[2 * j + 1]) * scale_[j];
+    }
+
+    /// From the chunks of the E-step at result_.means: the EM update into update_, the EM
+    /// step's guaranteed gain into em_gain_, and the largest distance it moves a mean (a mean
+    /// without credit keeps its place, as in maximisation()).
+    double em_shift() {
+        const std::vector<Eigen::Vector3d> total = component_totals(chunks_, k_);
+        double max_shift2 = 0.0, gain = 0.0;
+        for (std::size_t j = 0; j < k_; ++j) {
+            update_[j] = result_.means[j];
+            if (total[j].x() == 0.0) continue;
+            update_[j] = total[j].tail<2>() / total[j].x();
+            const double shift2 = (update_[j] - result_.means[j]).squaredNorm();
+            max_shift2 = std::max(max_shift2, shift2);
+            gain += total[j].x() * shift2;
+        }
+        em_gain_ = gain / (2 * options_.sigma * options_.sigma);
+        return std::sqrt(max_shift2);
+    }
+
+    static lbfgsfloatval_t evaluate(void* instance, const lbfgsfloatval_t* y, lbfgsfloatval_t* g,
+                                    const int n, const lbfgsfloatval_t) {
+        auto& self = *static_cast<QuasiNewtonEm*>(instance);
+        // The first evaluation is at the start, whose E-step the caller ran.
+        if (self.started_) {
+            self.set_means(y);
+            self.expect_();
+        }
+        const std::vector<Eigen::Vector3d> total = component_totals(self.chunks_, self.k_);
+        const double inverse_variance = 1.0 / (self.options_.sigma * self.options_.sigma);
+        for (std::size_t j = 0; j < self.k_; ++j) {
+            const Eigen::Vector2d gradient =
+                (total[j].tail<2>() - total[j].x() * self.result_.means[j]) * inverse_variance;
+            g[2 * j] = -gradient.x() * self.scale_[j];
+            g[2 * j + 1] = -gradient.y() * self.scale_[j];
+        }
+        std::copy(y, y + n, self.evaluated_.begin());
+        self.shift_ = self.em_shift();
+        if (self.started_) self.step_(self.shift_);
+        self.started_ = true;
+        return -self.result_.log_likelihood.back();
+    }
+
+    static int progress(void* instance, const lbfgsfloatval_t* y, const lbfgsfloatval_t*,
+                        const lbfgsfloatval_t, const lbfgsfloatval_t, const lbfgsfloatval_t,
+                        const lbfgsfloatval_t, int n, int iteration, int) {
+        auto& self = *static_cast<QuasiNewtonEm*>(instance);
+        // The line search ends on the point it accepts; should it not, the rule waits.
+        if (std::memcmp(y, self.evaluated_.data(), sizeof(double) * n) != 0) return 0;
+        const double log_likelihood = self.result_.log_likelihood.back();
+        const double gain_per_e_step = (log_likelihood - self.accepted_log_likelihood_) /
+                                       (self.result_.iterations - self.accepted_iterations_);
+        self.gain_per_e_step_ = gain_per_e_step;
+        self.accepted_log_likelihood_ = log_likelihood;
+        self.accepted_iterations_ = self.result_.iterations;
+        self.converged_ = self.shift_ < self.options_.epsilon;
+        self.ended_ = self.converged_ || self.result_.iterations >= self.options_.iterations;
+        // The first iteration is a short steepest-descent step, before any curvature pair.
+        const bool hand_over = iteration > 1 && self.gain_per_e_step_ < self.em_gain_;
+        return self.ended_ || hand_over ? 1 : 0;
+    }
+
+    const FuzzyKMeansOptions& options_;
+    std::vector<ChunkSums>& chunks_;
+    Expect& expect_;
+    Step& step_;
+    FuzzyKMeansResult& result_;
+    std::size_t k_;
+    std::vector<double> scale_;            ///< σ/√N⁰_j: μ_j = scale_j·y_j
+    std::vector<Eigen::Vector2d> update_;  ///< EM's update from the last evaluated point
+    std::vector<double> evaluated_;        ///< the last evaluated point, y
+    double shift_ = 0.0;                   ///< the largest move of update_
+    double em_gain_ = 0.0;  ///< the rise of the expected log-likelihood that update_ gives
+    double accepted_log_likelihood_ = 0.0;  ///< LL at the last accepted point
+    int accepted_iterations_ = 0;           ///< iterations when it was accepted
+    double gain_per_e_step_ = 0.0;
+    bool started_ = false, ended_ = false, converged_ = false;
+};
+
 }  // namespace
 
 FuzzyKMeansResult fuzzy_kmeans(const std::vector<Eigen::Vector2d>& data,
@@ -462,12 +631,13 @@ FuzzyKMeansResult fuzzy_kmeans(const std::vector<Eigen::Vector2d>& data,
         if (options.progress)
             options.progress(result.iterations, result.log_likelihood.back(), max_shift);
     };
-    if (options.rule == FuzzyRule::Global && options.accelerate) {
+    if (options.rule == FuzzyRule::Global && options.acceleration == FuzzyAcceleration::Squarem) {
         squarem(options, parts, chunks, shift, expect, step, result);
         return result;
     }
     const double withheld = options.rule == FuzzyRule::Alg42 ? options.epsilon : 0.0;
-    while (result.iterations < options.iterations) {
+    // One plain iteration; returns whether the rule ended the run.
+    const auto em_iteration = [&] {
         const double max_shift = maximisation(chunks, parts, withheld, result.means, shift);
         parts.drift += max_shift;
         ++result.iterations;
@@ -480,11 +650,28 @@ FuzzyKMeansResult fuzzy_kmeans(const std::vector<Eigen::Vector2d>& data,
         const bool running = options.rule == FuzzyRule::PerPart
                                  ? stop_parts(chunks, shift, options.epsilon, threads, parts)
                                  : !(max_shift < options.epsilon);
-        if (!running) {
-            result.converged = true;
-            break;
+        result.converged = !running;
+        return !running;
+    };
+    if (options.rule == FuzzyRule::Global &&
+        options.acceleration == FuzzyAcceleration::QuasiNewton) {
+        // L-BFGS and plain EM in turn, each while it gains more per E-step than the other: EM
+        // while its steps gain at least what L-BFGS last gained per E-step.
+        while (result.iterations < options.iterations) {
+            QuasiNewtonEm quasi_newton(options, chunks, expect, step, result);
+            if (quasi_newton.run()) return result;
+            double gain = std::numeric_limits<double>::infinity();
+            while (gain >= quasi_newton.gain_per_e_step() &&
+                   result.iterations < options.iterations) {
+                const double before = result.log_likelihood.back();
+                if (em_iteration()) return result;
+                gain = result.log_likelihood.back() - before;
+            }
         }
+        return result;
     }
+    while (result.iterations < options.iterations)
+        if (em_iteration()) break;
     return result;
 }
 

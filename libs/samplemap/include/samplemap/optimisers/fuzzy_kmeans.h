@@ -24,6 +24,24 @@ enum class FuzzyRule {
     PerPart,
 };
 
+/// Ways to reach the global rule's stop in fewer E-steps than plain EM; each still stops on an
+/// EM step that moves no mean by epsilon or more, and takes that step.
+enum class FuzzyAcceleration {
+    None,  ///< plain EM
+    /// SQUAREM (Varadhan & Roland 2008) between pairs of plain EM steps, with a monotone
+    /// safeguard. The plain steps judge the stop, so the run ends near a fixed point of plain
+    /// EM, though not always plain iteration's (an extrapolation can cross into another basin).
+    /// It ends elsewhere than plain iteration, in fewer iterations (docs/results.md).
+    Squarem,
+    /// L-BFGS (libLBFGS) on the log-likelihood in the variables μ_j·√N_j/σ (N_j the mean's
+    /// posterior weight at the start), in which EM's step is about the gradient step, taking
+    /// turns with plain EM, each while it gains more per E-step. The rule judges the EM step from
+    /// each point L-BFGS accepts and each plain step. An iteration is one E-step, a line
+    /// search's trials included, so the log-likelihoods need not rise; the cap on iterations is
+    /// checked where L-BFGS accepts a point, so a line search may pass it by a few.
+    QuasiNewton,
+};
+
 struct FuzzyKMeansOptions {
     /// σ of the Gaussians, metres.
     double sigma = defaults::sigma;
@@ -32,12 +50,8 @@ struct FuzzyKMeansOptions {
     /// creeps where the Gaussians overlap. 0 runs `iterations`.
     double epsilon = defaults::epsilon;
     FuzzyRule rule = FuzzyRule::Global;  ///< the key fuzzy_rule's default as well
-    /// Global rule only: SQUAREM (Varadhan & Roland 2008) between pairs of plain EM steps, with
-    /// a monotone safeguard. The plain steps still judge the stop, so the run ends on one whose
-    /// largest move is below epsilon, near a fixed point of plain EM, though not always plain
-    /// iteration's (an extrapolation can cross into another basin). Off by default: it ends
-    /// elsewhere than plain iteration, in fewer iterations (docs/results.md).
-    bool accelerate = false;
+    /// Global rule only: how the means move between the rule's checks (FuzzyAcceleration).
+    FuzzyAcceleration acceleration = FuzzyAcceleration::None;
     /// Iterations at most: on large maps the budget that ends a run (see epsilon). The
     /// pipeline's key fuzzy_iterations (learning_options.h).
     int iterations = defaults::fuzzy_iterations;
