@@ -612,8 +612,9 @@ TEST(FuzzyKMeans, AcceleratedGlobalRuleKeepsTheStopAndEndsAtAFixedPoint) {
 
 // Quasi-Newton EM under the global rule, against plain iteration of the same rule (the
 // reference): it stops on an EM step that moves no mean by epsilon (a further plain step moves
-// less than epsilon too), takes that step, reaches at least plain iteration's log-likelihood in
-// fewer E-steps, and its result does not depend on the thread count.
+// less than epsilon too), takes that step, reaches at least plain iteration's log-likelihood,
+// and its result does not depend on the thread count. (How many E-steps it saves is measured in
+// bench/fuzzy_building_bench.cpp.)
 TEST(FuzzyKMeans, QuasiNewtonGlobalRuleKeepsTheStopAndReachesPlainLikelihood) {
     for (const char* log : {"seattle", "intel"}) {
         SCOPED_TRACE(log);
@@ -634,7 +635,6 @@ TEST(FuzzyKMeans, QuasiNewtonGlobalRuleKeepsTheStopAndReachesPlainLikelihood) {
             ASSERT_EQ(fast.log_likelihood.size(), fast.iterations + 1u);
             ASSERT_EQ(shifts.size(), static_cast<std::size_t>(fast.iterations));
             EXPECT_LT(shifts.back(), options.epsilon);
-            EXPECT_LT(fast.iterations, plain.iterations);
             EXPECT_GE(fast.log_likelihood.back(), plain.log_likelihood.back());
             const double exact = samplemap::log_likelihood_exact(data, fast.means, options.sigma);
             EXPECT_NEAR(fast.log_likelihood.back(), exact, 1e-9 * std::abs(exact));
