@@ -554,6 +554,17 @@ TEST(FuzzyKMeans, GlobalAndAlg42RulesAgreeWithThePlainOnes) {
     }
 }
 
+// An accelerated run's last log-likelihood is the exact one of its means, and where it stopped
+// a plain step moves no mean by epsilon either.
+void expect_exact_and_stopped(const Points& data, const FuzzyKMeansResult& fast,
+                              const FuzzyKMeansOptions& options) {
+    const double exact = samplemap::log_likelihood_exact(data, fast.means, options.sigma);
+    EXPECT_NEAR(fast.log_likelihood.back(), exact, 1e-9 * std::abs(exact));
+    FuzzyKMeansOptions one = fixed_iterations(options.sigma, 1);
+    one.cutoff = fast.cutoff;
+    EXPECT_LT(max_distance(fuzzy_kmeans(data, fast.means, one).means, fast.means), options.epsilon);
+}
+
 // SQUAREM under the global rule: its log-likelihood never drops (the safeguard), it stops on a
 // plain step whose largest move is below epsilon (a further plain step moves less than epsilon
 // too), run to a tight epsilon it ends at a fixed point of plain EM in fewer iterations, and its
@@ -577,13 +588,7 @@ TEST(FuzzyKMeans, AcceleratedGlobalRuleKeepsTheStopAndEndsAtAFixedPoint) {
             EXPECT_GE(fast.log_likelihood[t],
                       fast.log_likelihood[t - 1] - 1e-12 * std::abs(fast.log_likelihood[t - 1]))
                 << "iteration " << t;
-        const double exact = samplemap::log_likelihood_exact(data, fast.means, options.sigma);
-        EXPECT_NEAR(fast.log_likelihood.back(), exact, 1e-9 * std::abs(exact));
-        // Where it stopped, a plain step moves no mean by epsilon either.
-        FuzzyKMeansOptions one = fixed_iterations(options.sigma, 1);
-        one.cutoff = fast.cutoff;
-        EXPECT_LT(max_distance(fuzzy_kmeans(data, fast.means, one).means, fast.means),
-                  options.epsilon);
+        expect_exact_and_stopped(data, fast, options);
 
         FuzzyKMeansOptions tight;
         tight.epsilon = 1e-8;
@@ -636,12 +641,7 @@ TEST(FuzzyKMeans, QuasiNewtonGlobalRuleKeepsTheStopAndReachesPlainLikelihood) {
             ASSERT_EQ(shifts.size(), static_cast<std::size_t>(fast.iterations));
             EXPECT_LT(shifts.back(), options.epsilon);
             EXPECT_GE(fast.log_likelihood.back(), plain.log_likelihood.back());
-            const double exact = samplemap::log_likelihood_exact(data, fast.means, options.sigma);
-            EXPECT_NEAR(fast.log_likelihood.back(), exact, 1e-9 * std::abs(exact));
-            FuzzyKMeansOptions one = fixed_iterations(options.sigma, 1);
-            one.cutoff = fast.cutoff;
-            EXPECT_LT(max_distance(fuzzy_kmeans(data, fast.means, one).means, fast.means),
-                      options.epsilon);
+            expect_exact_and_stopped(data, fast, options);
 
             options.progress = nullptr;
             options.threads = 1;
