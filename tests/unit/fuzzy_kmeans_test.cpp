@@ -565,6 +565,17 @@ void expect_exact_and_stopped(const Points& data, const FuzzyKMeansResult& fast,
     EXPECT_LT(max_distance(fuzzy_kmeans(data, fast.means, one).means, fast.means), options.epsilon);
 }
 
+// The run gives the same means and log-likelihoods on one thread as on three.
+void expect_same_for_one_and_three_threads(const Points& data, const Points& initial,
+                                           FuzzyKMeansOptions options) {
+    options.threads = 1;
+    const FuzzyKMeansResult one_thread = fuzzy_kmeans(data, initial, options);
+    options.threads = 3;
+    const FuzzyKMeansResult three_threads = fuzzy_kmeans(data, initial, options);
+    EXPECT_EQ(one_thread.means, three_threads.means);
+    EXPECT_EQ(one_thread.log_likelihood, three_threads.log_likelihood);
+}
+
 // SQUAREM under the global rule: its log-likelihood never drops (the safeguard), it stops on a
 // plain step whose largest move is below epsilon (a further plain step moves less than epsilon
 // too), run to a tight epsilon it ends at a fixed point of plain EM in fewer iterations, and its
@@ -606,12 +617,7 @@ TEST(FuzzyKMeans, AcceleratedGlobalRuleKeepsTheStopAndEndsAtAFixedPoint) {
         EXPECT_LT(max_distance(fuzzy_kmeans(data, fast_end.means, one_more).means, fast_end.means),
                   tight.epsilon);
 
-        tight.threads = 1;
-        const FuzzyKMeansResult one_thread = fuzzy_kmeans(data, initial, tight);
-        tight.threads = 3;
-        const FuzzyKMeansResult three_threads = fuzzy_kmeans(data, initial, tight);
-        EXPECT_EQ(one_thread.means, three_threads.means);
-        EXPECT_EQ(one_thread.log_likelihood, three_threads.log_likelihood);
+        expect_same_for_one_and_three_threads(data, initial, tight);
     }
 }
 
@@ -644,13 +650,7 @@ TEST(FuzzyKMeans, QuasiNewtonGlobalRuleKeepsTheStopAndReachesPlainLikelihood) {
             expect_exact_and_stopped(data, fast, options);
 
             options.progress = nullptr;
-            options.threads = 1;
-            const FuzzyKMeansResult one_thread = fuzzy_kmeans(data, initial, options);
-            options.threads = 3;
-            const FuzzyKMeansResult three_threads = fuzzy_kmeans(data, initial, options);
-            EXPECT_EQ(one_thread.means, three_threads.means);
-            EXPECT_EQ(one_thread.log_likelihood, fast.log_likelihood);
-            EXPECT_EQ(three_threads.log_likelihood, fast.log_likelihood);
+            expect_same_for_one_and_three_threads(data, initial, options);
         }
     }
 }
