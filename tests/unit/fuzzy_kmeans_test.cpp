@@ -554,6 +554,28 @@ TEST(FuzzyKMeans, GlobalAndAlg42RulesAgreeWithThePlainOnes) {
     }
 }
 
+// An accelerated run's last log-likelihood is the exact one of its means, and where it stopped
+// a plain step moves no mean by epsilon either.
+void expect_exact_and_stopped(const Points& data, const FuzzyKMeansResult& fast,
+                              const FuzzyKMeansOptions& options) {
+    const double exact = samplemap::log_likelihood_exact(data, fast.means, options.sigma);
+    EXPECT_NEAR(fast.log_likelihood.back(), exact, 1e-9 * std::abs(exact));
+    FuzzyKMeansOptions one = fixed_iterations(options.sigma, 1);
+    one.cutoff = fast.cutoff;
+    EXPECT_LT(max_distance(fuzzy_kmeans(data, fast.means, one).means, fast.means), options.epsilon);
+}
+
+// The run gives the same means and log-likelihoods on one thread as on three.
+void expect_same_for_one_and_three_threads(const Points& data, const Points& initial,
+                                           FuzzyKMeansOptions options) {
+    options.threads = 1;
+    const FuzzyKMeansResult one_thread = fuzzy_kmeans(data, initial, options);
+    options.threads = 3;
+    const FuzzyKMeansResult three_threads = fuzzy_kmeans(data, initial, options);
+    EXPECT_EQ(one_thread.means, three_threads.means);
+    EXPECT_EQ(one_thread.log_likelihood, three_threads.log_likelihood);
+}
+
 // SQUAREM under the global rule: its log-likelihood never drops (the safeguard), it stops on a
 // plain step whose largest move is below epsilon (a further plain step moves less than epsilon
 // too), run to a tight epsilon it ends at a fixed point of plain EM in fewer iterations, and its
@@ -565,7 +587,7 @@ TEST(FuzzyKMeans, AcceleratedGlobalRuleKeepsTheStopAndEndsAtAFixedPoint) {
         const auto [data, initial] = five_thousand_samples(log);
         FuzzyKMeansOptions options;
         options.epsilon = 1e-3;
-        options.accelerate = true;
+        options.acceleration = samplemap::FuzzyAcceleration::Squarem;
         std::vector<double> shifts;
         options.progress = [&](int, double, double shift) { shifts.push_back(shift); };
         const FuzzyKMeansResult fast = fuzzy_kmeans(data, initial, options);
@@ -577,19 +599,13 @@ TEST(FuzzyKMeans, AcceleratedGlobalRuleKeepsTheStopAndEndsAtAFixedPoint) {
             EXPECT_GE(fast.log_likelihood[t],
                       fast.log_likelihood[t - 1] - 1e-12 * std::abs(fast.log_likelihood[t - 1]))
                 << "iteration " << t;
-        const double exact = samplemap::log_likelihood_exact(data, fast.means, options.sigma);
-        EXPECT_NEAR(fast.log_likelihood.back(), exact, 1e-9 * std::abs(exact));
-        // Where it stopped, a plain step moves no mean by epsilon either.
-        FuzzyKMeansOptions one = fixed_iterations(options.sigma, 1);
-        one.cutoff = fast.cutoff;
-        EXPECT_LT(max_distance(fuzzy_kmeans(data, fast.means, one).means, fast.means),
-                  options.epsilon);
+        expect_exact_and_stopped(data, fast, options);
 
         FuzzyKMeansOptions tight;
         tight.epsilon = 1e-8;
         tight.iterations = 100000;
         const FuzzyKMeansResult plain_end = fuzzy_kmeans(data, initial, tight);
-        tight.accelerate = true;
+        tight.acceleration = samplemap::FuzzyAcceleration::Squarem;
         const FuzzyKMeansResult fast_end = fuzzy_kmeans(data, initial, tight);
         ASSERT_TRUE(plain_end.converged);
         ASSERT_TRUE(fast_end.converged);
@@ -601,12 +617,41 @@ TEST(FuzzyKMeans, AcceleratedGlobalRuleKeepsTheStopAndEndsAtAFixedPoint) {
         EXPECT_LT(max_distance(fuzzy_kmeans(data, fast_end.means, one_more).means, fast_end.means),
                   tight.epsilon);
 
-        tight.threads = 1;
-        const FuzzyKMeansResult one_thread = fuzzy_kmeans(data, initial, tight);
-        tight.threads = 3;
-        const FuzzyKMeansResult three_threads = fuzzy_kmeans(data, initial, tight);
-        EXPECT_EQ(one_thread.means, three_threads.means);
-        EXPECT_EQ(one_thread.log_likelihood, three_threads.log_likelihood);
+        expect_same_for_one_and_three_threads(data, initial, tight);
+    }
+}
+
+// Quasi-Newton EM under the global rule, against plain iteration of the same rule (the
+// reference): it stops on an EM step that moves no mean by epsilon (a further plain step moves
+// less than epsilon too), takes that step, reaches at least plain iteration's log-likelihood,
+// and its result does not depend on the thread count. (How many E-steps it saves is measured in
+// bench/fuzzy_building_bench.cpp.)
+TEST(FuzzyKMeans, QuasiNewtonGlobalRuleKeepsTheStopAndReachesPlainLikelihood) {
+    for (const char* log : {"seattle", "intel"}) {
+        SCOPED_TRACE(log);
+        SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log(log));
+        const auto [data, initial] = five_thousand_samples(log);
+        for (const double epsilon : {1e-2, 1e-3}) {
+            SCOPED_TRACE(epsilon);
+            FuzzyKMeansOptions options;
+            options.epsilon = epsilon;
+            options.iterations = 100000;
+            const FuzzyKMeansResult plain = fuzzy_kmeans(data, initial, options);
+            options.acceleration = samplemap::FuzzyAcceleration::QuasiNewton;
+            std::vector<double> shifts;
+            options.progress = [&](int, double, double shift) { shifts.push_back(shift); };
+            const FuzzyKMeansResult fast = fuzzy_kmeans(data, initial, options);
+            ASSERT_TRUE(plain.converged);
+            ASSERT_TRUE(fast.converged);
+            ASSERT_EQ(fast.log_likelihood.size(), fast.iterations + 1u);
+            ASSERT_EQ(shifts.size(), static_cast<std::size_t>(fast.iterations));
+            EXPECT_LT(shifts.back(), options.epsilon);
+            EXPECT_GE(fast.log_likelihood.back(), plain.log_likelihood.back());
+            expect_exact_and_stopped(data, fast, options);
+
+            options.progress = nullptr;
+            expect_same_for_one_and_three_threads(data, initial, options);
+        }
     }
 }
 
