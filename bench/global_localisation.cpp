@@ -10,7 +10,7 @@
 //
 // DATA_DIR is what bench/localisation_data writes: map.simplemap and map-grid.simplemap (the
 // even scans), localise.rawlog (per odd scan its odometry step and the scan) and
-// ground_truth.txt. The odometry is whatever localise.rawlog holds (simulated noise today), so
+// ground_truth.txt. The odometry is whatever localise.rawlog holds (the raw log's or simulated), so
 // both maps see the very same steps.
 //
 // Trial t starts at entry s_t, spread evenly over the entries that leave U updates; the particles
