@@ -1,12 +1,14 @@
 // rawlog-reducer info: the thesis's Appendix A description of any input log, or what a
 // .samplemap holds.
 #include <cstdio>
+#include <optional>
 
 #include "app_options.h"
 #include "commands.h"
 #include "geometry/bounding_box.h"
 #include "log_quality.h"
 #include "samplemap/evaluation/dataset_stats.h"
+#include "samplemap/freespace/free_space.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/io/map_file.h"
 #include "samplemap/learning/stage_options.h"
@@ -69,6 +71,21 @@ void print_log(const LoadedInput& input, const LogQuality& quality,
     print_log_quality(input, quality);
 }
 
+double free_area(const samplemap::FreeSpace& free_space) {
+    const double side = free_space.frame().resolution;
+    return static_cast<double>(free_space.free_cells()) * side * side;
+}
+
+/// The free-space model's figures, or null for a map stored without one.
+Json free_space_json(const std::optional<samplemap::FreeSpace>& free_space) {
+    if (!free_space) return nullptr;
+    return {{"resolution_m", free_space->frame().resolution},
+            {"free_cells", free_space->free_cells()},
+            {"free_area_m2", free_area(*free_space)},
+            {"occupied_radius_m", free_space->occupied_radius()},
+            {"bytes", free_space->memory_bytes()}};
+}
+
 void print_map(const std::string& path, const std::string& file_bytes, bool json) {
     samplemap::mrpt_adapter::CSampleBasedMap map;
     map.loadFromData(file_bytes, path);
@@ -94,6 +111,7 @@ void print_map(const std::string& path, const std::string& file_bytes, bool json
         out["log_likelihood"] = report.log_likelihood;
         out["squared_error_m2"] = report.squared_error;
         out["point_bytes"] = bytes;
+        out["free_space"] = free_space_json(report.free_space);
         print_json(out);
         return;
     }
@@ -117,6 +135,15 @@ void print_map(const std::string& path, const std::string& file_bytes, bool json
         std::printf("  fit              log-likelihood %.1f, squared error %.4g m^2\n",
                     report.log_likelihood, report.squared_error);
     std::printf("  memory           %zu bytes (2 doubles per point)\n", bytes);
+    if (const auto& free_space = report.free_space)
+        std::printf(
+            "  free space       %llu cells of %g m free (%.2f m^2), occupied within %g m of a "
+            "point, %zu bytes\n",
+            static_cast<unsigned long long>(free_space->free_cells()),
+            free_space->frame().resolution, free_area(*free_space), free_space->occupied_radius(),
+            free_space->memory_bytes());
+    else
+        std::printf("  free space       none (learned with free_space=off, or an older file)\n");
 }
 
 void run_info(const InfoFlags& flags) {
