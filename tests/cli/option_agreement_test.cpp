@@ -136,6 +136,8 @@ const std::map<std::string, std::vector<std::string>>& candidates() {
         // [1e-9, 1e3] m
         {"epsilon", {"0.01", "0.002", "1e-9", "1000", "9.9e-10", "1000.1", "0", "-1", "x", ""}},
         {"fuzzy_rule", {"global", "alg42", "part", "Global", "", "alg4.2", "parts"}},
+        {"fuzzy_acceleration",
+         {"none", "squarem", "quasi-newton", "Squarem", "", "qn", "quasi_newton"}},
         // [0, 1e6], whole
         {"fuzzy_iterations",
          {"1000", "20", "3", "0", "1000000", "1000001", "-1", "1.5", "1e3", "x", ""}},

@@ -209,6 +209,37 @@ TEST(ReduceCli, FuzzyRulesGiveTheIndependentNumbersOnSeattle) {
     }
 }
 
+// An acceleration reaches the global rule's stop in fewer E-steps than plain EM (56 above) and no
+// lower, is recorded in the map, and is refused under another rule.
+TEST(ReduceCli, FuzzyAccelerationsStopSoonerAndNoLowerOnSeattle) {
+    const std::string log = samplemap::test::carmen_log("seattle");
+    SAMPLEMAP_REQUIRE_FILE(log);
+    const auto out = (scratch_dir() / "seattle-accelerated.samplemap").string();
+    const std::string reduce =
+        "reduce '" + log + "' --reducer fps --size 4500 --optimisers kmeans,fuzzy -o '" + out + "'";
+    for (const auto& [name, stored] :
+         {std::pair<std::string, samplemap::FuzzyAcceleration>{
+              "squarem", samplemap::FuzzyAcceleration::Squarem},
+          {"quasi-newton", samplemap::FuzzyAcceleration::QuasiNewton}}) {
+        SCOPED_TRACE(name);
+        const auto run = rawlog_reducer(reduce + " --fuzzy-acceleration " + name + " --json");
+        ASSERT_EQ(run.exit_code, 0) << run.err;
+        const auto json = parse_json(run.out);
+        const auto& fuzzy = json.at("optimisers").at(1);
+        EXPECT_LT(fuzzy.at("iterations").get<int>(), 56) << run.out;
+        EXPECT_GE(fuzzy.at("log_likelihood_after").get<double>(), -288541.0 - 0.5) << run.out;
+        EXPECT_EQ(json.at("options").at("fuzzy_acceleration"), name) << run.out;
+        samplemap::mrpt_adapter::CSampleBasedMap map;
+        map.loadFromFile(out);
+        EXPECT_EQ(map.learningOptions.fuzzy_acceleration, stored);
+    }
+    const std::string before = slurp(out);
+    const auto refused = rawlog_reducer(reduce + " --fuzzy-rule part --fuzzy-acceleration squarem");
+    EXPECT_EQ(refused.exit_code, 2) << refused.err;
+    EXPECT_NE(refused.err.find("--fuzzy-acceleration"), std::string::npos) << refused.err;
+    EXPECT_EQ(slurp(out), before);  // the map of the last accepted run is kept
+}
+
 TEST(ReduceCli, AnnealingIsSeededAndRaisesTheLikelihood) {
     const auto input = write_file("corner.log", corner_log()).string();
     const auto a = (scratch_dir() / "a.samplemap").string(),

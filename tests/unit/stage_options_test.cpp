@@ -76,6 +76,11 @@ const std::map<std::string, Case>& cases() {
         {"fuzzy_rule",
          {"alg42",
           [](const Stages& s) { return s.optimise.fuzzy.rule == samplemap::FuzzyRule::Alg42; }}},
+        {"fuzzy_acceleration",
+         {"squarem",
+          [](const Stages& s) {
+              return s.optimise.fuzzy.acceleration == samplemap::FuzzyAcceleration::Squarem;
+          }}},
         {"fuzzy_iterations",
          {"17", [](const Stages& s) { return s.optimise.fuzzy.iterations == 17; }}},
         {"sa_cooling",

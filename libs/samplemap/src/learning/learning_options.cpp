@@ -29,6 +29,11 @@ constexpr detail::EnumName<AnnealingProposal> kProposalNames[] = {
 constexpr detail::EnumName<FuzzyRule> kFuzzyRuleNames[] = {
     {FuzzyRule::Global, "global"}, {FuzzyRule::Alg42, "alg42"}, {FuzzyRule::PerPart, "part"}};
 
+constexpr detail::EnumName<FuzzyAcceleration> kFuzzyAccelerationNames[] = {
+    {FuzzyAcceleration::None, "none"},
+    {FuzzyAcceleration::Squarem, "squarem"},
+    {FuzzyAcceleration::QuasiNewton, "quasi-newton"}};
+
 /// An interval of allowed values; open ends exclude the bound itself.
 struct Limits {
     double lo, hi;
@@ -242,6 +247,30 @@ const std::vector<Entry>& entries() {
                  return detail::name_of(kFuzzyRuleNames, o.fuzzy_rule);
              },
              no_problem});
+        t.push_back(
+            {{"fuzzy_acceleration", "", "A",
+              std::string("fuzzy, global rule: none (plain EM), squarem (SQUAREM between pairs of "
+                          "EM steps) or quasi-newton (L-BFGS on the log-likelihood); each stops "
+                          "on an EM step that changes no mean, but ends at another fixed point "
+                          "than plain EM (default ") +
+                  detail::name_of(kFuzzyAccelerationNames, d.fuzzy_acceleration) + ")",
+              true},
+             [](LearningOptions& o, const std::string& text) {
+                 const auto acceleration = detail::enum_from_name(kFuzzyAccelerationNames, text);
+                 if (!acceleration)
+                     throw BadText{"expected none, squarem or quasi-newton, got " +
+                                   quoted_excerpt(text)};
+                 o.fuzzy_acceleration = *acceleration;
+             },
+             [](const LearningOptions& o) -> std::string {
+                 return detail::name_of(kFuzzyAccelerationNames, o.fuzzy_acceleration);
+             },
+             [](const LearningOptions& o) -> std::string {
+                 return o.fuzzy_acceleration == FuzzyAcceleration::None ||
+                                o.fuzzy_rule == FuzzyRule::Global
+                            ? std::string()
+                            : "needs fuzzy_rule global";
+             }});
         t.push_back(whole("fuzzy_iterations", &LearningOptions::fuzzy_iterations, 1000000,
                           "fuzzy: iterations at most, a budget for large maps, where some mean "
                           "creeps by epsilon for hundreds of iterations",
@@ -402,6 +431,8 @@ std::string describe(const LearningOptions& o) {
             out += " epsilon=" + text("epsilon");
             if (o.fuzzy_rule != LearningOptions{}.fuzzy_rule)
                 out += " fuzzy_rule=" + text("fuzzy_rule");
+            if (o.fuzzy_acceleration != LearningOptions{}.fuzzy_acceleration)
+                out += " fuzzy_acceleration=" + text("fuzzy_acceleration");
             if (o.fuzzy_iterations != LearningOptions{}.fuzzy_iterations)
                 out += " fuzzy_iterations=" + text("fuzzy_iterations");
         }

@@ -64,6 +64,7 @@ FuzzyKMeansOptions fuzzy_kmeans_options(const LearningOptions& options) {
     f.sigma = options.sigma;
     f.epsilon = options.epsilon;
     f.rule = options.fuzzy_rule;
+    f.acceleration = options.fuzzy_acceleration;
     f.iterations = options.fuzzy_iterations;
     f.threads = options.threads;
     return f;

@@ -54,6 +54,9 @@ struct LearningOptions {
     double epsilon = defaults::epsilon;
     /// fuzzy: when it stops. A .samplemap without the key predates it: it ran PerPart.
     FuzzyRule fuzzy_rule = FuzzyKMeansOptions{}.rule;
+    /// fuzzy, global rule: how the means move between the rule's checks. A .samplemap without
+    /// the key predates it: it ran plain EM.
+    FuzzyAcceleration fuzzy_acceleration = FuzzyKMeansOptions{}.acceleration;
     int fuzzy_iterations = defaults::fuzzy_iterations;  ///< fuzzy: at most, whatever epsilon
     /// Simulated annealing's schedule (Sec. 4.2.1, 5.4), proposal and budgets.
     double sa_cooling = defaults::sa_cooling;
