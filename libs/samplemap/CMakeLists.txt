@@ -43,6 +43,7 @@ set(core_sources
   src/evaluation/memory.cpp
   src/evaluation/mixture_neighbourhood.cpp
   src/evaluation/model_size.cpp
+  src/evaluation/occupied_area.cpp
   src/evaluation/relation_error.cpp
   src/evaluation/scan_consistency.cpp
   src/evaluation/squared_error.cpp

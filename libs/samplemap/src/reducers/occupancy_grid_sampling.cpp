@@ -94,10 +94,8 @@ Model occupancy_grid_sampling(const ScanLog& log, const SampleSet& samples,
     const CellCounts counts = count_hits_and_misses(log, groups.cells, options.frame,
                                                     options.ranges, options.memory, groups_bytes);
     std::vector<std::size_t> occupied;
-    for (std::size_t c = 0; c < groups.size(); ++c) {
-        const double hits = counts.hits[c], misses = counts.misses[c];
-        if (hits > 0 && hits / (hits + misses) >= options.threshold) occupied.push_back(c);
-    }
+    for (std::size_t c = 0; c < groups.size(); ++c)
+        if (is_occupied(counts.hits[c], counts.misses[c], options.threshold)) occupied.push_back(c);
     return cell_representatives(samples.points, groups, occupied);
 }
 

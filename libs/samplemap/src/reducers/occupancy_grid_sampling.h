@@ -24,6 +24,13 @@ struct CellCounts {
     std::vector<std::uint32_t> hits, misses;
 };
 
+/// Eq. 3.2's rule: a cell some beam ended in is occupied when p = hits / (hits + misses) reaches
+/// ψ; a cell no beam ended in never is.
+inline bool is_occupied(std::uint32_t hits, std::uint32_t misses, double threshold) {
+    return hits > 0 &&
+           static_cast<double>(hits) / (static_cast<double>(hits) + misses) >= threshold;
+}
+
 /// Casts every beam of the log from its sensor's position: each cell it traverses gets a miss,
 /// the cell of its end-point a hit. A beam longer than ranges.max_range, or with no return,
 /// adds misses along its first max_range metres and no hit; beams of at most min_range add
