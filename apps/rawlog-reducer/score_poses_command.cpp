@@ -3,12 +3,12 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <vector>
 
 #include "app_options.h"
 #include "commands.h"
+#include "evaluation/occupied_area.h"
 #include "evaluation/relation_error.h"
-#include "samplemap/evaluation/dataset_stats.h"
-#include "samplemap/geometry/projection.h"
 #include "samplemap/io/file_reader.h"
 #include "samplemap/io/input_error.h"
 #include "samplemap/mrpt/log_reader.h"
@@ -29,9 +29,16 @@ SLAM evaluation publishes aces.relations). --corrected LOG --raw LOG: relations 
 corrected log's poses instead (between each two consecutive scans it keeps; POSES must be the
 raw log's trajectory, one pose per scan, matched by position), the corrected scans found in the raw log by identical
 ranges; it also compares the occupied area (--cell-size cells) of the kept scans at POSES' poses
-with that at the corrected poses.)";
+with that at the corrected poses, measured two ways: the cells holding an end-point (as info
+counts them), and the cells the counting model calls occupied, p = hits / (hits + misses) >= 0.5
+(hits: beams ending in the cell, misses: beams passing through it), the threshold where a cell is
+hit more often than crossed, an occupancy grid's "occupied"; 0.25 and 0.75 beside it show how
+much rests on that choice. A wall drawn thicker by jittered poses gains end-point cells that the
+other scans' beams cross, which the counting model calls free.)";
 
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+// The counting model's thresholds, the first the measure (see the description).
+const std::vector<double> kOccupancyThresholds = {0.5, 0.25, 0.75};
 
 struct ScoreFlags {
     std::string poses;
@@ -54,11 +61,13 @@ samplemap::ScanLog read_scans(const ScoreFlags& flags, const std::string& path) 
     return samplemap::mrpt_adapter::parse_log(read_file(flags, path), path, options);
 }
 
-/// The area of the cells the scans' samples (0 < d <= 10 m) occupy.
-double occupied_area(const samplemap::ScanLog& log, double cell_size) {
-    samplemap::DatasetStatsOptions options;
-    options.cell_size = cell_size;
-    return samplemap::dataset_stats(log, samplemap::project(log), options).occupied_area();
+samplemap::OccupiedArea occupied_area(const samplemap::ScanLog& log, double cell_size) {
+    return samplemap::occupied_area(log, cell_size, kOccupancyThresholds);
+}
+
+/// The percentage by which `area` exceeds `reference`.
+double change_percent(double area, double reference) {
+    return 100.0 * (area / reference - 1.0);
 }
 
 Json statistics_json(const samplemap::ErrorStatistics& s, double scale) {
@@ -78,7 +87,8 @@ void run_score(const ScoreFlags& flags) {
     std::vector<samplemap::Pose2> estimated, measured;  // --corrected
     Json json;
     json["poses"] = flags.poses;
-    std::optional<std::pair<double, double>> areas;  // with POSES, with the corrected poses
+    // With POSES' poses, with the corrected poses.
+    std::optional<std::pair<samplemap::OccupiedArea, samplemap::OccupiedArea>> areas;
     std::size_t kept = 0;
     if (!flags.relations.empty()) {
         const std::vector<samplemap::Relation> relations =
@@ -108,7 +118,7 @@ void run_score(const ScoreFlags& flags) {
         }
         if (measured.empty())
             throw samplemap::InputError::at(flags.corrected, "fewer than two scans: no relation");
-        const double with_corrected = occupied_area(corrected, flags.cell_size);
+        const samplemap::OccupiedArea with_corrected = occupied_area(corrected, flags.cell_size);
         for (std::size_t s = 0; s < match.size(); ++s)
             corrected.scans[s].robot_pose = trajectory[match[s]].pose;
         areas = {occupied_area(corrected, flags.cell_size), with_corrected};
@@ -128,10 +138,17 @@ void run_score(const ScoreFlags& flags) {
         json["rotation_deg"] = statistics_json(score.rotation, kRadToDeg);
         json["rotation_squared_deg2"] =
             statistics_json(score.rotation_squared, kRadToDeg * kRadToDeg);
-        if (areas)
-            json["occupied_area_m2"] = {{"poses", areas->first},
-                                        {"corrected", areas->second},
+        if (areas) {
+            json["occupied_area_m2"] = {{"poses", areas->first.end_point_area()},
+                                        {"corrected", areas->second.end_point_area()},
                                         {"cell_size_m", flags.cell_size}};
+            Json counted = Json::array();
+            for (std::size_t t = 0; t < kOccupancyThresholds.size(); ++t)
+                counted.push_back({{"threshold", kOccupancyThresholds[t]},
+                                   {"poses", areas->first.counted_area(t)},
+                                   {"corrected", areas->second.counted_area(t)}});
+            json["counting_model_area_m2"] = counted;
+        }
         print_json(json);
         return;
     }
@@ -148,12 +165,22 @@ void run_score(const ScoreFlags& flags) {
     line("translation^2", score.translation_squared, 1, "m^2");
     line("rotation", score.rotation, kRadToDeg, "deg");
     line("rotation^2", score.rotation_squared, kRadToDeg * kRadToDeg, "deg^2");
-    if (areas)
+    if (!areas) return;
+    const auto area_line = [&](const char* name, double with_poses, double with_corrected) {
         std::printf(
-            "  occupied area    %.2f m^2 with these poses, %.2f m^2 with the corrected ones "
-            "(%+.1f %%; %zu scans, %g m cells)\n",
-            areas->first, areas->second, 100.0 * (areas->first / areas->second - 1.0), kept,
-            flags.cell_size);
+            "    %-18s %.2f m^2 with these poses, %.2f m^2 with the corrected ones (%+.1f %%)\n",
+            name, with_poses, with_corrected, change_percent(with_poses, with_corrected));
+    };
+    std::printf(
+        "  occupied area of the %zu kept scans, %g m cells (counting p = hits / (hits + "
+        "misses)):\n",
+        kept, flags.cell_size);
+    area_line("end-point cells", areas->first.end_point_area(), areas->second.end_point_area());
+    for (std::size_t t = 0; t < kOccupancyThresholds.size(); ++t) {
+        char name[32];
+        std::snprintf(name, sizeof name, "counting p >= %.2f", kOccupancyThresholds[t]);
+        area_line(name, areas->first.counted_area(t), areas->second.counted_area(t));
+    }
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "cli_runner.h"
 #include "samplemap/io/file_reader.h"
@@ -39,6 +40,53 @@ nlohmann::json scored_on_corrected(const fs::path& poses, const std::string& cor
     return against.exit_code == 0 ? parse_json(against.out) : nlohmann::json{};
 }
 
+/// Both occupied areas in score-poses' JSON (`score`) within 5 % of the corrected poses': the
+/// end-point cells' and the counting model's at p >= 0.5.
+void expect_areas_within_five_percent(const nlohmann::json& score) {
+    const auto end_points = score["occupied_area_m2"];
+    EXPECT_NEAR(end_points["poses"].get<double>() / end_points["corrected"].get<double>(), 1.0,
+                0.05);
+    const auto counted = score["counting_model_area_m2"][0];
+    ASSERT_EQ(counted["threshold"].get<double>(), 0.5);
+    EXPECT_NEAR(counted["poses"].get<double>() / counted["corrected"].get<double>(), 1.0, 0.05);
+}
+
+/// The counting model's areas in score-poses' JSON (`score`): thresholds 0.5, 0.25 and 0.75, each
+/// area within the end-point area and smaller at a higher threshold, with either set of poses;
+/// the text output prints the same figures.
+void expect_counting_model_areas(const nlohmann::json& score, const fs::path& poses,
+                                 const std::string& corrected, const std::string& raw) {
+    const auto end_points = score["occupied_area_m2"];
+    const auto counted = score["counting_model_area_m2"];
+    ASSERT_EQ(counted.size(), 3u);
+    const CliResult text = rawlog_reducer("score-poses " + quoted(poses) + " --corrected " +
+                                          shell_quoted(corrected) + " --raw " + shell_quoted(raw));
+    ASSERT_EQ(text.exit_code, 0) << text.err;
+    const auto printed = [&](const std::string& name, double with_poses, double with_corrected) {
+        char line[160];
+        std::snprintf(line, sizeof line, "    %-18s %.2f m^2 with these poses, %.2f m^2",
+                      name.c_str(), with_poses, with_corrected);
+        EXPECT_NE(text.out.find(line), std::string::npos) << line << "\n" << text.out;
+    };
+    printed("end-point cells", end_points["poses"].get<double>(),
+            end_points["corrected"].get<double>());
+    for (const char* which : {"poses", "corrected"}) {
+        const double t50 = counted[0][which].get<double>(), t25 = counted[1][which].get<double>(),
+                     t75 = counted[2][which].get<double>();
+        EXPECT_GT(t75, 0.0) << which;
+        EXPECT_LT(t75, t50) << which;
+        EXPECT_LT(t50, t25) << which;
+        EXPECT_LT(t25, end_points[which].get<double>()) << which;
+    }
+    const double thresholds[] = {0.5, 0.25, 0.75};
+    for (std::size_t t = 0; t < 3; ++t) {
+        EXPECT_EQ(counted[t]["threshold"].get<double>(), thresholds[t]);
+        char name[32];
+        std::snprintf(name, sizeof name, "counting p >= %.2f", thresholds[t]);
+        printed(name, counted[t]["poses"].get<double>(), counted[t]["corrected"].get<double>());
+    }
+}
+
 /// The aligned log's consistency share (`reduce --json`'s) apart from the raw odometry's.
 void expect_consistency_apart_from_odometry(const std::string& raw, const nlohmann::json& aligned) {
     const CliResult odometry =
@@ -51,7 +99,8 @@ void expect_consistency_apart_from_odometry(const std::string& raw, const nlohma
 
 // The targets on the whole of ACES: the benchmark's relations (mean translational error
 // at most 0.06 m, rotational at most 1.5°), the occupied area of the scans the corrected log
-// keeps within 5 % of the corrected poses', and a consistency figure apart from raw odometry's.
+// keeps within 5 % of the corrected poses' (end-point cells and the counting model's occupied
+// cells), and a consistency figure apart from raw odometry's.
 TEST(SlamAlignmentCli, AcesMeetsTheBenchmarkBoundsAndTheCorrectedArea) {
     const std::string raw = samplemap::test::raw_log("aces");
     const std::string corrected = samplemap::test::carmen_log("aces");
@@ -80,17 +129,18 @@ TEST(SlamAlignmentCli, AcesMeetsTheBenchmarkBoundsAndTheCorrectedArea) {
     EXPECT_LE(score["translation_m"]["mean"].get<double>(), 0.06);
     EXPECT_LE(score["rotation_deg"]["mean"].get<double>(), 1.5);
 
-    const auto area = scored_on_corrected(poses, corrected, raw)["occupied_area_m2"];
-    ASSERT_FALSE(area.is_null());
-    EXPECT_NEAR(area["poses"].get<double>() / area["corrected"].get<double>(), 1.0, 0.05);
+    const auto score_on_corrected = scored_on_corrected(poses, corrected, raw);
+    ASSERT_FALSE(score_on_corrected.is_null());
+    expect_areas_within_five_percent(score_on_corrected);
 
     expect_consistency_apart_from_odometry(raw, aligned);
 }
 
 // MIT CSAIL's raw log, few scans per metre and an odometry that stalls and catches up: over the
-// scans the corrected log keeps, the occupied area within 5 % of the corrected poses', no turn
-// left wrong (a 70° relation error broke its middle), and a consistency apart from the raw
-// odometry's.
+// scans the corrected log keeps, the occupied area within 5 % of the corrected poses' by both
+// measures (end-point cells; the counting model's occupied cells, p >= 0.5), no turn left wrong
+// (a 70° relation error broke its middle), and a consistency apart from the raw odometry's.
+// score-poses' text gives the same areas as its JSON.
 TEST(SlamAlignmentCli, CsailMatchesTheCorrectedArea) {
     const std::string raw = samplemap::test::raw_log("mit-csail");
     const std::string corrected = samplemap::test::carmen_log("csail");
@@ -109,8 +159,8 @@ TEST(SlamAlignmentCli, CsailMatchesTheCorrectedArea) {
     ASSERT_FALSE(score.is_null());
     EXPECT_EQ(score["relations"]["scans"], 406);
     EXPECT_LT(score["rotation_deg"]["max"].get<double>(), 45.0);
-    const auto area = score["occupied_area_m2"];
-    EXPECT_NEAR(area["poses"].get<double>() / area["corrected"].get<double>(), 1.0, 0.05);
+    expect_areas_within_five_percent(score);
+    expect_counting_model_areas(score, poses, corrected, raw);
 
     expect_consistency_apart_from_odometry(raw, aligned);
 }
