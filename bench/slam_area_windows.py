@@ -9,12 +9,16 @@ largest distance from the corrected positions after the best rigid fit (a fold o
 corridor moves whole stretches: metres), and the occupied area (5 cm cells, 0 < range <= 10 m)
 summed over windows of w consecutive kept scans with either set of poses: windows of one scan
 agree by construction; a difference that is already there in windows of two scans is jitter
-from one scan's pose to the next, not a wrong loop.
+from one scan's pose to the next, not a wrong loop. Last, for each two consecutive kept scans,
+the share of the second's end-points within 5 cm of an end-point of the first when the second is
+placed at the corrected relative pose or at the trajectory's (higher: the two scans agree
+better), its median and mean over the pairs.
 """
 import bisect
 import bz2
 import gzip
 import math
+import statistics
 import sys
 
 CELL = 0.05
@@ -46,16 +50,49 @@ def beam_angles(n):
     return [-math.pi / 2 + step * i for i in range(n)]
 
 
+def end_points(ranges, pose):
+    """The scan's end-points (0 < range <= 10 m) in the world, the sensor at pose."""
+    x, y, theta = pose
+    c, s = math.cos(theta), math.sin(theta)
+    points = []
+    for a, d in zip(beam_angles(len(ranges)), ranges):
+        if 0 < d <= MAX_RANGE:
+            bx, by = d * math.cos(a), d * math.sin(a)
+            points.append((x + c * bx - s * by, y + s * bx + c * by))
+    return points
+
+
+def cell_of(point):
+    return math.floor(point[0] / CELL), math.floor(point[1] / CELL)
+
+
 def cells(scans, poses):
-    occupied = set()
-    for (ranges, _), (x, y, theta) in zip(scans, poses):
-        c, s = math.cos(theta), math.sin(theta)
-        for a, d in zip(beam_angles(len(ranges)), ranges):
-            if 0 < d <= MAX_RANGE:
-                bx, by = d * math.cos(a), d * math.sin(a)
-                occupied.add((math.floor((x + c * bx - s * by) / CELL),
-                              math.floor((y + s * bx + c * by) / CELL)))
-    return occupied
+    return {cell_of(p) for (ranges, _), pose in zip(scans, poses) for p in end_points(ranges, pose)}
+
+
+def compose(a, b):
+    c, s = math.cos(a[2]), math.sin(a[2])
+    return a[0] + c * b[0] - s * b[1], a[1] + s * b[0] + c * b[1], a[2] + b[2]
+
+
+def relative(a, b):
+    """b in the frame of a."""
+    c, s = math.cos(a[2]), math.sin(a[2])
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    return c * dx + s * dy, -s * dx + c * dy, b[2] - a[2]
+
+
+def share_near(points, reference):
+    """The share of points within CELL of a point of reference."""
+    by_cell = {}
+    for p in reference:
+        by_cell.setdefault(cell_of(p), []).append(p)
+    near = 0
+    for p in points:
+        i, j = cell_of(p)
+        near += any((p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2 <= CELL * CELL
+                    for di in (-1, 0, 1) for dj in (-1, 0, 1) for q in by_cell.get((i + di, j + dj), ()))
+    return near / len(points) if points else 0.0
 
 
 def rigid_fit(source, target):
@@ -98,6 +135,16 @@ def main():
         print(f"windows of {window:4d} scans: {with_poses * CELL * CELL:8.1f} m^2 with these poses, "
               f"{with_corrected * CELL * CELL:8.1f} m^2 with the corrected "
               f"({100 * (with_poses / with_corrected - 1):+.1f} %)")
+    shares = {"corrected": [], "these": []}
+    for k in range(len(match) - 1):
+        first = end_points(corrected[k][0], reference[k])
+        step = relative(trajectory[match[k]], trajectory[match[k + 1]])
+        for name, pose in (("corrected", reference[k + 1]), ("these", compose(reference[k], step))):
+            shares[name].append(share_near(end_points(corrected[k + 1][0], pose), first))
+    for name, values in shares.items():
+        print(f"consecutive scans, {name} relative poses: median {statistics.median(values):.3f}, "
+              f"mean {statistics.fmean(values):.3f} of the second's end-points within {CELL} m "
+              f"of the first's ({len(values)} pairs)")
 
 
 if __name__ == "__main__":
