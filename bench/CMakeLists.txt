@@ -76,3 +76,9 @@ add_executable(global_localisation global_localisation.cpp)
 target_link_libraries(global_localisation PRIVATE samplemap::samplemap samplemap_internal_headers
                       mrpt::slam)
 samplemap_warnings(global_localisation)
+
+# A trajectory's occupied area in MRPT's occupancy grid beside the corrected poses' (the
+# counting model's figure of score-poses, by MRPT's own inverse sensor model).
+add_executable(slam_area_grid slam_area_grid.cpp)
+target_link_libraries(slam_area_grid PRIVATE samplemap::samplemap samplemap_internal_headers)
+samplemap_warnings(slam_area_grid)
