@@ -38,6 +38,7 @@ set(core_sources
   src/geometry/distinct_points.cpp
   src/geometry/point_grid.cpp
   src/geometry/projection.cpp
+  src/evaluation/box_kernel.cpp
   src/evaluation/dataset_stats.cpp
   src/evaluation/likelihood.cpp
   src/evaluation/memory.cpp
@@ -62,6 +63,17 @@ set(core_sources
   src/learning/stage_options.cpp
   src/localisation/raw_odometry.cpp
   src/localisation/scan_likelihood.cpp)
+# The E-step's kernel also in AVX2 and AVX-512 (evaluation/box_kernel.h), chosen at run time;
+# without fused multiply-adds, so every kernel rounds as the portable one.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  list(APPEND core_sources src/evaluation/box_kernel_avx2.cpp src/evaluation/box_kernel_avx512.cpp)
+  set_source_files_properties(src/evaluation/box_kernel_avx2.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
+  set_source_files_properties(src/evaluation/box_kernel_avx512.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx512f;-mno-fma;-ffp-contract=off")
+  set_source_files_properties(src/evaluation/box_kernel.cpp PROPERTIES
+    COMPILE_DEFINITIONS SAMPLEMAP_WIDE_KERNELS)
+endif()
 samplemap_library(samplemap_core core samplemap-core ${core_sources})
 # samplemap/version.h, generated: the project's version for the headers' users.
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/samplemap/version.h @ONLY)

@@ -15,10 +15,8 @@
 #include <limits>
 #include <vector>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
+#include "evaluation/box_kernel.h"
+#include "evaluation/lanes.h"
 #include "geometry/point_grid.h"
 
 namespace samplemap::detail {
@@ -39,7 +37,7 @@ class ExpOfNonPositive {
     }
 
     double operator()(double t) const {
-        t = std::max(t, -700.0);
+        t = std::max(t, kFloor);
         // Adding 1.5·2^52 rounds t·256/ln 2 to the integer j and leaves j in the low bits.
         constexpr double kRound = 0x1.8p52;
         const double shifted = t * (kSize / kLn2) + kRound;
@@ -60,49 +58,29 @@ class ExpOfNonPositive {
     }
 
     /// values[t] = e^((offset − values[t])·scale) for t < count, each bit for bit as
-    /// operator() gives it, two at a time (SSE2, part of every x86-64).
+    /// operator() gives it, several at a time (SSE2, part of every x86-64).
     void apply_in_place(double* values, std::size_t count, double offset, double scale) const {
+        using V = NativeLanes;
+        const V::D off = V::set1(offset), sc = V::set1(scale), floor = V::set1(kFloor);
         std::size_t t = 0;
-#if defined(__SSE2__)
-        const __m128d floor = _mm_set1_pd(-700.0), to_j = _mm_set1_pd(kSize / kLn2),
-                      round = _mm_set1_pd(0x1.8p52), hi = _mm_set1_pd(kLn2Hi / kSize),
-                      lo = _mm_set1_pd(kLn2Lo / kSize), one = _mm_set1_pd(1.0),
-                      half = _mm_set1_pd(1.0 / 2), sixth = _mm_set1_pd(1.0 / 6),
-                      twenty_fourth = _mm_set1_pd(1.0 / 24), off = _mm_set1_pd(offset),
-                      sc = _mm_set1_pd(scale);
-        const __m128i round_bits = _mm_castpd_si128(round), mask = _mm_set1_epi64x(kSize - 1);
-        for (; t + 2 <= count; t += 2) {
-            __m128d x = _mm_mul_pd(_mm_sub_pd(off, _mm_loadu_pd(values + t)), sc);
-            x = _mm_max_pd(x, floor);
-            const __m128d shifted = _mm_add_pd(_mm_mul_pd(x, to_j), round);
-            const __m128d j = _mm_sub_pd(shifted, round);
-            const __m128d r = _mm_sub_pd(_mm_sub_pd(x, _mm_mul_pd(j, hi)), _mm_mul_pd(j, lo));
-            const __m128i jj = _mm_sub_epi64(_mm_castpd_si128(shifted), round_bits);
-            const __m128i i = _mm_and_si128(jj, mask);
-            const auto i0 = static_cast<std::size_t>(_mm_cvtsi128_si64(i));
-            const auto i1 = static_cast<std::size_t>(_mm_cvtsi128_si64(_mm_unpackhi_epi64(i, i)));
-            const __m128i entries = _mm_set_epi64x(static_cast<long long>(table_[i1]),
-                                                   static_cast<long long>(table_[i0]));
-            const __m128i scale_bits =
-                _mm_add_epi64(entries, _mm_slli_epi64(_mm_sub_epi64(jj, i), 52 - kLogSize));
-            const __m128d r2 = _mm_mul_pd(r, r);
-            const __m128d poly =
-                _mm_add_pd(_mm_add_pd(one, r),
-                           _mm_mul_pd(r2, _mm_add_pd(_mm_add_pd(half, _mm_mul_pd(r, sixth)),
-                                                     _mm_mul_pd(r2, twenty_fourth))));
-            _mm_storeu_pd(values + t, _mm_mul_pd(_mm_castsi128_pd(scale_bits), poly));
-        }
-#endif
+        for (; t + V::kWidth <= count; t += V::kWidth)
+            V::store(values + t, exp_of_clamped<V>(
+                                     table_.data(),
+                                     V::max(V::mul(V::sub(off, V::load(values + t)), sc), floor)));
         for (; t < count; ++t)
             values[t] = (*this)((offset - values[t]) * scale);
     }
 
+    /// Bit patterns of 2^(i/256), the table of the kernels in box_kernel.h.
+    const std::uint64_t* table() const { return table_.data(); }
+
   private:
-    static constexpr int kLogSize = 8;
-    static constexpr int kSize = 1 << kLogSize;
-    static constexpr double kLn2 = 0.69314718055994530942;
-    static constexpr double kLn2Hi = 6.93147180369123816490e-01;  // 32 significant bits
-    static constexpr double kLn2Lo = 1.90821492927058770002e-10;
+    static constexpr int kLogSize = ExpConstants::kLogSize;
+    static constexpr int kSize = ExpConstants::kSize;
+    static constexpr double kLn2 = ExpConstants::kLn2;
+    static constexpr double kLn2Hi = ExpConstants::kLn2Hi;
+    static constexpr double kLn2Lo = ExpConstants::kLn2Lo;
+    static constexpr double kFloor = ExpConstants::kFloor;
     std::array<std::uint64_t, kSize> table_;  ///< bit patterns of 2^(i/256)
 };
 
@@ -148,6 +126,20 @@ struct MixtureTerms {
     double nearest = 0.0;  ///< d*², the squared distance to the nearest model point
     std::vector<std::uint32_t> index;
     std::vector<double> weight;  ///< squared distances while gathering, then the weights
+};
+
+/// The candidate means of a small box of samples (MixtureNeighbourhood::gather()) in struct of
+/// arrays, and the credits its samples have given them (box_kernel.h). Reused from box to box.
+struct BoxCandidates {
+    std::size_t count = 0;  ///< real candidates; the arrays hold padded() >= count entries
+    std::vector<std::uint32_t> index;  ///< model indices, count of them
+    std::vector<double> x, y;          ///< coordinates, padded with +inf
+    std::vector<double> weight;        ///< the last sample's credited terms, 0 for the others
+    /// Per candidate, over the box's samples so far: Σ P(ω|x), Σ P(ω|x)·x, Σ P(ω|x)·y (Eq. 4.21).
+    /// Σ P(ω|x) is positive exactly for the candidates a sample credited.
+    std::vector<double> credit_w, credit_x, credit_y;
+
+    std::size_t padded() const { return x.size(); }
 };
 
 /// A grid over the model with the geometry of the truncation: which model points enter the
@@ -203,6 +195,32 @@ class MixtureNeighbourhood {
 
     /// cσ, metres: the terms of the points farther than √(d*² + (cσ)²) of x are below e^(−c²/2).
     double reach() const { return reach_; }
+
+    /// Fills `box` with the model points within √(D² + (cσ)²) of the box [lo, hi], D a bound on
+    /// d* over it: a superset of the points within √(d*² + (cσ)²) of each sample in it, the
+    /// nearest included, in the grid's order. Zeroes the credits. A box of some size whose D
+    /// exceeds cσ (far from the model, where one sample's disc is a thin ring) is refused:
+    /// returns false, box unspecified; a single point (lo == hi) is always taken.
+    bool gather(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, BoxCandidates& box) const;
+
+    struct Credited {
+        double log_sum;  ///< −d*²/2σ² + ln Σ of the credited terms
+        double nearest;  ///< d*²
+    };
+
+    /// Sample x against the gathered box (box_kernel.h's credit_sample()): its credited terms,
+    /// those of at least min_weight, in box.weight, and their posteriors added to the box's
+    /// credits. x must lie in the box gathered. `kernel` is fastest_box_kernel() but in tests
+    /// comparing them.
+    Credited credit(const Eigen::Vector2d& x, double min_weight, BoxCandidates& box,
+                    BoxKernel kernel) const {
+        const BoxKernelArgs args{box.x.data(),       box.y.data(),        box.padded(),
+                                 exp_of_.table(),    inv_two_variance_,   min_weight,
+                                 box.weight.data(),  box.credit_w.data(), box.credit_x.data(),
+                                 box.credit_y.data()};
+        const SampleSum s = kernel(args, x.x(), x.y());
+        return {std::log(s.sum) - s.nearest * inv_two_variance_, s.nearest};
+    }
 
   private:
     double reach_;             ///< cσ

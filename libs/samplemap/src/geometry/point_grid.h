@@ -70,13 +70,21 @@ class PointGrid {
     /// per-point test, for callers that filter by themselves or can use the extra points.
     template <class F>
     void for_each_candidate(const Eigen::Vector2d& q, double radius, F&& f) const {
+        for_each_candidate_point(q, radius, [&](std::size_t index, double x, double y) {
+            const double dx = x - q.x(), dy = y - q.y();
+            f(index, dx * dx + dy * dy);
+        });
+    }
+
+    /// Calls f(index, x, y) for the points of for_each_candidate(), in the same order, with
+    /// their coordinates instead of their distance.
+    template <class F>
+    void for_each_candidate_point(const Eigen::Vector2d& q, double radius, F&& f) const {
         const CellBox box = cells_within(q, radius);
         for (int y = box.y0; y <= box.y1; ++y) {
             const std::uint32_t end = cell_start_[cells_.key(box.x1, y) + 1];
-            for (std::uint32_t k = cell_start_[cells_.key(box.x0, y)]; k < end; ++k) {
-                const double dx = xs_[k] - q.x(), dy = ys_[k] - q.y();
-                f(static_cast<std::size_t>(index_[k]), dx * dx + dy * dy);
-            }
+            for (std::uint32_t k = cell_start_[cells_.key(box.x0, y)]; k < end; ++k)
+                f(static_cast<std::size_t>(index_[k]), xs_[k], ys_[k]);
         }
     }
 

@@ -106,27 +106,30 @@ void unite(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint32_t b)
 
 /// One thread's working memory, sized for the whole model.
 struct Scratch {
-    explicit Scratch(std::size_t k) : terms(k), slot(k, kNoSlot), parent(k) {}
+    explicit Scratch(std::size_t k) : slot(k, kNoSlot), parent(k) {}
 
-    detail::MixtureTerms terms;
+    detail::BoxCandidates box;
     std::vector<std::uint32_t> slot;    ///< per component, its entry in the chunk's moments
     std::vector<std::uint32_t> parent;  ///< per entry, union-find over the chunk's moments
+    std::vector<std::uint32_t> linked;  ///< per box candidate, union-find over the box's
 };
 
-/// Posteriors (Eq. 4.20) and their sums for the samples of [begin, end) marked for evaluation,
-/// crediting the terms of at least min_weight only; the log-sum of the others as last computed.
-/// Each component's sums follow the samples' order, whichever thread runs the chunk. Only the
-/// per-part rule (kParts) skips samples and needs the links between means and the stopped
-/// parts' bookkeeping; the other rules evaluate every sample and credit it alone.
+/// The samples of [begin, end), all in the box that scratch.box was gathered for: their
+/// posteriors (Eq. 4.20) for those marked for evaluation, crediting the terms of at least
+/// min_weight only, then the box's credits added to the chunk's moments. Returns the samples'
+/// log-sums, the others' as last computed. Only the per-part rule (kParts) skips samples and
+/// needs the links between means and the stopped parts' bookkeeping.
 template <bool kParts>
-void expect_chunk(const std::vector<Eigen::Vector2d>& data, std::size_t begin, std::size_t end,
-                  const detail::MixtureNeighbourhood& mixture, double min_weight, PartState& parts,
-                  Scratch& scratch, ChunkSums& out) {
-    const detail::MixtureTerms& terms = scratch.terms;
+double credit_box(const std::vector<Eigen::Vector2d>& data, std::size_t begin, std::size_t end,
+                  const detail::MixtureNeighbourhood& mixture, double min_weight,
+                  detail::BoxKernel kernel, PartState& parts, Scratch& scratch, ChunkSums& out) {
+    detail::BoxCandidates& box = scratch.box;
     const double reach2 = mixture.reach() * mixture.reach();
-    out.moments.clear();
-    out.woken.clear();
-    out.evaluated = 0;
+    if constexpr (kParts) {
+        scratch.linked.resize(box.count);
+        for (std::size_t t = 0; t < box.count; ++t)
+            scratch.linked[t] = static_cast<std::uint32_t>(t);
+    }
     double log_sum = 0.0;
     for (std::size_t i = begin; i < end; ++i) {
         if (kParts && !parts.evaluate[i]) {
@@ -134,41 +137,21 @@ void expect_chunk(const std::vector<Eigen::Vector2d>& data, std::size_t begin, s
             continue;
         }
         ++out.evaluated;
-        const double term = mixture.log_sum<true>(data[i], scratch.terms);
-        log_sum += term;
-        // The terms share the factor that the anchoring took out, so their ratio to their sum is
-        // the posterior.
-        const double inverse_sum = 1.0 / terms.sum;
-        const Eigen::Vector3d x(1.0, data[i].x(), data[i].y());
-        const auto slot_of = [&](std::uint32_t j) {
-            if (scratch.slot[j] == kNoSlot) {
-                const auto s = static_cast<std::uint32_t>(out.moments.size());
-                scratch.slot[j] = s;
-                scratch.parent[s] = s;
-                out.moments.push_back({j, j, Eigen::Vector3d::Zero()});
-            }
-            return scratch.slot[j];
-        };
-        if constexpr (!kParts) {
-            for (std::size_t t = 0; t < terms.count; ++t)
-                if (terms.weight[t] >= min_weight)
-                    out.moments[slot_of(terms.index[t])].sum += (terms.weight[t] * inverse_sum) * x;
-            continue;
-        }
-        parts.term[i] = term;
-        parts.reach[i] = std::sqrt(terms.nearest + reach2) * (1 + kLoosen);
+        const auto sample = mixture.credit(data[i], min_weight, box, kernel);
+        log_sum += sample.log_sum;
+        if constexpr (!kParts) continue;
+        parts.term[i] = sample.log_sum;
+        parts.reach[i] = std::sqrt(sample.nearest + reach2) * (1 + kLoosen);
         std::uint32_t first = kNoSlot, stopped = kRunning;
         bool running = false, two_stopped = false;
-        for (std::size_t t = 0; t < terms.count; ++t) {
-            if (!(terms.weight[t] >= min_weight)) continue;
-            const std::uint32_t j = terms.index[t];
-            const std::uint32_t s = slot_of(j);
-            out.moments[s].sum += (terms.weight[t] * inverse_sum) * x;
+        for (std::size_t t = 0; t < box.count; ++t) {
+            if (!(box.weight[t] > 0.0)) continue;  // not credited
+            const std::uint32_t j = box.index[t];
             if (first == kNoSlot) {
-                first = s;
+                first = static_cast<std::uint32_t>(t);
                 parts.sample_mean[i] = j;
             } else {
-                unite(scratch.parent, first, s);
+                unite(scratch.linked, first, static_cast<std::uint32_t>(t));
             }
             const std::uint32_t part = parts.mean_part[j];
             if (part == kRunning)
@@ -179,11 +162,77 @@ void expect_chunk(const std::vector<Eigen::Vector2d>& data, std::size_t begin, s
                 two_stopped = true;
         }
         if (stopped != kRunning && (running || two_stopped)) {
-            for (std::size_t t = 0; t < terms.count; ++t)
-                if (terms.weight[t] >= min_weight && parts.mean_part[terms.index[t]] != kRunning)
-                    out.woken.push_back(parts.mean_part[terms.index[t]]);
+            for (std::size_t t = 0; t < box.count; ++t)
+                if (box.weight[t] > 0.0 && parts.mean_part[box.index[t]] != kRunning)
+                    out.woken.push_back(parts.mean_part[box.index[t]]);
         }
         parts.sample_part[i] = running || two_stopped ? kRunning : stopped;
+    }
+    // Once per box, not per term: its credited candidates into the chunk's moments.
+    for (std::size_t t = 0; t < box.count; ++t) {
+        if (!(box.credit_w[t] > 0.0)) continue;
+        const std::uint32_t j = box.index[t];
+        if (scratch.slot[j] == kNoSlot) {
+            const auto s = static_cast<std::uint32_t>(out.moments.size());
+            scratch.slot[j] = s;
+            scratch.parent[s] = s;
+            out.moments.push_back({j, j, Eigen::Vector3d::Zero()});
+        }
+        out.moments[scratch.slot[j]].sum +=
+            Eigen::Vector3d(box.credit_w[t], box.credit_x[t], box.credit_y[t]);
+    }
+    if constexpr (kParts)
+        for (std::size_t t = 0; t < box.count; ++t)
+            if (box.credit_w[t] > 0.0) {
+                const std::uint32_t root =
+                    box.index[find_root(scratch.linked, static_cast<std::uint32_t>(t))];
+                unite(scratch.parent, scratch.slot[box.index[t]], scratch.slot[root]);
+            }
+    return log_sum;
+}
+
+/// The E-step over the samples of [begin, end), box by box: a box is a run of samples whose
+/// bounding box stays within a tile's side (the samples come tile by tile, tile_order()), and
+/// its candidate means are gathered once for all of them. Each component's sums follow the
+/// samples' order, whichever thread runs the chunk.
+template <bool kParts>
+void expect_chunk(const std::vector<Eigen::Vector2d>& data, std::size_t begin, std::size_t end,
+                  const detail::MixtureNeighbourhood& mixture, double min_weight,
+                  detail::BoxKernel kernel, PartState& parts, Scratch& scratch, ChunkSums& out) {
+    out.moments.clear();
+    out.woken.clear();
+    out.evaluated = 0;
+    const double side = kTileSide * mixture.reach();
+    double log_sum = 0.0;
+    for (std::size_t a = begin; a < end;) {
+        Eigen::Vector2d lo = data[a], hi = data[a];
+        bool evaluate = !kParts || parts.evaluate[a];
+        std::size_t b = a + 1;
+        for (; b < end; ++b) {
+            const Eigen::Vector2d l = lo.cwiseMin(data[b]), h = hi.cwiseMax(data[b]);
+            if (!((h - l).maxCoeff() <= side)) break;
+            lo = l;
+            hi = h;
+            evaluate = evaluate || parts.evaluate[b];
+        }
+        if (!evaluate) {  // a box of stopped samples only
+            for (std::size_t i = a; i < b; ++i)
+                log_sum += parts.term[i];
+        } else if (mixture.gather(lo, hi, scratch.box)) {
+            log_sum +=
+                credit_box<kParts>(data, a, b, mixture, min_weight, kernel, parts, scratch, out);
+        } else {  // far from the means: each sample its own box
+            for (std::size_t i = a; i < b; ++i) {
+                if (kParts && !parts.evaluate[i]) {
+                    log_sum += parts.term[i];
+                    continue;
+                }
+                mixture.gather(data[i], data[i], scratch.box);
+                log_sum += credit_box<kParts>(data, i, i + 1, mixture, min_weight, kernel, parts,
+                                              scratch, out);
+            }
+        }
+        a = b;
     }
     if constexpr (kParts)
         for (Moment& m : out.moments)
@@ -204,6 +253,7 @@ double expectation(const std::vector<Eigen::Vector2d>& data,
     // that no term it could not resolve is credited even for a huge c.
     const double min_weight = std::max(std::exp(-0.5 * cutoff * cutoff), 1e-300);
     const std::size_t chunk_count = chunks.size();
+    const detail::BoxKernel kernel = detail::fastest_box_kernel();
 #pragma omp parallel num_threads(threads)
     {
         Scratch scratch(k);
@@ -212,10 +262,10 @@ double expectation(const std::vector<Eigen::Vector2d>& data,
             const std::size_t begin = c * kChunkSize,
                               end = std::min(data.size(), begin + kChunkSize);
             if (per_part)
-                expect_chunk<true>(data, begin, end, mixture, min_weight, parts, scratch,
+                expect_chunk<true>(data, begin, end, mixture, min_weight, kernel, parts, scratch,
                                    chunks[c]);
             else
-                expect_chunk<false>(data, begin, end, mixture, min_weight, parts, scratch,
+                expect_chunk<false>(data, begin, end, mixture, min_weight, kernel, parts, scratch,
                                     chunks[c]);
         }
     }
