@@ -1,5 +1,8 @@
 #include "evaluation/box_kernel.h"
 
+#include <cstdlib>
+#include <cstring>
+
 #include "evaluation/lanes.h"
 
 namespace samplemap::detail {
@@ -57,10 +60,14 @@ NamedBoxKernel box_kernel(std::size_t which) {
     return {entry.name, entry.kernel, entry.supported()};
 }
 
-BoxKernel fastest_box_kernel() {
+BoxKernel chosen_box_kernel() {
+    const char* const asked = std::getenv("SAMPLEMAP_BOX_KERNEL");
     std::size_t best = 0;
     for (std::size_t k = 1; k < box_kernel_count(); ++k)
         if (kKernels[k].supported()) best = k;
+    if (asked != nullptr)
+        for (std::size_t k = 0; k < box_kernel_count(); ++k)
+            if (std::strcmp(asked, kKernels[k].name) == 0 && kKernels[k].supported()) best = k;
     return kKernels[best].kernel;
 }
 

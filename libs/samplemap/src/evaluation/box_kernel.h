@@ -81,12 +81,22 @@ template <class V>
 inline SampleSum credit_sample(const BoxKernelArgs& a, double qx, double qy) {
     constexpr std::size_t kWidth = V::kWidth, kAccumulators = kSumLanes / kWidth;
     static_assert(kSumLanes % kWidth == 0, "the lane width must divide kSumLanes");
+    // Locals, so that the stores through the arrays do not make the compiler reload a's fields.
+    const std::size_t padded = a.padded;
+    const double* __restrict const cx = a.x;
+    const double* __restrict const cy = a.y;
+    double* __restrict const weight = a.weight;
+    double* __restrict const credit_w = a.credit_w;
+    double* __restrict const credit_x = a.credit_x;
+    double* __restrict const credit_y = a.credit_y;
+    const std::uint64_t* __restrict const table = a.exp_table;
+
     const typename V::D x = V::set1(qx), y = V::set1(qy);
     typename V::D nearest = V::set1(__builtin_inf());
-    for (std::size_t t = 0; t < a.padded; t += kWidth) {
-        const typename V::D dx = V::sub(V::load(a.x + t), x), dy = V::sub(V::load(a.y + t), y);
+    for (std::size_t t = 0; t < padded; t += kWidth) {
+        const typename V::D dx = V::sub(V::load(cx + t), x), dy = V::sub(V::load(cy + t), y);
         const typename V::D d2 = V::add(V::mul(dx, dx), V::mul(dy, dy));
-        V::store(a.weight + t, d2);
+        V::store(weight + t, d2);
         nearest = V::min(nearest, d2);
     }
     double lane[kSumLanes];
@@ -100,11 +110,11 @@ inline SampleSum credit_sample(const BoxKernelArgs& a, double qx, double qy) {
     typename V::D sum[kAccumulators];
     for (std::size_t s = 0; s < kAccumulators; ++s)
         sum[s] = V::set1(0.0);
-    for (std::size_t t = 0; t < a.padded; t += kSumLanes)
+    for (std::size_t t = 0; t < padded; t += kSumLanes)
         for (std::size_t s = 0; s < kAccumulators; ++s) {
-            double* const w = a.weight + t + s * kWidth;
+            double* const w = weight + t + s * kWidth;
             const typename V::D e = exp_of_clamped<V>(
-                a.exp_table, V::max(V::mul(V::sub(offset, V::load(w)), scale), floor));
+                table, V::max(V::mul(V::sub(offset, V::load(w)), scale), floor));
             const typename V::D credited = V::keep_at_least(e, least);
             V::store(w, credited);
             sum[s] = V::add(sum[s], credited);
@@ -116,11 +126,11 @@ inline SampleSum credit_sample(const BoxKernelArgs& a, double qx, double qy) {
     // The terms share the factor that the anchoring took out, so their ratio to their sum is
     // the posterior; a term not credited adds 0 to every credit.
     const typename V::D inverse = V::set1(1.0 / total);
-    for (std::size_t t = 0; t < a.padded; t += kWidth) {
-        const typename V::D p = V::mul(V::load(a.weight + t), inverse);
-        V::store(a.credit_w + t, V::add(V::load(a.credit_w + t), p));
-        V::store(a.credit_x + t, V::add(V::load(a.credit_x + t), V::mul(p, x)));
-        V::store(a.credit_y + t, V::add(V::load(a.credit_y + t), V::mul(p, y)));
+    for (std::size_t t = 0; t < padded; t += kWidth) {
+        const typename V::D p = V::mul(V::load(weight + t), inverse);
+        V::store(credit_w + t, V::add(V::load(credit_w + t), p));
+        V::store(credit_x + t, V::add(V::load(credit_x + t), V::mul(p, x)));
+        V::store(credit_y + t, V::add(V::load(credit_y + t), V::mul(p, y)));
     }
     return {total, d_star2};
 }
@@ -138,7 +148,8 @@ struct NamedBoxKernel {
 std::size_t box_kernel_count();
 NamedBoxKernel box_kernel(std::size_t which);
 
-/// The widest kernel this CPU runs.
-BoxKernel fastest_box_kernel();
+/// The widest kernel this CPU runs, or the one the environment variable SAMPLEMAP_BOX_KERNEL
+/// names (sse2, avx2, avx512) if this CPU runs it: to time them against each other.
+BoxKernel chosen_box_kernel();
 
 }  // namespace samplemap::detail

@@ -210,7 +210,7 @@ class MixtureNeighbourhood {
 
     /// Sample x against the gathered box (box_kernel.h's credit_sample()): its credited terms,
     /// those of at least min_weight, in box.weight, and their posteriors added to the box's
-    /// credits. x must lie in the box gathered. `kernel` is fastest_box_kernel() but in tests
+    /// credits. x must lie in the box gathered. `kernel` is chosen_box_kernel() but in tests
     /// comparing them.
     Credited credit(const Eigen::Vector2d& x, double min_weight, BoxCandidates& box,
                     BoxKernel kernel) const {

@@ -253,7 +253,7 @@ double expectation(const std::vector<Eigen::Vector2d>& data,
     // that no term it could not resolve is credited even for a huge c.
     const double min_weight = std::max(std::exp(-0.5 * cutoff * cutoff), 1e-300);
     const std::size_t chunk_count = chunks.size();
-    const detail::BoxKernel kernel = detail::fastest_box_kernel();
+    const detail::BoxKernel kernel = detail::chosen_box_kernel();
 #pragma omp parallel num_threads(threads)
     {
         Scratch scratch(k);
