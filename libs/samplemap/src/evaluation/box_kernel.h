@@ -113,8 +113,8 @@ inline SampleSum credit_sample(const BoxKernelArgs& a, double qx, double qy) {
     for (std::size_t t = 0; t < padded; t += kSumLanes)
         for (std::size_t s = 0; s < kAccumulators; ++s) {
             double* const w = weight + t + s * kWidth;
-            const typename V::D e = exp_of_clamped<V>(
-                table, V::max(V::mul(V::sub(offset, V::load(w)), scale), floor));
+            const typename V::D e =
+                exp_of_clamped<V>(table, V::max(V::mul(V::sub(offset, V::load(w)), scale), floor));
             const typename V::D credited = V::keep_at_least(e, least);
             V::store(w, credited);
             sum[s] = V::add(sum[s], credited);

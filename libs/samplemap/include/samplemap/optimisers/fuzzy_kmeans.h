@@ -69,7 +69,8 @@ struct FuzzyKMeansResult {
     int iterations = 0;                  ///< EM iterations run (mean updates of the last part)
     bool converged = false;              ///< stopped by the rule, not by `iterations`
     /// LL(D|Θ) of the initial means and after each iteration (iterations + 1 values), the fast
-    /// log-likelihood with the cutoff below (equal to log_likelihood()'s up to rounding).
+    /// log-likelihood with the cutoff below from the credited terms only (log_likelihood()'s
+    /// adds some terms beyond the cutoff: they differ by less than its error bound).
     std::vector<double> log_likelihood;
     double cutoff = 0.0;  ///< the c used
     /// Samples whose terms the E-steps computed, summed over them: n·(iterations + 1) while one
@@ -78,14 +79,14 @@ struct FuzzyKMeansResult {
 };
 
 /// EM from the given means. The E-step computes the posteriors P(ω_j|x_i) of Eq. 4.20 from
-/// the terms of the fast log-likelihood (its normaliser η_i is that sum) and credits them to the
-/// components within √(d*² + (cσ)²) of x_i only, d* the distance to the nearest: every
-/// posterior left out is below e^(−c²/2). The M-step moves each mean to the posterior-weighted
-/// mean of the samples, Eq. 4.21. Unless the rule is Alg42 (lines 17-18 of Alg. 4.2), every
-/// mean takes its update, also one below ε: it costs nothing, and as the expected complete-data
-/// log-likelihood separates over the means, it can only raise the likelihood. A mean that no
-/// sample credits keeps its place: exact EM would move it by posteriors below e^(−c²/2), which
-/// the truncation does not resolve (nor, far enough away, does std::exp).
+/// the terms of the components within √(d*² + (cσ)²) of x_i only, d* the distance to the
+/// nearest (the terms of at least e^(−c²/2) relative to the nearest one), its normaliser η_i
+/// their sum, and credits them: every posterior left out is below e^(−c²/2). The M-step moves each
+/// mean to the posterior-weighted mean of the samples, Eq. 4.21. Unless the rule is Alg42 (lines
+/// 17-18 of Alg. 4.2), every mean takes its update, also one below ε: it costs nothing, and as the
+/// expected complete-data log-likelihood separates over the means, it can only raise the
+/// likelihood. A mean that no sample credits keeps its place: exact EM would move it by posteriors
+/// below e^(−c²/2), which the truncation does not resolve (nor, far enough away, does std::exp).
 ///
 /// Parts (rule PerPart): two means are linked when a sample credits both; the parts are the
 /// classes of the links, transitively, in the last E-step. A part's posteriors and updates depend
@@ -102,10 +103,11 @@ struct FuzzyKMeansResult {
 /// e^(−c²/2)·(n/W + k) times the extent of the data (the omitted posteriors, and the error of
 /// the others' normaliser): with the automatic c, about 1e-12·(n/(kW) + 1) of it.
 ///
-/// The samples are taken tile by tile (tiles of cσ/2, so that neighbours share their candidate
-/// means in cache) and split into chunks of a fixed size, whose sums are added in chunk order,
-/// so the thread count does not change any result. O(n·m) per iteration for m components near a
-/// sample, instead of the O(nk) of Alg. 4.2, over the samples of running parts only; O(n)
+/// The samples are taken tile by tile (tiles of cσ/2), and a run of them within a tile's side
+/// shares one list of candidate means, gathered once; they are split into chunks of a fixed
+/// size, whose sums are added in chunk order, so the thread count does not change any result,
+/// nor does the instruction set the E-step's kernel runs in. O(n·m) per iteration for m components
+/// near a sample, instead of the O(nk) of Alg. 4.2, over the samples of running parts only; O(n)
 /// memory besides. Throws std::invalid_argument for an empty model,
 /// a non-finite point, and options out of range (σ <= 0, cutoff or epsilon negative or not
 /// finite, iterations or threads negative).
