@@ -22,7 +22,7 @@ std::uint64_t bits(double x) {
 }
 
 /// Arguments t = (offset − v)·scale over [−800, 0]: a sweep, random ones, and the edges (0, the
-/// clamp at −700, exact multiples of ln 2 / 256).
+/// clamp at −700, a multiple of the table's step ln 2 / 16).
 std::vector<double> squared_distances(double offset, double scale) {
     std::vector<double> v;
     for (int i = 0; i <= 8001; ++i)
@@ -30,7 +30,7 @@ std::vector<double> squared_distances(double offset, double scale) {
     std::mt19937_64 engine(7);
     for (int i = 0; i < 20001; ++i)
         v.push_back(offset + static_cast<double>(engine() >> 11) * 0x1p-53 * 800.0 / scale);
-    for (const double t : {0.0, -700.0, -700.0000001, -699.9999999, -std::log(2.0) / 256, -1e-300})
+    for (const double t : {0.0, -700.0, -700.0000001, -699.9999999, -std::log(2.0) / 16, -1e-300})
         v.push_back(offset - t / scale);
     return v;
 }

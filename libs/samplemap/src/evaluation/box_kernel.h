@@ -12,9 +12,9 @@
 
 namespace samplemap::detail {
 
-/// e^t for t <= 0 by a table of 2^(i/256) and a Taylor polynomial (see ExpOfNonPositive).
+/// e^t for t <= 0 by a table of 2^(i/16) and a Taylor polynomial (see ExpOfNonPositive).
 struct ExpConstants {
-    static constexpr int kLogSize = 8;
+    static constexpr int kLogSize = 4;
     static constexpr int kSize = 1 << kLogSize;
     static constexpr double kLn2 = 0.69314718055994530942;
     static constexpr double kLn2Hi = 6.93147180369123816490e-01;  // 32 significant bits
@@ -37,10 +37,13 @@ inline typename V::D exp_of_clamped(const std::uint64_t* table, typename V::D t)
     const typename V::I scale =
         V::add64(V::gather(table, i), V::template shl64<52 - C::kLogSize>(V::sub64(jj, i)));
     const typename V::D r2 = V::mul(r, r);
-    const typename V::D poly =
-        V::add(V::add(V::set1(1.0), r),
-               V::mul(r2, V::add(V::add(V::set1(1.0 / 2), V::mul(r, V::set1(1.0 / 6))),
-                                 V::mul(r2, V::set1(1.0 / 24)))));
+    const typename V::D high =
+        V::add(V::add(V::set1(1.0 / 24), V::mul(r, V::set1(1.0 / 120))),
+               V::mul(r2, V::add(V::set1(1.0 / 720), V::mul(r, V::set1(1.0 / 5040)))));
+    const typename V::D poly = V::add(
+        V::add(V::set1(1.0), r),
+        V::mul(r2,
+               V::add(V::add(V::set1(1.0 / 2), V::mul(r, V::set1(1.0 / 6))), V::mul(r2, high))));
     return V::mul(V::from_bits(scale), poly);
 }
 
@@ -60,7 +63,7 @@ struct BoxKernelArgs {
     const double* x;
     const double* y;
     std::size_t padded;
-    const std::uint64_t* exp_table;  ///< bit patterns of 2^(i/256)
+    const std::uint64_t* exp_table;  ///< bit patterns of 2^(i/16)
     double inv_two_variance;         ///< 1/(2σ²)
     double min_weight;               ///< e^(−c²/2): the least term credited and summed
     double* weight;  ///< out: per candidate its term e^(−(d² − d*²)/2σ²) if credited, else 0

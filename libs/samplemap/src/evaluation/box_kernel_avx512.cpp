@@ -35,7 +35,12 @@ struct Avx512Lanes {
     static I shl64(I a) {
         return _mm512_slli_epi64(a, kShift);
     }
-    static I gather(const std::uint64_t* table, I i) { return _mm512_i64gather_epi64(i, table, 8); }
+    /// The 16 entries in two registers (hoisted out of the loops), picked by a permutation.
+    static I gather(const std::uint64_t* table, I i) {
+        static_assert(ExpConstants::kSize == 16, "the table must fill two registers");
+        return _mm512_permutex2var_epi64(_mm512_loadu_si512(table), i,
+                                         _mm512_loadu_si512(table + 8));
+    }
 };
 
 }  // namespace

@@ -22,10 +22,12 @@
 namespace samplemap::detail {
 
 /// e^t for t <= 0, within 3 ulp of std::exp (tests/unit/exp_of_non_positive_test.cpp) and faster
-/// than it, in the innermost loop of the fast evaluation. t = (j + f)·ln 2 / 256
-/// with integer j and |f| <= 1/2; e^t = 2^(j / 256) · e^(f·ln 2 / 256), the first factor a table
-/// entry scaled by a power of two, the second a Taylor polynomial of degree 4 (truncation below
-/// 1e-16 for |f·ln 2 / 256| <= 0.00136). Arguments below −700 are taken as −700: such a term, at
+/// than it, in the innermost loop of the fast evaluation. t = (j + f)·ln 2 / 16
+/// with integer j and |f| <= 1/2; e^t = 2^(j / 16) · e^(f·ln 2 / 16), the first factor a table
+/// entry scaled by a power of two, the second a Taylor polynomial of degree 7 (truncation below
+/// 1e-17 for |f·ln 2 / 16| <= 0.0217). A table of 16 entries fits two AVX-512 registers, so the
+/// widest kernel looks it up by a permutation instead of a gather from memory (box_kernel.h).
+/// Arguments below −700 are taken as −700: such a term, at
 /// most e^−700 ≈ 1e-304, cannot change a sum that is >= 1.
 class ExpOfNonPositive {
   public:
@@ -38,23 +40,25 @@ class ExpOfNonPositive {
 
     double operator()(double t) const {
         t = std::max(t, kFloor);
-        // Adding 1.5·2^52 rounds t·256/ln 2 to the integer j and leaves j in the low bits.
+        // Adding 1.5·2^52 rounds t·16/ln 2 to the integer j and leaves j in the low bits.
         constexpr double kRound = 0x1.8p52;
         const double shifted = t * (kSize / kLn2) + kRound;
         const double j = shifted - kRound;
-        // ln 2 / 256 in two parts (Cody-Waite) so that j·kLn2Hi is exact for |j| < 2^21.
+        // ln 2 / 16 in two parts (Cody-Waite) so that j·kLn2Hi is exact for |j| < 2^21.
         const double r = (t - j * (kLn2Hi / kSize)) - j * (kLn2Lo / kSize);
         std::uint64_t bits, round_bits;
         std::memcpy(&bits, &shifted, sizeof bits);
         std::memcpy(&round_bits, &kRound, sizeof round_bits);
         const std::uint64_t jj = bits - round_bits;  // j, two's complement
         const std::uint64_t i = jj & (kSize - 1);
-        // 2^(j/256) = 2^(i/256) · 2^((j − i)/256): add (j − i)/256 to the entry's exponent.
+        // 2^(j/16) = 2^(i/16) · 2^((j − i)/16): add (j − i)/16 to the entry's exponent.
         const std::uint64_t scale_bits = table_[i] + ((jj - i) << (52 - kLogSize));
         double scale;
         std::memcpy(&scale, &scale_bits, sizeof scale);
         const double r2 = r * r;
-        return scale * ((1.0 + r) + r2 * ((1.0 / 2 + r * (1.0 / 6)) + r2 * (1.0 / 24)));
+        return scale * ((1.0 + r) + r2 * ((1.0 / 2 + r * (1.0 / 6)) +
+                                          r2 * ((1.0 / 24 + r * (1.0 / 120)) +
+                                                r2 * (1.0 / 720 + r * (1.0 / 5040)))));
     }
 
     /// values[t] = e^((offset − values[t])·scale) for t < count, each bit for bit as
@@ -71,7 +75,7 @@ class ExpOfNonPositive {
             values[t] = (*this)((offset - values[t]) * scale);
     }
 
-    /// Bit patterns of 2^(i/256), the table of the kernels in box_kernel.h.
+    /// Bit patterns of 2^(i/16), the table of the kernels in box_kernel.h.
     const std::uint64_t* table() const { return table_.data(); }
 
   private:
@@ -81,7 +85,7 @@ class ExpOfNonPositive {
     static constexpr double kLn2Hi = ExpConstants::kLn2Hi;
     static constexpr double kLn2Lo = ExpConstants::kLn2Lo;
     static constexpr double kFloor = ExpConstants::kFloor;
-    std::array<std::uint64_t, kSize> table_;  ///< bit patterns of 2^(i/256)
+    std::array<std::uint64_t, kSize> table_;  ///< bit patterns of 2^(i/16)
 };
 
 /// The least of values[0, count), +inf if none. Four running minima instead of one, which
