@@ -111,7 +111,8 @@ struct Scratch {
     detail::BoxCandidates box;
     std::vector<std::uint32_t> slot;    ///< per component, its entry in the chunk's moments
     std::vector<std::uint32_t> parent;  ///< per entry, union-find over the chunk's moments
-    std::vector<std::uint32_t> linked;  ///< per box candidate, union-find over the box's
+    /// Per box candidate, union-find over the candidates its samples credit together.
+    std::vector<std::uint32_t> linked;
 };
 
 /// The samples of [begin, end), all in the box that scratch.box was gathered for: their
