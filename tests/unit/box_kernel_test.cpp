@@ -45,9 +45,9 @@ std::vector<std::vector<std::size_t>> boxes_of(const Points& data, double side) 
 
 /// Gathers the box of `members` (each sample alone if the box is refused, as the E-step does),
 /// calls f(sample index) for each sample after gathering for it, and done() after the samples of
-/// each gathering.
+/// each gathering. Returns whether the box was gathered whole.
 template <class F, class Done>
-void for_each_gathered(const MixtureNeighbourhood& mixture, const Points& data,
+bool for_each_gathered(const MixtureNeighbourhood& mixture, const Points& data,
                        const std::vector<std::size_t>& members, BoxCandidates& box, F&& f,
                        Done&& done) {
     Eigen::Vector2d lo = data[members[0]], hi = lo;
@@ -59,13 +59,14 @@ void for_each_gathered(const MixtureNeighbourhood& mixture, const Points& data,
         for (const std::size_t i : members)
             f(i);
         done();
-        return;
+        return true;
     }
     for (const std::size_t i : members) {
         mixture.gather(data[i], data[i], box);
         f(i);
         done();
     }
+    return false;
 }
 
 struct Case {
@@ -95,7 +96,7 @@ TEST_P(BoxEStep, AgreesWithEachSampleOverTheWholeModel) {
     std::vector<Eigen::Vector3d> slow(k, Eigen::Vector3d::Zero()), fast = slow;
     std::vector<double> weight(k);
     BoxCandidates box;
-    std::size_t credited_terms = 0, boxes = 0;
+    std::size_t credited_terms = 0, boxes = 0, refused = 0;
     for (const std::vector<std::size_t>& members : boxes_of(data, 0.5 * mixture.reach())) {
         const auto credit_sample = [&](std::size_t i) {
             const Eigen::Vector2d& x = data[i];
@@ -142,8 +143,11 @@ TEST_P(BoxEStep, AgreesWithEachSampleOverTheWholeModel) {
                     Eigen::Vector3d(box.credit_w[t], box.credit_x[t], box.credit_y[t]);
             ++boxes;
         };
-        for_each_gathered(mixture, data, members, box, credit_sample, add_credits);
+        refused += !for_each_gathered(mixture, data, members, box, credit_sample, add_credits);
     }
+    // Some boxes of these sparse samples lie too far from the means to be taken whole: both
+    // ways of gathering were compared.
+    EXPECT_GT(refused, 0u);
     EXPECT_GT(credited_terms, 2 * data.size());  // the samples share their credit
     EXPECT_GT(boxes, 100u);
     for (std::size_t j = 0; j < k; ++j)
