@@ -31,7 +31,8 @@ enum class FuzzyAcceleration {
     /// SQUAREM (Varadhan & Roland 2008) between pairs of plain EM steps, with a monotone
     /// safeguard. The plain steps judge the stop, so the run ends near a fixed point of plain
     /// EM, though not always plain iteration's (an extrapolation can cross into another basin).
-    /// It ends elsewhere than plain iteration, in fewer iterations (docs/results.md).
+    /// It ends elsewhere than plain iteration, in fewer iterations (docs/results.md). Every
+    /// E-step is an iteration, a rejected extrapolation's too.
     Squarem,
     /// L-BFGS (libLBFGS) on the log-likelihood in the variables μ_j·√N_j/σ (N_j the mean's
     /// posterior weight at the start), in which EM's step is about the gradient step, taking
@@ -40,6 +41,11 @@ enum class FuzzyAcceleration {
     /// search's trials included, so the log-likelihoods need not rise; the cap on iterations is
     /// checked where L-BFGS accepts a point, so a line search may pass it by a few.
     QuasiNewton,
+    /// SQUAREM as above with one step length per tile of means (side a few cutoff radii cσ)
+    /// instead of one for the map, each fitted to its tile's steps: distant parts of a building
+    /// converge at different rates, which one step length cannot follow. Its cap grows while
+    /// the extrapolations are kept.
+    LocalSquarem,
 };
 
 struct FuzzyKMeansOptions {
