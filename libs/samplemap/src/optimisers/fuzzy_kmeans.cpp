@@ -41,8 +41,10 @@ constexpr double kTileSide = 0.5;
 constexpr double kLoosen = 1e-6;
 
 /// Side of the tiles of means that take one SQUAREM step length each, in units of the cutoff
-/// radius cσ.
-constexpr double kSquaremTileSide = 2.0;
+/// radius cσ: below the means' spacing, so that the tiles are mean_tiles()' finest, 1/1024 of
+/// the means' larger extent, with one or a few means each (tiles of 2cσ and one step length
+/// per mean stopped later on the logs of docs/results.md).
+constexpr double kSquaremTileSide = 0.01;
 
 /// One component's statistics over some samples (Eq. 4.21): (Σ_i P(ω_j|x_i), Σ_i P(ω_j|x_i)·x_i).
 struct Moment {
