@@ -427,8 +427,9 @@ std::vector<Eigen::Vector2d> tile_order(const std::vector<Eigen::Vector2d>& data
 /// safeguard: from θ0, two plain steps θ1 = F(θ0), θ2 = F(θ1); with r = θ1 − θ0, v = θ2 − θ1 − r
 /// and α = −|r|/|v| (at most −1), the point θ0 − 2αr + α²v, kept if its log-likelihood is at
 /// least θ1's, else θ2; the next cycle starts there. The stop is judged on the plain steps only:
-/// the first whose largest move is below epsilon ends the run, its update taken. Two
-/// iterations and two E-steps per cycle.
+/// the first whose largest move is below epsilon ends the run, its update taken. Every E-step is
+/// an iteration: two per cycle, three when the point is rejected, whose iteration records θ1's
+/// log-likelihood, where the run stays, so the recorded log-likelihoods never fall.
 template <class Expect, class Step>
 void squarem(const FuzzyKMeansOptions& options, PartState& parts, std::vector<ChunkSums>& chunks,
              std::vector<double>& shift, Expect& expect, Step& step, FuzzyKMeansResult& result) {
@@ -467,11 +468,18 @@ void squarem(const FuzzyKMeansOptions& options, PartState& parts, std::vector<Ch
             means[j] = theta0[j] - 2 * alpha * r + alpha * alpha * v;
         }
         expect();
-        if (!(result.log_likelihood.back() >= ll1)) {
-            result.log_likelihood.pop_back();
-            means = theta2;
-            expect();
+        if (result.log_likelihood.back() >= ll1) {
+            step(max_shift);
+            continue;
         }
+        result.log_likelihood.back() = ll1;
+        step(max_shift);
+        if (result.iterations >= options.iterations) {
+            means = theta1;
+            return;
+        }
+        means = theta2;
+        expect();
         step(max_shift);
     }
 }
