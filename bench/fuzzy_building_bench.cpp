@@ -1,15 +1,17 @@
 // Fuzzy k-means on one large building under the global rule, next to k-means in the same run:
 // freiburg-079 (n = 1,654,968, one part) from its 5 cm grid-sampling model (k ≈ 50,000),
 // k-means, then fuzzy k-means from k-means' snapped map (the pipeline's order), by plain EM, by
-// SQUAREM and by quasi-Newton EM (FuzzyKMeansOptions::acceleration).
+// SQUAREM, by quasi-Newton EM and by SQUAREM with a step length per tile of means
+// (FuzzyKMeansOptions::acceleration).
 // Printed per run: iterations, CPU seconds of the process (all threads) in all and per
 // iteration, the log-likelihood of the means and of the snapped map, the samples evaluated per
 // iteration as a fraction of n, and the fuzzy runs' CPU time over k-means'.
 //
 //   fuzzy_building_bench [LOG [RUNS [ITERATIONS]]]
 //
-// LOG default freiburg-079; RUNS a subset of plain,squarem,qn (default plain,qn); ITERATIONS caps
-// the fuzzy runs (default: the pipeline's cap), to time iterations without running to the end.
+// LOG default freiburg-079; RUNS a subset of plain,squarem,qn,local (default plain,qn);
+// ITERATIONS caps the fuzzy runs (default: the pipeline's cap), to time iterations without
+// running to the end.
 //
 // The log is read from $SAMPLEMAP_DATA_DIR/carmen (default ../shared/datasets, as bench/run).
 #include <algorithm>
@@ -57,7 +59,8 @@ int main(int argc, char** argv) {
     const std::pair<const char*, FuzzyAcceleration> methods[] = {
         {"plain", FuzzyAcceleration::None},
         {"squarem", FuzzyAcceleration::Squarem},
-        {"qn", FuzzyAcceleration::QuasiNewton}};
+        {"qn", FuzzyAcceleration::QuasiNewton},
+        {"local", FuzzyAcceleration::LocalSquarem}};
     for (const auto& method : methods) {
         const char* const run = method.first;
         if (runs.find(run) == std::string::npos) continue;

@@ -621,12 +621,14 @@ TEST(FuzzyKMeans, AcceleratedGlobalRuleKeepsTheStopAndEndsAtAFixedPoint) {
     }
 }
 
-// Quasi-Newton EM under the global rule, against plain iteration of the same rule (the
-// reference): it stops on an EM step that moves no mean by epsilon (a further plain step moves
-// less than epsilon too), takes that step, reaches at least plain iteration's log-likelihood,
-// and its result does not depend on the thread count. (How many E-steps it saves is measured in
-// bench/fuzzy_building_bench.cpp.)
-TEST(FuzzyKMeans, QuasiNewtonGlobalRuleKeepsTheStopAndReachesPlainLikelihood) {
+// An accelerated run under the global rule, against plain iteration of the same rule (the
+// reference), on 5,000-sample pieces of seattle and intel at epsilon 1 cm and 1 mm: it stops on
+// an EM step that moves no mean by epsilon (a further plain step moves less than epsilon too),
+// takes that step, reaches at least plain iteration's log-likelihood, and its result does not
+// depend on the thread count. If `monotone`, the recorded log-likelihoods never fall. (How many
+// E-steps it saves is measured in bench/fuzzy_building_bench.cpp.)
+void expect_rule_kept_and_plain_likelihood_reached(samplemap::FuzzyAcceleration acceleration,
+                                                   bool monotone) {
     for (const char* log : {"seattle", "intel"}) {
         SCOPED_TRACE(log);
         SAMPLEMAP_REQUIRE_FILE(samplemap::test::carmen_log(log));
@@ -637,7 +639,7 @@ TEST(FuzzyKMeans, QuasiNewtonGlobalRuleKeepsTheStopAndReachesPlainLikelihood) {
             options.epsilon = epsilon;
             options.iterations = 100000;
             const FuzzyKMeansResult plain = fuzzy_kmeans(data, initial, options);
-            options.acceleration = samplemap::FuzzyAcceleration::QuasiNewton;
+            options.acceleration = acceleration;
             std::vector<double> shifts;
             options.progress = [&](int, double, double shift) { shifts.push_back(shift); };
             const FuzzyKMeansResult fast = fuzzy_kmeans(data, initial, options);
@@ -647,12 +649,28 @@ TEST(FuzzyKMeans, QuasiNewtonGlobalRuleKeepsTheStopAndReachesPlainLikelihood) {
             ASSERT_EQ(shifts.size(), static_cast<std::size_t>(fast.iterations));
             EXPECT_LT(shifts.back(), options.epsilon);
             EXPECT_GE(fast.log_likelihood.back(), plain.log_likelihood.back());
+            if (monotone) {
+                for (std::size_t t = 1; t < fast.log_likelihood.size(); ++t)
+                    EXPECT_GE(fast.log_likelihood[t], fast.log_likelihood[t - 1])
+                        << "iteration " << t;
+            }
             expect_exact_and_stopped(data, fast, options);
 
             options.progress = nullptr;
             expect_same_for_one_and_three_threads(data, initial, options);
         }
     }
+}
+
+// L-BFGS's line search may try points below the last accepted one, each an iteration.
+TEST(FuzzyKMeans, QuasiNewtonGlobalRuleKeepsTheStopAndReachesPlainLikelihood) {
+    expect_rule_kept_and_plain_likelihood_reached(samplemap::FuzzyAcceleration::QuasiNewton, false);
+}
+
+// SQUAREM with a step length per tile of means: a rejected extrapolation records the point the
+// run stays at, so the recorded log-likelihoods never fall.
+TEST(FuzzyKMeans, LocalSquaremGlobalRuleKeepsTheStopAndReachesPlainLikelihood) {
+    expect_rule_kept_and_plain_likelihood_reached(samplemap::FuzzyAcceleration::LocalSquarem, true);
 }
 
 /// Pieces of real logs, each a single part (every mean shares samples with the others,

@@ -40,6 +40,12 @@ constexpr double kTileSide = 0.5;
 /// come to credit a running mean: rounding can only make it evaluate a sample it could skip.
 constexpr double kLoosen = 1e-6;
 
+/// Side of the tiles of means that take one SQUAREM step length each, in units of the cutoff
+/// radius cσ: below the means' spacing, so that the tiles are mean_tiles()' finest, 1/1024 of
+/// the means' larger extent, with one or a few means each (tiles of 2cσ and one step length
+/// per mean stopped later on the logs of docs/results.md).
+constexpr double kSquaremTileSide = 0.01;
+
 /// One component's statistics over some samples (Eq. 4.21): (Σ_i P(ω_j|x_i), Σ_i P(ω_j|x_i)·x_i).
 struct Moment {
     std::uint32_t component = 0;
@@ -423,19 +429,54 @@ std::vector<Eigen::Vector2d> tile_order(const std::vector<Eigen::Vector2d>& data
     return ordered;
 }
 
+/// How SQUAREM chooses its step length α: one for all means, or one per tile of means, each
+/// tile's α fitted to its own means' steps, so that parts of the map that converge at different
+/// rates extrapolate each at its own (Varadhan & Roland's α fits one rate only), within a cap
+/// adapted as in Varadhan & Roland's reference code (step.max, mstep).
+struct StepLengths {
+    /// Side of the tiles, metres; infinite: one α for the whole map.
+    double tile_side = std::numeric_limits<double>::infinity();
+    /// The cap on |α| at the start; infinite: none.
+    double initial_cap = std::numeric_limits<double>::infinity();
+};
+
+/// Per mean, the index of its tile of side `side` (all 0 for an infinite side), and the tiles'
+/// count. At most 1024 tiles a side, as in tile_order().
+std::size_t mean_tiles(const std::vector<Eigen::Vector2d>& means, double side,
+                       std::vector<std::uint32_t>& tile) {
+    tile.assign(means.size(), 0);
+    if (!std::isfinite(side)) return 1;
+    const BoundingBox box = bounding_box(means);
+    const Eigen::Vector2d extent = box.extent();
+    side =
+        std::max({side, extent.x() / 1024, extent.y() / 1024, std::numeric_limits<double>::min()});
+    const CellGrid tiles(box.lo, side, static_cast<int>(CellGrid::cells_along(extent.x(), side)),
+                         static_cast<int>(CellGrid::cells_along(extent.y(), side)));
+    for (std::size_t j = 0; j < means.size(); ++j)
+        tile[j] = static_cast<std::uint32_t>(tiles.key_of(means[j]));
+    return tiles.cell_count();
+}
+
 /// SQUAREM (Varadhan & Roland 2008, scheme S3) over EM's map F of the means, with a monotone
-/// safeguard: from θ0, two plain steps θ1 = F(θ0), θ2 = F(θ1); with r = θ1 − θ0, v = θ2 − θ1 − r
-/// and α = −|r|/|v| (at most −1), the point θ0 − 2αr + α²v, kept if its log-likelihood is at
-/// least θ1's, else θ2; the next cycle starts there. The stop is judged on the plain steps only:
-/// the first whose largest move is below epsilon ends the run, its update taken. Every E-step is
-/// an iteration: two per cycle, three when the point is rejected, whose iteration records θ1's
-/// log-likelihood, where the run stays, so the recorded log-likelihoods never fall.
+/// safeguard: from θ0, two plain steps θ1 = F(θ0), θ2 = F(θ1); with r = θ1 − θ0,
+/// v = θ2 − θ1 − r and, per tile of `lengths`, α = −|r|/|v| over its means (at most −1, at
+/// least −cap), the point θ0 − 2αr + α²v, kept if its log-likelihood is at least θ1's, else
+/// θ2 (one E-step more); the next cycle starts there. The cap grows fourfold after a kept point
+/// that some tile's α reached and shrinks fourfold (to 1 at least) after a rejected one. The
+/// stop is judged on the plain steps only, each from a kept point: the first whose largest move
+/// is below epsilon ends the run, its update taken. Every E-step is an iteration; a rejected
+/// point's records the log-likelihood of θ1, where the run stays, so the recorded
+/// log-likelihoods never fall.
 template <class Expect, class Step>
-void squarem(const FuzzyKMeansOptions& options, PartState& parts, std::vector<ChunkSums>& chunks,
-             std::vector<double>& shift, Expect& expect, Step& step, FuzzyKMeansResult& result) {
+void squarem(const FuzzyKMeansOptions& options, const StepLengths& lengths, PartState& parts,
+             std::vector<ChunkSums>& chunks, std::vector<double>& shift, Expect& expect, Step& step,
+             FuzzyKMeansResult& result) {
     std::vector<Eigen::Vector2d>& means = result.means;
     const std::size_t k = means.size();
     std::vector<Eigen::Vector2d> theta0, theta1, theta2;
+    std::vector<std::uint32_t> tile;
+    std::vector<double> rr, vv, alpha;
+    double cap = lengths.initial_cap;
     while (result.iterations < options.iterations) {
         theta0 = means;
         double max_shift = maximisation(chunks, parts, 0.0, means, shift);
@@ -456,22 +497,36 @@ void squarem(const FuzzyKMeansOptions& options, PartState& parts, std::vector<Ch
             return;
         }
         theta2 = means;
-        double rr = 0.0, vv = 0.0;
+        const std::size_t tiles = mean_tiles(theta0, lengths.tile_side, tile);
+        rr.assign(tiles, 0.0);
+        vv.assign(tiles, 0.0);
         for (std::size_t j = 0; j < k; ++j) {
-            rr += (theta1[j] - theta0[j]).squaredNorm();
-            vv += (theta2[j] - 2 * theta1[j] + theta0[j]).squaredNorm();
+            rr[tile[j]] += (theta1[j] - theta0[j]).squaredNorm();
+            vv[tile[j]] += (theta2[j] - 2 * theta1[j] + theta0[j]).squaredNorm();
         }
-        const double alpha = vv > 0.0 ? std::min(-std::sqrt(rr / vv), -1.0) : -1.0;
+        alpha.assign(tiles, -1.0);
+        bool capped = false;
+        for (std::size_t t = 0; t < tiles; ++t) {
+            if (!(vv[t] > 0.0)) continue;
+            alpha[t] = std::min(-std::sqrt(rr[t] / vv[t]), -1.0);
+            if (alpha[t] <= -cap) {
+                alpha[t] = -cap;
+                capped = true;
+            }
+        }
         for (std::size_t j = 0; j < k; ++j) {
+            const double a = alpha[tile[j]];
             const Eigen::Vector2d r = theta1[j] - theta0[j];
             const Eigen::Vector2d v = theta2[j] - 2 * theta1[j] + theta0[j];
-            means[j] = theta0[j] - 2 * alpha * r + alpha * alpha * v;
+            means[j] = theta0[j] - 2 * a * r + a * a * v;
         }
         expect();
         if (result.log_likelihood.back() >= ll1) {
+            if (capped) cap *= 4;
             step(max_shift);
             continue;
         }
+        cap = std::max(cap / 4, 1.0);
         result.log_likelihood.back() = ll1;
         step(max_shift);
         if (result.iterations >= options.iterations) {
@@ -691,7 +746,13 @@ FuzzyKMeansResult fuzzy_kmeans(const std::vector<Eigen::Vector2d>& data,
             options.progress(result.iterations, result.log_likelihood.back(), max_shift);
     };
     if (options.rule == FuzzyRule::Global && options.acceleration == FuzzyAcceleration::Squarem) {
-        squarem(options, parts, chunks, shift, expect, step, result);
+        squarem(options, StepLengths{}, parts, chunks, shift, expect, step, result);
+        return result;
+    }
+    if (options.rule == FuzzyRule::Global &&
+        options.acceleration == FuzzyAcceleration::LocalSquarem) {
+        squarem(options, StepLengths{kSquaremTileSide * cutoff * options.sigma, 1.0}, parts, chunks,
+                shift, expect, step, result);
         return result;
     }
     const double withheld = options.rule == FuzzyRule::Alg42 ? options.epsilon : 0.0;

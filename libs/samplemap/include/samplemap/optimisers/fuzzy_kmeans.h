@@ -41,6 +41,12 @@ enum class FuzzyAcceleration {
     /// search's trials included, so the log-likelihoods need not rise; the cap on iterations is
     /// checked where L-BFGS accepts a point, so a line search may pass it by a few.
     QuasiNewton,
+    /// SQUAREM as above with one step length per small tile of means (1/1024 of the map's
+    /// extent, one or a few means) instead of one for the map, each fitted to its tile's steps:
+    /// the parts of a building converge at different rates, which one step length cannot
+    /// follow. Its cap grows while the extrapolations are kept. It ends elsewhere than plain
+    /// iteration too, higher, in fewer iterations (docs/results.md).
+    LocalSquarem,
 };
 
 struct FuzzyKMeansOptions {
