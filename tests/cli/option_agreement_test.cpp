@@ -137,7 +137,7 @@ const std::map<std::string, std::vector<std::string>>& candidates() {
         {"epsilon", {"0.01", "0.002", "1e-9", "1000", "9.9e-10", "1000.1", "0", "-1", "x", ""}},
         {"fuzzy_rule", {"global", "alg42", "part", "Global", "", "alg4.2", "parts"}},
         {"fuzzy_acceleration",
-         {"none", "squarem", "quasi-newton", "Squarem", "", "qn", "quasi_newton"}},
+         {"none", "squarem", "local-squarem", "quasi-newton", "Squarem", "", "qn", "local"}},
         // [0, 1e6], whole
         {"fuzzy_iterations",
          {"1000", "20", "3", "0", "1000000", "1000001", "-1", "1.5", "1e3", "x", ""}},

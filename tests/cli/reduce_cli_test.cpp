@@ -220,6 +220,7 @@ TEST(ReduceCli, FuzzyAccelerationsStopSoonerAndNoLowerOnSeattle) {
     for (const auto& [name, stored] :
          {std::pair<std::string, samplemap::FuzzyAcceleration>{
               "squarem", samplemap::FuzzyAcceleration::Squarem},
+          {"local-squarem", samplemap::FuzzyAcceleration::LocalSquarem},
           {"quasi-newton", samplemap::FuzzyAcceleration::QuasiNewton}}) {
         SCOPED_TRACE(name);
         const auto run = rawlog_reducer(reduce + " --fuzzy-acceleration " + name + " --json");

@@ -32,6 +32,7 @@ constexpr detail::EnumName<FuzzyRule> kFuzzyRuleNames[] = {
 constexpr detail::EnumName<FuzzyAcceleration> kFuzzyAccelerationNames[] = {
     {FuzzyAcceleration::None, "none"},
     {FuzzyAcceleration::Squarem, "squarem"},
+    {FuzzyAcceleration::LocalSquarem, "local-squarem"},
     {FuzzyAcceleration::QuasiNewton, "quasi-newton"}};
 
 /// An interval of allowed values; open ends exclude the bound itself.
@@ -250,7 +251,8 @@ const std::vector<Entry>& entries() {
         t.push_back(
             {{"fuzzy_acceleration", "", "A",
               std::string("fuzzy, global rule: none (plain EM), squarem (SQUAREM between pairs of "
-                          "EM steps) or quasi-newton (L-BFGS on the log-likelihood); each stops "
+                          "EM steps), local-squarem (SQUAREM with a step length per tile of "
+                          "means) or quasi-newton (L-BFGS on the log-likelihood); each stops "
                           "on an EM step that changes no mean, but ends at another fixed point "
                           "than plain EM (default ") +
                   detail::name_of(kFuzzyAccelerationNames, d.fuzzy_acceleration) + ")",
@@ -258,7 +260,7 @@ const std::vector<Entry>& entries() {
              [](LearningOptions& o, const std::string& text) {
                  const auto acceleration = detail::enum_from_name(kFuzzyAccelerationNames, text);
                  if (!acceleration)
-                     throw BadText{"expected none, squarem or quasi-newton, got " +
+                     throw BadText{"expected none, squarem, local-squarem or quasi-newton, got " +
                                    quoted_excerpt(text)};
                  o.fuzzy_acceleration = *acceleration;
              },
